@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(vmrd VERSION 0.1.0 DESCRIPTION "Toolkit for robot manipulation relationship datasets"
+        LANGUAGES CXX)
+
+option(VMRD_WERROR "Treat compiler warnings as errors" OFF)
+option(VMRD_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(VMRD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(VMRD_BUILD_APPS "Build the vmrd program" ON)
+option(VMRD_BUILD_DOCS_EXAMPLES "Build the examples in docs/" ON)
+option(VMRD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+set(VMRD_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+
+include(GNUInstallDirs)
+include(cmake/vmrd_target.cmake)
+
+find_package(pugixml REQUIRED)
+
+add_subdirectory(vmrd)
+add_subdirectory(validators)
+add_subdirectory(converters)
+add_subdirectory(annotator)
+add_subdirectory(vmrn)
+if(VMRD_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(VMRD_BUILD_DOCS_EXAMPLES)
+  add_subdirectory(docs/examples)
+endif()
+if(VMRD_BUILD_TESTS OR VMRD_BUILD_BENCHMARKS OR VMRD_FUZZ)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# find_package(vmrd) for consumers: exports vmrd::core.
+include(CMakePackageConfigHelpers)
+install(EXPORT vmrdTargets NAMESPACE vmrd:: FILE vmrdTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vmrd)
+configure_package_config_file(cmake/vmrdConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/vmrdConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vmrd)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/vmrdConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vmrdConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/vmrdConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vmrd)

@@ -1,0 +1,1 @@
+# The annotation session library and its OpenCV window land here.

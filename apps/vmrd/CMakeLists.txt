@@ -1,0 +1,7 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_executable(vmrd main.cpp commands.cpp terminal.cpp)
+vmrd_target_defaults(vmrd)
+target_link_libraries(vmrd PRIVATE vmrd::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+install(TARGETS vmrd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,2 @@
+# vmrd::converters (COCO, scene graphs, LabelImg, REGRAD, URDF and synthetic scenes, training
+# tensors) lands here.

@@ -1,0 +1,4 @@
+# The examples shown in docs/ are built here so that they cannot rot.
+add_executable(example_pick_order pick_order.cpp)
+vmrd_target_defaults(example_pick_order)
+target_link_libraries(example_pick_order PRIVATE vmrd::core)

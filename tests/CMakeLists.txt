@@ -1,0 +1,63 @@
+# GoogleTest suites mirroring the source folders; fuzz targets and benchmarks.
+if(VMRD_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+
+  # Test support: temporary folders, the random annotation generator, paths to the data.
+  add_library(vmrd_test_support STATIC support/random_annotation.cpp support/temp_dir.cpp)
+  vmrd_target_defaults(vmrd_test_support)
+  target_include_directories(vmrd_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(vmrd_test_support PUBLIC vmrd::core GTest::gtest)
+  target_compile_definitions(vmrd_test_support PUBLIC
+    VMRD_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../shared/fixtures"
+    VMRD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+  add_executable(vmrd_core_tests
+    vmrd/classes_test.cpp
+    vmrd/copy_test.cpp
+    vmrd/dataset_test.cpp
+    vmrd/error_test.cpp
+    vmrd/file_io_test.cpp
+    vmrd/geometry_test.cpp
+    vmrd/grasp_io_test.cpp
+    vmrd/image_sets_test.cpp
+    vmrd/relation_graph_test.cpp
+    vmrd/round_trip_test.cpp
+    vmrd/stats_test.cpp
+    vmrd/xml_io_test.cpp)
+  vmrd_target_defaults(vmrd_core_tests)
+  target_link_libraries(vmrd_core_tests PRIVATE vmrd_test_support GTest::gtest_main)
+  gtest_discover_tests(vmrd_core_tests DISCOVERY_TIMEOUT 60)
+
+  if(VMRD_BUILD_APPS)
+    find_package(nlohmann_json REQUIRED)
+    add_executable(vmrd_cli_tests apps/vmrd_cli_test.cpp)
+    vmrd_target_defaults(vmrd_cli_tests)
+    target_link_libraries(vmrd_cli_tests PRIVATE vmrd_test_support GTest::gtest_main
+                                         nlohmann_json::nlohmann_json)
+    target_compile_definitions(vmrd_cli_tests PRIVATE VMRD_EXE="$<TARGET_FILE:vmrd>")
+    add_dependencies(vmrd_cli_tests vmrd)
+    gtest_discover_tests(vmrd_cli_tests DISCOVERY_TIMEOUT 60)
+
+    # The main job of the README on the bundled sample.
+    add_test(NAME docs_example_pick_order
+             COMMAND example_pick_order ${CMAKE_CURRENT_SOURCE_DIR}/data/sample)
+  endif()
+
+  # find_package(vmrd) works for a consumer: install into a temporary prefix and build a tiny
+  # project against it.
+  add_test(NAME install_consumer
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                   -DDATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/sample
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
+  set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
+endif()
+
+if(VMRD_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(VMRD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

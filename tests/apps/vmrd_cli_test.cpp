@@ -1,0 +1,164 @@
+// The vmrd program, run as a user runs it: output, JSON, exit codes and messages.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "support/temp_dir.hpp"
+#include "vmrd/dataset.hpp"
+#include "vmrd/file_io.hpp"
+
+namespace vmrd {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+Result vmrd(const std::string& args) {
+  testing::TempDir dir;
+  const std::string cmd = std::string(VMRD_EXE) + " " + args + " >" + (dir / "out").string() +
+                          " 2>" + (dir / "err").string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir / "out"),
+          read_file(dir / "err")};
+}
+
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+const fs::path kSample = testing::test_data_dir() / "sample";
+const fs::path kSmall = testing::fixtures_dir() / "vmrd-small";
+
+TEST(VmrdCli, StatsJson) {
+  const Result r = vmrd("stats " + q(kSmall) + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["images"], 60);
+  EXPECT_EQ(j["objects"], 235);
+  EXPECT_EQ(j["relations"], 116);
+  EXPECT_EQ(j["objects_per_class"].size(), 31u);
+  EXPECT_EQ(j["objects_per_class"]["bottle"], 14);
+  EXPECT_EQ(j["objects_per_image"]["2"], 12);
+  int sum = 0;
+  for (const auto& [k, v] : j["objects_per_class"].items()) sum += v.get<int>();
+  EXPECT_EQ(sum, 235);
+}
+
+TEST(VmrdCli, StatsOfASplit) {
+  const Result r = vmrd("stats " + q(kSmall) + " --split test --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["images"], 6);
+  EXPECT_EQ(j["split"], "test");
+}
+
+TEST(VmrdCli, StatsText) {
+  const Result r = vmrd("stats " + q(kSample));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("images     8\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("objects    33 (0 difficult)\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("relations  16 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  box                       3\n"), std::string::npos) << r.out;
+}
+
+TEST(VmrdCli, OrderJson) {
+  Result r = vmrd("order " + q(kSample) + " 00002 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "{\"layers\":[[4],[3],[1,2]],\"sequence\":[4,3,1,2]}\n");
+  r = vmrd("order " + q(kSample) + " 00005 --json --target 6");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "{\"layers\":[[2,4,5,7],[9],[6]],\"sequence\":[2,7,9,6]}\n");
+}
+
+TEST(VmrdCli, OrderText) {
+  const Result r = vmrd("order " + q(kSample) + " 00002 --target 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out,
+            "00002: 4 objects, 3 layers (the objects of a layer can be picked in any order)\n"
+            "  layer 1: 4 (mobile phone)   <- free to pick now\n"
+            "  layer 2: 3 (notebook)\n"
+            "  layer 3: 1 (box), 2 (box)\n"
+            "to pick 1 (box): first pick 4 (mobile phone), 3 (notebook)\n"
+            "sequence: 4 3 1\n");
+}
+
+TEST(VmrdCli, OrderErrors) {
+  Result r = vmrd("order " + q(kSample) + " 00002 --target 42");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (kSample / "Annotations/00002.xml").string() + ": no object has index 42\n");
+  r = vmrd("order " + q(kSample) + " 99999");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (kSample / "Annotations/99999.xml").string() +
+                       ": cannot read: No such file or directory\n");
+  testing::TempDir dir;
+  testing::write_text(dir / "Annotations/1.xml",
+                      "<annotation><object><name>a</name><bndbox><xmin>1</xmin><ymin>1</ymin>"
+                      "<xmax>2</xmax><ymax>2</ymax></bndbox><index>1</index><father><num>2</num>"
+                      "</father><children/></object>\n<object><name>b</name><bndbox><xmin>1</xmin>"
+                      "<ymin>1</ymin><xmax>2</xmax><ymax>2</ymax></bndbox><index>2</index>"
+                      "<father><num>1</num></father><children/></object></annotation>");
+  r = vmrd("order " + q(dir.path()) + " 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir / "Annotations/1.xml").string() +
+                       ": the relations form a cycle (each rests on the next): 1 -> 2 -> 1\n");
+}
+
+TEST(VmrdCli, UnreadableInputExits2WithPosition) {
+  testing::TempDir dir;
+  testing::write_text(dir / "Annotations/00001.xml", "<annotation>\n  <object>\n    <name>pen");
+  const Result r = vmrd("stats " + q(dir.path()));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, (dir / "Annotations/00001.xml").string() +
+                       ":3:13: XML is not well formed: Start-end tags mismatch\n");
+}
+
+TEST(VmrdCli, UsageErrorsExit2WithAHint) {
+  Result r = vmrd("");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("Run 'vmrd --help' for usage."), std::string::npos) << r.err;
+  r = vmrd("stats");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "vmrd stats: ROOT is required\nRun 'vmrd stats --help' for usage.\n");
+  r = vmrd("stats " + q(kSample) + " --bogus");
+  EXPECT_EQ(r.exit_code, 2);
+  r = vmrd("frobnicate");
+  EXPECT_EQ(r.exit_code, 2);
+  r = vmrd("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("stats"), std::string::npos);
+  r = vmrd("stats " + q(fs::path("/nonexistent")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "/nonexistent: not a dataset: no such folder\n");
+}
+
+TEST(VmrdCli, CopyRoundTripsAndRefusesNonEmptyOutput) {
+  testing::TempDir dir;
+  Result r = vmrd("copy " + q(kSmall) + " -o " + q(dir / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "copied 60 annotations, 60 images, 60 grasp files and 2 split lists to " +
+                       (dir / "out").string() + "\n");
+  Dataset a = load_dataset(kSmall);
+  Dataset b = load_dataset(dir / "out");
+  b.root = a.root;
+  EXPECT_EQ(a, b);
+
+  r = vmrd("copy " + q(kSmall) + " -o " + q(dir / "out"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir / "out").string() +
+                       ": folder exists and is not empty (use --force to write into it)\n");
+  r = vmrd("copy " + q(kSmall) + " -o " + q(dir / "out") + " --force --split test");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+}  // namespace
+}  // namespace vmrd

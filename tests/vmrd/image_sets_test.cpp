@@ -1,0 +1,36 @@
+#include "vmrd/image_sets.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/temp_dir.hpp"
+#include "vmrd/error.hpp"
+
+namespace vmrd {
+namespace {
+
+TEST(ImageSets, ReadsIdsSkippingBlankLinesAndSpaces) {
+  EXPECT_EQ(parse_image_set("00001\n  00002 \r\n\n00003", "s.txt"),
+            (std::vector<std::string>{"00001", "00002", "00003"}));
+  EXPECT_EQ(parse_image_set("a\na\n", "s.txt"), (std::vector<std::string>{"a", "a"}));
+  EXPECT_TRUE(parse_image_set("", "s.txt").empty());
+}
+
+TEST(ImageSets, IdWithSpaceInside) {
+  try {
+    parse_image_set("00001\n  000 02\n", "s.txt");
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_EQ(std::string(e.what()), "s.txt:2:6: image id '000 02' contains white space");
+  }
+}
+
+TEST(ImageSets, WriteAndRead) {
+  testing::TempDir dir;
+  const std::vector<std::string> ids = {"00003", "00001"};
+  write_image_set(dir / "test.txt", ids);
+  EXPECT_EQ(read_image_set(dir / "test.txt"), ids);
+  EXPECT_EQ(format_image_set(ids), "00003\n00001\n");
+}
+
+}  // namespace
+}  // namespace vmrd

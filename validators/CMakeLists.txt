@@ -1,0 +1,1 @@
+# vmrd::validators (named checks, findings, safe fixes) lands here.

@@ -1,0 +1,32 @@
+// `vmrd copy`: a copy of a dataset in which every annotation went through the library.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+
+#include "vmrd/types.hpp"
+
+namespace vmrd {
+
+struct CopyOptions {
+  bool force = false;  // write into an existing non-empty folder
+  std::function<void(std::size_t done, std::size_t total)> progress;
+};
+
+struct CopyResult {
+  std::size_t annotations = 0;
+  std::size_t images = 0;
+  std::size_t grasp_files = 0;
+  std::size_t image_sets = 0;
+};
+
+// Writes `dataset` (as loaded: all of it, or one split) to `out`: each annotation formatted by
+// the library, and the images, grasp files, class list and split lists of the loaded ids copied
+// (a split copy keeps only the ids of that split in each list). Refuses, with
+// std::runtime_error, an `out` that is the dataset itself or lies inside it, and an existing
+// non-empty `out` unless options.force.
+CopyResult copy_dataset(const Dataset& dataset, const std::filesystem::path& out,
+                        const CopyOptions& options = {});
+
+}  // namespace vmrd

@@ -1,0 +1,22 @@
+// Whole-file reads and atomic writes.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace vmrd {
+
+// The bytes of a file. Throws ParseError(`path: cannot read: <reason>`) when it cannot.
+std::string read_file(const std::filesystem::path& path);
+
+// Replaces (or creates) `path` with `data` atomically: the bytes go to a temporary file in the
+// same folder, are flushed to disk, and the temporary is renamed over the target. A crash leaves
+// either the old file or the new one, never part of one. The file keeps the mode of the file it
+// replaces (a new file gets 0666 less the umask). Throws std::runtime_error naming the path.
+// With `durable` false the data is not forced to disk before the rename (still atomic for a
+// crashing process, not for a power cut): for writing many new files whose loss costs nothing.
+void write_file_atomic(const std::filesystem::path& path, std::string_view data,
+                       bool durable = true);
+
+}  // namespace vmrd

@@ -1,0 +1,32 @@
+// Dataset statistics (`vmrd stats`).
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "vmrd/types.hpp"
+
+namespace vmrd {
+
+struct DatasetStats {
+  std::size_t images = 0;
+  std::size_t objects = 0;
+  std::size_t difficult = 0;
+  // Distinct (parent, child) pairs named by either object's lists (see support_edges).
+  std::size_t relations = 0;
+  // Images whose relations form a cycle (they have no pick order).
+  std::size_t images_with_cycles = 0;
+  // Objects per class, in the dataset's class-list order (every class, zeros included), then
+  // names not in the list (as class_key gives them), sorted.
+  std::vector<std::pair<std::string, std::size_t>> objects_per_class;
+  std::map<std::size_t, std::size_t> objects_per_image;  // object count -> images
+  std::map<std::size_t, std::size_t> pick_layers;        // number of layers -> images
+  bool operator==(const DatasetStats&) const = default;
+};
+
+DatasetStats compute_stats(const Dataset& dataset);
+
+}  // namespace vmrd

@@ -1,0 +1,164 @@
+#include "vmrd/dataset.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "text.hpp"
+#include "vmrd/classes.hpp"
+#include "vmrd/error.hpp"
+#include "vmrd/file_io.hpp"
+#include "vmrd/image_sets.hpp"
+#include "vmrd/xml_io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace vmrd {
+
+fs::path annotation_path(const fs::path& root, const std::string& id) {
+  return root / "Annotations" / (id + ".xml");
+}
+fs::path image_path(const fs::path& root, const std::string& id) {
+  return root / "JPEGImages" / (id + ".jpg");
+}
+fs::path grasp_path(const fs::path& root, const std::string& id) {
+  return root / "Grasps" / (id + ".txt");
+}
+fs::path image_set_path(const fs::path& root, const std::string& split) {
+  return root / "ImageSets" / "Main" / (split + ".txt");
+}
+
+std::vector<std::string> list_annotation_ids(const fs::path& root) {
+  const fs::path dir = root / "Annotations";
+  std::error_code ec;
+  if (!fs::is_directory(root, ec)) {
+    throw ParseError(root.string(), 0, 0, "not a dataset: no such folder");
+  }
+  if (!fs::is_directory(dir, ec)) {
+    throw ParseError(root.string(), 0, 0, "not a VMRD dataset: it has no Annotations folder");
+  }
+  std::vector<std::string> ids;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path& p = it->path();
+    if (p.extension() == ".xml" && !p.stem().empty() && p.stem().string().front() != '.') {
+      ids.push_back(p.stem().string());
+    }
+  }
+  if (ec) throw ParseError(dir.string(), 0, 0, "cannot list: " + ec.message());
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+namespace {
+
+std::map<std::string, std::vector<std::string>> read_splits(const fs::path& root) {
+  std::map<std::string, std::vector<std::string>> splits;
+  const fs::path dir = root / "ImageSets" / "Main";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return splits;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path& p = it->path();
+    if (p.extension() == ".txt" && it->is_regular_file()) {
+      splits[p.stem().string()] = read_image_set(p);
+    }
+  }
+  if (ec) throw ParseError(dir.string(), 0, 0, "cannot list: " + ec.message());
+  return splits;
+}
+
+}  // namespace
+
+Dataset load_dataset(const fs::path& root, const LoadOptions& options) {
+  Dataset ds;
+  ds.root = root;
+  std::vector<std::string> all_ids = list_annotation_ids(root);
+  const fs::path class_file = root / "classes.txt";
+  std::error_code ec;
+  if (fs::exists(class_file, ec)) {
+    ds.classes = read_class_file(class_file);
+    ds.has_class_file = true;
+  } else {
+    ds.classes = vmrd_classes();
+  }
+  ds.splits = read_splits(root);
+
+  if (options.split.empty()) {
+    ds.ids = std::move(all_ids);
+  } else {
+    const fs::path split_file = image_set_path(root, options.split);
+    auto it = ds.splits.find(options.split);
+    if (it == ds.splits.end()) {
+      throw ParseError(split_file.string(), 0, 0,
+                       "no split named '" + options.split + "' (the file does not exist)");
+    }
+    ds.ids = it->second;
+    // An id without an annotation: point at its line in the split file.
+    for (std::size_t k = 0; k < ds.ids.size(); ++k) {
+      if (!std::binary_search(all_ids.begin(), all_ids.end(), ds.ids[k])) {
+        const std::string text = read_file(split_file);
+        int line_of_id = 0;
+        int seen = 0;
+        detail::for_each_line(text, [&](int line, std::string_view content) {
+          if (line_of_id == 0 && !detail::trim(content).empty() && seen++ == static_cast<int>(k)) {
+            line_of_id = line;
+          }
+        });
+        throw ParseError(split_file.string(), line_of_id, 1,
+                         "image '" + ds.ids[k] + "' has no annotation (" +
+                             annotation_path(root, ds.ids[k]).string() + ")");
+      }
+    }
+  }
+
+  const std::size_t total = ds.ids.size();
+  ds.annotations.resize(total);
+  unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
+  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(total / 64 + 1)));
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  // The lowest position that failed; work past it is skipped.
+  std::atomic<std::size_t> first_failure{total};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  constexpr std::size_t kChunk = 16;
+
+  auto work = [&](bool report) {
+    std::size_t last_report = 0;
+    for (;;) {
+      const std::size_t begin = next.fetch_add(kChunk);
+      if (begin >= total || begin > first_failure.load()) break;
+      const std::size_t end = std::min(total, begin + kChunk);
+      for (std::size_t k = begin; k < end; ++k) {
+        try {
+          ds.annotations[k] = read_annotation(annotation_path(root, ds.ids[k]));
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (k < first_failure.load()) {
+            first_failure = k;
+            error = std::current_exception();
+          }
+          break;
+        }
+      }
+      const std::size_t now = done.fetch_add(end - begin) + (end - begin);
+      if (report && options.progress && now - last_report >= 512) {
+        options.progress(now, total);
+        last_report = now;
+      }
+    }
+  };
+
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, false);
+  work(true);
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  if (options.progress) options.progress(total, total);
+  return ds;
+}
+
+}  // namespace vmrd

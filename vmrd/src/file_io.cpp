@@ -1,0 +1,117 @@
+#include "vmrd/file_io.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+#include "vmrd/error.hpp"
+
+namespace vmrd {
+
+namespace {
+
+// Closes a descriptor on every path out of a function.
+class Fd {
+ public:
+  explicit Fd(int fd) : fd_(fd) {}
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  ~Fd() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  int get() const { return fd_; }
+  int release() {
+    int fd = fd_;
+    fd_ = -1;
+    return fd;
+  }
+
+ private:
+  int fd_;
+};
+
+std::string errno_text() {
+  return std::strerror(errno);
+}
+
+}  // namespace
+
+std::string read_file(const std::filesystem::path& path) {
+  // One open, one fstat and (almost always) one read: opening files, not parsing them, is what
+  // loading a dataset spends its time on.
+  Fd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  if (fd.get() < 0) throw ParseError(path.string(), 0, 0, "cannot read: " + errno_text());
+  struct stat st {};
+  if (::fstat(fd.get(), &st) != 0) {
+    throw ParseError(path.string(), 0, 0, "cannot read: " + errno_text());
+  }
+  if (S_ISDIR(st.st_mode)) throw ParseError(path.string(), 0, 0, "cannot read: is a directory");
+  std::string data;
+  data.resize(static_cast<std::size_t>(st.st_size));
+  std::size_t filled = 0;
+  for (;;) {
+    if (filled == data.size()) data.resize(data.size() + 4096);  // file grew, or st_size was 0
+    ssize_t n = ::read(fd.get(), data.data() + filled, data.size() - filled);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw ParseError(path.string(), 0, 0, "cannot read: " + errno_text());
+    }
+    if (n == 0) break;
+    filled += static_cast<std::size_t>(n);
+  }
+  data.resize(filled);
+  return data;
+}
+
+void write_file_atomic(const std::filesystem::path& path, std::string_view data, bool durable) {
+  auto fail = [&](const std::string& what) {
+    throw std::runtime_error(path.string() + ": cannot write: " + what);
+  };
+  std::filesystem::path dir = path.parent_path();
+  if (dir.empty()) dir = ".";
+  std::string tmpl = (dir / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
+  int raw = ::mkstemp(tmpl.data());
+  if (raw < 0) fail(errno_text());
+  Fd fd(raw);
+  bool renamed = false;
+  struct Cleanup {
+    const std::string& name;
+    const bool& renamed;
+    ~Cleanup() {
+      if (!renamed) ::unlink(name.c_str());
+    }
+  } cleanup{tmpl, renamed};
+
+  struct stat st {};
+  mode_t mode;
+  if (::stat(path.c_str(), &st) == 0) {
+    mode = st.st_mode & 07777;
+  } else {
+    mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode = 0666 & ~mask;
+  }
+  if (::fchmod(fd.get(), mode) != 0) fail(errno_text());
+
+  const char* p = data.data();
+  std::size_t left = data.size();
+  while (left > 0) {
+    ssize_t n = ::write(fd.get(), p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(errno_text());
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (durable && ::fsync(fd.get()) != 0) fail(errno_text());
+  if (::close(fd.release()) != 0) fail(errno_text());
+  if (::rename(tmpl.c_str(), path.c_str()) != 0) fail(errno_text());
+  renamed = true;
+}
+
+}  // namespace vmrd

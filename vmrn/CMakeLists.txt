@@ -1,0 +1,1 @@
+# vmrn: the metrics (no libtorch) and the network, trainer and predictor (libtorch) land here.
