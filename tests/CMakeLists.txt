@@ -39,9 +39,14 @@ if(VMRD_BUILD_TESTS)
     add_dependencies(vmrd_cli_tests vmrd)
     gtest_discover_tests(vmrd_cli_tests DISCOVERY_TIMEOUT 60)
 
-    # The main job of the README on the bundled sample.
+    # The example of docs/api.md runs on the bundled sample, and the page shows that very file.
     add_test(NAME docs_example_pick_order
              COMMAND example_pick_order ${CMAKE_CURRENT_SOURCE_DIR}/data/sample)
+    set_tests_properties(docs_example_pick_order PROPERTIES PASS_REGULAR_EXPRESSION
+                         "00002: 4 3 1 2\n")
+    add_test(NAME docs_snippet_matches_example
+             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_snippet_test.cmake)
   endif()
 
   # find_package(vmrd) works for a consumer: install into a temporary prefix and build a tiny

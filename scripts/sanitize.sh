@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Builds the tests under AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/ and runs
+# them (the installed-package test is left out: a sanitized library needs a sanitized consumer).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+bash scripts/setup.sh
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DVMRD_WERROR=ON \
+  -DVMRD_SANITIZE=address,undefined -DVMRD_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-asan
+cd build-asan
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --output-on-failure -j "$(nproc)" -E '^install_consumer$'
