@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/random_annotation.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/dataset.hpp"
 #include "vmrd/file_io.hpp"
@@ -158,6 +159,22 @@ TEST(VmrdCli, CopyRoundTripsAndRefusesNonEmptyOutput) {
                        ": folder exists and is not empty (use --force to write into it)\n");
   r = vmrd("copy " + q(kSmall) + " -o " + q(dir / "out") + " --force --split test");
   EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST(VmrdCli, ProgressOnATerminalOnly) {
+  testing::TempDir dir;
+  testing::write_random_dataset(dir / "ds", 3000, 5);
+  // Not a terminal: no progress at all.
+  Result r = vmrd("stats " + q(dir / "ds"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  // On a terminal (script(1) gives the program a pseudo-terminal): progress on stderr.
+  const std::string cmd = "script -qec \"" + std::string(VMRD_EXE) + " stats " + q(dir / "ds") +
+                          "\" /dev/null >" + (dir / "tty").string() + " </dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string tty = read_file(dir / "tty");
+  EXPECT_NE(tty.find("reading annotations 3000/3000 (100%)"), std::string::npos) << tty;
+  EXPECT_NE(tty.find("images     3000"), std::string::npos) << tty;
 }
 
 }  // namespace
