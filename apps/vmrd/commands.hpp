@@ -1,11 +1,19 @@
-// The vmrd subcommands: each takes its options as a plain struct (filled by main.cpp's parser)
-// and returns the process exit code. Output goes to `out`, errors to `err`.
+// The vmrd subcommands. Each takes its options as a plain struct and returns the process exit
+// code, writing output to `out` and errors to `err`; each also has an add_*_command that
+// declares its options on the parser and sets `run` to call it. main.cpp only wires them up.
 #pragma once
 
+#include <CLI/CLI.hpp>
+
+#include <exception>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <optional>
+#include <ostream>
 #include <string>
+
+#include "vmrd/types.hpp"
 
 namespace vmrd::app {
 
@@ -14,6 +22,27 @@ constexpr int kExitOk = 0;
 constexpr int kExitFindings = 1;
 constexpr int kExitUsage = 2;  // usage errors and unreadable input
 
+using Runner = std::function<int()>;
+
+// Runs a command body; an exception (bad input: the message names file, line and column) becomes
+// exit code 2 with its message on `err`.
+template <typename F>
+int guarded(std::ostream& err, F&& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    err << e.what() << "\n";
+  }
+  return kExitUsage;
+}
+
+// load_dataset with progress on a terminal.
+Dataset load_with_progress(const std::filesystem::path& root, const std::string& split,
+                           unsigned threads);
+
+// "1 image", "2 images".
+std::string plural(std::size_t n, const char* one, const char* many);
+
 struct StatsCommand {
   std::filesystem::path root;
   std::string split;
@@ -21,6 +50,7 @@ struct StatsCommand {
   unsigned threads = 0;
 };
 int run_stats(const StatsCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_stats_command(CLI::App& app, Runner& run);
 
 struct OrderCommand {
   std::filesystem::path root;
@@ -29,6 +59,7 @@ struct OrderCommand {
   bool json = false;
 };
 int run_order(const OrderCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_order_command(CLI::App& app, Runner& run);
 
 struct CopyCommand {
   std::filesystem::path root;
@@ -38,5 +69,6 @@ struct CopyCommand {
   unsigned threads = 0;
 };
 int run_copy(const CopyCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_copy_command(CLI::App& app, Runner& run);
 
 }  // namespace vmrd::app

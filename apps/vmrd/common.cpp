@@ -1,0 +1,21 @@
+#include "commands.hpp"
+#include "terminal.hpp"
+#include "vmrd/dataset.hpp"
+
+namespace vmrd::app {
+
+Dataset load_with_progress(const std::filesystem::path& root, const std::string& split,
+                           unsigned threads) {
+  Progress progress("reading annotations");
+  LoadOptions options;
+  options.split = split;
+  options.threads = threads;
+  options.progress = progress.callback();
+  return load_dataset(root, options);
+}
+
+std::string plural(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+}  // namespace vmrd::app

@@ -1,0 +1,95 @@
+// vmrd stats: counts of images, objects, classes and relations.
+#include <nlohmann/json.hpp>
+
+#include <iomanip>
+#include <iostream>
+
+#include "commands.hpp"
+#include "vmrd/classes.hpp"
+#include "vmrd/stats.hpp"
+
+namespace vmrd::app {
+
+using ordered_json = nlohmann::ordered_json;
+
+int run_stats(const StatsCommand& cmd, std::ostream& out, std::ostream& err) {
+  return guarded(err, [&] {
+    const Dataset ds = load_with_progress(cmd.root, cmd.split, cmd.threads);
+    const DatasetStats s = compute_stats(ds);
+    if (cmd.json) {
+      ordered_json j;
+      j["root"] = cmd.root.string();
+      j["split"] = cmd.split.empty() ? ordered_json(nullptr) : ordered_json(cmd.split);
+      j["images"] = s.images;
+      j["objects"] = s.objects;
+      j["difficult"] = s.difficult;
+      j["relations"] = s.relations;
+      j["images_with_cycles"] = s.images_with_cycles;
+      ordered_json per_class = ordered_json::object();
+      for (const auto& [name, count] : s.objects_per_class) per_class[name] = count;
+      j["objects_per_class"] = per_class;
+      ordered_json per_image = ordered_json::object();
+      for (auto [objects, images] : s.objects_per_image)
+        per_image[std::to_string(objects)] = images;
+      j["objects_per_image"] = per_image;
+      ordered_json layers = ordered_json::object();
+      for (auto [count, images] : s.pick_layers) layers[std::to_string(count)] = images;
+      j["pick_layers_per_image"] = layers;
+      j["splits"] = ordered_json::object();
+      for (const auto& [name, ids] : ds.splits) j["splits"][name] = ids.size();
+      out << j.dump(2) << "\n";
+      return kExitOk;
+    }
+    out << "dataset    " << cmd.root.string()
+        << (cmd.split.empty() ? "" : " (split " + cmd.split + ")") << "\n";
+    out << "images     " << s.images << "\n";
+    out << "objects    " << s.objects << " (" << s.difficult << " difficult)\n";
+    out << "relations  " << s.relations << " (distinct parent -> child pairs)\n";
+    if (s.images_with_cycles > 0) {
+      out << "cycles     " << plural(s.images_with_cycles, "image has", "images have")
+          << " relations that form a cycle\n";
+    }
+    if (!ds.splits.empty()) {
+      out << "splits    ";
+      for (const auto& [name, ids] : ds.splits) out << " " << name << " " << ids.size();
+      out << "\n";
+    }
+    out << "\nobjects per image\n";
+    for (auto [objects, images] : s.objects_per_image) {
+      out << "  " << std::setw(3) << objects << "  " << std::setw(6) << images << "  "
+          << std::string(
+                 std::min<std::size_t>(50, images * 50 / std::max<std::size_t>(1, s.images)), '#')
+          << "\n";
+    }
+    out << "\npick layers per image (1 = everything can be picked at once)\n";
+    for (auto [count, images] : s.pick_layers) {
+      out << "  " << std::setw(3) << count << "  " << std::setw(6) << images << "\n";
+    }
+    out << "\nobjects per class\n";
+    std::size_t empty = 0;
+    for (const auto& [name, count] : s.objects_per_class) {
+      if (count == 0) {
+        ++empty;
+        continue;
+      }
+      bool known = class_position(ds.classes, name) >= 0;
+      out << "  " << std::left << std::setw(20) << name << std::right << std::setw(7) << count
+          << (known ? "" : "  (not in the class list)") << "\n";
+    }
+    if (empty > 0) out << "  (" << plural(empty, "class has", "classes have") << " no objects)\n";
+    return kExitOk;
+  });
+}
+
+CLI::App* add_stats_command(CLI::App& app, Runner& run) {
+  auto cmd = std::make_shared<StatsCommand>();
+  CLI::App* sub = app.add_subcommand("stats", "Counts of images, objects, classes and relations");
+  sub->add_option("ROOT", cmd->root, "Dataset folder")->required();
+  sub->add_option("--split", cmd->split, "Only the images of this split (ImageSets/Main)");
+  sub->add_flag("--json", cmd->json, "One JSON object on stdout");
+  sub->add_option("--threads", cmd->threads, "Threads for reading (default: one per core)");
+  run = [cmd] { return run_stats(*cmd, std::cout, std::cerr); };
+  return sub;
+}
+
+}  // namespace vmrd::app
