@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "support/temp_dir.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
@@ -322,6 +324,59 @@ TEST(XmlIo, WriteIsAtomicAndReadsBack) {
     ++files;
   }
   EXPECT_EQ(files, 1);
+}
+
+TEST(XmlIo, DetailedParsingCollectsEveryProblemAndPosition) {
+  const std::string xml =
+      "<annotation>\n"
+      "  <filename>1.jpg</filename>\n"
+      "  <object>\n"
+      "    <name>pen</name>\n"
+      "    <bndbox><xmin>x</xmin><ymin>2</ymin><ymax>4</ymax></bndbox>\n"
+      "    <index>1</index>\n"
+      "    <father><num>a</num><num>2</num></father>\n"
+      "  </object>\n"
+      "  <object>\n"
+      "    <name>box</name>\n"
+      "    <bndbox><xmin>1</xmin><ymin>2</ymin><xmax>3</xmax><ymax>4</ymax></bndbox>\n"
+      "    <index>2</index><father/><children><num>1</num></children>\n"
+      "  </object>\n"
+      "</annotation>\n";
+  AnnotationDetails details;
+  const Annotation a = parse_annotation_detailed(xml, "a.xml", details);
+  ASSERT_EQ(details.problems.size(), 4u);
+  EXPECT_EQ(details.problems[0], (ParseProblem{ProblemKind::bad_number, 5, 13, 0,
+                                               "<xmin> is not a finite number: 'x'"}));
+  EXPECT_EQ(details.problems[1],
+            (ParseProblem{ProblemKind::missing_element, 5, 5, 0, "<bndbox> has no <xmax>"}));
+  EXPECT_EQ(details.problems[2],
+            (ParseProblem{ProblemKind::bad_number, 7, 13, 0, "<num> is not an integer: 'a'"}));
+  EXPECT_EQ(details.problems[3],
+            (ParseProblem{ProblemKind::missing_element, 3, 3, 0, "<object> has no <children>"}));
+  ASSERT_EQ(a.objects.size(), 2u);
+  EXPECT_TRUE(std::isnan(a.objects[0].box.xmin));
+  EXPECT_TRUE(std::isnan(a.objects[0].box.xmax));
+  EXPECT_EQ(a.objects[0].box.ymax, 4);
+  EXPECT_EQ(a.objects[0].parents, std::vector<int>{2});
+  ASSERT_EQ(details.objects.size(), 2u);
+  EXPECT_FALSE(details.objects[0].complete);
+  EXPECT_TRUE(details.objects[1].complete);
+  EXPECT_EQ(details.objects[1].object, (ElementPosition{9, 3}));
+  EXPECT_EQ(details.objects[1].index, (ElementPosition{12, 5}));
+  EXPECT_EQ(details.objects[1].children, (ElementPosition{12, 30}));
+  EXPECT_EQ(details.filename, (ElementPosition{2, 3}));
+  // The strict reader stops at the first of them.
+  EXPECT_EQ(error_of(xml), "a.xml:5:13: <xmin> is not a finite number: 'x'");
+}
+
+TEST(XmlIo, DetailedParsingOfMalformedXml) {
+  AnnotationDetails details;
+  const Annotation a =
+      parse_annotation_detailed("<annotation>\n<object>\n</annotation>", "a.xml", details);
+  ASSERT_EQ(details.problems.size(), 1u);
+  EXPECT_EQ(details.problems[0].kind, ProblemKind::malformed);
+  EXPECT_EQ(details.problems[0].line, 3);
+  EXPECT_TRUE(a.objects.empty());
 }
 
 TEST(XmlIo, ReadMissingFile) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <initializer_list>
+#include <limits>
 
 #include "text.hpp"
 #include "vmrd/error.hpp"
@@ -14,65 +15,117 @@ namespace vmrd {
 
 namespace {
 
-// Everything the parser needs to turn a node into `path:line:col`.
+// Everything the parser needs to turn a node into `path:line:col`, and what to do with a
+// problem: throw it (strict reading) or record it and go on (detailed reading).
 class Reader {
  public:
-  Reader(std::string_view text, const std::string& path) : text_(text), path_(path) {}
+  Reader(std::string_view text, const std::string& path, AnnotationDetails* details)
+      : text_(text), path_(path), details_(details) {
+    if (details_) {
+      // Line starts, for positions in O(log n) each.
+      line_starts_.push_back(0);
+      for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] == '\n') line_starts_.push_back(i + 1);
+      }
+    }
+  }
 
-  [[noreturn]] void fail(const pugi::xml_node& node, const std::string& what) const {
-    // offset_debug() is the offset of the element's name; report its '<'.
+  bool collecting() const { return details_ != nullptr; }
+  void set_object(int position) { object_ = position; }
+
+  // The position of the '<' of an element (offset_debug() is that of its name).
+  TextPosition position(const pugi::xml_node& node) const {
     std::ptrdiff_t offset = node.offset_debug();
     if (offset > 0) --offset;
-    fail_at(offset < 0 ? 0 : static_cast<std::size_t>(offset), what);
+    return position_at(offset < 0 ? 0 : static_cast<std::size_t>(offset));
   }
 
-  [[noreturn]] void fail_at(std::size_t offset, const std::string& what) const {
-    TextPosition pos = position_of(text_, offset);
-    throw ParseError(path_, pos.line, pos.column, what);
+  TextPosition position_at(std::size_t offset) const {
+    if (!details_) return position_of(text_, offset);
+    offset = std::min(offset, text_.size());
+    auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
+    const std::size_t line = static_cast<std::size_t>(it - line_starts_.begin());
+    return {static_cast<int>(line), static_cast<int>(offset - line_starts_[line - 1]) + 1};
   }
 
-  pugi::xml_node require(const pugi::xml_node& parent, const char* name) const {
-    pugi::xml_node child = parent.child(name);
-    if (!child) fail(parent, "<" + std::string(parent.name()) + "> has no <" + name + ">");
-    return child;
+  ElementPosition element_position(const pugi::xml_node& node) const {
+    if (!details_) return {};
+    TextPosition p = position(node);
+    return {p.line, p.column};
   }
 
+  void problem(const pugi::xml_node& node, ProblemKind kind, const std::string& what) const {
+    report(position(node), kind, what);
+  }
+
+  void report(TextPosition pos, ProblemKind kind, const std::string& what) const {
+    if (!details_) throw ParseError(path_, pos.line, pos.column, what);
+    details_->problems.push_back({kind, pos.line, pos.column, object_, what});
+    if (object_ >= 0) details_->objects[static_cast<std::size_t>(object_)].complete = false;
+  }
+
+  // A required child; a null node (after recording the problem) when it is missing.
+  void require(const pugi::xml_node& parent, bool seen, const char* name) const {
+    if (!seen) {
+      problem(parent, ProblemKind::missing_element,
+              "<" + std::string(parent.name()) + "> has no <" + name + ">");
+    }
+  }
+
+  // A finite number; NaN (after recording the problem) when it is not one.
   double number(const pugi::xml_node& node) const {
     double v = 0;
     const char* s = node.child_value();
     if (!detail::parse_double(s, v)) {
-      fail(node, "<" + std::string(node.name()) + "> is not a finite number: '" +
-                     std::string(detail::trim(s)) + "'");
+      problem(node, ProblemKind::bad_number,
+              "<" + std::string(node.name()) + "> is not a finite number: '" +
+                  std::string(detail::trim(s)) + "'");
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+    return v;
+  }
+
+  // An integer; 0 (after recording the problem) when it is not one.
+  int integer(const pugi::xml_node& node, bool& ok) const {
+    int v = 0;
+    const char* s = node.child_value();
+    ok = detail::parse_int(s, v);
+    if (!ok) {
+      problem(node, ProblemKind::bad_number,
+              "<" + std::string(node.name()) + "> is not an integer: '" +
+                  std::string(detail::trim(s)) + "'");
     }
     return v;
   }
 
   int integer(const pugi::xml_node& node) const {
-    int v = 0;
-    const char* s = node.child_value();
-    if (!detail::parse_int(s, v)) {
-      fail(node, "<" + std::string(node.name()) + "> is not an integer: '" +
-                     std::string(detail::trim(s)) + "'");
-    }
-    return v;
+    bool ok = true;
+    return integer(node, ok);
   }
 
-  // The <num> list of <father> or <children>.
+  // The <num> list of <father> or <children>; entries that are not integers are left out.
   std::vector<int> num_list(const pugi::xml_node& list) const {
     std::vector<int> out;
+    bool text_reported = false;
     for (pugi::xml_node child = list.first_child(); child; child = child.next_sibling()) {
       if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) {
-        if (!detail::trim(child.value()).empty()) {
-          fail(list, "<" + std::string(list.name()) + "> holds text; expected <num> elements");
+        if (!text_reported && !detail::trim(child.value()).empty()) {
+          problem(list, ProblemKind::unexpected_element,
+                  "<" + std::string(list.name()) + "> holds text; expected <num> elements");
+          text_reported = true;
         }
         continue;
       }
       if (child.type() != pugi::node_element) continue;
       if (std::strcmp(child.name(), "num") != 0) {
-        fail(child, "unexpected <" + std::string(child.name()) + "> in <" + list.name() +
-                        ">; expected <num>");
+        problem(child, ProblemKind::unexpected_element,
+                "unexpected <" + std::string(child.name()) + "> in <" + list.name() +
+                    ">; expected <num>");
+        continue;
       }
-      out.push_back(integer(child));
+      bool ok = true;
+      int v = integer(child, ok);
+      if (ok) out.push_back(v);
     }
     return out;
   }
@@ -80,6 +133,9 @@ class Reader {
  private:
   std::string_view text_;
   const std::string& path_;
+  AnnotationDetails* details_;
+  std::vector<std::size_t> line_starts_;
+  int object_ = -1;
 };
 
 XmlElement to_element(const pugi::xml_node& node) {
@@ -106,13 +162,17 @@ bool is(const pugi::xml_node& node, const char* name) {
   return std::strcmp(node.name(), name) == 0;
 }
 
-// Fails on a second occurrence of a known element: which one to believe would be a guess.
-void once(const Reader& reader, const pugi::xml_node& node, bool& seen) {
+// A second occurrence of a known element is a problem: which one to believe would be a guess.
+// Returns false for the second one (which is then ignored when collecting).
+bool once(const Reader& reader, const pugi::xml_node& node, bool& seen) {
   if (seen) {
-    reader.fail(node,
-                "<" + std::string(node.name()) + "> given twice in <" + node.parent().name() + ">");
+    reader.problem(
+        node, ProblemKind::duplicate_element,
+        "<" + std::string(node.name()) + "> given twice in <" + node.parent().name() + ">");
+    return false;
   }
   seen = true;
+  return true;
 }
 
 Box read_box(const Reader& reader, const pugi::xml_node& node, std::vector<ExtraElement>& extra) {
@@ -129,12 +189,13 @@ Box read_box(const Reader& reader, const pugi::xml_node& node, std::vector<Extra
       extra.push_back({after, -1, to_element(child)});
       continue;
     }
-    once(reader, child, seen[k]);
+    if (!once(reader, child, seen[k])) continue;
     *fields[k] = reader.number(child);
     after = names[k];
   }
   for (int k = 0; k < 4; ++k) {
-    if (!seen[k]) reader.fail(node, "<bndbox> has no <" + std::string(names[k]) + ">");
+    reader.require(node, seen[k], names[k]);
+    if (!seen[k]) *fields[k] = std::numeric_limits<double>::quiet_NaN();
   }
   return box;
 }
@@ -154,18 +215,16 @@ ImageSize read_size(const Reader& reader, const pugi::xml_node& node,
       extra.push_back({after, -1, to_element(child)});
       continue;
     }
-    once(reader, child, seen[k]);
+    if (!once(reader, child, seen[k])) continue;
     *fields[k] = reader.integer(child);
     after = names[k];
   }
-  for (int k = 0; k < 2; ++k) {  // <depth> is optional: 3 when missing
-    if (!seen[k]) reader.fail(node, "<size> has no <" + std::string(names[k]) + ">");
-  }
+  for (int k = 0; k < 2; ++k) reader.require(node, seen[k], names[k]);  // <depth> is optional
   return size;
 }
 
 Object read_object(const Reader& reader, const pugi::xml_node& node,
-                   std::vector<ExtraElement>& box_extra) {
+                   std::vector<ExtraElement>& box_extra, ObjectPositions* where) {
   Object obj;
   bool seen_name = false, seen_pose = false, seen_truncated = false, seen_difficult = false,
        seen_box = false, seen_index = false, seen_father = false, seen_children = false;
@@ -173,40 +232,49 @@ Object read_object(const Reader& reader, const pugi::xml_node& node,
   for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
     if (child.type() != pugi::node_element) continue;
     if (is(child, "name")) {
-      once(reader, child, seen_name);
+      if (!once(reader, child, seen_name)) continue;
       obj.name = child.child_value();
+      if (where) where->name = reader.element_position(child);
     } else if (is(child, "pose")) {
-      once(reader, child, seen_pose);
+      if (!once(reader, child, seen_pose)) continue;
       obj.pose = child.child_value();
     } else if (is(child, "truncated")) {
-      once(reader, child, seen_truncated);
+      if (!once(reader, child, seen_truncated)) continue;
       obj.truncated = reader.integer(child);
     } else if (is(child, "difficult")) {
-      once(reader, child, seen_difficult);
+      if (!once(reader, child, seen_difficult)) continue;
       obj.difficult = reader.integer(child) != 0;
     } else if (is(child, "bndbox")) {
-      once(reader, child, seen_box);
+      if (!once(reader, child, seen_box)) continue;
       obj.box = read_box(reader, child, box_extra);
+      if (where) where->bndbox = reader.element_position(child);
     } else if (is(child, "index")) {
-      once(reader, child, seen_index);
+      if (!once(reader, child, seen_index)) continue;
       obj.index = reader.integer(child);
+      if (where) where->index = reader.element_position(child);
     } else if (is(child, "father")) {
-      once(reader, child, seen_father);
+      if (!once(reader, child, seen_father)) continue;
       obj.parents = reader.num_list(child);
+      if (where) where->father = reader.element_position(child);
     } else if (is(child, "children")) {
-      once(reader, child, seen_children);
+      if (!once(reader, child, seen_children)) continue;
       obj.children = reader.num_list(child);
+      if (where) where->children = reader.element_position(child);
     } else {
       obj.extra.push_back({after, -1, to_element(child)});
       continue;
     }
     after = child.name();
   }
-  if (!seen_name) reader.fail(node, "<object> has no <name>");
-  if (!seen_box) reader.fail(node, "<object> has no <bndbox>");
-  if (!seen_index) reader.fail(node, "<object> has no <index>");
-  if (!seen_father) reader.fail(node, "<object> has no <father>");
-  if (!seen_children) reader.fail(node, "<object> has no <children>");
+  reader.require(node, seen_name, "name");
+  reader.require(node, seen_box, "bndbox");
+  if (!seen_box) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    obj.box = {nan, nan, nan, nan};
+  }
+  reader.require(node, seen_index, "index");
+  reader.require(node, seen_father, "father");
+  reader.require(node, seen_children, "children");
   return obj;
 }
 
@@ -363,21 +431,26 @@ void write_object(std::string& out, const Object& obj) {
   out += "</object>\n";
 }
 
-}  // namespace
-
-Annotation parse_annotation(std::string_view xml, const std::string& path) {
-  Reader reader(xml, path);
+Annotation parse(std::string_view xml, const std::string& path, AnnotationDetails* details) {
+  Reader reader(xml, path, details);
   pugi::xml_document doc;
   pugi::xml_parse_result result =
       doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_auto);
   if (!result) {
-    reader.fail_at(static_cast<std::size_t>(result.offset < 0 ? 0 : result.offset),
-                   std::string("XML is not well formed: ") + result.description());
+    reader.report(
+        reader.position_at(static_cast<std::size_t>(result.offset < 0 ? 0 : result.offset)),
+        ProblemKind::malformed, std::string("XML is not well formed: ") + result.description());
+    return {};
   }
   pugi::xml_node root = doc.document_element();
-  if (!root) reader.fail_at(0, "XML is not well formed: no root element");
+  if (!root) {
+    reader.report({1, 1}, ProblemKind::malformed, "XML is not well formed: no root element");
+    return {};
+  }
   if (!is(root, "annotation")) {
-    reader.fail(root, "root element is <" + std::string(root.name()) + ">, expected <annotation>");
+    reader.problem(root, ProblemKind::malformed,
+                   "root element is <" + std::string(root.name()) + ">, expected <annotation>");
+    return {};
   }
 
   Annotation ann;
@@ -389,7 +462,15 @@ Annotation parse_annotation(std::string_view xml, const std::string& path) {
     if (child.type() != pugi::node_element) continue;
     if (is(child, "object")) {
       std::vector<ExtraElement> box_extra;
-      Object obj = read_object(reader, child, box_extra);
+      ObjectPositions* where = nullptr;
+      if (details) {
+        details->objects.emplace_back();
+        where = &details->objects.back();
+        where->object = reader.element_position(child);
+        reader.set_object(objects_seen);
+      }
+      Object obj = read_object(reader, child, box_extra, where);
+      reader.set_object(-1);
       for (ExtraElement& x : box_extra) {
         x.after = kBoxPrefix + x.after;
         obj.extra.push_back(std::move(x));
@@ -400,15 +481,17 @@ Annotation parse_annotation(std::string_view xml, const std::string& path) {
       continue;
     }
     if (is(child, "folder")) {
-      once(reader, child, ann.has_folder);
+      if (!once(reader, child, ann.has_folder)) continue;
       ann.folder = child.child_value();
     } else if (is(child, "filename")) {
-      once(reader, child, ann.has_filename);
+      if (!once(reader, child, ann.has_filename)) continue;
       ann.filename = child.child_value();
+      if (details) details->filename = reader.element_position(child);
     } else if (is(child, "size")) {
-      once(reader, child, ann.has_size);
+      if (!once(reader, child, ann.has_size)) continue;
       std::vector<ExtraElement> size_extra;
       ann.size = read_size(reader, child, size_extra);
+      if (details) details->size = reader.element_position(child);
       for (ExtraElement& x : size_extra) {
         x.after = kSizePrefix + x.after;
         ann.extra.push_back(std::move(x));
@@ -420,6 +503,18 @@ Annotation parse_annotation(std::string_view xml, const std::string& path) {
     after = child.name();
   }
   return ann;
+}
+
+}  // namespace
+
+Annotation parse_annotation(std::string_view xml, const std::string& path) {
+  return parse(xml, path, nullptr);
+}
+
+Annotation parse_annotation_detailed(std::string_view xml, const std::string& path,
+                                     AnnotationDetails& details) {
+  details = {};
+  return parse(xml, path, &details);
 }
 
 Annotation read_annotation(const std::filesystem::path& path) {

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "vmrd/types.hpp"
 
@@ -20,6 +21,48 @@ namespace vmrd {
 
 // Parses annotation XML held in memory; `path` is only used in error messages.
 Annotation parse_annotation(std::string_view xml, const std::string& path);
+
+// What kind of problem a file has (the validator maps each to a finding code).
+enum class ProblemKind {
+  malformed,           // not well-formed XML, or a root other than <annotation>
+  missing_element,     // a required element is missing
+  bad_number,          // a number that is not finite, or not an integer where one is needed
+  duplicate_element,   // a known element given twice in one parent
+  unexpected_element,  // something other than <num> in <father>/<children>
+};
+
+struct ParseProblem {
+  ProblemKind kind;
+  int line = 0, column = 0;
+  int object_position = -1;  // the object (position in the file) it is in, or -1
+  std::string message;
+  bool operator==(const ParseProblem&) const = default;
+};
+
+// 1-based line and column of an element's '<' (0 when the element is not there).
+struct ElementPosition {
+  int line = 0, column = 0;
+  bool operator==(const ElementPosition&) const = default;
+};
+
+struct ObjectPositions {
+  ElementPosition object, name, bndbox, index, father, children;
+  bool complete = true;  // false when a problem was found inside this object
+};
+
+// Where things are in a file, and every problem found in it.
+struct AnnotationDetails {
+  ElementPosition filename, size;
+  std::vector<ObjectPositions> objects;  // parallel to Annotation::objects
+  std::vector<ParseProblem> problems;
+};
+
+// Parses as much as it can, recording every problem in `details` instead of throwing: for the
+// validator, which reports all of them. What could not be read keeps its default, except
+// coordinates that are missing or not finite, which are NaN. For XML that is not well formed
+// there is one problem and an empty annotation.
+Annotation parse_annotation_detailed(std::string_view xml, const std::string& path,
+                                     AnnotationDetails& details);
 
 // Reads and parses one annotation file.
 Annotation read_annotation(const std::filesystem::path& path);
