@@ -20,6 +20,7 @@ if(VMRD_BUILD_TESTS)
     vmrd/file_io_test.cpp
     vmrd/geometry_test.cpp
     vmrd/grasp_io_test.cpp
+    vmrd/image_header_test.cpp
     vmrd/image_sets_test.cpp
     vmrd/relation_graph_test.cpp
     vmrd/round_trip_test.cpp

@@ -8,6 +8,7 @@ add_library(vmrd_core
   src/file_io.cpp
   src/geometry.cpp
   src/grasp_io.cpp
+  src/image_header.cpp
   src/image_sets.cpp
   src/relation_graph.cpp
   src/stats.cpp
