@@ -71,4 +71,16 @@ struct CopyCommand {
 int run_copy(const CopyCommand& cmd, std::ostream& out, std::ostream& err);
 CLI::App* add_copy_command(CLI::App& app, Runner& run);
 
+struct ValidateCommand {
+  std::filesystem::path root;
+  bool json = false;
+  std::string fail_on = "error";
+  std::string split;
+  std::filesystem::path classes;
+  bool no_images = false;
+  unsigned threads = 0;
+};
+int run_validate(const ValidateCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_validate_command(CLI::App& app, Runner& run);
+
 }  // namespace vmrd::app

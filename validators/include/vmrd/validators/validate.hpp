@@ -1,0 +1,57 @@
+// `vmrd validate`: every check of docs/validation.md over a dataset folder.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vmrd/image_header.hpp"
+#include "vmrd/types.hpp"
+#include "vmrd/validators/finding.hpp"
+
+namespace vmrd::validators {
+
+// What the checks of one annotation need to know besides the file itself.
+struct AnnotationContext {
+  std::string id;
+  std::string file;                         // as reported, e.g. "Annotations/00042.xml"
+  const std::vector<std::string>* classes;  // the class list (required)
+  std::optional<ImageHeader> image;         // the real image's header, when read
+  // Grasps: whether the dataset has grasp files, and this image's file text if it has one.
+  bool dataset_has_grasps = false;
+  std::optional<std::string> grasp_text;
+  std::string grasp_file;  // e.g. "Grasps/00042.txt"
+};
+
+// Every finding about one annotation (its XML text), its grasps and its image's size, in the
+// order of the file. Never throws on bad input.
+std::vector<Finding> validate_annotation_text(std::string_view xml, const AnnotationContext& ctx);
+
+struct ValidateOptions {
+  std::string split;                 // empty: every annotation
+  std::vector<std::string> classes;  // empty: classes.txt, or the 31 VMRD classes
+  bool check_images = true;          // read image headers (missing, unreadable, size)
+  unsigned threads = 0;              // 0: one per core
+  std::function<void(std::size_t done, std::size_t total)> progress;  // on the calling thread
+};
+
+struct ValidationReport {
+  std::vector<Finding> findings;  // dataset-level findings first, then per id in id order
+  std::size_t annotations = 0;    // annotations checked
+  std::size_t errors() const;
+  std::size_t warnings() const;
+};
+
+// Throws vmrd::ParseError when ROOT is not a dataset (no Annotations folder) or the split named
+// does not exist; everything else is a finding.
+ValidationReport validate_dataset(const std::filesystem::path& root,
+                                  const ValidateOptions& options = {});
+
+// Box overlap with the +1 pixel convention (boxes are 1-based, inclusive).
+double iou(const Box& a, const Box& b);
+
+}  // namespace vmrd::validators

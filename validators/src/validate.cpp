@@ -1,0 +1,503 @@
+#include "vmrd/validators/validate.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "vmrd/classes.hpp"
+#include "vmrd/dataset.hpp"
+#include "vmrd/error.hpp"
+#include "vmrd/file_io.hpp"
+#include "vmrd/grasp_io.hpp"
+#include "vmrd/image_sets.hpp"
+#include "vmrd/relation_graph.hpp"
+#include "vmrd/xml_io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace vmrd::validators {
+
+namespace {
+
+const char* problem_code(ProblemKind kind) {
+  switch (kind) {
+    case ProblemKind::malformed:
+      return "xml-malformed";
+    case ProblemKind::missing_element:
+      return "missing-element";
+    case ProblemKind::bad_number:
+      return "bad-number";
+    case ProblemKind::duplicate_element:
+      return "duplicate-element";
+    case ProblemKind::unexpected_element:
+      return "unexpected-element";
+  }
+  return "xml-malformed";
+}
+
+bool finite(const Box& b) {
+  return std::isfinite(b.xmin) && std::isfinite(b.ymin) && std::isfinite(b.xmax) &&
+         std::isfinite(b.ymax);
+}
+
+std::string num(double v) {
+  if (v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  std::string s = std::to_string(v);
+  while (!s.empty() && s.back() == '0') s.pop_back();
+  return s;
+}
+
+std::string box_text(const Box& b) {
+  return "(" + num(b.xmin) + ", " + num(b.ymin) + ", " + num(b.xmax) + ", " + num(b.ymax) + ")";
+}
+
+// Collects the findings of one annotation.
+class AnnotationChecker {
+ public:
+  AnnotationChecker(const AnnotationContext& ctx, std::vector<Finding>& out)
+      : ctx_(ctx), out_(out) {}
+
+  void add(std::string_view code, ElementPosition where, std::optional<int> object,
+           std::string message) {
+    std::optional<int> line, column;
+    if (where.line > 0) {
+      line = where.line;
+      column = where.column;
+    }
+    out_.push_back(make_finding(code, ctx_.file, line, column, object, std::move(message)));
+  }
+
+  void run(std::string_view xml) {
+    AnnotationDetails details;
+    const Annotation a = parse_annotation_detailed(xml, ctx_.file, details);
+    for (const ParseProblem& p : details.problems) {
+      std::optional<int> object;
+      if (p.object_position >= 0 &&
+          details.objects[static_cast<std::size_t>(p.object_position)].index.line > 0) {
+        object = a.objects[static_cast<std::size_t>(p.object_position)].index;
+      }
+      add(problem_code(p.kind), {p.line, p.column}, object, p.message);
+    }
+    if (!details.problems.empty() && details.problems.front().kind == ProblemKind::malformed)
+      return;
+    ann_ = &a;
+    det_ = &details;
+    check_filename();
+    check_objects();
+    check_relations();
+    check_image_size();
+    check_grasps();
+  }
+
+ private:
+  const ObjectPositions& where(std::size_t k) const { return det_->objects[k]; }
+  bool usable(std::size_t k) const { return where(k).complete; }
+  std::string label(const Object& o) const {
+    return std::to_string(o.index) + " (" + class_key(o.name) + ")";
+  }
+
+  void check_filename() {
+    if (!ann_->has_filename) return;
+    const std::string& name = ann_->filename;
+    const fs::path inside = (fs::path("JPEGImages") / name).lexically_normal();
+    if (fs::path(name).is_absolute() || inside.empty() || *inside.begin() == "..") {
+      add("filename-outside-dataset", det_->filename, std::nullopt,
+          "<filename> '" + name + "' points outside the dataset folder");
+    } else if (name != ctx_.id + ".jpg") {
+      add("filename-mismatch", det_->filename, std::nullopt,
+          "<filename> is '" + name + "', but the image of this annotation is '" + ctx_.id +
+              ".jpg'");
+    }
+  }
+
+  // The image's width and height: the real ones when known, else <size>.
+  std::optional<std::pair<int, int>> image_size() const {
+    if (ctx_.image) return std::pair{ctx_.image->width, ctx_.image->height};
+    if (ann_->has_size && ann_->size.width > 0 && ann_->size.height > 0) {
+      return std::pair{ann_->size.width, ann_->size.height};
+    }
+    return std::nullopt;
+  }
+
+  void check_objects() {
+    const auto& objs = ann_->objects;
+    if (objs.empty()) add("no-objects", {1, 1}, std::nullopt, "the image has no objects");
+    const auto size = image_size();
+    for (std::size_t k = 0; k < objs.size(); ++k) {
+      const Object& o = objs[k];
+      if (where(k).name.line > 0 && class_position(*ctx_.classes, o.name) < 0) {
+        add("unknown-class", where(k).name, o.index,
+            "class '" + o.name + "' is not in the class list");
+      }
+      if (!finite(o.box)) continue;
+      if (o.box.xmin > o.box.xmax || o.box.ymin > o.box.ymax) {
+        add("box-inverted", where(k).bndbox, o.index,
+            "box " + box_text(o.box) + " has " +
+                (o.box.xmin > o.box.xmax ? "xmin > xmax" : "ymin > ymax"));
+      }
+      if (size && (o.box.xmin < 1 || o.box.ymin < 1 || o.box.xmax > size->first ||
+                   o.box.ymax > size->second)) {
+        add("box-outside-image", where(k).bndbox, o.index,
+            "box " + box_text(o.box) + " reaches beyond the " + std::to_string(size->first) + "x" +
+                std::to_string(size->second) + " image (1-based: 1.." +
+                std::to_string(size->first) + ", 1.." + std::to_string(size->second) + ")");
+      }
+    }
+    for (std::size_t i = 0; i < objs.size(); ++i) {
+      for (std::size_t j = i + 1; j < objs.size(); ++j) {
+        if (!finite(objs[i].box) || !finite(objs[j].box)) continue;
+        if (class_key(objs[i].name) != class_key(objs[j].name)) continue;
+        const double v = iou(objs[i].box, objs[j].box);
+        if (v > 0.95) {
+          add("duplicate-object", where(j).object, objs[j].index,
+              "object " + label(objs[j]) + " has nearly the same box as object " + label(objs[i]) +
+                  " (IoU " + num(std::round(v * 1000) / 1000) + ")");
+        }
+      }
+    }
+  }
+
+  void check_relations() {
+    const auto& objs = ann_->objects;
+    std::map<int, std::size_t> first;  // index -> first position
+    for (std::size_t k = 0; k < objs.size(); ++k) {
+      if (where(k).index.line == 0) continue;  // no readable <index>
+      auto [it, inserted] = first.emplace(objs[k].index, k);
+      if (!inserted) {
+        add("duplicate-index", where(k).index, objs[k].index,
+            "index " + std::to_string(objs[k].index) + " is also the index of the object at line " +
+                std::to_string(where(it->second).object.line));
+      }
+    }
+    auto lists = [](const Object& o, int index) {
+      return std::pair{std::find(o.parents.begin(), o.parents.end(), index) != o.parents.end(),
+                       std::find(o.children.begin(), o.children.end(), index) != o.children.end()};
+    };
+    for (std::size_t k = 0; k < objs.size(); ++k) {
+      const Object& o = objs[k];
+      for (int pass = 0; pass < 2; ++pass) {
+        const bool fathers = pass == 0;
+        const std::vector<int>& list = fathers ? o.parents : o.children;
+        const ElementPosition at = fathers ? where(k).father : where(k).children;
+        const char* tag = fathers ? "<father>" : "<children>";
+        std::set<int> reported;
+        for (int n : list) {
+          if (!reported.insert(n).second) continue;
+          if (n == o.index) {
+            add("self-relation", at, o.index, "object " + label(o) + " names itself in " + tag);
+            continue;
+          }
+          auto it = first.find(n);
+          if (it == first.end()) {
+            add("missing-relation-target", at, o.index,
+                std::string(tag) + " of object " + label(o) + " names index " + std::to_string(n) +
+                    ", which no object has");
+            continue;
+          }
+          const Object& other = objs[it->second];
+          auto [other_parents, other_children] = lists(other, o.index);
+          if (fathers && !other_children) {
+            add("relation-one-sided", at, o.index,
+                "object " + label(o) + " rests on " + label(other) + ", but " +
+                    std::to_string(other.index) + " does not list " + std::to_string(o.index) +
+                    " in <children>");
+          } else if (!fathers && !other_parents) {
+            add("relation-one-sided", at, o.index,
+                "object " + label(other) + " rests on " + label(o) + " (its <children>), but " +
+                    std::to_string(other.index) + " does not list " + std::to_string(o.index) +
+                    " in <father>");
+          }
+        }
+      }
+    }
+    const std::vector<int> cycle = find_cycle(*ann_);
+    if (!cycle.empty()) {
+      std::string text;
+      for (int idx : cycle) text += label(*ann_->find(idx)) + " -> ";
+      text += label(*ann_->find(cycle.front()));
+      std::size_t pos = 0;
+      while (objs[pos].index != cycle.front()) ++pos;
+      add("relation-cycle", where(pos).object, cycle.front(),
+          "the relations form a cycle, each resting on the next: " + text);
+    }
+  }
+
+  void check_image_size() {
+    if (!ctx_.image || !ann_->has_size) return;
+    if (ctx_.image->width != ann_->size.width || ctx_.image->height != ann_->size.height) {
+      add("image-size-mismatch", det_->size, std::nullopt,
+          "<size> says " + std::to_string(ann_->size.width) + "x" +
+              std::to_string(ann_->size.height) + ", but the image is " +
+              std::to_string(ctx_.image->width) + "x" + std::to_string(ctx_.image->height));
+    }
+  }
+
+  void check_grasps() {
+    if (!ctx_.dataset_has_grasps) return;
+    if (!ctx_.grasp_text) {
+      out_.push_back(make_finding("grasp-file-missing", ctx_.grasp_file, std::nullopt, std::nullopt,
+                                  std::nullopt, "the dataset has grasp files, but not this one"));
+      return;
+    }
+    std::vector<Grasp> grasps;
+    try {
+      grasps = parse_grasps(*ctx_.grasp_text, ctx_.grasp_file);
+    } catch (const ParseError& e) {
+      out_.push_back(make_finding("grasp-malformed", ctx_.grasp_file, e.line(), e.column(),
+                                  std::nullopt, e.reason()));
+      return;
+    }
+    std::set<int> with_grasp;
+    for (std::size_t k = 0; k < grasps.size(); ++k) {
+      const int idx = grasps[k].object_index;
+      if (ann_->find(idx) == nullptr) {
+        out_.push_back(make_finding(
+            "grasp-unknown-object", ctx_.grasp_file, static_cast<int>(k) + 1, 1, std::nullopt,
+            "grasp names object index " + std::to_string(idx) + ", which no object has"));
+      }
+      with_grasp.insert(idx);
+    }
+    for (std::size_t k = 0; k < ann_->objects.size(); ++k) {
+      const Object& o = ann_->objects[k];
+      if (where(k).index.line > 0 && !with_grasp.count(o.index)) {
+        add("object-without-grasp", where(k).object, o.index,
+            "object " + label(o) + " has no grasp in " + ctx_.grasp_file);
+      }
+    }
+  }
+
+  const AnnotationContext& ctx_;
+  std::vector<Finding>& out_;
+  const Annotation* ann_ = nullptr;
+  const AnnotationDetails* det_ = nullptr;
+};
+
+std::string relative_to(const fs::path& p, const fs::path& root) {
+  return p.lexically_relative(root).generic_string();
+}
+
+}  // namespace
+
+double iou(const Box& a, const Box& b) {
+  const double iw = std::max(std::min(a.xmax, b.xmax) - std::max(a.xmin, b.xmin) + 1, 0.0);
+  const double ih = std::max(std::min(a.ymax, b.ymax) - std::max(a.ymin, b.ymin) + 1, 0.0);
+  const double inter = iw * ih;
+  const double uni = a.width() * a.height() + b.width() * b.height() - inter;
+  return uni > 0 ? inter / uni : 0.0;
+}
+
+std::vector<Finding> validate_annotation_text(std::string_view xml, const AnnotationContext& ctx) {
+  std::vector<Finding> out;
+  AnnotationChecker(ctx, out).run(xml);
+  return out;
+}
+
+std::size_t ValidationReport::errors() const {
+  return static_cast<std::size_t>(
+      std::count_if(findings.begin(), findings.end(),
+                    [](const Finding& f) { return f.severity == Severity::error; }));
+}
+
+std::size_t ValidationReport::warnings() const {
+  return findings.size() - errors();
+}
+
+ValidationReport validate_dataset(const fs::path& root, const ValidateOptions& options) {
+  ValidationReport report;
+  const std::vector<std::string> all_ids = list_annotation_ids(root);  // throws: not a dataset
+  std::vector<Finding>& out = report.findings;
+
+  // The class list.
+  std::vector<std::string> classes = options.classes;
+  if (classes.empty()) {
+    const fs::path class_file = root / "classes.txt";
+    std::error_code ec;
+    if (fs::exists(class_file, ec)) {
+      try {
+        classes = read_class_file(class_file);
+      } catch (const ParseError& e) {
+        out.push_back(make_finding("class-list-malformed", "classes.txt",
+                                   e.line() > 0 ? std::optional<int>(e.line()) : std::nullopt,
+                                   e.line() > 0 ? std::optional<int>(e.column()) : std::nullopt,
+                                   std::nullopt, e.reason() + "; using the 31 VMRD classes"));
+      }
+    }
+    if (classes.empty()) classes = vmrd_classes();
+  }
+
+  // Split files: read each, with lines, and check them against the annotations.
+  const fs::path split_dir = root / "ImageSets" / "Main";
+  std::vector<std::pair<std::string, fs::path>> split_files;
+  {
+    std::error_code ec;
+    if (fs::is_directory(split_dir, ec)) {
+      for (const auto& e : fs::directory_iterator(split_dir, ec)) {
+        if (e.path().extension() == ".txt" && e.is_regular_file()) {
+          split_files.emplace_back(e.path().stem().string(), e.path());
+        }
+      }
+    }
+    std::sort(split_files.begin(), split_files.end());
+  }
+  std::map<std::string, std::vector<std::string>> splits;
+  std::map<std::string, std::pair<std::string, int>> seen_in;  // id -> (split file, line)
+  std::set<std::string> in_any_split;
+  for (const auto& [name, path] : split_files) {
+    const std::string file = relative_to(path, root);
+    std::string text;
+    try {
+      text = read_file(path);
+      splits[name] = parse_image_set(text, file);
+    } catch (const ParseError& e) {
+      out.push_back(make_finding(
+          "split-malformed", file, e.line() > 0 ? std::optional<int>(e.line()) : std::nullopt,
+          e.line() > 0 ? std::optional<int>(e.column()) : std::nullopt, std::nullopt, e.reason()));
+      continue;
+    }
+    std::map<std::string, int> lines_here;
+    int line = 0;
+    std::size_t start = 0;
+    while (start < text.size()) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string::npos) end = text.size();
+      ++line;
+      std::string id(text, start, end - start);
+      start = end + 1;
+      id.erase(0, id.find_first_not_of(" \t\r"));
+      id.erase(id.find_last_not_of(" \t\r") + 1);
+      if (id.empty()) continue;
+      if (!std::binary_search(all_ids.begin(), all_ids.end(), id)) {
+        out.push_back(
+            make_finding("split-unknown-id", file, line, 1, std::nullopt,
+                         "id '" + id + "' has no annotation (Annotations/" + id + ".xml)"));
+      }
+      auto [it, inserted] = lines_here.emplace(id, line);
+      if (!inserted) {
+        out.push_back(
+            make_finding("split-duplicate-id", file, line, 1, std::nullopt,
+                         "id '" + id + "' is already at line " + std::to_string(it->second)));
+        continue;
+      }
+      auto [other, first_time] = seen_in.emplace(id, std::pair{file, line});
+      if (!first_time) {
+        out.push_back(make_finding("split-overlap", file, line, 1, std::nullopt,
+                                   "id '" + id + "' is also in " + other->second.first + ":" +
+                                       std::to_string(other->second.second)));
+      }
+      in_any_split.insert(id);
+    }
+  }
+
+  std::vector<std::string> ids;
+  if (options.split.empty()) {
+    ids = all_ids;
+    if (split_files.empty()) {
+      out.push_back(make_finding("no-splits", "ImageSets/Main", std::nullopt, std::nullopt,
+                                 std::nullopt,
+                                 "no split files; trainval.txt and test.txt expected"));
+    }
+  } else {
+    auto it = splits.find(options.split);
+    if (it == splits.end()) {
+      throw ParseError(image_set_path(root, options.split).string(), 0, 0,
+                       "no split named '" + options.split + "'");
+    }
+    for (const std::string& id : it->second) {
+      if (std::binary_search(all_ids.begin(), all_ids.end(), id) &&
+          std::find(ids.begin(), ids.end(), id) == ids.end()) {
+        ids.push_back(id);
+      }
+    }
+  }
+
+  std::error_code ec;
+  const bool has_grasps = fs::is_directory(root / "Grasps", ec);
+  const std::size_t total = ids.size();
+  std::vector<std::vector<Finding>> per_id(total);
+
+  auto check_one = [&](std::size_t k) {
+    const std::string& id = ids[k];
+    std::vector<Finding>& f = per_id[k];
+    AnnotationContext ctx;
+    ctx.id = id;
+    ctx.file = "Annotations/" + id + ".xml";
+    ctx.classes = &classes;
+    ctx.dataset_has_grasps = has_grasps;
+    ctx.grasp_file = "Grasps/" + id + ".txt";
+    std::string xml;
+    try {
+      xml = read_file(annotation_path(root, id));
+    } catch (const ParseError& e) {
+      f.push_back(make_finding("annotation-unreadable", ctx.file, std::nullopt, std::nullopt,
+                               std::nullopt, e.reason()));
+      return;
+    }
+    if (options.check_images) {
+      const fs::path image = image_path(root, id);
+      const std::string image_file = "JPEGImages/" + id + ".jpg";
+      try {
+        ctx.image = read_image_header(image);
+      } catch (const ParseError& e) {
+        std::error_code missing;
+        if (!fs::exists(image, missing)) {
+          f.push_back(make_finding("image-missing", image_file, std::nullopt, std::nullopt,
+                                   std::nullopt, "no image for annotation " + ctx.file));
+        } else {
+          f.push_back(make_finding("image-unreadable", image_file, std::nullopt, std::nullopt,
+                                   std::nullopt, e.reason()));
+        }
+      }
+    }
+    if (has_grasps) {
+      try {
+        ctx.grasp_text = read_file(grasp_path(root, id));
+      } catch (const ParseError&) {
+        // no grasp file for this image: reported by the checks
+      }
+    }
+    std::vector<Finding> own = validate_annotation_text(xml, ctx);
+    // Image problems come after the annotation's own findings.
+    own.insert(own.end(), f.begin(), f.end());
+    f = std::move(own);
+    if (options.split.empty() && !split_files.empty() && !in_any_split.count(id)) {
+      f.push_back(make_finding("not-in-split", ctx.file, std::nullopt, std::nullopt, std::nullopt,
+                               "annotation '" + id + "' is in no split"));
+    }
+  };
+
+  unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
+  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(total / 64 + 1)));
+  std::atomic<std::size_t> next{0}, done{0};
+  auto work = [&](bool report_progress) {
+    constexpr std::size_t kChunk = 16;
+    std::size_t last = 0;
+    for (;;) {
+      const std::size_t begin = next.fetch_add(kChunk);
+      if (begin >= total) break;
+      const std::size_t end = std::min(total, begin + kChunk);
+      for (std::size_t k = begin; k < end; ++k) check_one(k);
+      const std::size_t now = done.fetch_add(end - begin) + (end - begin);
+      if (report_progress && options.progress && now - last >= 512) {
+        options.progress(now, total);
+        last = now;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, false);
+  work(true);
+  for (std::thread& t : pool) t.join();
+  if (options.progress) options.progress(total, total);
+
+  for (auto& f : per_id) {
+    out.insert(out.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));
+  }
+  report.annotations = total;
+  return report;
+}
+
+}  // namespace vmrd::validators
