@@ -83,4 +83,15 @@ struct ValidateCommand {
 int run_validate(const ValidateCommand& cmd, std::ostream& out, std::ostream& err);
 CLI::App* add_validate_command(CLI::App& app, Runner& run);
 
+struct FixCommand {
+  std::filesystem::path root;
+  std::filesystem::path out;
+  bool in_place = false;
+  bool dry_run = false;
+  bool force = false;
+  std::filesystem::path classes;
+};
+int run_fix(const FixCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_fix_command(CLI::App& app, Runner& run);
+
 }  // namespace vmrd::app

@@ -1,8 +1,5 @@
 #include "vmrd/copy.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <set>
 #include <stdexcept>
@@ -79,11 +76,7 @@ CopyResult copy_dataset(const Dataset& ds, const fs::path& out, const CopyOption
   }
   // The files were written without a flush each (nothing is lost if a copy is cut short); flush
   // them all at once now, so that a finished copy survives a power cut.
-  int dir = ::open(out.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir >= 0) {
-    ::syncfs(dir);
-    ::close(dir);
-  }
+  sync_folder(out);
   if (options.progress) options.progress(total, total);
   return result;
 }

@@ -114,4 +114,11 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view data,
   renamed = true;
 }
 
+void sync_folder(const std::filesystem::path& folder) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::syncfs(fd);
+  ::close(fd);
+}
+
 }  // namespace vmrd

@@ -19,4 +19,8 @@ std::string read_file(const std::filesystem::path& path);
 void write_file_atomic(const std::filesystem::path& path, std::string_view data,
                        bool durable = true);
 
+// Flushes to disk everything written to the file system that holds `folder` (after many
+// non-durable writes). Best effort: errors are ignored.
+void sync_folder(const std::filesystem::path& folder);
+
 }  // namespace vmrd
