@@ -1,6 +1,7 @@
 # vmrd::validators: the named checks of docs/validation.md, safe fixes and splits.
 # Depends on vmrd::core only.
-add_library(vmrd_validators src/finding.cpp src/fix.cpp src/validate.cpp)
+add_library(vmrd_validators src/finding.cpp src/fix.cpp src/split.cpp
+                            src/validate.cpp)
 add_library(vmrd::validators ALIAS vmrd_validators)
 set_target_properties(vmrd_validators PROPERTIES EXPORT_NAME validators POSITION_INDEPENDENT_CODE ON)
 vmrd_target_defaults(vmrd_validators)

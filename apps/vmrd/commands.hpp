@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <functional>
@@ -93,5 +94,17 @@ struct FixCommand {
 };
 int run_fix(const FixCommand& cmd, std::ostream& out, std::ostream& err);
 CLI::App* add_fix_command(CLI::App& app, Runner& run);
+
+struct SplitCommand {
+  std::filesystem::path root;
+  double test_ratio = 0.1;
+  std::uint64_t seed = 0;
+  std::string stratify = "objects";
+  std::string group;
+  std::string names = "trainval,test";
+  bool force = false;
+};
+int run_split(const SplitCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_split_command(CLI::App& app, Runner& run);
 
 }  // namespace vmrd::app

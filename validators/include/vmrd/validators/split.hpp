@@ -1,0 +1,49 @@
+// `vmrd split`: two split lists, deterministic for a seed.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "vmrd/types.hpp"
+
+namespace vmrd::validators {
+
+enum class Stratify { none, objects, classes };
+
+struct SplitOptions {
+  double test_ratio = 0.1;  // share of images in the second split, in (0, 1)
+  std::uint64_t seed = 0;
+  Stratify stratify = Stratify::objects;
+  // Ids sharing this regex's first capture group stay in one split (empty: no grouping). An id
+  // that does not match is a group of its own.
+  std::string group;
+};
+
+struct SplitResult {
+  std::vector<std::string> train, test;  // ids, sorted
+  bool operator==(const SplitResult&) const = default;
+};
+
+// Splits the dataset's loaded ids. The same dataset, options and seed give the same result on
+// every machine (the random numbers come from std::mt19937_64 through our own shuffling, not
+// from the standard library's implementation-defined distributions).
+//  - none: a shuffle; the test split gets round(ratio x images) images.
+//  - objects: the same within each objects-per-image count, the counts' shares made to add up
+//    by largest remainder, so both splits keep the distribution as far as counts allow.
+//  - classes: objects, then swaps (one image for one) until every class that appears in at least
+//    two images appears in both splits, where that is possible.
+// With `group`, whole groups move together and the test split gets the group sizes closest to
+// the target. Throws std::invalid_argument for a ratio outside (0, 1) or a bad regex.
+SplitResult make_split(const Dataset& dataset, const SplitOptions& options);
+
+// Objects-per-image histogram and per-class image counts of one side, for reporting.
+struct SplitSide {
+  std::map<std::size_t, std::size_t> objects_per_image;
+  std::map<std::string, std::size_t> images_per_class;  // class key -> images
+};
+SplitSide describe_split(const Dataset& dataset, const std::vector<std::string>& ids);
+
+}  // namespace vmrd::validators
