@@ -161,6 +161,110 @@ TEST(VmrdCli, CopyRoundTripsAndRefusesNonEmptyOutput) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
+// A copy of the sample with one error (a box beyond the image) and one warning (a relation
+// written on one side).
+fs::path broken_sample(const testing::TempDir& dir) {
+  const fs::path root = dir / "broken";
+  fs::copy(kSample, root, fs::copy_options::recursive);
+  std::string xml = read_file(root / "Annotations/00001.xml");
+  xml.replace(xml.find("<xmax>380</xmax>"), 16, "<xmax>700</xmax>");
+  xml.replace(xml.find("<children><num>3</num></children>"), 33, "<children></children>");
+  testing::write_text(root / "Annotations/00001.xml", xml);
+  return root;
+}
+
+TEST(VmrdCli, ValidateTextAndExitCodes) {
+  Result r = vmrd("validate " + q(kSample));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "8 annotations checked: no findings\n");
+  testing::TempDir dir;
+  const fs::path root = broken_sample(dir);
+  r = vmrd("validate " + q(root));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.out,
+            "Annotations/00001.xml:29:3: error: [box-outside-image] box (120, 140, 700, 330) "
+            "reaches beyond the 640x480 image (1-based: 1..640, 1..480)\n"
+            "Annotations/00001.xml:21:3: warning: [relation-one-sided] object 3 (pen) rests on 1 "
+            "(notebook), but 1 does not list 3 in <children>\n"
+            "\n"
+            "8 annotations checked: 1 error, 1 warning\n"
+            "  error   box-outside-image               1\n"
+            "  warning relation-one-sided              1\n");
+  r = vmrd("validate " + q(root) + " --split test");
+  EXPECT_EQ(r.exit_code, 0);
+  r = vmrd("validate " + q(root) + " --no-images --fail-on warning --split trainval");
+  EXPECT_EQ(r.exit_code, 1);
+  r = vmrd("validate " + q(root) + " --fail-on sometimes");
+  EXPECT_EQ(r.exit_code, 2);
+  r = vmrd("validate " + q(dir / "nothing"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir / "nothing").string() + ": not a dataset: no such folder\n");
+}
+
+TEST(VmrdCli, ValidateJson) {
+  testing::TempDir dir;
+  const Result r = vmrd("validate " + q(broken_sample(dir)) + " --json");
+  EXPECT_EQ(r.exit_code, 1);
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["findings"].size(), 2u);
+  EXPECT_EQ(j["findings"][0], nlohmann::json::parse(
+                                  R"J({"code": "box-outside-image", "severity": "error",
+                     "file": "Annotations/00001.xml", "line": 29, "object": 1,
+                     "message": "box (120, 140, 700, 330) reaches beyond the 640x480 image (1-based: 1..640, 1..480)"})J"));
+  EXPECT_EQ(j["summary"]["errors"], 1);
+  EXPECT_EQ(j["summary"]["warnings"], 1);
+  EXPECT_EQ(j["summary"]["annotations"], 8);
+  EXPECT_EQ(j["summary"]["by_code"]["relation-one-sided"], 1);
+}
+
+TEST(VmrdCli, FixThenValidateIsClean) {
+  testing::TempDir dir;
+  const fs::path root = broken_sample(dir);
+  const std::string before = read_file(root / "Annotations/00001.xml");
+  Result r = vmrd("fix " + q(root) + " --in-place --dry-run");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(root / "Annotations/00001.xml"), before);
+  EXPECT_NE(r.out.find("(dry run: nothing written)"), std::string::npos) << r.out;
+  r = vmrd("fix " + q(root) + " -o " + q(dir / "fixed"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(
+      r.out,
+      "Annotations/00001.xml: object 1: [box-outside-image] box clamped to the 640x480 image: "
+      "(120, 140, 700, 330) -> (120, 140, 640, 330)\n"
+      "Annotations/00001.xml: object 1: [relation-one-sided] added 3 to <children>: 3 lists 1 "
+      "in <father>\n"
+      "2 repairs in 1 file of 8 annotations; fixed copy in " +
+          (dir / "fixed").string() + "\n");
+  EXPECT_EQ(vmrd("validate " + q(dir / "fixed")).exit_code, 0);
+  EXPECT_EQ(read_file(root / "Annotations/00001.xml"), before);
+  r = vmrd("fix " + q(root));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(
+      r.err,
+      "vmrd fix: give exactly one of -o OUT and --in-place\nRun 'vmrd fix --help' for usage.\n");
+}
+
+TEST(VmrdCli, SplitIsDeterministicAndRefusesToOverwrite) {
+  testing::TempDir dir;
+  const fs::path root = dir / "ds";
+  fs::copy(kSmall, root, fs::copy_options::recursive);
+  Result r = vmrd("split " + q(root) + " --test-ratio 0.25 --seed 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (root / "ImageSets/Main/trainval.txt").string() +
+                       ": exists (use --force to replace the split files)\n");
+  r = vmrd("split " + q(root) + " --test-ratio 0.25 --seed 1 --force --names train,val");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("train          45 images (75.0%)\nval            15 images (25.0%)\n"),
+            std::string::npos)
+      << r.out;
+  const std::string first = read_file(root / "ImageSets/Main/val.txt");
+  r = vmrd("split " + q(root) + " --test-ratio 0.25 --seed 1 --force --names train,val");
+  EXPECT_EQ(read_file(root / "ImageSets/Main/val.txt"), first);
+  EXPECT_EQ(vmrd("split " + q(root) + " --test-ratio 1.5 --seed 1").exit_code, 2);
+  EXPECT_EQ(vmrd("split " + q(root) + " --test-ratio 0.2 --seed 1 --force --names one").exit_code,
+            2);
+}
+
 TEST(VmrdCli, ProgressOnATerminalOnly) {
   testing::TempDir dir;
   testing::write_random_dataset(dir / "ds", 3000, 5);
