@@ -48,6 +48,7 @@ struct StatsCommand {
   std::filesystem::path root;
   std::string split;
   bool json = false;
+  std::filesystem::path plot;
   unsigned threads = 0;
 };
 int run_stats(const StatsCommand& cmd, std::ostream& out, std::ostream& err);

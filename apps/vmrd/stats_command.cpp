@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "stats_plot.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/stats.hpp"
 
@@ -16,6 +17,11 @@ int run_stats(const StatsCommand& cmd, std::ostream& out, std::ostream& err) {
   return guarded(err, [&] {
     const Dataset ds = load_with_progress(cmd.root, cmd.split, cmd.threads);
     const DatasetStats s = compute_stats(ds);
+    if (!cmd.plot.empty()) {
+      write_stats_plot(
+          s, cmd.root.filename().string() + (cmd.split.empty() ? "" : " (" + cmd.split + ")"),
+          cmd.plot);
+    }
     if (cmd.json) {
       ordered_json j;
       j["root"] = cmd.root.string();
@@ -32,6 +38,9 @@ int run_stats(const StatsCommand& cmd, std::ostream& out, std::ostream& err) {
       for (auto [objects, images] : s.objects_per_image)
         per_image[std::to_string(objects)] = images;
       j["objects_per_image"] = per_image;
+      ordered_json relations = ordered_json::object();
+      for (auto [count, images] : s.relations_per_image) relations[std::to_string(count)] = images;
+      j["relations_per_image"] = relations;
       ordered_json layers = ordered_json::object();
       for (auto [count, images] : s.pick_layers) layers[std::to_string(count)] = images;
       j["pick_layers_per_image"] = layers;
@@ -87,6 +96,8 @@ CLI::App* add_stats_command(CLI::App& app, Runner& run) {
   sub->add_option("ROOT", cmd->root, "Dataset folder")->required();
   sub->add_option("--split", cmd->split, "Only the images of this split (ImageSets/Main)");
   sub->add_flag("--json", cmd->json, "One JSON object on stdout");
+  sub->add_option("--plot", cmd->plot,
+                  "Also draw the category distribution and relation statistics into this PNG");
   sub->add_option("--threads", cmd->threads, "Threads for reading (default: one per core)");
   run = [cmd] { return run_stats(*cmd, std::cout, std::cerr); };
   return sub;

@@ -10,6 +10,7 @@
 #include "support/temp_dir.hpp"
 #include "vmrd/dataset.hpp"
 #include "vmrd/file_io.hpp"
+#include "vmrd/image_header.hpp"
 
 namespace vmrd {
 namespace {
@@ -52,6 +53,14 @@ TEST(VmrdCli, StatsJson) {
   int sum = 0;
   for (const auto& [k, v] : j["objects_per_class"].items()) sum += v.get<int>();
   EXPECT_EQ(sum, 235);
+}
+
+TEST(VmrdCli, StatsPlot) {
+  testing::TempDir dir;
+  const Result r = vmrd("stats " + q(kSmall) + " --plot " + q(dir / "stats.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_image_header(dir / "stats.png"), (ImageHeader{"png", 1400, 980, 3}));
+  EXPECT_GT(fs::file_size(dir / "stats.png"), 20000u);  // bars, labels and text, not a blank page
 }
 
 TEST(VmrdCli, StatsOfASplit) {

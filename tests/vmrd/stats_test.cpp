@@ -18,6 +18,8 @@ TEST(Stats, BundledSample) {
   EXPECT_EQ(s.images_with_cycles, 0u);
   EXPECT_EQ(s.objects_per_image,
             (std::map<std::size_t, std::size_t>{{3, 3}, {4, 2}, {5, 2}, {6, 1}}));
+  EXPECT_EQ(s.relations_per_image,
+            (std::map<std::size_t, std::size_t>{{0, 1}, {1, 1}, {2, 3}, {3, 3}}));
   EXPECT_EQ(s.pick_layers, (std::map<std::size_t, std::size_t>{{1, 1}, {2, 2}, {3, 5}}));
   ASSERT_EQ(s.objects_per_class.size(), 31u);
   EXPECT_EQ(s.objects_per_class[0], (std::pair<std::string, std::size_t>{"box", 3}));

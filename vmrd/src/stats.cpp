@@ -27,7 +27,9 @@ DatasetStats compute_stats(const Dataset& ds) {
         ++unknown[key];
       }
     }
-    s.relations += support_edges(ann).size();
+    const std::size_t relations = support_edges(ann).size();
+    s.relations += relations;
+    ++s.relations_per_image[relations];
     try {
       ++s.pick_layers[pick_layers(ann).size()];
     } catch (const CycleError&) {

@@ -23,7 +23,8 @@ struct DatasetStats {
   // names not in the list (as class_key gives them), sorted.
   std::vector<std::pair<std::string, std::size_t>> objects_per_class;
   std::map<std::size_t, std::size_t> objects_per_image;  // object count -> images
-  std::map<std::size_t, std::size_t> pick_layers;        // number of layers -> images
+  std::map<std::size_t, std::size_t> relations_per_image;  // relations -> images
+  std::map<std::size_t, std::size_t> pick_layers;          // number of layers -> images
   bool operator==(const DatasetStats&) const = default;
 };
 
