@@ -294,6 +294,21 @@ TEST(XmlIo, UnknownElementsSurviveARewriteInPlace) {
   EXPECT_NE(at("<annotation note=\"a &amp; b\">x</annotation>"), std::string::npos);
 }
 
+TEST(XmlIo, MixedContentKeepsItsTextExactly) {
+  // Found by the fuzzer: text beside child elements must not gain the writer's indentation.
+  const Annotation a = parse_annotation(
+      "<annotation><source><database>VMRD</database> by hand <tool v=\"2\">x</tool>"
+      "</source></annotation>",
+      "a.xml");
+  ASSERT_EQ(a.extra.size(), 1u);
+  EXPECT_EQ(a.extra[0].element.text, " by hand ");
+  const std::string xml = format_annotation(a);
+  EXPECT_NE(xml.find("<source> by hand <database>VMRD</database><tool v=\"2\">x</tool></source>"),
+            std::string::npos)
+      << xml;
+  EXPECT_EQ(parse_annotation(xml, "b.xml"), a);
+}
+
 TEST(XmlIo, ExtrasOfARemovedObjectAreNotLost) {
   Annotation a = parse_annotation(
       "<annotation><object><name>a</name><bndbox><xmin>1</xmin><ymin>1</ymin><xmax>2</xmax>"

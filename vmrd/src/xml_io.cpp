@@ -309,8 +309,13 @@ void indent(std::string& out, int depth) {
   out.append(static_cast<std::size_t>(depth), '\t');
 }
 
+// An element and its descendants. With depth < 0 it is written on one line with no white space
+// added: inside an element that holds text as well as elements (mixed content), added white
+// space would become part of the text. The text of mixed content goes before the child elements
+// (where it stood among them is not kept; its value is).
 void write_element(std::string& out, const XmlElement& e, int depth) {
-  indent(out, depth);
+  const bool compact = depth < 0;
+  if (!compact) indent(out, depth);
   out += '<';
   out += e.name;
   for (const auto& [name, value] : e.attributes) {
@@ -322,25 +327,23 @@ void write_element(std::string& out, const XmlElement& e, int depth) {
   }
   if (e.children.empty()) {
     if (e.text.empty()) {
-      out += "/>\n";
+      out += compact ? "/>" : "/>\n";
       return;
     }
     out += '>';
     append_escaped(out, e.text, false);
+  } else if (compact || !detail::trim(e.text).empty()) {
+    out += '>';
+    append_escaped(out, e.text, false);
+    for (const XmlElement& c : e.children) write_element(out, c, -1);
   } else {
     out += ">\n";
-    // Mixed content: the text goes first. Only white space between elements is usual here.
-    if (!detail::trim(e.text).empty()) {
-      indent(out, depth + 1);
-      append_escaped(out, e.text, false);
-      out += '\n';
-    }
     for (const XmlElement& c : e.children) write_element(out, c, depth + 1);
     indent(out, depth);
   }
   out += "</";
   out += e.name;
-  out += ">\n";
+  out += compact ? ">" : ">\n";
 }
 
 void write_leaf(std::string& out, int depth, const char* name, std::string_view value) {

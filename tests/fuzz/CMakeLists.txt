@@ -1,0 +1,23 @@
+# libFuzzer targets for the parsers (VMRD_FUZZ=ON, clang only). vmrd_target_defaults already
+# compiles every target with -fsanitize=fuzzer-no-link,address,undefined; the fuzz executables
+# add libFuzzer's main. Run them with scripts/fuzz.sh, which copies the seed corpora in corpus/.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "VMRD_FUZZ needs clang (configure with CXX=clang++)")
+endif()
+
+foreach(name annotation grasp image_set validate)
+  add_executable(vmrd_${name}_fuzz ${name}_fuzz.cpp)
+  vmrd_target_defaults(vmrd_${name}_fuzz)
+  # Undefined behaviour in the fuzz target itself aborts (the library's checks are made fatal at
+  # run time with UBSAN_OPTIONS=halt_on_error=1, see scripts/fuzz.sh).
+  target_compile_options(vmrd_${name}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined
+                                                   -fno-sanitize-recover=undefined
+                                                   -fno-omit-frame-pointer)
+  target_link_options(vmrd_${name}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(vmrd_${name}_fuzz PRIVATE vmrd::core)
+endforeach()
+# The whole validate path on one annotation.
+target_link_libraries(vmrd_validate_fuzz PRIVATE vmrd::validators)
+
+add_custom_target(vmrd_fuzzers DEPENDS vmrd_annotation_fuzz vmrd_grasp_fuzz vmrd_image_set_fuzz
+                                       vmrd_validate_fuzz)
