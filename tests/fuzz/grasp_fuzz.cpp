@@ -46,8 +46,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fail("the formatted grasps do not parse", input, e.what());
   }
   if (second != first) {
-    std::string where = "counts " + std::to_string(first.size()) + " and " +
-                        std::to_string(second.size());
+    std::string where =
+        "counts " + std::to_string(first.size()) + " and " + std::to_string(second.size());
     for (std::size_t k = 0; k < first.size() && k < second.size(); ++k) {
       if (!(first[k] == second[k])) {
         where = "first difference at grasp " + std::to_string(k);

@@ -19,8 +19,7 @@ namespace {
 
 [[noreturn]] void fail(const char* what, std::string_view input, const std::string& detail) {
   std::fprintf(stderr, "image_set_fuzz: %s\n%s\n--- input (%zu bytes) ---\n%.*s\n--- end ---\n",
-               what, detail.c_str(), input.size(), static_cast<int>(input.size()),
-               input.data());
+               what, detail.c_str(), input.size(), static_cast<int>(input.size()), input.data());
   std::abort();
 }
 
@@ -52,6 +51,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const std::exception& e) {
     fail("the formatted list does not parse", input, e.what());
   }
-  if (second != first) fail("parse(format(ids)) != ids", input, "--- format(ids) ---\n" + formatted);
+  if (second != first)
+    fail("parse(format(ids)) != ids", input, "--- format(ids) ---\n" + formatted);
   return 0;
 }

@@ -22,7 +22,7 @@ struct DatasetStats {
   // Objects per class, in the dataset's class-list order (every class, zeros included), then
   // names not in the list (as class_key gives them), sorted.
   std::vector<std::pair<std::string, std::size_t>> objects_per_class;
-  std::map<std::size_t, std::size_t> objects_per_image;  // object count -> images
+  std::map<std::size_t, std::size_t> objects_per_image;    // object count -> images
   std::map<std::size_t, std::size_t> relations_per_image;  // relations -> images
   std::map<std::size_t, std::size_t> pick_layers;          // number of layers -> images
   bool operator==(const DatasetStats&) const = default;
