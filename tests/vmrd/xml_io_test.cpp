@@ -309,6 +309,41 @@ TEST(XmlIo, MixedContentKeepsItsTextExactly) {
   EXPECT_EQ(parse_annotation(xml, "b.xml"), a);
 }
 
+TEST(XmlIo, WhiteSpaceAndControlCharactersRoundTrip) {
+  // Found by fuzzing: each of these read back differently before the writer escaped them.
+  for (const std::string xml : {
+           "<annotation><ox>\v<e/></ox></annotation>",
+           "<annotation><x><![CDATA[ ]]></x></annotation>",
+           "<annotation><x><![CDATA[ ]]><y/></x></annotation>",
+           "<annotation><filename>a&#13;b.jpg</filename></annotation>",
+           "<annotation><x k=\"a&#9;b&#10;c\"/></annotation>",
+           "<annotation><object><name><![CDATA[  ]]></name><bndbox><xmin>1</xmin><ymin>1</ymin>"
+           "<xmax>2</xmax><ymax>2</ymax></bndbox><index>1</index><father/><children/></object>"
+           "</annotation>",
+       }) {
+    const Annotation a = parse_annotation(xml, "a.xml");
+    const std::string once = format_annotation(a);
+    EXPECT_EQ(parse_annotation(once, "b.xml"), a) << xml << "\n" << once;
+  }
+  EXPECT_EQ(parse_annotation("<annotation><filename>a&#13;b.jpg</filename></annotation>", "a.xml")
+                .filename,
+            "a\rb.jpg");
+}
+
+TEST(XmlIo, DeeplyNestedUnknownElementsAreRefusedNotAStackOverflow) {
+  std::string xml = "<annotation>\n";
+  for (int k = 0; k < 30000; ++k) xml += "<x>";
+  for (int k = 0; k < 30000; ++k) xml += "</x>";
+  xml += "</annotation>";
+  EXPECT_EQ(error_of(xml), "a.xml:2:301: elements nested more than 100 deep");
+  std::string ok = "<annotation>";
+  for (int k = 0; k < 99; ++k) ok += "<x>";
+  for (int k = 0; k < 99; ++k) ok += "</x>";
+  ok += "</annotation>";
+  const Annotation a = parse_annotation(ok, "a.xml");
+  EXPECT_EQ(parse_annotation(format_annotation(a), "b.xml"), a);
+}
+
 TEST(XmlIo, ExtrasOfARemovedObjectAreNotLost) {
   Annotation a = parse_annotation(
       "<annotation><object><name>a</name><bndbox><xmin>1</xmin><ymin>1</ymin><xmax>2</xmax>"

@@ -73,7 +73,12 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view data,
   };
   std::filesystem::path dir = path.parent_path();
   if (dir.empty()) dir = ".";
-  std::string tmpl = (dir / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
+  // Built by appending: GCC 12 at -O2 and above warns (-Wrestrict, falsely) about
+  // `"." + std::string`, which VMRD_WERROR turns into an error.
+  std::string name = ".";
+  name += path.filename().string();
+  name += ".tmp.XXXXXX";
+  std::string tmpl = (dir / name).string();
   int raw = ::mkstemp(tmpl.data());
   if (raw < 0) fail(errno_text());
   Fd fd(raw);

@@ -138,7 +138,11 @@ class Reader {
   int object_ = -1;
 };
 
-XmlElement to_element(const pugi::xml_node& node) {
+// Unknown elements deeper than this are refused: the model, its comparison and the writer
+// recurse once per level, and a file nested a few ten thousand deep would overflow the stack.
+constexpr int kMaxUnknownDepth = 100;
+
+XmlElement to_element(const Reader& reader, const pugi::xml_node& node, int depth = 0) {
   XmlElement e;
   e.name = node.name();
   for (pugi::xml_attribute a : node.attributes()) e.attributes.emplace_back(a.name(), a.value());
@@ -149,7 +153,12 @@ XmlElement to_element(const pugi::xml_node& node) {
         e.text += child.value();
         break;
       case pugi::node_element:
-        e.children.push_back(to_element(child));
+        if (depth + 1 >= kMaxUnknownDepth) {
+          reader.problem(child, ProblemKind::malformed,
+                         "elements nested more than " + std::to_string(kMaxUnknownDepth) + " deep");
+          break;
+        }
+        e.children.push_back(to_element(reader, child, depth + 1));
         break;
       default:
         break;
@@ -179,14 +188,15 @@ Box read_box(const Reader& reader, const pugi::xml_node& node, std::vector<Extra
   Box box;
   bool seen[4] = {false, false, false, false};
   double* fields[4] = {&box.xmin, &box.ymin, &box.xmax, &box.ymax};
-  static const char* names[4] = {"xmin", "ymin", "xmax", "ymax"};
-  std::string after;
+  static constexpr const char* names[4] = {"xmin", "ymin", "xmax", "ymax"};
+  std::string_view after;
   for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
     if (child.type() != pugi::node_element) continue;
+    const std::string_view tag = child.name();
     int k = 0;
-    while (k < 4 && !is(child, names[k])) ++k;
+    while (k < 4 && tag != names[k]) ++k;
     if (k == 4) {
-      extra.push_back({after, -1, to_element(child)});
+      extra.push_back({std::string(after), -1, to_element(reader, child)});
       continue;
     }
     if (!once(reader, child, seen[k])) continue;
@@ -205,14 +215,15 @@ ImageSize read_size(const Reader& reader, const pugi::xml_node& node,
   ImageSize size;
   bool seen[3] = {false, false, false};
   int* fields[3] = {&size.width, &size.height, &size.depth};
-  static const char* names[3] = {"width", "height", "depth"};
-  std::string after;
+  static constexpr const char* names[3] = {"width", "height", "depth"};
+  std::string_view after;
   for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
     if (child.type() != pugi::node_element) continue;
+    const std::string_view tag = child.name();
     int k = 0;
-    while (k < 3 && !is(child, names[k])) ++k;
+    while (k < 3 && tag != names[k]) ++k;
     if (k == 3) {
-      extra.push_back({after, -1, to_element(child)});
+      extra.push_back({std::string(after), -1, to_element(reader, child)});
       continue;
     }
     if (!once(reader, child, seen[k])) continue;
@@ -228,43 +239,44 @@ Object read_object(const Reader& reader, const pugi::xml_node& node,
   Object obj;
   bool seen_name = false, seen_pose = false, seen_truncated = false, seen_difficult = false,
        seen_box = false, seen_index = false, seen_father = false, seen_children = false;
-  std::string after;
+  std::string_view after;
   for (pugi::xml_node child = node.first_child(); child; child = child.next_sibling()) {
     if (child.type() != pugi::node_element) continue;
-    if (is(child, "name")) {
+    const std::string_view tag = child.name();
+    if (tag == "name") {
       if (!once(reader, child, seen_name)) continue;
       obj.name = child.child_value();
       if (where) where->name = reader.element_position(child);
-    } else if (is(child, "pose")) {
+    } else if (tag == "pose") {
       if (!once(reader, child, seen_pose)) continue;
       obj.pose = child.child_value();
-    } else if (is(child, "truncated")) {
+    } else if (tag == "truncated") {
       if (!once(reader, child, seen_truncated)) continue;
       obj.truncated = reader.integer(child);
-    } else if (is(child, "difficult")) {
+    } else if (tag == "difficult") {
       if (!once(reader, child, seen_difficult)) continue;
       obj.difficult = reader.integer(child) != 0;
-    } else if (is(child, "bndbox")) {
+    } else if (tag == "bndbox") {
       if (!once(reader, child, seen_box)) continue;
       obj.box = read_box(reader, child, box_extra);
       if (where) where->bndbox = reader.element_position(child);
-    } else if (is(child, "index")) {
+    } else if (tag == "index") {
       if (!once(reader, child, seen_index)) continue;
       obj.index = reader.integer(child);
       if (where) where->index = reader.element_position(child);
-    } else if (is(child, "father")) {
+    } else if (tag == "father") {
       if (!once(reader, child, seen_father)) continue;
       obj.parents = reader.num_list(child);
       if (where) where->father = reader.element_position(child);
-    } else if (is(child, "children")) {
+    } else if (tag == "children") {
       if (!once(reader, child, seen_children)) continue;
       obj.children = reader.num_list(child);
       if (where) where->children = reader.element_position(child);
     } else {
-      obj.extra.push_back({after, -1, to_element(child)});
+      obj.extra.push_back({std::string(after), -1, to_element(reader, child)});
       continue;
     }
-    after = child.name();
+    after = tag;
   }
   reader.require(node, seen_name, "name");
   reader.require(node, seen_box, "bndbox");
@@ -281,8 +293,29 @@ Object read_object(const Reader& reader, const pugi::xml_node& node,
 // ---- writing ----
 
 void append_escaped(std::string& out, std::string_view s, bool attribute) {
+  // Text of XML white space only would be dropped by the parser: write it as character
+  // references, which it keeps.
+  if (!attribute && !s.empty() && s.find_first_not_of(" \t\n\r") == std::string_view::npos) {
+    for (char c : s) {
+      out += "&#";
+      out += std::to_string(static_cast<int>(c));
+      out += ';';
+    }
+    return;
+  }
   for (char c : s) {
     switch (c) {
+      case '\r':  // a raw CR would be read back as LF
+        out += "&#13;";
+        break;
+      case '\t':  // raw white space in an attribute value is read back as a space
+      case '\n':
+        if (attribute) {
+          out += c == '\t' ? "&#9;" : "&#10;";
+        } else {
+          out += c;
+        }
+        break;
       case '&':
         out += "&amp;";
         break;
@@ -332,7 +365,7 @@ void write_element(std::string& out, const XmlElement& e, int depth) {
     }
     out += '>';
     append_escaped(out, e.text, false);
-  } else if (compact || !detail::trim(e.text).empty()) {
+  } else if (compact || !e.text.empty()) {
     out += '>';
     append_escaped(out, e.text, false);
     for (const XmlElement& c : e.children) write_element(out, c, -1);
@@ -459,11 +492,12 @@ Annotation parse(std::string_view xml, const std::string& path, AnnotationDetail
   Annotation ann;
   ann.has_folder = ann.has_filename = ann.has_size = false;
   ann.folder.clear();
-  std::string after;
+  std::string_view after;
   int objects_seen = 0;
   for (pugi::xml_node child = root.first_child(); child; child = child.next_sibling()) {
     if (child.type() != pugi::node_element) continue;
-    if (is(child, "object")) {
+    const std::string_view tag = child.name();
+    if (tag == "object") {
       std::vector<ExtraElement> box_extra;
       ObjectPositions* where = nullptr;
       if (details) {
@@ -483,14 +517,14 @@ Annotation parse(std::string_view xml, const std::string& path, AnnotationDetail
       ++objects_seen;
       continue;
     }
-    if (is(child, "folder")) {
+    if (tag == "folder") {
       if (!once(reader, child, ann.has_folder)) continue;
       ann.folder = child.child_value();
-    } else if (is(child, "filename")) {
+    } else if (tag == "filename") {
       if (!once(reader, child, ann.has_filename)) continue;
       ann.filename = child.child_value();
       if (details) details->filename = reader.element_position(child);
-    } else if (is(child, "size")) {
+    } else if (tag == "size") {
       if (!once(reader, child, ann.has_size)) continue;
       std::vector<ExtraElement> size_extra;
       ann.size = read_size(reader, child, size_extra);
@@ -500,10 +534,11 @@ Annotation parse(std::string_view xml, const std::string& path, AnnotationDetail
         ann.extra.push_back(std::move(x));
       }
     } else {
-      ann.extra.push_back({after, after == "object" ? objects_seen - 1 : -1, to_element(child)});
+      ann.extra.push_back({std::string(after), after == "object" ? objects_seen - 1 : -1,
+                           to_element(reader, child)});
       continue;
     }
-    after = child.name();
+    after = tag;
   }
   return ann;
 }
