@@ -11,7 +11,8 @@
 // per size, and removes the folder. For each size, with a warm page cache (every file is read once
 // before anything is measured):
 //   load+graphs   vmrd::load_dataset (its default thread count: one per core) and then
-//                 vmrd::build_relation_graph for every annotation, graphs kept until the end.
+//                 vmrd::build_relation_graphs (one per core) for every annotation, graphs kept
+//                 until the end.
 //   bytes         the same files listed the same way (vmrd::list_annotation_ids) and read with
 //                 vmrd::read_file, on as many threads as load_dataset uses, in the same chunks.
 //   bytes_1thread the same on one thread, for information.
@@ -101,10 +102,7 @@ struct Loaded {
 Loaded load_with_graphs(const fs::path& root) {
   Loaded loaded;
   loaded.dataset = vmrd::load_dataset(root);
-  loaded.graphs.reserve(loaded.dataset.annotations.size());
-  for (const vmrd::Annotation& a : loaded.dataset.annotations) {
-    loaded.graphs.push_back(vmrd::build_relation_graph(a));
-  }
+  loaded.graphs = vmrd::build_relation_graphs(loaded.dataset.annotations);
   return loaded;
 }
 

@@ -47,6 +47,20 @@ TEST(RelationGraph, LabelsFromOwnLists) {
   for (std::size_t i = 0; i < g.size(); ++i) EXPECT_EQ(g.at(i, i), Relation::none);
 }
 
+TEST(RelationGraph, ManyGraphsOnThreadsAreTheGraphsInOrder) {
+  std::mt19937_64 rng(3);
+  std::vector<Annotation> annotations;
+  for (int k = 0; k < 1500; ++k) annotations.push_back(testing::random_annotation(rng));
+  for (unsigned threads : {0u, 1u, 3u}) {
+    const auto graphs = build_relation_graphs(annotations, threads);
+    ASSERT_EQ(graphs.size(), annotations.size());
+    for (std::size_t k = 0; k < annotations.size(); ++k) {
+      ASSERT_EQ(graphs[k], build_relation_graph(annotations[k])) << k;
+    }
+  }
+  EXPECT_TRUE(build_relation_graphs({}).empty());
+}
+
 TEST(RelationGraph, AsymmetricFileGivesDisagreeingPairs) {
   // 1 lists 2 as a child, but 2 does not list 1 as a father.
   const RelationGraph g = build_relation_graph(scene({obj(1, {}, {2}), obj(2, {}, {})}));

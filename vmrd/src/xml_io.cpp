@@ -467,11 +467,17 @@ void write_object(std::string& out, const Object& obj) {
   out += "</object>\n";
 }
 
-Annotation parse(std::string_view xml, const std::string& path, AnnotationDetails* details) {
+// With `scratch`, pugixml parses in place in that buffer (which holds `xml`'s bytes) instead of
+// copying them first; the text then no longer matches positions, so the caller must redo the
+// parse from the original bytes on error (see read_annotation).
+Annotation parse(std::string_view xml, const std::string& path, AnnotationDetails* details,
+                 char* scratch = nullptr) {
   Reader reader(xml, path, details);
   pugi::xml_document doc;
   pugi::xml_parse_result result =
-      doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_auto);
+      scratch
+          ? doc.load_buffer_inplace(scratch, xml.size(), pugi::parse_default, pugi::encoding_auto)
+          : doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_auto);
   if (!result) {
     reader.report(
         reader.position_at(static_cast<std::size_t>(result.offset < 0 ? 0 : result.offset)),
@@ -556,8 +562,16 @@ Annotation parse_annotation_detailed(std::string_view xml, const std::string& pa
 }
 
 Annotation read_annotation(const std::filesystem::path& path) {
-  const std::string text = read_file(path);
-  return parse_annotation(text, path.string());
+  // The common case, a good file, is parsed in place (no second copy of the bytes). A bad one is
+  // read and parsed again from its original bytes, so that the error's position is exact.
+  std::string text = read_file(path);
+  const std::string name = path.string();
+  try {
+    return parse(text, name, nullptr, text.data());
+  } catch (const ParseError&) {
+    const std::string original = read_file(path);
+    return parse(original, name, nullptr);
+  }
 }
 
 std::string format_annotation(const Annotation& ann) {

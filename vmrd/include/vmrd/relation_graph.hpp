@@ -36,6 +36,10 @@ struct RelationGraph {
 
 RelationGraph build_relation_graph(const Annotation& annotation);
 
+// The graphs of many annotations, in their order, on `threads` threads (0: one per core).
+std::vector<RelationGraph> build_relation_graphs(const std::vector<Annotation>& annotations,
+                                                 unsigned threads = 0);
+
 // The distinct support pairs (parent index, child index) named by either object's lists, in
 // ascending order. Pairs naming an index no object has, and an object naming itself, are left
 // out (the validator reports them).
