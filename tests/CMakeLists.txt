@@ -22,6 +22,7 @@ if(VMRD_BUILD_TESTS)
     vmrd/grasp_io_test.cpp
     vmrd/image_header_test.cpp
     vmrd/image_sets_test.cpp
+    vmrd/parallel_test.cpp
     vmrd/relation_graph_test.cpp
     vmrd/round_trip_test.cpp
     vmrd/stats_test.cpp

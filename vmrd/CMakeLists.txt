@@ -10,6 +10,7 @@ add_library(vmrd_core
   src/grasp_io.cpp
   src/image_header.cpp
   src/image_sets.cpp
+  src/parallel.cpp
   src/relation_graph.cpp
   src/stats.cpp
   src/text.cpp

@@ -1,12 +1,10 @@
 #include "vmrd/validators/validate.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <map>
 #include <mutex>
 #include <set>
-#include <thread>
 
 #include "vmrd/classes.hpp"
 #include "vmrd/dataset.hpp"
@@ -14,6 +12,7 @@
 #include "vmrd/file_io.hpp"
 #include "vmrd/grasp_io.hpp"
 #include "vmrd/image_sets.hpp"
+#include "vmrd/parallel.hpp"
 #include "vmrd/relation_graph.hpp"
 #include "vmrd/xml_io.hpp"
 
@@ -469,29 +468,7 @@ ValidationReport validate_dataset(const fs::path& root, const ValidateOptions& o
     }
   };
 
-  unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
-  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(total / 64 + 1)));
-  std::atomic<std::size_t> next{0}, done{0};
-  auto work = [&](bool report_progress) {
-    constexpr std::size_t kChunk = 16;
-    std::size_t last = 0;
-    for (;;) {
-      const std::size_t begin = next.fetch_add(kChunk);
-      if (begin >= total) break;
-      const std::size_t end = std::min(total, begin + kChunk);
-      for (std::size_t k = begin; k < end; ++k) check_one(k);
-      const std::size_t now = done.fetch_add(end - begin) + (end - begin);
-      if (report_progress && options.progress && now - last >= 512) {
-        options.progress(now, total);
-        last = now;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, false);
-  work(true);
-  for (std::thread& t : pool) t.join();
-  if (options.progress) options.progress(total, total);
+  parallel_for(total, options.threads, check_one, options.progress);
 
   for (auto& f : per_id) {
     out.insert(out.end(), std::make_move_iterator(f.begin()), std::make_move_iterator(f.end()));

@@ -5,13 +5,13 @@
 #include <exception>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 #include "text.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
 #include "vmrd/image_sets.hpp"
+#include "vmrd/parallel.hpp"
 #include "vmrd/xml_io.hpp"
 
 namespace fs = std::filesystem;
@@ -115,24 +115,14 @@ Dataset load_dataset(const fs::path& root, const LoadOptions& options) {
 
   const std::size_t total = ds.ids.size();
   ds.annotations.resize(total);
-  unsigned threads = options.threads != 0 ? options.threads : std::thread::hardware_concurrency();
-  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(total / 64 + 1)));
-
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> done{0};
-  // The lowest position that failed; work past it is skipped.
+  // The lowest position that failed, and its error; work past it is skipped.
   std::atomic<std::size_t> first_failure{total};
   std::mutex error_mutex;
   std::exception_ptr error;
-  constexpr std::size_t kChunk = 16;
-
-  auto work = [&](bool report) {
-    std::size_t last_report = 0;
-    for (;;) {
-      const std::size_t begin = next.fetch_add(kChunk);
-      if (begin >= total || begin > first_failure.load()) break;
-      const std::size_t end = std::min(total, begin + kChunk);
-      for (std::size_t k = begin; k < end; ++k) {
+  parallel_for(
+      total, options.threads,
+      [&](std::size_t k) {
+        if (k > first_failure.load()) return;
         try {
           ds.annotations[k] = read_annotation(annotation_path(root, ds.ids[k]));
         } catch (...) {
@@ -141,23 +131,10 @@ Dataset load_dataset(const fs::path& root, const LoadOptions& options) {
             first_failure = k;
             error = std::current_exception();
           }
-          break;
         }
-      }
-      const std::size_t now = done.fetch_add(end - begin) + (end - begin);
-      if (report && options.progress && now - last_report >= 512) {
-        options.progress(now, total);
-        last_report = now;
-      }
-    }
-  };
-
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, false);
-  work(true);
-  for (std::thread& t : pool) t.join();
+      },
+      options.progress);
   if (error) std::rethrow_exception(error);
-  if (options.progress) options.progress(total, total);
   return ds;
 }
 

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <functional>
-#include <thread>
+
+#include "vmrd/parallel.hpp"
 
 namespace vmrd {
 
@@ -91,17 +92,8 @@ RelationGraph build_relation_graph(const Annotation& ann) {
 std::vector<RelationGraph> build_relation_graphs(const std::vector<Annotation>& annotations,
                                                  unsigned threads) {
   std::vector<RelationGraph> graphs(annotations.size());
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min<unsigned>(threads, static_cast<unsigned>(annotations.size() / 256 + 1));
-  auto work = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) graphs[k] = build_relation_graph(annotations[k]);
-  };
-  std::vector<std::thread> pool;
-  const std::size_t per = annotations.size() / threads;
-  for (unsigned t = 1; t < threads; ++t)
-    pool.emplace_back(work, per * t, t + 1 == threads ? annotations.size() : per * (t + 1));
-  work(0, threads > 1 ? per : annotations.size());
-  for (std::thread& t : pool) t.join();
+  parallel_for(annotations.size(), threads,
+               [&](std::size_t k) { graphs[k] = build_relation_graph(annotations[k]); });
   return graphs;
 }
 
