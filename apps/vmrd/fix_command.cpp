@@ -21,7 +21,6 @@ int run_fix(const FixCommand& cmd, std::ostream& out, std::ostream& err) {
     options.force = cmd.force;
     if (!cmd.classes.empty()) options.classes = read_class_file(cmd.classes);
     const validators::FixReport report = validators::fix_dataset(cmd.root, options);
-    const char* verb = cmd.dry_run ? "would be " : "";
     for (const validators::Repair& r : report.repairs) {
       out << r.file << ": ";
       if (r.object) out << "object " << *r.object << ": ";
@@ -36,7 +35,7 @@ int run_fix(const FixCommand& cmd, std::ostream& out, std::ostream& err) {
     if (cmd.dry_run) {
       out << " (dry run: nothing written)";
     } else if (cmd.in_place) {
-      out << ", " << verb << "rewritten in place";
+      out << ", rewritten in place";
     } else {
       out << "; fixed copy in " << cmd.out.string();
     }
