@@ -1,8 +1,10 @@
 // vmrd stats: counts of images, objects, classes and relations.
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 
 #include "commands.hpp"
 #include "stats_plot.hpp"
@@ -18,9 +20,9 @@ int run_stats(const StatsCommand& cmd, std::ostream& out, std::ostream& err) {
     const Dataset ds = load_with_progress(cmd.root, cmd.split, cmd.threads);
     const DatasetStats s = compute_stats(ds);
     if (!cmd.plot.empty()) {
-      write_stats_plot(
-          s, cmd.root.filename().string() + (cmd.split.empty() ? "" : " (" + cmd.split + ")"),
-          cmd.plot);
+      // The folder's own name, also for "ds/" or ".".
+      const std::string name = std::filesystem::weakly_canonical(cmd.root).filename().string();
+      write_stats_plot(s, name + (cmd.split.empty() ? "" : " (" + cmd.split + ")"), cmd.plot);
     }
     if (cmd.json) {
       ordered_json j;
@@ -34,16 +36,15 @@ int run_stats(const StatsCommand& cmd, std::ostream& out, std::ostream& err) {
       ordered_json per_class = ordered_json::object();
       for (const auto& [name, count] : s.objects_per_class) per_class[name] = count;
       j["objects_per_class"] = per_class;
-      ordered_json per_image = ordered_json::object();
-      for (auto [objects, images] : s.objects_per_image)
-        per_image[std::to_string(objects)] = images;
-      j["objects_per_image"] = per_image;
-      ordered_json relations = ordered_json::object();
-      for (auto [count, images] : s.relations_per_image) relations[std::to_string(count)] = images;
-      j["relations_per_image"] = relations;
-      ordered_json layers = ordered_json::object();
-      for (auto [count, images] : s.pick_layers) layers[std::to_string(count)] = images;
-      j["pick_layers_per_image"] = layers;
+      // Histograms: count (as a string key) -> images.
+      auto histogram = [](const std::map<std::size_t, std::size_t>& h) {
+        ordered_json o = ordered_json::object();
+        for (auto [count, images] : h) o[std::to_string(count)] = images;
+        return o;
+      };
+      j["objects_per_image"] = histogram(s.objects_per_image);
+      j["relations_per_image"] = histogram(s.relations_per_image);
+      j["pick_layers_per_image"] = histogram(s.pick_layers);
       j["splits"] = ordered_json::object();
       for (const auto& [name, ids] : ds.splits) j["splits"][name] = ids.size();
       out << j.dump(2) << "\n";

@@ -25,7 +25,8 @@ struct Bar {
   double value;
 };
 
-// A round axis maximum and its grid step for values up to `max`.
+// A round axis maximum above `max` (room for the value over the highest bar) and its number of
+// grid steps.
 std::pair<double, int> axis(double max) {
   if (max <= 0) return {1, 1};
   const double raw = max / 5;
@@ -38,7 +39,7 @@ std::pair<double, int> axis(double max) {
     }
   }
   step = std::max(step, 1.0);
-  const int lines = static_cast<int>(std::ceil(max / step));
+  const int lines = static_cast<int>(std::floor(max / step)) + 1;
   return {step * lines, lines};
 }
 
