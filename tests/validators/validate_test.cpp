@@ -325,6 +325,14 @@ TEST_F(Validate, OneSplitOnly) {
   EXPECT_EQ(only("xml-malformed", options).file, "Annotations/00002.xml");
   options.split = "val";
   EXPECT_THROW(run(options), ParseError);
+  write("ImageSets/Main/val.txt", "000 02\n");
+  try {
+    run(options);
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "ImageSets/Main/val.txt:1:4: image id '000 02' contains white space");
+  }
 }
 
 TEST_F(Validate, Filenames) {

@@ -343,6 +343,7 @@ ValidationReport validate_dataset(const fs::path& root, const ValidateOptions& o
     std::sort(split_files.begin(), split_files.end());
   }
   std::map<std::string, std::vector<std::string>> splits;
+  std::map<std::string, ParseError> unreadable_splits;
   std::map<std::string, std::pair<std::string, int>> seen_in;  // id -> (split file, line)
   std::set<std::string> in_any_split;
   for (const auto& [name, path] : split_files) {
@@ -352,6 +353,7 @@ ValidationReport validate_dataset(const fs::path& root, const ValidateOptions& o
       text = read_file(path);
       splits[name] = parse_image_set(text, file);
     } catch (const ParseError& e) {
+      unreadable_splits.emplace(name, e);
       out.push_back(make_finding(
           "split-malformed", file, e.line() > 0 ? std::optional<int>(e.line()) : std::nullopt,
           e.line() > 0 ? std::optional<int>(e.column()) : std::nullopt, std::nullopt, e.reason()));
@@ -401,6 +403,9 @@ ValidationReport validate_dataset(const fs::path& root, const ValidateOptions& o
     }
   } else {
     auto it = splits.find(options.split);
+    if (auto bad = unreadable_splits.find(options.split); bad != unreadable_splits.end()) {
+      throw bad->second;  // the split asked for cannot be read: say where and why
+    }
     if (it == splits.end()) {
       throw ParseError(image_set_path(root, options.split).string(), 0, 0,
                        "no split named '" + options.split + "'");
