@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "vmrd/classes.hpp"
+#include "vmrd/copy.hpp"
 #include "vmrd/dataset.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
@@ -23,15 +24,7 @@ bool has(const std::vector<int>& v, int x) {
 }
 
 std::string num(double v) {
-  if (v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<long long>(v));
-  return std::to_string(v);
-}
-
-bool inside(const fs::path& child, const fs::path& parent) {
-  std::error_code ec;
-  const fs::path c = fs::weakly_canonical(child, ec), p = fs::weakly_canonical(parent, ec);
-  auto [pe, ce] = std::mismatch(p.begin(), p.end(), c.begin(), c.end());
-  return pe == p.end();
+  return format_number(v);
 }
 
 }  // namespace
@@ -123,24 +116,10 @@ FixReport fix_dataset(const fs::path& root, const FixOptions& options) {
     throw std::runtime_error("give exactly one of -o OUT and --in-place");
   }
   const std::vector<std::string> ids = list_annotation_ids(root);
-  std::vector<std::string> classes = options.classes;
-  if (classes.empty()) {
-    const fs::path class_file = root / "classes.txt";
-    std::error_code ec;
-    classes = fs::exists(class_file, ec) ? read_class_file(class_file) : vmrd_classes();
-  }
+  const std::vector<std::string> classes =
+      options.classes.empty() ? load_class_list(root) : options.classes;
   const bool copy = !options.in_place;
-  if (copy) {
-    if (inside(options.out, root)) {
-      throw std::runtime_error(options.out.string() +
-                               ": the output folder is the dataset or inside it (use --in-place)");
-    }
-    std::error_code ec;
-    if (fs::exists(options.out, ec) && !fs::is_empty(options.out, ec) && !options.force) {
-      throw std::runtime_error(options.out.string() +
-                               ": folder exists and is not empty (use --force to write into it)");
-    }
-  }
+  if (copy) check_output_folder(options.out, root, options.force);
   const bool write = !options.dry_run;
   if (write && copy) fs::create_directories(options.out / "Annotations");
 

@@ -44,10 +44,7 @@ bool finite(const Box& b) {
 }
 
 std::string num(double v) {
-  if (v == std::floor(v) && std::fabs(v) < 1e15) return std::to_string(static_cast<long long>(v));
-  std::string s = std::to_string(v);
-  while (!s.empty() && s.back() == '0') s.pop_back();
-  return s;
+  return format_number(v);
 }
 
 std::string box_text(const Box& b) {

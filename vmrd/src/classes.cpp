@@ -73,6 +73,14 @@ std::vector<std::string> read_class_file(const std::filesystem::path& path) {
   return classes;
 }
 
+std::vector<std::string> load_class_list(const std::filesystem::path& root, bool* from_file) {
+  const std::filesystem::path file = root / "classes.txt";
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(file, ec);
+  if (from_file) *from_file = exists;
+  return exists ? read_class_file(file) : vmrd_classes();
+}
+
 int class_position(const std::vector<std::string>& classes, std::string_view name) {
   const std::string key = class_key(name);
   for (std::size_t i = 0; i < classes.size(); ++i) {

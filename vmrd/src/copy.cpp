@@ -33,18 +33,23 @@ bool inside(const fs::path& child, const fs::path& parent) {
 
 }  // namespace
 
-CopyResult copy_dataset(const Dataset& ds, const fs::path& out, const CopyOptions& options) {
-  if (inside(out, ds.root)) {
+void check_output_folder(const fs::path& out, const fs::path& root, bool force) {
+  if (inside(out, root)) {
     throw std::runtime_error(out.string() + ": the output folder is the dataset or inside it");
   }
   std::error_code ec;
   if (fs::exists(out, ec)) {
     if (!fs::is_directory(out, ec)) throw std::runtime_error(out.string() + ": not a folder");
-    if (!fs::is_empty(out, ec) && !options.force) {
+    if (!fs::is_empty(out, ec) && !force) {
       throw std::runtime_error(out.string() +
                                ": folder exists and is not empty (use --force to write into it)");
     }
   }
+}
+
+CopyResult copy_dataset(const Dataset& ds, const fs::path& out, const CopyOptions& options) {
+  check_output_folder(out, ds.root, options.force);
+  std::error_code ec;
   for (const char* sub : {"Annotations", "JPEGImages", "ImageSets/Main"}) {
     fs::create_directories(out / sub);
   }

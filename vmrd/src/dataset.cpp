@@ -75,14 +75,7 @@ Dataset load_dataset(const fs::path& root, const LoadOptions& options) {
   Dataset ds;
   ds.root = root;
   std::vector<std::string> all_ids = list_annotation_ids(root);
-  const fs::path class_file = root / "classes.txt";
-  std::error_code ec;
-  if (fs::exists(class_file, ec)) {
-    ds.classes = read_class_file(class_file);
-    ds.has_class_file = true;
-  } else {
-    ds.classes = vmrd_classes();
-  }
+  ds.classes = load_class_list(root, &ds.has_class_file);
   ds.splits = read_splits(root);
 
   if (options.split.empty()) {

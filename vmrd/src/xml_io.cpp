@@ -561,6 +561,10 @@ Annotation parse_annotation_detailed(std::string_view xml, const std::string& pa
   return parse(xml, path, &details);
 }
 
+std::string format_number(double v) {
+  return detail::format_number(v);
+}
+
 Annotation read_annotation(const std::filesystem::path& path) {
   // The common case, a good file, is parsed in place (no second copy of the bytes). A bad one is
   // read and parsed again from its original bytes, so that the error's position is exact.

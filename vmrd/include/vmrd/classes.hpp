@@ -19,6 +19,11 @@ std::string class_key(std::string_view name);
 // elsewhere or a class named twice is a ParseError with its line.
 std::vector<std::string> read_class_file(const std::filesystem::path& path);
 
+// The class list of a dataset: ROOT/classes.txt when it exists (then `from_file` is set), else
+// the 31 VMRD classes.
+std::vector<std::string> load_class_list(const std::filesystem::path& root,
+                                         bool* from_file = nullptr);
+
 // Position of `name` (compared with class_key) in `classes`, or -1.
 int class_position(const std::vector<std::string>& classes, std::string_view name);
 

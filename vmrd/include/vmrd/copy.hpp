@@ -26,6 +26,12 @@ struct CopyResult {
 // (a split copy keeps only the ids of that split in each list). Refuses, with
 // std::runtime_error, an `out` that is the dataset itself or lies inside it, and an existing
 // non-empty `out` unless options.force.
+// The checks every command that writes a new dataset folder makes first: throws
+// std::runtime_error when `out` is `root` or inside it, is not a folder, or is a non-empty folder
+// and `force` is false.
+void check_output_folder(const std::filesystem::path& out, const std::filesystem::path& root,
+                         bool force);
+
 CopyResult copy_dataset(const Dataset& dataset, const std::filesystem::path& out,
                         const CopyOptions& options = {});
 
