@@ -31,9 +31,11 @@ if(VMRD_BUILD_TESTS OR VMRD_BUILD_BENCHMARKS OR VMRD_FUZZ)
   add_subdirectory(tests)
 endif()
 
-# find_package(vmrd) for consumers: exports vmrd::core.
+# find_package(vmrd) for consumers: exports vmrd::core, vmrd::validators and vmrn::metrics.
 include(CMakePackageConfigHelpers)
 install(EXPORT vmrdTargets NAMESPACE vmrd:: FILE vmrdTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vmrd)
+install(EXPORT vmrnTargets NAMESPACE vmrn:: FILE vmrnTargets.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vmrd)
 configure_package_config_file(cmake/vmrdConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/vmrdConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vmrd)

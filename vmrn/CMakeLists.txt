@@ -1,1 +1,3 @@
-# vmrn: the metrics (no libtorch) and the network, trainer and predictor (libtorch) land here.
+# vmrn: the metrics (vmrn::metrics, no libtorch: the evaluator anyone can use). The network,
+# trainer and predictor on libtorch land here too.
+add_subdirectory(metrics)

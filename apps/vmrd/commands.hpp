@@ -108,4 +108,17 @@ struct SplitCommand {
 int run_split(const SplitCommand& cmd, std::ostream& out, std::ostream& err);
 CLI::App* add_split_command(CLI::App& app, Runner& run);
 
+struct EvalCommand {
+  std::filesystem::path root;
+  std::string split;
+  std::filesystem::path pred;
+  bool json = false;
+  std::optional<double> rel_threshold;
+  std::filesystem::path classes;
+  std::string ap = "voc07";
+  unsigned threads = 0;
+};
+int run_eval(const EvalCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_eval_command(CLI::App& app, Runner& run);
+
 }  // namespace vmrd::app
