@@ -4,10 +4,11 @@ if(VMRD_BUILD_TESTS)
   include(GoogleTest)
 
   # Test support: temporary folders, the random annotation generator, paths to the data.
-  add_library(vmrd_test_support STATIC support/random_annotation.cpp support/temp_dir.cpp)
+  add_library(vmrd_test_support STATIC support/random_annotation.cpp support/random_predictions.cpp
+                                       support/temp_dir.cpp)
   vmrd_target_defaults(vmrd_test_support)
   target_include_directories(vmrd_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(vmrd_test_support PUBLIC vmrd::core GTest::gtest)
+  target_link_libraries(vmrd_test_support PUBLIC vmrd::core vmrn::metrics GTest::gtest)
   target_compile_definitions(vmrd_test_support PUBLIC
     VMRD_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../shared/fixtures"
     VMRD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -37,6 +38,11 @@ if(VMRD_BUILD_TESTS)
   target_link_libraries(vmrd_validators_tests PRIVATE vmrd_test_support vmrd::validators
                                                       GTest::gtest_main)
   gtest_discover_tests(vmrd_validators_tests DISCOVERY_TIMEOUT 60)
+
+  add_executable(vmrn_metrics_tests vmrn/metrics_test.cpp vmrn/predictions_test.cpp)
+  vmrd_target_defaults(vmrn_metrics_tests)
+  target_link_libraries(vmrn_metrics_tests PRIVATE vmrd_test_support vmrn::metrics GTest::gtest_main)
+  gtest_discover_tests(vmrn_metrics_tests DISCOVERY_TIMEOUT 60)
 
   if(VMRD_BUILD_APPS)
     find_package(nlohmann_json REQUIRED)

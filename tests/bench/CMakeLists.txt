@@ -13,7 +13,9 @@ function(vmrd_add_benchmark name source)
   if(TARGET vmrd_test_support)
     target_link_libraries(${name} PRIVATE vmrd_test_support)
   else()
-    target_sources(${name} PRIVATE ../support/random_annotation.cpp ../support/temp_dir.cpp)
+    target_sources(${name} PRIVATE ../support/random_annotation.cpp ../support/random_predictions.cpp
+                                   ../support/temp_dir.cpp)
+    target_link_libraries(${name} PRIVATE vmrn::metrics)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
     target_compile_definitions(${name} PRIVATE
       VMRD_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/fixtures"
@@ -29,3 +31,8 @@ vmrd_add_benchmark(vmrd_load_bench load_bench.cpp vmrd::core)
 # vmrd_validate_bench: validation with and without the image checks. Usage at the top of
 # validate_bench.cpp.
 vmrd_add_benchmark(vmrd_validate_bench validate_bench.cpp vmrd::validators)
+
+# vmrn_eval_bench: the metrics (vmrn::evaluate) against loading the ground truth and parsing the
+# predictions, the whole `vmrd eval --json` path, and its peak memory. Usage at the top of
+# eval_bench.cpp.
+vmrd_add_benchmark(vmrn_eval_bench eval_bench.cpp vmrn::metrics)

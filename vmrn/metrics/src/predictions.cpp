@@ -209,6 +209,7 @@ class PredictionsReader : public nlohmann::json_sax<json> {
         return true;
       case Slot::image:
         image_ = ImagePredictions{};
+        id_read_ = false;
         stack_.push_back({Node::image});
         return true;
       case Slot::detection:
@@ -356,6 +357,7 @@ class PredictionsReader : public nlohmann::json_sax<json> {
   Detection detection_;
   PairPrediction pair_;
   bool pair_has_value_ = false;
+  bool id_read_ = false;  // image_.id holds the current image's id
   std::unordered_map<std::string, std::size_t> seen_ids_;
 
   static std::pair<const KeySpec*, std::size_t> key_specs(Node node) {
@@ -450,8 +452,7 @@ class PredictionsReader : public nlohmann::json_sax<json> {
     for (std::size_t k = 0; k < stack_.size(); ++k) {
       if (stack_[k].node == Node::images && stack_[k].count > 0) {
         e.image = stack_[k].count - 1;
-        // The image's object is the next frame; its first key is "id".
-        if (k + 1 < stack_.size() && (stack_[k + 1].seen & 1u)) e.id = image_.id;
+        if (k + 1 < stack_.size() && id_read_) e.id = image_.id;
       }
     }
     throw e;
@@ -527,6 +528,7 @@ class PredictionsReader : public nlohmann::json_sax<json> {
           return true;
         case Slot::id:
           image_.id = *text;
+          id_read_ = true;
           return true;
         case Slot::det_label:
           if (text->empty()) fail("\"label\" is empty: it must be a class name");
