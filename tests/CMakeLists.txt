@@ -41,7 +41,9 @@ if(VMRD_BUILD_TESTS)
 
   add_executable(vmrn_metrics_tests vmrn/metrics_test.cpp vmrn/predictions_test.cpp)
   vmrd_target_defaults(vmrn_metrics_tests)
-  target_link_libraries(vmrn_metrics_tests PRIVATE vmrd_test_support vmrn::metrics GTest::gtest_main)
+  find_package(nlohmann_json REQUIRED)
+  target_link_libraries(vmrn_metrics_tests PRIVATE vmrd_test_support vmrn::metrics GTest::gtest_main
+                                                   nlohmann_json::nlohmann_json)
   gtest_discover_tests(vmrn_metrics_tests DISCOVERY_TIMEOUT 60)
 
   if(VMRD_BUILD_APPS)

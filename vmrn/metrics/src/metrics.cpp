@@ -253,8 +253,8 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
     class_of.emplace(vmrd::class_key(classes[c]), static_cast<int>(c));
   }
   auto class_list_label = [&] {
-    return ground_truth.has_class_file ? std::string("the class list (classes.txt)")
-                                       : std::string("the class list");
+    return ground_truth.has_class_file ? std::string("not in the dataset's class list")
+                                       : std::string("not one of the 31 VMRD classes");
   };
 
   // Ground-truth classes.
@@ -269,7 +269,7 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
             vmrd::annotation_path(ground_truth.root, ground_truth.ids[k]).string(), 0, 0,
             "object " + std::to_string(o + 1) + " (<index> " +
                 std::to_string(ann.objects[o].index) + ") has class " +
-                in_quotes(ann.objects[o].name) + ", which is not in " + class_list_label());
+                in_quotes(ann.objects[o].name) + ", " + class_list_label());
       }
       object_classes[k].push_back(it->second);
     }
@@ -299,8 +299,8 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
       if (c == class_of.end()) {
         throw vmrd::ParseError(options.source, 0, 0,
                                label + ", detections[" + std::to_string(d) + "]: unknown class " +
-                                   in_quotes(image.detections[d].label) + " (not in " +
-                                   class_list_label() + ")");
+                                   in_quotes(image.detections[d].label) + ": " +
+                                   class_list_label());
       }
       cls.push_back(c->second);
     }
