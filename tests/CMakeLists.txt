@@ -62,7 +62,18 @@ if(VMRD_BUILD_TESTS)
     set_tests_properties(docs_example_pick_order PROPERTIES PASS_REGULAR_EXPRESSION
                          "00002: 4 3 1 2\n")
     add_test(NAME docs_snippet_matches_example
-             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPAGE=docs/api.md
+                     -DEXAMPLE=docs/examples/pick_order.cpp
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_snippet_test.cmake)
+    # The same for the evaluation example of docs/evaluation.md, run on its worked example.
+    add_test(NAME docs_example_evaluate
+             COMMAND example_evaluate ${CMAKE_CURRENT_SOURCE_DIR}/data/eval-example test
+                     ${CMAKE_CURRENT_SOURCE_DIR}/data/eval-example/predictions.json)
+    set_tests_properties(docs_example_evaluate PROPERTIES PASS_REGULAR_EXPRESSION
+                         "mAP 0.75, Obj. Rec. 0.166667, Obj. Prec. 0.166667, Img. 0\n  AP box: 0\n")
+    add_test(NAME docs_snippet_matches_evaluate_example
+             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPAGE=docs/evaluation.md
+                     -DEXAMPLE=docs/examples/evaluate.cpp
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_snippet_test.cmake)
   endif()
 

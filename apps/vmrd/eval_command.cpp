@@ -43,8 +43,8 @@ void print_table(const vmrn::Metrics& m, const EvalCommand& cmd, std::ostream& o
   out << percent(m.map, 9) << percent(m.rel_accuracy, 9) << percent(m.obj_recall, 11)
       << percent(m.obj_precision, 12) << percent(m.img_accuracy, 9) << "\n\n";
   out << "pairs on detections: " << m.tp << " right, " << m.fp << " wrong, of " << m.gt_pairs
-      << " ground-truth pairs; " << m.images_correct << " of " << m.images
-      << " images entirely right\n";
+      << " ground-truth pairs; images entirely right: " << m.images_correct << " of " << m.images
+      << "\n";
   if (m.rel_accuracy) {
     out << "pairs on ground-truth boxes (Rel.): " << m.rel_correct << " right of " << m.rel_pairs
         << "\n";
@@ -53,15 +53,32 @@ void print_table(const vmrn::Metrics& m, const EvalCommand& cmd, std::ostream& o
   }
   out << "\nAP per class (%)\n";
   int width = 5;
-  for (const vmrn::ClassAp& c : m.classes) width = std::max(width, static_cast<int>(c.name.size()));
+  std::size_t hidden = 0;
+  auto shown = [](const vmrn::ClassAp& c) {
+    return c.ground_truths + c.difficult + c.detections > 0;
+  };
+  for (const vmrn::ClassAp& c : m.classes) {
+    if (shown(c)) width = std::max(width, static_cast<int>(c.name.size()));
+  }
   out << "  " << padded("class", width) << "       AP  ground truths  difficult  detections\n";
   for (const vmrn::ClassAp& c : m.classes) {
+    if (!shown(c)) {
+      ++hidden;
+      continue;
+    }
     out << "  " << padded(c.name, width) << percent(c.ap, 9)
         << padded(std::to_string(c.ground_truths), 15, true)
         << padded(std::to_string(c.difficult), 11, true)
         << padded(std::to_string(c.detections), 12, true) << "\n";
   }
-  out << "  (-: no ground truth that is not difficult; such a class is left out of the mAP)\n";
+  if (hidden > 0) {
+    out << "  (" << plural(hidden, "class", "classes")
+        << " with neither ground truth nor detections not shown)\n";
+  }
+  if (std::any_of(m.classes.begin(), m.classes.end(),
+                  [&](const vmrn::ClassAp& c) { return shown(c) && !c.ap; })) {
+    out << "  (-: no ground truth that is not difficult: left out of the mAP)\n";
+  }
   out << "\nImg. by number of ground-truth objects (%)\n";
   out << "  objects  images  correct     Img.\n";
   for (const vmrn::ObjectCountAccuracy& c : m.by_object_count) {

@@ -8,6 +8,7 @@
 
 #include "support/random_annotation.hpp"
 #include "support/temp_dir.hpp"
+#include "vmrd/classes.hpp"
 #include "vmrd/dataset.hpp"
 #include "vmrd/file_io.hpp"
 #include "vmrd/image_header.hpp"
@@ -288,6 +289,141 @@ TEST(VmrdCli, ProgressOnATerminalOnly) {
   const std::string tty = read_file(dir / "tty");
   EXPECT_NE(tty.find("reading annotations 3000/3000 (100%)"), std::string::npos) << tty;
   EXPECT_NE(tty.find("images     3000"), std::string::npos) << tty;
+}
+
+// --- vmrd eval -------------------------------------------------------------------------------
+
+const fs::path kGolden = testing::fixtures_dir() / "eval-golden";
+const fs::path kEvalExample = testing::test_data_dir() / "eval-example";
+
+std::string eval_golden(const std::string& extra) {
+  return "eval " + q(kGolden) + " --split test --pred " + q(kGolden / "predictions.json") + " " +
+         extra;
+}
+
+void expect_near_json(const nlohmann::json& actual, const nlohmann::json& expected,
+                      const std::string& path) {
+  if (expected.is_object()) {
+    ASSERT_TRUE(actual.is_object()) << path;
+    for (const auto& [key, value] : expected.items()) {
+      ASSERT_TRUE(actual.contains(key)) << path << "." << key;
+      expect_near_json(actual[key], value, path + "." + key);
+    }
+  } else if (expected.is_number()) {
+    ASSERT_TRUE(actual.is_number()) << path;
+    EXPECT_NEAR(actual.get<double>(), expected.get<double>(), 1e-9) << path;
+  } else {
+    EXPECT_EQ(actual, expected) << path;
+  }
+}
+
+TEST(VmrdCli, EvalReproducesTheGoldenMetrics) {
+  const Result r = vmrd(eval_golden("--json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const auto actual = nlohmann::json::parse(r.out);
+  const auto expected = nlohmann::json::parse(read_file(kGolden / "expected-metrics.json"));
+  expect_near_json(actual, expected, "");
+  EXPECT_EQ(actual["relation_score_threshold"], 0.5);
+  EXPECT_EQ(actual["ap_method"], "voc07");
+}
+
+TEST(VmrdCli, EvalTableReadsLikeThePaper) {
+  const Result r = vmrd(eval_golden(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("      mAP     Rel.  Obj. Rec.  Obj. Prec.     Img.\n"
+                       "    73.35    95.27      65.89       64.54    35.00\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("  screwdriver          46.81             19          1          20\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("        7      13        1     7.69\n"), std::string::npos) << r.out;
+}
+
+TEST(VmrdCli, EvalOptions) {
+  Result r = vmrd(eval_golden("--json --rel-threshold 0.9"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["relation_score_threshold"], 0.9);
+  EXPECT_LT(j["obj_recall"].get<double>(), 0.6589147286821705);   // fewer detections kept
+  EXPECT_NEAR(j["mAP"].get<double>(), 0.733543593938509, 1e-12);  // the mAP does not change
+  r = vmrd(eval_golden("--json --ap area"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["ap_method"], "area");
+  EXPECT_NE(j["mAP"].get<double>(), 0.733543593938509);
+  EXPECT_NEAR(j["obj_recall"].get<double>(), 0.6589147286821705, 1e-12);
+  // A class list of one's own: its order is the matching order and the order of ap_per_class.
+  testing::TempDir dir;
+  std::string reversed;
+  for (auto it = vmrd_classes().rbegin(); it != vmrd_classes().rend(); ++it) {
+    reversed += *it + "\n";
+  }
+  testing::write_text(dir / "classes.txt", reversed);
+  r = vmrd(eval_golden("--json --classes " + q(dir / "classes.txt")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto ordered = nlohmann::ordered_json::parse(r.out);
+  EXPECT_EQ(ordered["ap_per_class"].begin().key(), "watch");
+  j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["mAP"].get<double>(), 0.733543593938509, 1e-12);
+  r = vmrd(eval_golden("--classes " + q(dir / "missing.txt")));
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(VmrdCli, EvalRefusesBadPredictionsNamingTheEntry) {
+  testing::TempDir dir;
+  auto run = [&](const std::string& text) {
+    testing::write_text(dir / "pred.json", text);
+    return vmrd("eval " + q(kGolden) + " --split test --pred " + q(dir / "pred.json"));
+  };
+  const std::string file = (dir / "pred.json").string();
+  Result r = run("{\"format\": \"vmrd-predictions\",\n \"version\": 1,\n \"images\": [}");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, file +
+                       ":3:13: not valid JSON: syntax error while parsing value - unexpected "
+                       "'}'; expected '[', '{', or a literal\n");
+  r = run(R"({"format": "vmrd-predictions", "version": 1, "images": [{"id": "00003",
+             "detections": [{"label": "cupp", "score": 0.5, "box": [1, 2, 3, 4]}]}]})");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, file +
+                       ": image \"00003\" (images[0]), detections[0]: unknown class \"cupp\": "
+                       "not one of the 31 VMRD classes\n");
+  r = run(R"({"format": "vmrd-predictions", "version": 1, "images": [{"id": "99999"}]})");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, file + ": image \"99999\" (images[0]): not an image of split \"test\"\n");
+  r = run(R"({"format": "vmrd-predictions", "version": 3, "images": []})");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, file + ": version 3 is not supported: this reader knows version 1\n");
+  r = vmrd("eval " + q(kGolden) + " --split test --pred " + q(dir / "none.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find((dir / "none.json").string() + ": cannot read"), std::string::npos) << r.err;
+  r = vmrd("eval " + q(kGolden) + " --pred " + q(dir / "pred.json"));  // no --split
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--split is required"), std::string::npos) << r.err;
+  r = vmrd("eval " + q(kGolden) + " --split nope --pred " + q(kGolden / "predictions.json"));
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+// docs/evaluation.md shows the output of its worked example: it must be what the program prints.
+TEST(VmrdCli, EvalWorkedExampleMatchesTheDocs) {
+  const fs::path source = testing::test_data_dir().parent_path().parent_path();
+  const std::string page = read_file(source / "docs/evaluation.md");
+  const std::string marker =
+      "<!-- output of: vmrd eval tests/data/eval-example --split test --pred "
+      "tests/data/eval-example/predictions.json -->\n```\n";
+  const std::size_t at = page.find(marker);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t begin = at + marker.size();
+  const std::string shown = page.substr(begin, page.find("```\n", begin) - begin);
+  testing::TempDir dir;
+  const std::string cmd = "cd " + q(source) + " && " + std::string(VMRD_EXE) +
+                          " eval tests/data/eval-example --split test --pred "
+                          "tests/data/eval-example/predictions.json >" +
+                          (dir / "out").string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(read_file(dir / "out"), shown);
 }
 
 }  // namespace

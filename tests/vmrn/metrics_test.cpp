@@ -219,7 +219,7 @@ TEST(PairLabel, ScoresLabelsAndBothDirections) {
   EXPECT_EQ(predicted_pair_label({P{1, 0, s}}, 0, 1), Relation::parent);  // seen from 1
   EXPECT_EQ(predicted_pair_label({P{0, 1, Relation::none}}, 0, 1), Relation::none);
   EXPECT_EQ(predicted_pair_label({P{1, 0, Relation::child}}, 0, 1), Relation::parent);
-  EXPECT_EQ(predicted_pair_label({}, 0, 1), Relation::none);              // no entry
+  EXPECT_EQ(predicted_pair_label({}, 0, 1), Relation::none);  // no entry
   EXPECT_EQ(predicted_pair_label({P{0, 2, Relation::parent}}, 0, 1), Relation::none);
   // A label and scores for the same pair, from both sides: [1, 0, 0] + [0.5, 0.2, 0.3] (the
   // scores [0.2, 0.5, 0.3] of (1, 0) seen from 0), averaged: parent.
@@ -232,13 +232,12 @@ TEST(PairLabel, ScoresLabelsAndBothDirections) {
   // Ties between child and none go to child; all three equal: parent.
   EXPECT_EQ(predicted_pair_label({P{0, 1, RelationScores{0.1, 0.45, 0.45}}}, 0, 1),
             Relation::child);
-  EXPECT_EQ(predicted_pair_label({P{0, 1, RelationScores{0.3, 0.3, 0.3}}}, 0, 1),
-            Relation::parent);
+  EXPECT_EQ(predicted_pair_label({P{0, 1, RelationScores{0.3, 0.3, 0.3}}}, 0, 1), Relation::parent);
   // Three entries: none, none, parent -> [1/3, 0, 2/3]: none.
-  EXPECT_EQ(predicted_pair_label({P{0, 1, Relation::none}, P{1, 0, Relation::none},
-                                  P{0, 1, Relation::parent}},
-                                 0, 1),
-            Relation::none);
+  EXPECT_EQ(
+      predicted_pair_label(
+          {P{0, 1, Relation::none}, P{1, 0, Relation::none}, P{0, 1, Relation::parent}}, 0, 1),
+      Relation::none);
 }
 
 // --- the relationship metrics on detections -----------------------------------------------------
@@ -333,9 +332,9 @@ TEST(RelationMetrics, FewerThanTwoDetectionsGiveNothing) {
 
 TEST(RelationMetrics, ImagesWithZeroOneAndEightObjects) {
   Scene s;
-  s.image("empty", {});                                                     // right: nothing
+  s.image("empty", {});                                                            // right: nothing
   s.image("empty-2", {}).detections = {det("cup", 0.9, kA), det("cup", 0.9, kB)};  // one fp
-  s.image("one", {object("cup", 1, kA)}).detections = {det("cup", 0.9, kA)};      // right
+  s.image("one", {object("cup", 1, kA)}).detections = {det("cup", 0.9, kA)};       // right
   s.image("one-2", {object("cup", 1, kA)}).detections = {det("cup", 0.9, kA), det("cup", 0.8, kA)};
   // Eight objects: a tower 1 on 2 on 3 on 4, and 5..8 side by side. All 28 pairs given right.
   std::vector<vmrd::Object> eight;
@@ -434,8 +433,8 @@ TEST(RelAccuracy, OnGroundTruthBoxes) {
   ImagePredictions& p = s.image("1", stack_scene());
   // (cup, box): child, given from the box's side as parent: right. (cup, knife): parent: wrong.
   // (box, knife): no entry: none, right.
-  p.gt_relations = std::vector<PairPrediction>{{2, 1, Relation::parent},
-                                               {1, 3, RelationScores{0.6, 0.1, 0.3}}};
+  p.gt_relations =
+      std::vector<PairPrediction>{{2, 1, Relation::parent}, {1, 3, RelationScores{0.6, 0.1, 0.3}}};
   s.image("2", {object("cup", 1, kA)});  // no pairs
   ImagePredictions& q = s.image("3", stack_scene());
   (void)q;  // no gt_relations for this image: every pair predicted none (2 of 3 right)
@@ -473,11 +472,13 @@ TEST(EvaluateErrors, NameTheFileTheImageAndTheEntry) {
   {
     Scene s;
     s.image("1", stack_scene()).detections = {det("cup", 0.9, kA), det("cupp", 0.8, kB)};
-    EXPECT_EQ(error_of(s), "pred.json: image \"1\" (images[0]), detections[1]: unknown class "
-                           "\"cupp\": not one of the 31 VMRD classes");
+    EXPECT_EQ(error_of(s),
+              "pred.json: image \"1\" (images[0]), detections[1]: unknown class "
+              "\"cupp\": not one of the 31 VMRD classes");
     s.dataset.has_class_file = true;
-    EXPECT_EQ(error_of(s), "pred.json: image \"1\" (images[0]), detections[1]: unknown class "
-                           "\"cupp\": not in the dataset's class list");
+    EXPECT_EQ(error_of(s),
+              "pred.json: image \"1\" (images[0]), detections[1]: unknown class "
+              "\"cupp\": not in the dataset's class list");
   }
   {
     Scene s;
@@ -489,22 +490,25 @@ TEST(EvaluateErrors, NameTheFileTheImageAndTheEntry) {
     Scene s;
     s.image("1", stack_scene()).gt_relations =
         std::vector<PairPrediction>{{1, 2, Relation::none}, {1, 9, Relation::none}};
-    EXPECT_EQ(error_of(s), "pred.json: image \"1\" (images[0]), gt_relations[1]: no "
-                           "ground-truth object has <index> 9");
+    EXPECT_EQ(error_of(s),
+              "pred.json: image \"1\" (images[0]), gt_relations[1]: no "
+              "ground-truth object has <index> 9");
   }
   {
     Scene s;
     s.image("1", {object("cup", 1, kA), object("box", 1, kB)}).gt_relations =
         std::vector<PairPrediction>{{1, 2, Relation::none}};
-    EXPECT_EQ(error_of(s), "pred.json: image \"1\" (images[0]), gt_relations[0]: 2 "
-                           "ground-truth objects share <index> 1: the pair is ambiguous");
+    EXPECT_EQ(error_of(s),
+              "pred.json: image \"1\" (images[0]), gt_relations[0]: 2 "
+              "ground-truth objects share <index> 1: the pair is ambiguous");
   }
   {
     Scene s;
     s.dataset.root = "data";
     s.image("1", {object("cup", 1, kA), object("spoon", 2, kB)});
-    EXPECT_EQ(error_of(s), "data/Annotations/1.xml: object 2 (<index> 2) has class \"spoon\", "
-                           "not one of the 31 VMRD classes");
+    EXPECT_EQ(error_of(s),
+              "data/Annotations/1.xml: object 2 (<index> 2) has class \"spoon\", "
+              "not one of the 31 VMRD classes");
   }
   {
     Scene s;
@@ -512,8 +516,9 @@ TEST(EvaluateErrors, NameTheFileTheImageAndTheEntry) {
     s.image("1", {});
     s.image("1", {});
     s.predictions.images.pop_back();
-    EXPECT_EQ(error_of(s), "data/ImageSets/Main/test.txt: image \"1\" is listed twice: each "
-                           "image is evaluated once");
+    EXPECT_EQ(error_of(s),
+              "data/ImageSets/Main/test.txt: image \"1\" is listed twice: each "
+              "image is evaluated once");
   }
   {
     Scene s;
@@ -660,8 +665,8 @@ double literal_voc_ap(const vmrd::Dataset& gt, const Predictions& p, const std::
 // The relationship metrics of one image, written as the protocol reads: candidates sorted by
 // descending IoU, every pair's label from all of its entries.
 void literal_relations(const vmrd::Annotation& ann, const ImagePredictions* im,
-                       const std::vector<std::string>& classes, double threshold,
-                       std::size_t& tp, std::size_t& fp, bool& correct) {
+                       const std::vector<std::string>& classes, double threshold, std::size_t& tp,
+                       std::size_t& fp, bool& correct) {
   tp = fp = 0;
   const std::size_t n = ann.objects.size();
   const std::size_t ngt = n * (n > 0 ? n - 1 : 0) / 2;

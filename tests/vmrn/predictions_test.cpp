@@ -66,8 +66,7 @@ TEST(Predictions, ExampleWithOutOfRangeDetectionIsRefused) {
 }
 
 TEST(Predictions, ReadsEveryField) {
-  const Predictions p = parse_predictions(
-      one_image(R"("id": "00042",
+  const Predictions p = parse_predictions(one_image(R"("id": "00042",
         "detections": [{"label": "cup", "score": 0.97, "box": [12.0, 30.5, 140.0, 200.0]},
                        {"label": "mobile phone", "score": 1, "box": [1, 2, 3, 4]},
                        {"label": " Knife", "score": -2.5e-1, "box": [5, 6, 5, 6]}],
@@ -75,7 +74,7 @@ TEST(Predictions, ReadsEveryField) {
                       {"subject": 1, "object": 0, "scores": [0.1, 0.7, 0.2]},
                       {"object": 1, "subject": 2, "label": "none"}],
         "gt_relations": [{"subject": 3, "object": 1, "label": "child"}])"),
-      "pred.json");
+                                          "pred.json");
   ASSERT_EQ(p.images.size(), 1u);
   EXPECT_FALSE(p.relation_score_threshold.has_value());
   const ImagePredictions& im = p.images[0];
@@ -224,8 +223,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadCase{"not an object", "[]", "the file must hold a JSON object, not an array"},
         BadCase{"a number", "5", "the file must hold a JSON object, not a number (5)"},
-        BadCase{"wrong format",
-                R"({"format": "coco", "version": 1, "images": []})",
+        BadCase{"wrong format", R"({"format": "coco", "version": 1, "images": []})",
                 "\"format\" is \"coco\": this is not a vmrd-predictions file (\"format\" must be "
                 "\"vmrd-predictions\")"},
         BadCase{"format not a string", R"({"format": 1})",
@@ -264,7 +262,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "image \"late\" (images[0]), detections[0]: \"label\" must be a class name (a "
                 "string), not a number (7)"},
         BadCase{"empty label",
-                one_image(R"("id": "a", "detections": [{"label": "", "score": 1, "box": [1, 1, 1, 1]}])"),
+                one_image(
+                    R"("id": "a", "detections": [{"label": "", "score": 1, "box": [1, 1, 1, 1]}])"),
                 "image \"a\" (images[0]), detections[0]: \"label\" is empty: it must be a class "
                 "name"},
         BadCase{"score as text",
@@ -275,35 +274,44 @@ INSTANTIATE_TEST_SUITE_P(
                 one_image(R"("id": "a", "detections": [{"label": "cup", "box": [1, 1, 1, 1]}])"),
                 "image \"a\" (images[0]), detections[0]: has no \"score\""},
         BadCase{"box of three",
-                one_image(R"("id": "a", "detections": [{"label": "cup", "score": 1, "box": [1, 1, 1]}])"),
+                one_image(
+                    R"("id": "a", "detections": [{"label": "cup", "score": 1, "box": [1, 1, 1]}])"),
                 "image \"a\" (images[0]), detections[0]: \"box\" must be four numbers [xmin, "
                 "ymin, xmax, ymax], not 3"},
-        BadCase{"box of five",
-                one_image(R"("id": "a", "detections": [{"label": "cup", "score": 1, "box": [1, 1, 1, 1, 1]}])"),
-                "image \"a\" (images[0]), detections[0]: \"box\" must be four numbers [xmin, "
-                "ymin, xmax, ymax], not 5"},
-        BadCase{"box with null",
-                one_image(R"("id": "a", "detections": [{"label": "cup", "score": 1, "box": [1, null, 1, 1]}])"),
-                "image \"a\" (images[0]), detections[0]: \"box\" must hold numbers, not null"},
+        BadCase{
+            "box of five",
+            one_image(
+                R"("id": "a", "detections": [{"label": "cup", "score": 1, "box": [1, 1, 1, 1, 1]}])"),
+            "image \"a\" (images[0]), detections[0]: \"box\" must be four numbers [xmin, "
+            "ymin, xmax, ymax], not 5"},
+        BadCase{
+            "box with null",
+            one_image(
+                R"("id": "a", "detections": [{"label": "cup", "score": 1, "box": [1, null, 1, 1]}])"),
+            "image \"a\" (images[0]), detections[0]: \"box\" must hold numbers, not null"},
         BadCase{"box xmin > xmax",
                 one_image(R"("id": "a", "detections": [)" + kDet +
                           R"(, {"label": "cup", "score": 1, "box": [30.5, 1, 20, 1]}])"),
                 "image \"a\" (images[0]), detections[1]: \"box\" has xmin 30.5 > xmax 20 (a box "
                 "is [xmin, ymin, xmax, ymax])"},
-        BadCase{"box ymin > ymax",
-                one_image(R"("id": "a", "detections": [{"label": "cup", "score": 1, "box": [1, 9, 2, 8]}])"),
-                "image \"a\" (images[0]), detections[0]: \"box\" has ymin 9 > ymax 8 (a box is "
-                "[xmin, ymin, xmax, ymax])"},
+        BadCase{
+            "box ymin > ymax",
+            one_image(
+                R"("id": "a", "detections": [{"label": "cup", "score": 1, "box": [1, 9, 2, 8]}])"),
+            "image \"a\" (images[0]), detections[0]: \"box\" has ymin 9 > ymax 8 (a box is "
+            "[xmin, ymin, xmax, ymax])"},
         BadCase{"unknown relation label",
                 one_image(R"("id": "a", )" + kTwoDets +
                           R"(, "relations": [{"subject": 0, "object": 1, "label": "on"}])"),
                 "image \"a\" (images[0]), relations[0]: unknown relation label \"on\" (a label is "
                 "\"parent\", \"child\" or \"none\")"},
-        BadCase{"label and scores",
-                one_image(R"("id": "a", )" + kTwoDets +
-                          R"(, "relations": [{"subject": 0, "object": 1, "label": "none", "scores": [1, 0, 0]}])"),
-                "image \"a\" (images[0]), relations[0]: has both \"label\" and \"scores\": give "
-                "one"},
+        BadCase{
+            "label and scores",
+            one_image(
+                R"("id": "a", )" + kTwoDets +
+                R"(, "relations": [{"subject": 0, "object": 1, "label": "none", "scores": [1, 0, 0]}])"),
+            "image \"a\" (images[0]), relations[0]: has both \"label\" and \"scores\": give "
+            "one"},
         BadCase{"neither label nor scores",
                 one_image(R"("id": "a", )" + kTwoDets +
                           R"(, "relations": [{"subject": 0, "object": 1}])"),
@@ -313,25 +321,29 @@ INSTANTIATE_TEST_SUITE_P(
                           R"(, "relations": [{"subject": 0, "object": 1, "scores": [0.5, 0.5]}])"),
                 "image \"a\" (images[0]), relations[0]: \"scores\" must be three numbers "
                 "[p_parent, p_child, p_none], not 2"},
-        BadCase{"scores with text",
-                one_image(R"("id": "a", )" + kTwoDets +
-                          R"(, "relations": [{"subject": 0, "object": 1, "scores": [0.5, "x", 0]}])"),
-                "image \"a\" (images[0]), relations[0]: \"scores\" must hold numbers, not a "
-                "string (\"x\")"},
-        BadCase{"position out of range",
-                one_image(R"("id": "a", )" + kTwoDets +
-                          R"(, "relations": [{"subject": 0, "object": 1, "label": "none"}, {"subject": 2, "object": 0, "label": "none"}])"),
-                "image \"a\" (images[0]), relations[1]: detection position 2 is out of range: "
-                "the image has 2 detections (positions 0 to 1)"},
+        BadCase{
+            "scores with text",
+            one_image(R"("id": "a", )" + kTwoDets +
+                      R"(, "relations": [{"subject": 0, "object": 1, "scores": [0.5, "x", 0]}])"),
+            "image \"a\" (images[0]), relations[0]: \"scores\" must hold numbers, not a "
+            "string (\"x\")"},
+        BadCase{
+            "position out of range",
+            one_image(
+                R"("id": "a", )" + kTwoDets +
+                R"(, "relations": [{"subject": 0, "object": 1, "label": "none"}, {"subject": 2, "object": 0, "label": "none"}])"),
+            "image \"a\" (images[0]), relations[1]: detection position 2 is out of range: "
+            "the image has 2 detections (positions 0 to 1)"},
         BadCase{"negative position",
                 one_image(R"("id": "a", )" + kTwoDets +
                           R"(, "relations": [{"subject": -1, "object": 0, "label": "none"}])"),
                 "image \"a\" (images[0]), relations[0]: detection position -1 is out of range: "
                 "the image has 2 detections (positions 0 to 1)"},
-        BadCase{"relations before detections are checked at the end of the image",
-                one_image(R"("id": "a", "relations": [{"subject": 0, "object": 1, "label": "none"}])"),
-                "image \"a\" (images[0]), relations[0]: detection position 0 is out of range: "
-                "the image has 0 detections"},
+        BadCase{
+            "relations before detections are checked at the end of the image",
+            one_image(R"("id": "a", "relations": [{"subject": 0, "object": 1, "label": "none"}])"),
+            "image \"a\" (images[0]), relations[0]: detection position 0 is out of range: "
+            "the image has 0 detections"},
         BadCase{"a detection with itself",
                 one_image(R"("id": "a", )" + kTwoDets +
                           R"(, "relations": [{"subject": 1, "object": 1, "label": "none"}])"),
@@ -342,7 +354,8 @@ INSTANTIATE_TEST_SUITE_P(
                           R"(, "relations": [{"subject": 0.5, "object": 1, "label": "none"}])"),
                 "image \"a\" (images[0]), relations[0]: \"subject\" must be an integer, not 0.5"},
         BadCase{"ground truth with itself",
-                one_image(R"("id": "a", "gt_relations": [{"subject": 3, "object": 3, "label": "none"}])"),
+                one_image(
+                    R"("id": "a", "gt_relations": [{"subject": 3, "object": 3, "label": "none"}])"),
                 "image \"a\" (images[0]), gt_relations[0]: ground-truth index 3 is both subject "
                 "and object"},
         BadCase{"gt_relations not an array", one_image(R"("id": "a", "gt_relations": 1)"),

@@ -49,7 +49,9 @@ RelationScores vector_of(const PairPrediction& p) {
 }
 
 // The pair seen from the other side: parent and child swap.
-RelationScores swapped(const RelationScores& s) { return {s[1], s[0], s[2]}; }
+RelationScores swapped(const RelationScores& s) {
+  return {s[1], s[0], s[2]};
+}
 
 Relation swapped(Relation r) {
   if (r == Relation::parent) return Relation::child;
@@ -113,7 +115,9 @@ struct Detected {
 
 }  // namespace
 
-const char* to_string(ApMethod method) { return method == ApMethod::area ? "area" : "voc07"; }
+const char* to_string(ApMethod method) {
+  return method == ApMethod::area ? "area" : "voc07";
+}
 
 double box_iou(const vmrd::Box& a, const vmrd::Box& b) {
   const double iw = std::max(std::min(a.xmax, b.xmax) - std::max(a.xmin, b.xmin) + 1.0, 0.0);
@@ -225,23 +229,22 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
   Metrics metrics;
   metrics.ap_method = options.ap;
   metrics.images = n_images;
-  metrics.relation_score_threshold =
-      options.relation_score_threshold.value_or(
-          predictions.relation_score_threshold.value_or(kDefaultRelationThreshold));
+  metrics.relation_score_threshold = options.relation_score_threshold.value_or(
+      predictions.relation_score_threshold.value_or(kDefaultRelationThreshold));
   if (!std::isfinite(metrics.relation_score_threshold)) {
     throw std::invalid_argument("the relation score threshold must be a finite number");
   }
-  const std::string split_label =
-      options.split.empty() ? std::string("the images evaluated") : "split " + in_quotes(options.split);
+  const std::string split_label = options.split.empty() ? std::string("the images evaluated")
+                                                        : "split " + in_quotes(options.split);
 
   // Where each id is, and each class.
   std::unordered_map<std::string, std::size_t> image_of;
   image_of.reserve(n_images);
   for (std::size_t k = 0; k < n_images; ++k) {
     if (auto [it, inserted] = image_of.emplace(ground_truth.ids[k], k); !inserted) {
-      const std::string where = options.split.empty()
-                                    ? ground_truth.root.string()
-                                    : vmrd::image_set_path(ground_truth.root, options.split).string();
+      const std::string where =
+          options.split.empty() ? ground_truth.root.string()
+                                : vmrd::image_set_path(ground_truth.root, options.split).string();
       throw vmrd::ParseError(where, 0, 0,
                              "image " + in_quotes(ground_truth.ids[k]) +
                                  " is listed twice: each image is evaluated once");
@@ -281,11 +284,11 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
   bool has_gt_relations = false;
   for (std::size_t p = 0; p < predictions.images.size(); ++p) {
     const ImagePredictions& image = predictions.images[p];
-    const std::string label = "image " + in_quotes(image.id) + " (images[" + std::to_string(p) + "])";
+    const std::string label =
+        "image " + in_quotes(image.id) + " (images[" + std::to_string(p) + "])";
     const auto it = image_of.find(image.id);
     if (it == image_of.end()) {
-      throw vmrd::ParseError(options.source, 0, 0,
-                             label + ": not an image of " + split_label);
+      throw vmrd::ParseError(options.source, 0, 0, label + ": not an image of " + split_label);
     }
     if (predicted[it->second]) {
       throw vmrd::ParseError(options.source, 0, 0, label + ": the id is given twice");
@@ -310,9 +313,9 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
       const PairPrediction& pr = image.relations[r];
       const auto n = static_cast<int>(image.detections.size());
       if (pr.subject < 0 || pr.subject >= n || pr.object < 0 || pr.object >= n) {
-        throw vmrd::ParseError(options.source, 0, 0,
-                               label + ", relations[" + std::to_string(r) +
-                                   "]: a detection position is out of range");
+        throw vmrd::ParseError(
+            options.source, 0, 0,
+            label + ", relations[" + std::to_string(r) + "]: a detection position is out of range");
       }
     }
     if (image.gt_relations) {
@@ -341,9 +344,9 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
   for (std::size_t k = 0; k < n_images; ++k) {
     if (!predicted[k]) continue;
     for (std::size_t d = 0; d < predicted[k]->detections.size(); ++d) {
-      by_class[detection_classes[k][d]].push_back(
-          {predicted[k]->detections[d].score, static_cast<std::uint32_t>(k),
-           static_cast<std::uint32_t>(d)});
+      by_class[detection_classes[k][d]].push_back({predicted[k]->detections[d].score,
+                                                   static_cast<std::uint32_t>(k),
+                                                   static_cast<std::uint32_t>(d)});
     }
   }
   std::vector<std::size_t> claimed_offset(n_images + 1, 0);
@@ -431,9 +434,9 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
     r.gt_pairs = n < 2 ? 0 : n * (n - 1) / 2;
     const ImagePredictions* image = predicted[k];
     if (image) {
-      const ImageMatch m = match_relation_detections(image->detections, detection_classes[k],
-                                                     ann.objects, object_classes[k],
-                                                     metrics.relation_score_threshold);
+      const ImageMatch m =
+          match_relation_detections(image->detections, detection_classes[k], ann.objects,
+                                    object_classes[k], metrics.relation_score_threshold);
       if (m.order.size() >= 2) {
         // The entries among kept detections, by their rank in the evaluation order.
         std::vector<int> rank(image->detections.size(), -1);

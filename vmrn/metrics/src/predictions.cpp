@@ -64,23 +64,31 @@ void check_pair(const PairPrediction& p, const std::string& entry, bool gt,
     for (int v : {p.subject, p.object}) {
       if (v < 0 || static_cast<std::size_t>(v) >= detections) {
         throw EntryError{
-            {}, {}, entry,
+            {},
+            {},
+            entry,
             "detection position " + std::to_string(v) + " is out of range: the image has " +
                 std::to_string(detections) + (detections == 1 ? " detection" : " detections") +
-                (detections == 0 ? "" : " (positions 0 to " + std::to_string(detections - 1) + ")")};
+                (detections == 0 ? ""
+                                 : " (positions 0 to " + std::to_string(detections - 1) + ")")};
       }
     }
   }
   if (p.subject == p.object) {
-    throw EntryError{{}, {}, entry,
+    throw EntryError{{},
+                     {},
+                     entry,
                      std::string(gt ? "ground-truth index " : "detection position ") +
                          std::to_string(p.subject) + " is both subject and object"};
   }
   if (const auto* scores = std::get_if<RelationScores>(&p.value)) {
     for (double s : *scores) {
       if (!std::isfinite(s)) {
-        throw EntryError{{}, {}, entry, "\"scores\" must be three finite numbers, not " +
-                                        number_text(s) + " among them"};
+        throw EntryError{
+            {},
+            {},
+            entry,
+            "\"scores\" must be three finite numbers, not " + number_text(s) + " among them"};
       }
     }
   }
@@ -91,23 +99,30 @@ void check_image(const ImagePredictions& image) {
     const Detection& d = image.detections[k];
     const std::string entry = indexed("detections", k);
     if (!std::isfinite(d.score)) {
-      throw EntryError{{}, {}, entry, "\"score\" must be a finite number, not " + number_text(d.score)};
+      throw EntryError{
+          {}, {}, entry, "\"score\" must be a finite number, not " + number_text(d.score)};
     }
     const vmrd::Box& b = d.box;
     for (double v : {b.xmin, b.ymin, b.xmax, b.ymax}) {
       if (!std::isfinite(v)) {
-        throw EntryError{{}, {}, entry,
-                         "\"box\" must be four finite numbers, not " + number_text(v) +
-                             " among them"};
+        throw EntryError{
+            {},
+            {},
+            entry,
+            "\"box\" must be four finite numbers, not " + number_text(v) + " among them"};
       }
     }
     if (b.xmin > b.xmax) {
-      throw EntryError{{}, {}, entry,
+      throw EntryError{{},
+                       {},
+                       entry,
                        "\"box\" has xmin " + number_text(b.xmin) + " > xmax " +
                            number_text(b.xmax) + " (a box is [xmin, ymin, xmax, ymax])"};
     }
     if (b.ymin > b.ymax) {
-      throw EntryError{{}, {}, entry,
+      throw EntryError{{},
+                       {},
+                       entry,
                        "\"box\" has ymin " + number_text(b.ymin) + " > ymax " +
                            number_text(b.ymax) + " (a box is [xmin, ymin, xmax, ymax])"};
     }
@@ -148,8 +163,17 @@ enum class Slot : std::uint8_t {
   score_number,
 };
 
-enum class Node : std::uint8_t { top, images, image, detections, detection, box, relations,
-                                 relation, scores };
+enum class Node : std::uint8_t {
+  top,
+  images,
+  image,
+  detections,
+  detection,
+  box,
+  relations,
+  relation,
+  scores
+};
 
 struct KeySpec {
   const char* name;
@@ -232,8 +256,8 @@ class PredictionsReader : public nlohmann::json_sax<json> {
     for (std::size_t k = 0; k < count; ++k) {
       if (name != keys[k].name) continue;
       if (f.seen & (1u << k)) fail(in_quotes(name) + " is given twice");
-      if (f.node == Node::relation && (keys[k].slot == Slot::rel_label ||
-                                       keys[k].slot == Slot::scores) && pair_has_value_) {
+      if (f.node == Node::relation &&
+          (keys[k].slot == Slot::rel_label || keys[k].slot == Slot::scores) && pair_has_value_) {
         fail("has both \"label\" and \"scores\": give one");
       }
       f.seen |= 1u << k;
@@ -329,8 +353,7 @@ class PredictionsReader : public nlohmann::json_sax<json> {
     const Frame f = stack_.back();
     stack_.pop_back();
     if (f.node == Node::box && f.count != 4) {
-      fail("\"box\" must be four numbers [xmin, ymin, xmax, ymax], not " +
-           std::to_string(f.count));
+      fail("\"box\" must be four numbers [xmin, ymin, xmax, ymax], not " + std::to_string(f.count));
     }
     if (f.node == Node::scores && f.count != 3) {
       fail("\"scores\" must be three numbers [p_parent, p_child, p_none], not " +
@@ -345,7 +368,8 @@ class PredictionsReader : public nlohmann::json_sax<json> {
     std::string what = e.what();
     // "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error ..."
     const std::size_t column = what.find("column ");
-    const std::size_t colon = column == std::string::npos ? what.find("] ") : what.find(": ", column);
+    const std::size_t colon =
+        column == std::string::npos ? what.find("] ") : what.find(": ", column);
     if (colon != std::string::npos) what = what.substr(colon + 2);
     syntax_error = what;
     return false;

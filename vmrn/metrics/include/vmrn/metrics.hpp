@@ -66,10 +66,10 @@ struct EvalOptions {
 
 struct ClassAp {
   std::string name;
-  std::optional<double> ap;        // absent when the class has no non-difficult ground truth
-  std::size_t ground_truths = 0;   // non-difficult ground-truth objects (VOC's npos)
-  std::size_t difficult = 0;       // difficult ground-truth objects
-  std::size_t detections = 0;      // detections of the class, any score
+  std::optional<double> ap;       // absent when the class has no non-difficult ground truth
+  std::size_t ground_truths = 0;  // non-difficult ground-truth objects (VOC's npos)
+  std::size_t difficult = 0;      // difficult ground-truth objects
+  std::size_t detections = 0;     // detections of the class, any score
   bool operator==(const ClassAp&) const = default;
 };
 
@@ -82,7 +82,7 @@ struct ObjectCountAccuracy {
 };
 
 struct Metrics {
-  std::optional<double> map;  // absent when no class has a non-difficult ground truth
+  std::optional<double> map;     // absent when no class has a non-difficult ground truth
   std::vector<ClassAp> classes;  // in the order of the class list
   ApMethod ap_method = ApMethod::voc07;
 
