@@ -9,7 +9,9 @@ namespace vmrd::testing {
 
 namespace {
 
-double round_to(double v, double step) { return std::round(v / step) * step; }
+double round_to(double v, double step) {
+  return std::round(v / step) * step;
+}
 
 vmrn::RelationScores scores_for(std::mt19937_64& rng, Relation r, bool decimals) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -120,9 +122,8 @@ vmrn::ImagePredictions random_image_predictions(std::mt19937_64& rng, const std:
   const auto nd = static_cast<int>(image.detections.size());
   for (int a = 0; a < nd; ++a) {
     for (int b = a + 1; b < nd; ++b) {
-      const Relation truth = source[a] >= 0 && source[b] >= 0
-                                 ? graph.at(source[a], source[b])
-                                 : Relation::none;
+      const Relation truth =
+          source[a] >= 0 && source[b] >= 0 ? graph.at(source[a], source[b]) : Relation::none;
       add_pair(rng, image.relations, a, b, truth, o);
     }
   }

@@ -13,15 +13,15 @@
 namespace vmrd::testing {
 
 struct RandomPredictionOptions {
-  double detect = 0.85;     // chance that a ground-truth object is detected
-  double mislabel = 0.05;   // chance that a detection gets another class
-  double spurious = 0.3;    // expected spurious detections per image
-  double jitter = 0.08;     // box jitter, as a fraction of the box's size
-  double right = 0.8;       // chance that a pair's relation is predicted right
-  double omit = 0.1;        // chance that a pair has no entry
-  double twice = 0.1;       // chance that a pair gets a second entry (the other direction)
+  double detect = 0.85;    // chance that a ground-truth object is detected
+  double mislabel = 0.05;  // chance that a detection gets another class
+  double spurious = 0.3;   // expected spurious detections per image
+  double jitter = 0.08;    // box jitter, as a fraction of the box's size
+  double right = 0.8;      // chance that a pair's relation is predicted right
+  double omit = 0.1;       // chance that a pair has no entry
+  double twice = 0.1;      // chance that a pair gets a second entry (the other direction)
   bool gt_relations = true;
-  bool decimals = true;     // scores and boxes with many digits, not only round values
+  bool decimals = true;  // scores and boxes with many digits, not only round values
 };
 
 // `classes` is the class list the labels come from (annotations' names are used for the
