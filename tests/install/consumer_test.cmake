@@ -17,7 +17,7 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/consumer -B ${WORK_DIR}/buil
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/consumer ${DATA_DIR})
-if(NOT last_output STREQUAL "8 images, 33 objects\n")
+if(NOT last_output STREQUAL "8 images, 33 objects, 56 ground-truth pairs\n")
   message(FATAL_ERROR "unexpected output from the consumer: '${last_output}'")
 endif()
 message(STATUS "consumer built against the installed package: ${last_output}")
