@@ -20,8 +20,8 @@ int main(int argc, char** argv) {
     options.source = argv[3];  // names the file in error messages
     options.split = argv[2];
     const vmrn::Metrics m = vmrn::evaluate(ground_truth, predictions, options);
-    std::cout << "mAP " << m.map.value_or(0) << ", Obj. Rec. " << m.obj_recall
-              << ", Obj. Prec. " << m.obj_precision << ", Img. " << m.img_accuracy << "\n";
+    std::cout << "mAP " << m.map.value_or(0) << ", Obj. Rec. " << m.obj_recall << ", Obj. Prec. "
+              << m.obj_precision << ", Img. " << m.img_accuracy << "\n";
     for (const vmrn::ClassAp& c : m.classes) {
       if (c.ap) std::cout << "  AP " << c.name << ": " << *c.ap << "\n";
     }

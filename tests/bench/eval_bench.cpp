@@ -23,8 +23,10 @@
 //                   Img., Rel.).
 //   metrics_1thread the same with EvalOptions::threads = 1, for information.
 //   whole           load + parse + evaluate + vmrn::format_metrics_json, as `vmrd eval --json`
-//                   does (without the process start and the printing).
-// Times are medians over the repetitions, of the work only (freeing the result is not timed).
+//                   does (without the process start and the printing; freeing the dataset and
+//                   the predictions is timed here, as the command does it too).
+// Times are medians over the repetitions, of the work only (freeing the result is not timed,
+// except in `whole`).
 // The target, printed and never enforced: metrics <= 0.5 x (load + parse), i.e. the command is
 // limited by reading its input; the summary also gives the share of the whole that load + parse
 // take, and the ratio in CPU time (user + system, all threads), which another load on the machine
@@ -129,7 +131,8 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
-// Forks a child that runs `job` (or nothing) and exits; returns the child's peak RSS in MB.
+// Forks a child that runs `job` (or nothing) and exits; returns the child's peak RSS in MB. Throws
+// when the child fails.
 template <typename Job>
 double child_peak_rss_mb(Job&& job) {
   std::fflush(nullptr);
@@ -152,7 +155,7 @@ double child_peak_rss_mb(Job&& job) {
     if (errno != EINTR) throw std::runtime_error(std::string("wait4: ") + std::strerror(errno));
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw std::runtime_error("the child measuring memory failed");
+    throw std::runtime_error("a child process failed (its error is above)");
   }
   return static_cast<double>(usage.ru_maxrss) * 1024.0 / kMB;  // ru_maxrss is in KiB
 }
@@ -300,8 +303,10 @@ void print_summary(const Options& opt, const Results& r) {
         cpu_metrics, cpu_input, cpu_input > 0 ? cpu_metrics / cpu_input : 0.0);
     if (!r.whole.wall.empty()) {
       const double whole = median(r.whole.wall);
-      std::printf("load + parse take %.0f%% of the whole (%.1f of %.1f ms); metrics + JSON %.0f%%\n",
-                  100.0 * input / whole, input, whole, 100.0 * (whole - input) / whole);
+      std::printf(
+          "load + parse take %.0f%% of the whole (%.1f of %.1f ms; the rest, metrics, JSON and "
+          "freeing, %.0f%%: a difference of medians)\n",
+          100.0 * input / whole, input, whole, 100.0 * (whole - input) / whole);
     }
   } else {
     std::printf("ratio metrics / (load + parse): n/a (not measured)\n");
@@ -337,36 +342,24 @@ int run(int argc, char** argv) {
       scratch.path().c_str(), opt.keep ? " (kept)" : " (removed at the end)", random.min_objects,
       random.max_objects, std::thread::hardware_concurrency());
 
-  // The inputs: annotations, the split, the predictions.
+  // The inputs: annotations, the split, the predictions. Generated in a child process, so that
+  // this one stays small for the memory measurement (its children start as copies of it).
   Results r;
   const fs::path root = scratch.path() / numbered("n", opt.images);
   const fs::path predictions_file = root / "predictions.json";
-  {
+  child_peak_rss_mb([&] {
     const auto start = std::chrono::steady_clock::now();
     const auto seed = static_cast<std::uint64_t>(opt.images);
     const std::vector<std::string> ids =
         vmrd::testing::write_random_dataset(root, opt.images, seed, random);
     vmrd::write_image_set(vmrd::image_set_path(root, kSplit), ids);
     const vmrd::Dataset dataset = load_split(root);
-    const vmrn::Predictions predictions = vmrd::testing::random_predictions(
-        dataset.ids, dataset.annotations, dataset.classes, seed + 1);
-    vmrn::write_predictions(predictions_file, predictions);
-    for (const std::string& id : dataset.ids) {
-      r.annotation_bytes += fs::file_size(vmrd::annotation_path(root, id));
-    }
-    r.predictions_bytes = fs::file_size(predictions_file);
-    for (const vmrd::Annotation& a : dataset.annotations) r.objects += a.objects.size();
-    for (const vmrn::ImagePredictions& image : predictions.images) {
-      r.detections += image.detections.size();
-      r.relations += image.relations.size();
-      r.gt_relations += image.gt_relations ? image.gt_relations->size() : 0;
-    }
-    std::printf(
-        "generated %d annotations (seed %d, %ju bytes) and predictions (seed %d, %ju bytes, "
-        "%.1f MB) in %.1f s\n",
-        opt.images, opt.images, r.annotation_bytes, opt.images + 1, r.predictions_bytes,
-        static_cast<double>(r.predictions_bytes) / kMB, seconds_since(start));
-  }
+    vmrn::write_predictions(predictions_file,
+                            vmrd::testing::random_predictions(dataset.ids, dataset.annotations,
+                                                              dataset.classes, seed + 1));
+    std::printf("generated %d annotations (seed %d) and their predictions (seed %d) in %.1f s\n",
+                opt.images, opt.images, opt.images + 1, seconds_since(start));
+  });
 
   // Memory first, while this process is small (the children start as copies of it).
   r.baseline_rss_mb = child_peak_rss_mb([] {});
@@ -383,8 +376,23 @@ int run(int argc, char** argv) {
   if (vmrn::evaluate(dataset, predictions, eval_options(predictions_file, 1)) != r.reference) {
     throw std::runtime_error("evaluate on 1 thread gives other metrics than on several");
   }
-  if (warm_page_cache(root, dataset, predictions_file) !=
-      r.annotation_bytes + r.predictions_bytes) {
+  for (const std::string& id : dataset.ids) {
+    r.annotation_bytes += fs::file_size(vmrd::annotation_path(root, id));
+  }
+  r.predictions_bytes = fs::file_size(predictions_file);
+  for (const vmrd::Annotation& a : dataset.annotations) r.objects += a.objects.size();
+  for (const vmrn::ImagePredictions& image : predictions.images) {
+    r.detections += image.detections.size();
+    r.relations += image.relations.size();
+    r.gt_relations += image.gt_relations ? image.gt_relations->size() : 0;
+  }
+  std::printf("annotations: %ju bytes (%.1f MB); predictions.json: %ju bytes (%.1f MB)\n",
+              r.annotation_bytes, static_cast<double>(r.annotation_bytes) / kMB,
+              r.predictions_bytes, static_cast<double>(r.predictions_bytes) / kMB);
+  if (dataset.ids.size() != static_cast<std::size_t>(opt.images) ||
+      predictions.images.size() != dataset.ids.size() ||
+      warm_page_cache(root, dataset, predictions_file) !=
+          r.annotation_bytes + r.predictions_bytes) {
     throw std::runtime_error("the files changed while measuring");
   }
 
@@ -393,20 +401,24 @@ int run(int argc, char** argv) {
   const vmrn::Predictions* pred = &predictions;
   const auto images = static_cast<std::size_t>(opt.images);
   auto finish = [&opt](benchmark::internal::Benchmark* b) {
-    b->UseManualTime()->Iterations(1)->Repetitions(opt.repetitions)->DisplayAggregatesOnly(true)->Unit(
-        benchmark::kMillisecond);
+    b->UseManualTime()
+        ->Iterations(1)
+        ->Repetitions(opt.repetitions)
+        ->DisplayAggregatesOnly(true)
+        ->Unit(benchmark::kMillisecond);
   };
-  // Times `work` (which returns whether its result is the expected one) into `samples`.
-  auto timed = [res](benchmark::State& state, Samples& samples, auto&& work) {
+  // Times `work` into `samples`; then `check` says whether its result is the expected one (the
+  // check and freeing the result are not timed).
+  auto timed = [res](benchmark::State& state, Samples& samples, auto&& work, auto&& check) {
     for (auto _ : state) {
       const double cpu = cpu_seconds();
       const auto start = std::chrono::steady_clock::now();
-      const bool right = work();
+      const auto result = work();
       const double s = seconds_since(start);
       state.SetIterationTime(s);
       samples.wall.push_back(s * 1e3);
       samples.cpu.push_back((cpu_seconds() - cpu) * 1e3);
-      if (!right) {
+      if (!check(result)) {
         res->wrong = true;
         state.SkipWithError("the result differs from the one computed before measuring");
       }
@@ -414,18 +426,20 @@ int run(int argc, char** argv) {
   };
   finish(benchmark::RegisterBenchmark(
       numbered("load/", opt.images).c_str(), [=, &root](benchmark::State& state) {
-        timed(state, res->load, [&] {
-          const vmrd::Dataset loaded = load_split(root);
-          return loaded.annotations.size() == images && loaded.ids == gt->ids;
-        });
+        timed(
+            state, res->load, [&] { return load_split(root); },
+            [&](const vmrd::Dataset& loaded) {
+              return loaded.annotations.size() == images && loaded.ids == gt->ids;
+            });
         state.SetBytesProcessed(state.iterations() * static_cast<int64_t>(res->annotation_bytes));
       }));
   finish(benchmark::RegisterBenchmark(
       numbered("parse/", opt.images).c_str(), [=, &predictions_file](benchmark::State& state) {
-        timed(state, res->parse, [&] {
-          const vmrn::Predictions parsed = vmrn::read_predictions(predictions_file);
-          return parsed.images.size() == pred->images.size();
-        });
+        timed(
+            state, res->parse, [&] { return vmrn::read_predictions(predictions_file); },
+            [&](const vmrn::Predictions& parsed) {
+              return parsed.images.size() == pred->images.size();
+            });
         state.SetBytesProcessed(state.iterations() * static_cast<int64_t>(res->predictions_bytes));
       }));
   for (unsigned threads : {0u, 1u}) {
@@ -434,17 +448,17 @@ int run(int argc, char** argv) {
         numbered(threads == 0 ? "metrics/" : "metrics_1thread/", opt.images).c_str(),
         [=, &predictions_file](benchmark::State& state) {
           const vmrn::EvalOptions options = eval_options(predictions_file, threads);
-          timed(state, *samples, [&] {
-            const vmrn::Metrics m = vmrn::evaluate(*gt, *pred, options);
-            return m == res->reference;
-          });
+          timed(
+              state, *samples, [&] { return vmrn::evaluate(*gt, *pred, options); },
+              [&](const vmrn::Metrics& m) { return m == res->reference; });
         }));
   }
   finish(benchmark::RegisterBenchmark(
       numbered("whole/", opt.images).c_str(),
       [=, &root, &predictions_file, &reference_json](benchmark::State& state) {
-        timed(state, res->whole,
-              [&] { return whole_path(root, predictions_file) == reference_json; });
+        timed(
+            state, res->whole, [&] { return whole_path(root, predictions_file); },
+            [&](const std::string& json) { return json == reference_json; });
       }));
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -5,7 +5,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "VMRD_FUZZ needs clang (configure with CXX=clang++)")
 endif()
 
-foreach(name annotation grasp image_set validate)
+foreach(name annotation grasp image_set predictions validate)
   add_executable(vmrd_${name}_fuzz ${name}_fuzz.cpp)
   vmrd_target_defaults(vmrd_${name}_fuzz)
   # Undefined behaviour in the fuzz target itself aborts (the library's checks are made fatal at
@@ -18,6 +18,8 @@ foreach(name annotation grasp image_set validate)
 endforeach()
 # The whole validate path on one annotation.
 target_link_libraries(vmrd_validate_fuzz PRIVATE vmrd::validators)
+# The predictions reader and writer, and the metrics on what it reads.
+target_link_libraries(vmrd_predictions_fuzz PRIVATE vmrn::metrics)
 
 add_custom_target(vmrd_fuzzers DEPENDS vmrd_annotation_fuzz vmrd_grasp_fuzz vmrd_image_set_fuzz
-                                       vmrd_validate_fuzz)
+                                       vmrd_predictions_fuzz vmrd_validate_fuzz)

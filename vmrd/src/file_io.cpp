@@ -54,8 +54,20 @@ std::string read_file(const std::filesystem::path& path) {
   data.resize(static_cast<std::size_t>(st.st_size));
   std::size_t filled = 0;
   for (;;) {
-    if (filled == data.size()) data.resize(data.size() + 4096);  // file grew, or st_size was 0
-    ssize_t n = ::read(fd.get(), data.data() + filled, data.size() - filled);
+    ssize_t n = 0;
+    if (filled < data.size()) {
+      n = ::read(fd.get(), data.data() + filled, data.size() - filled);
+    } else {
+      // The end, or a file that grew (or reported size 0): probe into a small buffer rather
+      // than growing the whole string, which would copy it and double the peak memory.
+      char probe[4096];
+      n = ::read(fd.get(), probe, sizeof probe);
+      if (n > 0) data.append(probe, static_cast<std::size_t>(n));
+      if (n > 0) {
+        filled += static_cast<std::size_t>(n);
+        continue;
+      }
+    }
     if (n < 0) {
       if (errno == EINTR) continue;
       throw ParseError(path.string(), 0, 0, "cannot read: " + errno_text());

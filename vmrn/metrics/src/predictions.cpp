@@ -209,21 +209,21 @@ class PredictionsReader : public nlohmann::json_sax<json> {
   std::size_t error_position = 0;
   std::string syntax_error;
 
-  bool null() override { return scalar("null", {}); }
-  bool boolean(bool v) override { return scalar(v ? "true" : "false", {}); }
+  bool null() override { return other("null"); }
+  bool boolean(bool v) override { return other(v ? "true" : "false"); }
   bool number_integer(number_integer_t v) override {
-    return number(static_cast<double>(v), std::to_string(v), true, v);
+    return number(static_cast<double>(v), Number{true, v, 0, nullptr});
   }
   bool number_unsigned(number_unsigned_t v) override {
     const bool fits = v <= static_cast<number_unsigned_t>(std::numeric_limits<std::int64_t>::max());
-    return number(static_cast<double>(v), std::to_string(v), fits,
-                  fits ? static_cast<std::int64_t>(v) : 0);
+    return number(static_cast<double>(v),
+                  Number{fits, fits ? static_cast<std::int64_t>(v) : 0, v, nullptr});
   }
-  bool number_float(number_float_t v, const string_t& text) override {
-    return number(v, text, false, 0);
+  bool number_float(number_float_t v, const string_t& literal) override {
+    return number(v, Number{false, 0, 0, &literal});
   }
-  bool string(string_t& v) override { return scalar("a string (" + in_quotes(v) + ")", &v); }
-  bool binary(binary_t&) override { return scalar("binary data", {}); }
+  bool string(string_t& v) override { return text(v); }
+  bool binary(binary_t&) override { return other("binary data"); }
 
   bool start_object(std::size_t) override {
     const Slot s = element_slot();
@@ -271,7 +271,10 @@ class PredictionsReader : public nlohmann::json_sax<json> {
 
   bool end_object() override {
     Frame f = stack_.back();
-    const auto [keys, count] = key_specs(f.node);
+    // (Not a structured binding: clang before 16 cannot capture one in the lambda below.)
+    const std::pair<const KeySpec*, std::size_t> specs = key_specs(f.node);
+    const KeySpec* keys = specs.first;
+    const std::size_t count = specs.second;
     auto require = [&](const char* name) {
       for (std::size_t k = 0; k < count; ++k) {
         if (std::string_view(keys[k].name) == name && !(f.seen & (1u << k))) {
@@ -539,60 +542,73 @@ class PredictionsReader : public nlohmann::json_sax<json> {
     fail(what + ", not " + actual);
   }
 
-  bool scalar(const std::string& actual, const std::string* text) {
-    const Slot s = element_slot();
-    if (text) {
-      switch (s) {
-        case Slot::format:
-          if (*text != "vmrd-predictions") {
-            fail("\"format\" is " + in_quotes(*text) +
-                 ": this is not a vmrd-predictions file (\"format\" must be "
-                 "\"vmrd-predictions\")");
-          }
-          return true;
-        case Slot::id:
-          image_.id = *text;
-          id_read_ = true;
-          return true;
-        case Slot::det_label:
-          if (text->empty()) fail("\"label\" is empty: it must be a class name");
-          detection_.label = *text;
-          return true;
-        case Slot::rel_label: {
-          const std::optional<vmrd::Relation> r = parse_relation_label(*text);
-          if (!r) {
-            fail("unknown relation label " + in_quotes(*text) +
-                 " (a label is \"parent\", \"child\" or \"none\")");
-          }
-          pair_.value = *r;
-          pair_has_value_ = true;
-          return true;
-        }
-        default:
-          break;
-      }
+  // A number as the parser saw it; its text is only made for an error message.
+  struct Number {
+    bool integral;               // an integer that fits std::int64_t
+    std::int64_t value;          // when integral
+    std::uint64_t big;           // an unsigned integer beyond std::int64_t
+    const std::string* literal;  // a number with a fraction or exponent, as written
+    std::string text() const {
+      if (literal) return *literal;
+      return integral ? std::to_string(value) : std::to_string(big);
     }
-    return wrong_type(s, actual);
+  };
+
+  bool other(const char* actual) { return wrong_type(element_slot(), actual); }
+
+  bool text(const std::string& v) {
+    const Slot s = element_slot();
+    switch (s) {
+      case Slot::format:
+        if (v != "vmrd-predictions") {
+          fail("\"format\" is " + in_quotes(v) +
+               ": this is not a vmrd-predictions file (\"format\" must be "
+               "\"vmrd-predictions\")");
+        }
+        return true;
+      case Slot::id:
+        image_.id = v;
+        id_read_ = true;
+        return true;
+      case Slot::det_label:
+        if (v.empty()) fail("\"label\" is empty: it must be a class name");
+        detection_.label = v;
+        return true;
+      case Slot::rel_label: {
+        const std::optional<vmrd::Relation> r = parse_relation_label(v);
+        if (!r) {
+          fail("unknown relation label " + in_quotes(v) +
+               " (a label is \"parent\", \"child\" or \"none\")");
+        }
+        pair_.value = *r;
+        pair_has_value_ = true;
+        return true;
+      }
+      default:
+        return wrong_type(s, "a string (" + in_quotes(v) + ")");
+    }
   }
 
-  bool number(double v, const std::string& text, bool integral, std::int64_t i) {
+  bool number(double v, const Number& n) {
     const Slot s = element_slot();
+    const bool integral = n.integral;
+    const std::int64_t i = n.value;
     auto as_int = [&](const char* name) {
       if (!integral || i < std::numeric_limits<int>::min() || i > std::numeric_limits<int>::max()) {
-        fail(in_quotes(name) + " must be an integer, not " + text);
+        fail(in_quotes(name) + " must be an integer, not " + n.text());
       }
       return static_cast<int>(i);
     };
     switch (s) {
       case Slot::version:
-        if (!integral) fail("\"version\" must be the integer 1, not " + text);
+        if (!integral) fail("\"version\" must be the integer 1, not " + n.text());
         if (i != kPredictionsVersion) {
-          fail("version " + text + " is not supported: this reader knows version " +
+          fail("version " + n.text() + " is not supported: this reader knows version " +
                std::to_string(kPredictionsVersion));
         }
         return true;
       case Slot::threshold:
-        if (!std::isfinite(v)) fail("\"relation_score_threshold\" must be finite, not " + text);
+        if (!std::isfinite(v)) fail("\"relation_score_threshold\" must be finite, not " + n.text());
         result.relation_score_threshold = v;
         return true;
       case Slot::det_score:
@@ -618,7 +634,7 @@ class PredictionsReader : public nlohmann::json_sax<json> {
         return true;
       }
       default:
-        return wrong_type(s, "a number (" + text + ")");
+        return wrong_type(s, "a number (" + n.text() + ")");
     }
   }
 };
