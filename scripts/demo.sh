@@ -1,11 +1,27 @@
 #!/usr/bin/env bash
-# The main job on the bundled default data: statistics of the sample dataset in tests/data and the
-# pick order of one of its images, then the published metrics of the evaluation worked example.
+# The main job on the bundled default data: a synthetic dataset made from the builtin URDF object
+# models (checked, summarised and pictured), the statistics and pick orders of the sample dataset
+# in tests/data, then the published metrics of the evaluation worked example.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/build.sh --target vmrd >/dev/null
 vmrd=build/apps/vmrd/vmrd
 data=tests/data/sample
+synth=build/demo-synth
+
+echo "== vmrd synth $synth --images 200 --seed 1 (synthetic scenes from the builtin URDF models)"
+rm -rf "$synth"
+"$vmrd" synth "$synth" --images 200 --seed 1
+echo
+echo "== vmrd validate $synth"
+"$vmrd" validate "$synth"
+echo
+echo "== vmrd stats $synth"
+"$vmrd" stats "$synth"
+echo
+echo "== vmrd render $synth 00004 -o $synth-00004.png (boxes, what rests on what, the pick order)"
+"$vmrd" render "$synth" 00004 -o "$synth-00004.png"
+echo
 
 echo "== vmrd stats $data"
 "$vmrd" stats "$data"

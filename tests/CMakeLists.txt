@@ -46,6 +46,15 @@ if(VMRD_BUILD_TESTS)
                                                    nlohmann_json::nlohmann_json)
   gtest_discover_tests(vmrn_metrics_tests DISCOVERY_TIMEOUT 60)
 
+  add_executable(vmrd_converters_tests converters/object_model_test.cpp converters/raster_test.cpp
+                                       converters/render_test.cpp converters/synth_test.cpp)
+  vmrd_target_defaults(vmrd_converters_tests)
+  find_package(urdfdom REQUIRED)
+  target_link_libraries(vmrd_converters_tests PRIVATE vmrd_test_support vmrd::converters
+                                                      vmrd::validators urdfdom::urdfdom_model
+                                                      GTest::gtest_main)
+  gtest_discover_tests(vmrd_converters_tests DISCOVERY_TIMEOUT 60)
+
   if(VMRD_BUILD_APPS)
     find_package(nlohmann_json REQUIRED)
     add_executable(vmrd_cli_tests apps/vmrd_cli_test.cpp)

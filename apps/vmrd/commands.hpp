@@ -121,4 +121,29 @@ struct EvalCommand {
 int run_eval(const EvalCommand& cmd, std::ostream& out, std::ostream& err);
 CLI::App* add_eval_command(CLI::App& app, Runner& run);
 
+struct SynthCommand {
+  std::filesystem::path out;
+  int images = 0;
+  std::uint64_t seed = 0;
+  std::filesystem::path objects;
+  int min_objects = 2;
+  int max_objects = 5;
+  std::string size = "640x480";
+  unsigned threads = 0;
+  bool urdf = false;
+  bool force = false;
+};
+int run_synth(const SynthCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_synth_command(CLI::App& app, Runner& run);
+
+struct RenderCommand {
+  std::filesystem::path root;
+  std::string id;
+  std::filesystem::path output;
+  std::filesystem::path pred;
+  std::optional<double> rel_threshold;
+};
+int run_render(const RenderCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_render_command(CLI::App& app, Runner& run);
+
 }  // namespace vmrd::app

@@ -426,5 +426,127 @@ TEST(VmrdCli, EvalWorkedExampleMatchesTheDocs) {
   EXPECT_EQ(read_file(dir / "out"), shown);
 }
 
+// --- vmrd render -----------------------------------------------------------------------------
+
+TEST(VmrdCli, RenderWritesAPngOfTheSizeItReportsTheSameEachTime) {
+  testing::TempDir dir;
+  const fs::path out = dir / "00002.png";
+  Result r = vmrd("render " + q(kSample) + " 00002 -o " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const ImageHeader h = read_image_header(out);
+  EXPECT_EQ(h.format, "png");
+  EXPECT_GT(h.width, 640);  // the image and the panel beside it
+  EXPECT_GE(h.height, 480);
+  EXPECT_EQ(r.out, "wrote " + out.string() + " (" + std::to_string(h.width) + "x" +
+                       std::to_string(h.height) + ")\n");
+  const std::string first = read_file(out);
+  r = vmrd("render " + q(kSample) + " 00002 --output " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(out), first);
+}
+
+TEST(VmrdCli, RenderDrawsPredictions) {
+  testing::TempDir dir;
+  Result r = vmrd("render " + q(kEvalExample) + " 00001 -o " + q(dir / "gt.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = vmrd("render " + q(kEvalExample) + " 00001 -o " + q(dir / "pred.png") + " --pred " +
+           q(kEvalExample / "predictions.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ImageHeader gt = read_image_header(dir / "gt.png");
+  const ImageHeader pred = read_image_header(dir / "pred.png");
+  EXPECT_EQ(r.out, "wrote " + (dir / "pred.png").string() + " (" + std::to_string(pred.width) +
+                       "x" + std::to_string(pred.height) + "; predictions with score >= 0.5)\n");
+  EXPECT_GT(pred.height, gt.height);  // the predicted tree under the ground truth's
+  r = vmrd("render " + q(kEvalExample) + " 00001 -o " + q(dir / "low.png") + " --pred " +
+           q(kEvalExample / "predictions.json") + " --rel-threshold 0.25");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("predictions with score >= 0.25)"), std::string::npos) << r.out;
+  EXPECT_NE(read_file(dir / "low.png"), read_file(dir / "pred.png"));  // the knife's detection
+}
+
+TEST(VmrdCli, RenderAnImageThePredictionsDoNotMentionIsDrawnWithANote) {
+  testing::TempDir dir;
+  testing::write_text(dir / "pred.json",
+                      R"({"format": "vmrd-predictions", "version": 1, "images": [{"id": "7"}]})");
+  const Result r = vmrd("render " + q(kSample) + " 00002 -o " + q(dir / "a.png") + " --pred " +
+                        q(dir / "pred.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "warning: " + (dir / "pred.json").string() +
+                       " has no image \"00002\": no predictions drawn\n");
+  EXPECT_TRUE(fs::exists(dir / "a.png"));
+}
+
+TEST(VmrdCli, RenderACycleIsAWarningAndStillAPicture) {
+  testing::TempDir dir;
+  testing::write_text(dir / "ds/Annotations/1.xml",
+                      "<annotation><object><name>box</name><bndbox><xmin>100</xmin><ymin>100</ymin>"
+                      "<xmax>300</xmax><ymax>300</ymax></bndbox><index>1</index><father><num>2"
+                      "</num></father><children><num>2</num></children></object>\n<object><name>"
+                      "cup</name><bndbox><xmin>200</xmin><ymin>200</ymin><xmax>400</xmax><ymax>400"
+                      "</ymax></bndbox><index>2</index><father><num>1</num></father><children>"
+                      "<num>1</num></children></object></annotation>");
+  fs::create_directories(dir / "ds/JPEGImages");
+  fs::copy_file(kSample / "JPEGImages/00001.jpg", dir / "ds/JPEGImages/1.jpg");
+  const Result r = vmrd("render " + q(dir / "ds") + " 1 -o " + q(dir / "a.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "warning: the relations form a cycle (each rests on the next): 1 -> 2 -> 1; the "
+            "objects on or under it have no pick layer (\"?\")\n");
+  EXPECT_EQ(read_image_header(dir / "a.png").format, "png");
+}
+
+TEST(VmrdCli, RenderErrorsNameTheFile) {
+  testing::TempDir dir;
+  // No such annotation.
+  Result r = vmrd("render " + q(kSample) + " 99999 -o " + q(dir / "a.png"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (kSample / "Annotations/99999.xml").string() +
+                       ": cannot read: No such file or directory\n");
+  // An annotation without its image.
+  testing::write_text(dir / "ds/Annotations/1.xml", read_file(kSample / "Annotations/00002.xml"));
+  r = vmrd("render " + q(dir / "ds") + " 1 -o " + q(dir / "a.png"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir / "ds/JPEGImages/1.jpg").string() +
+                       ": cannot read the image: No such file or directory\n");
+  // An annotation that does not parse.
+  testing::write_text(dir / "ds/Annotations/2.xml", "<annotation><object>");
+  r = vmrd("render " + q(dir / "ds") + " 2 -o " + q(dir / "a.png"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind((dir / "ds/Annotations/2.xml").string() + ":1:", 0), 0u) << r.err;
+  // Predictions that cannot be read, or are not JSON.
+  r = vmrd("render " + q(kSample) + " 00002 -o " + q(dir / "a.png") + " --pred " +
+           q(dir / "none.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind((dir / "none.json").string() + ": cannot read", 0), 0u) << r.err;
+  testing::write_text(dir / "bad.json", "{\"format\": \"vmrd-predictions\",\n \"version\": 1,\n}");
+  r = vmrd("render " + q(kSample) + " 00002 -o " + q(dir / "a.png") + " --pred " +
+           q(dir / "bad.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind((dir / "bad.json").string() + ":3:1: not valid JSON", 0), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "a.png"));
+  // No -o.
+  r = vmrd("render " + q(kSample) + " 00002");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--output is required"), std::string::npos) << r.err;
+}
+
+TEST(VmrdCli, RenderRefusesToWriteOverTheInputImage) {
+  testing::TempDir dir;
+  fs::create_directories(dir / "ds/Annotations");
+  fs::create_directories(dir / "ds/JPEGImages");
+  fs::copy_file(kSample / "Annotations/00002.xml", dir / "ds/Annotations/00002.xml");
+  fs::copy_file(kSample / "JPEGImages/00002.jpg", dir / "ds/JPEGImages/00002.jpg");
+  const std::string before = read_file(dir / "ds/JPEGImages/00002.jpg");
+  const fs::path image = dir / "ds/JPEGImages/00002.jpg";
+  Result r = vmrd("render " + q(dir / "ds") + " 00002 -o " + q(image));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, image.string() + ": refusing to write over the input image\n");
+  EXPECT_EQ(read_file(image), before);
+  r = vmrd("render " + q(dir / "ds") + " 00002 -o " + q(dir / "a.jpg"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir / "a.jpg").string() + ": the picture is a PNG file: name it FILE.png\n");
+}
+
 }  // namespace
 }  // namespace vmrd

@@ -36,3 +36,9 @@ vmrd_add_benchmark(vmrd_validate_bench validate_bench.cpp vmrd::validators)
 # predictions, the whole `vmrd eval --json` path, and its peak memory. Usage at the top of
 # eval_bench.cpp.
 vmrd_add_benchmark(vmrn_eval_bench eval_bench.cpp vmrn::metrics)
+
+# vmrd_synth_bench: synthetic images per second against JPEG-encoding the same pictures alone.
+# Usage at the top of synth_bench.cpp.
+add_executable(vmrd_synth_bench synth_bench.cpp)
+vmrd_target_defaults(vmrd_synth_bench)
+target_link_libraries(vmrd_synth_bench PRIVATE vmrd::converters opencv_imgcodecs)

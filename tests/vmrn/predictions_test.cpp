@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <ostream>
 #include <random>
 #include <stdexcept>
 
@@ -208,6 +209,11 @@ struct BadCase {
   std::string text;
   std::string message;
 };
+
+// Test logs name the case, not its bytes.
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.what;
+}
 
 class BadPredictions : public ::testing::TestWithParam<BadCase> {};
 

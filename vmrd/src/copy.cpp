@@ -34,7 +34,7 @@ bool inside(const fs::path& child, const fs::path& parent) {
 }  // namespace
 
 void check_output_folder(const fs::path& out, const fs::path& root, bool force) {
-  if (inside(out, root)) {
+  if (!root.empty() && inside(out, root)) {
     throw std::runtime_error(out.string() + ": the output folder is the dataset or inside it");
   }
   std::error_code ec;

@@ -28,7 +28,7 @@ struct CopyResult {
 // non-empty `out` unless options.force.
 // The checks every command that writes a new dataset folder makes first: throws
 // std::runtime_error when `out` is `root` or inside it, is not a folder, or is a non-empty folder
-// and `force` is false.
+// and `force` is false. An empty `root` (a command that reads no dataset) skips the first check.
 void check_output_folder(const std::filesystem::path& out, const std::filesystem::path& root,
                          bool force);
 

@@ -1,0 +1,74 @@
+// vmrd synth: a synthetic VMRD dataset from URDF object models (docs/synthetic-data.md).
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <regex>
+
+#include "commands.hpp"
+#include "terminal.hpp"
+#include "vmrd/synth.hpp"
+
+namespace vmrd::app {
+
+int run_synth(const SynthCommand& cmd, std::ostream& out, std::ostream& err) {
+  return guarded(err, [&] {
+    SynthOptions options;
+    options.images = cmd.images;
+    options.seed = cmd.seed;
+    options.objects = cmd.objects;
+    options.scene.min_objects = cmd.min_objects;
+    options.scene.max_objects = cmd.max_objects;
+    const std::regex size_pattern("([0-9]{2,5})x([0-9]{2,5})");
+    std::smatch m;
+    if (!std::regex_match(cmd.size, m, size_pattern)) {
+      err << "vmrd synth: --size must be WIDTHxHEIGHT, e.g. 640x480, not \"" << cmd.size << "\"\n";
+      return kExitUsage;
+    }
+    options.width = std::stoi(m[1]);
+    options.height = std::stoi(m[2]);
+    options.threads = cmd.threads;
+    options.urdf = cmd.urdf;
+    options.force = cmd.force;
+    Progress progress("rendering", 200);
+    options.progress = progress.callback();
+    const auto start = std::chrono::steady_clock::now();
+    const SynthSummary s = synthesize_dataset(cmd.out, options);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    char rate[64];
+    std::snprintf(rate, sizeof rate, "%.1f s, %.1f images/s", seconds, s.images / seconds);
+    out << "wrote " << plural(s.images, "image", "images") << " to " << cmd.out.string() << " ("
+        << rate << "): " << plural(s.objects, "object", "objects") << " (" << s.difficult
+        << " difficult), " << plural(s.relations, "relation", "relations") << ", "
+        << plural(s.grasps, "grasp", "grasps") << (cmd.urdf ? ", and a URDF scene per image" : "")
+        << "\n";
+    return kExitOk;
+  });
+}
+
+CLI::App* add_synth_command(CLI::App& app, Runner& run) {
+  auto cmd = std::make_shared<SynthCommand>();
+  CLI::App* sub = app.add_subcommand(
+      "synth", "A synthetic VMRD dataset: table-top scenes of URDF object models, rendered");
+  sub->add_option("OUT", cmd->out, "Output folder (new, or empty; see --force)")->required();
+  sub->add_option("--images", cmd->images, "Number of images")
+      ->required()
+      ->check(CLI::Range(1, 10000000));
+  sub->add_option("--seed", cmd->seed, "Random seed: equal options give identical output")
+      ->required();
+  sub->add_option("--objects", cmd->objects,
+                  "A folder of URDF object models that add to or replace the builtin ones")
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--min-objects", cmd->min_objects, "Fewest objects per image (default 2)")
+      ->check(CLI::Range(1, 30));
+  sub->add_option("--max-objects", cmd->max_objects, "Most objects per image (default 5)")
+      ->check(CLI::Range(1, 30));
+  sub->add_option("--size", cmd->size, "Image size WIDTHxHEIGHT (default 640x480)");
+  sub->add_option("--threads", cmd->threads, "Threads (default: one per core)");
+  sub->add_flag("--urdf", cmd->urdf, "Also Scenes/<id>.urdf and Scenes/<id>.camera.json");
+  sub->add_flag("--force", cmd->force, "Write into a non-empty OUT");
+  run = [cmd] { return run_synth(*cmd, std::cout, std::cerr); };
+  return sub;
+}
+
+}  // namespace vmrd::app

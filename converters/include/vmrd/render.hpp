@@ -1,0 +1,91 @@
+// Pictures of one annotated image (`vmrd render`, docs/cli.md): the boxes with their class and
+// `<index>`, each object's pick layer, an arrow from each object to what it rests on, and beside
+// the image a panel with the relation tree drawn in layers; optionally a model's predictions in a
+// distinct (dashed) style, with the predicted tree.
+//
+// Conventions:
+// - Boxes are 1-based, inclusive (docs/format.md): the box edge xmin is drawn on pixel column
+//   xmin - 1, xmax on column xmax - 1 (coordinates rounded to the nearest pixel).
+// - An arrow A -> B means A rests on B (B is one of A's parents): pick A first. Pick layer 1
+//   holds the objects free to pick now (vmrd::pick_layers).
+// - A prediction entry (s, o) labelled parent means o rests on s; child means s rests on o. The
+//   label of a pair is vmrn::predicted_pair_label (all entries of both directions averaged).
+//
+// The output is image width + panel width wide and max(image height, panel height) high, the
+// image at the top left and the panel to its right. Sizes of text and lines grow with the image
+// (a unit of max(1, min(width, height) / 480) pixels), so the panel's size depends on the image
+// size and on what it shows. The same input gives the same picture, bit for bit.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vmrd/types.hpp"
+#include "vmrn/predictions.hpp"
+
+namespace vmrd {
+
+struct RenderOptions {
+  // The class list: predictions are matched to ground-truth objects as the evaluator matches
+  // them (same class, IoU > 0.5, in class-list order), and a matched prediction takes its
+  // object's colour. Empty: the 31 VMRD classes. Names not in the list are matched by name.
+  std::vector<std::string> classes;
+  // Predicted boxes and relations are drawn for the detections with score >= this.
+  double relation_score_threshold = vmrn::kDefaultRelationThreshold;
+  std::string title;               // the panel's first line (e.g. the image id); may be empty
+  std::vector<std::string> notes;  // extra lines at the end of the panel (wrapped to fit)
+};
+
+struct Rendering {
+  cv::Mat image;        // 8-bit BGR
+  cv::Rect image_area;  // where the input image is: (0, 0, its width, its height)
+  cv::Rect panel_area;  // the panel, right of the image: (image width, 0, panel width, height)
+  // What the picture warns about, also written in its panel: relations that form a cycle (then
+  // the objects concerned have no pick layer: their circle shows "?"), predicted relations that
+  // form one, an annotated <size> that is not the image's, prediction labels not in the class
+  // list.
+  std::vector<std::string> warnings;
+};
+
+// The picture of `annotation` over `image` (8-bit, 1, 3 or 4 channels). With `predictions`
+// (the image's entry of a predictions file), also the detections with score >=
+// options.relation_score_threshold and the relations predicted among them. Relations that form
+// a cycle do not stop it: the arrows are drawn and the cycle is marked in red in the panel.
+// Throws std::invalid_argument for an empty image.
+Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
+                            const RenderOptions& options,
+                            const vmrn::ImagePredictions* predictions = nullptr);
+
+// The colour (BGR) of an object, in the image and in the panel: `rank` is its place among the
+// image's objects in ascending <index> order (file order among equal indices), from 0; colours
+// repeat after 8. Predictions take the colour of the object they match, grey when none.
+cv::Vec3b render_object_color(std::size_t rank);
+
+struct RenderFileOptions {
+  std::filesystem::path root;         // the dataset
+  std::string id;                     // ROOT/Annotations/ID.xml over ROOT/JPEGImages/ID.jpg
+  std::filesystem::path output;       // FILE.png
+  std::filesystem::path predictions;  // a vmrd-predictions file, or empty
+  // Overrides the predictions file's relation_score_threshold (else 0.5).
+  std::optional<double> relation_score_threshold;
+};
+
+struct RenderFileResult {
+  int width = 0, height = 0;            // of the picture written
+  double relation_score_threshold = 0;  // the threshold used
+  std::vector<std::string> warnings;    // Rendering::warnings, and an id not in the predictions
+};
+
+// Reads the annotation, the image, the class list (ROOT/classes.txt, else the 31 VMRD classes)
+// and the predictions file (an id it does not mention: no predictions drawn, a note in the
+// picture and a warning), renders, and writes the PNG atomically. Throws ParseError for an
+// annotation, image or predictions file that cannot be read (naming it), std::invalid_argument
+// for an output that is not a .png file or that is one of the inputs.
+RenderFileResult render_to_file(const RenderFileOptions& options);
+
+}  // namespace vmrd

@@ -1,0 +1,304 @@
+// Pictures of annotated images: the size of the picture, what is drawn where (box outlines on the
+// 1-based pixel convention, dashed predictions, the panel), determinism, cycles, and the file
+// front end's errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "support/temp_dir.hpp"
+#include "vmrd/error.hpp"
+#include "vmrd/file_io.hpp"
+#include "vmrd/image_header.hpp"
+#include "vmrd/render.hpp"
+#include "vmrd/xml_io.hpp"
+
+namespace vmrd {
+namespace {
+
+namespace fs = std::filesystem;
+
+const cv::Vec3b kGrey(128, 128, 128);
+
+cv::Mat grey_image(int width = 640, int height = 480) {
+  return cv::Mat(height, width, CV_8UC3, cv::Scalar(kGrey[0], kGrey[1], kGrey[2]));
+}
+
+Object object(const std::string& name, int index, Box box, std::vector<int> parents = {},
+              std::vector<int> children = {}) {
+  Object o;
+  o.name = name;
+  o.index = index;
+  o.box = box;
+  o.parents = std::move(parents);
+  o.children = std::move(children);
+  return o;
+}
+
+// A pen (index 2) on a notebook (index 1), a cup (index 3) apart; the notebook is listed last, so
+// that colours follow <index>, not the file.
+Annotation scene() {
+  Annotation a;
+  a.size = {640, 480, 3};
+  a.objects.push_back(object("pen", 2, {150, 240, 330, 260}, {1}, {}));
+  a.objects.push_back(object("cup", 3, {481, 101, 580, 200}));
+  a.objects.push_back(object("notebook", 1, {101, 201, 400, 420}, {}, {2}));
+  return a;
+}
+
+vmrn::ImagePredictions predictions() {
+  vmrn::ImagePredictions p;
+  p.id = "x";
+  p.detections.push_back({"notebook", 0.9, {111, 211, 390, 410}});  // matches the notebook
+  p.detections.push_back({"pen", 0.8, {152, 238, 328, 262}});       // matches the pen
+  p.detections.push_back({"cup", 0.3, {501, 301, 600, 400}});       // below the threshold
+  p.relations.push_back({0, 1, Relation::parent});                  // the pen rests on the notebook
+  return p;
+}
+
+int count_color(const cv::Mat& img, cv::Vec3b color) {
+  int n = 0;
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = 0; x < img.cols; ++x) n += img.at<cv::Vec3b>(y, x) == color;
+  }
+  return n;
+}
+
+TEST(RenderAnnotation, IsTheImageWidePlusThePanelAndAsHighAsTheHigher) {
+  const Rendering r = render_annotation(grey_image(), scene(), {});
+  EXPECT_EQ(r.image.type(), CV_8UC3);
+  EXPECT_EQ(r.image_area, cv::Rect(0, 0, 640, 480));
+  EXPECT_EQ(r.panel_area.x, 640);
+  EXPECT_EQ(r.panel_area.y, 0);
+  EXPECT_GE(r.panel_area.width, 400);
+  EXPECT_EQ(r.image.cols, 640 + r.panel_area.width);
+  EXPECT_EQ(r.image.rows, std::max(480, r.panel_area.height));
+  EXPECT_EQ(r.panel_area.height, r.image.rows);
+  EXPECT_TRUE(r.warnings.empty());
+
+  // A small image: the panel is higher, the picture takes its height.
+  const Rendering small = render_annotation(grey_image(200, 150), Annotation{}, {});
+  EXPECT_EQ(small.image.rows, small.panel_area.height);
+  EXPECT_GT(small.image.rows, 150);
+  EXPECT_EQ(small.image.cols, 200 + small.panel_area.width);
+}
+
+TEST(RenderAnnotation, DrawsBoxOutlinesOnTheOneBasedPixels) {
+  const Rendering r = render_annotation(grey_image(), scene(), {});
+  // The notebook (101, 201, 400, 420) has the smallest index: the first colour. Its left edge is
+  // pixel column 100, its right edge 399, its bottom row 419.
+  const cv::Vec3b notebook = render_object_color(0);
+  EXPECT_EQ(r.image.at<cv::Vec3b>(400, 100), notebook);
+  EXPECT_EQ(r.image.at<cv::Vec3b>(400, 399), notebook);
+  EXPECT_EQ(r.image.at<cv::Vec3b>(419, 300), notebook);
+  // A dark outline on both sides of the line, and the image untouched beyond it.
+  EXPECT_LT(r.image.at<cv::Vec3b>(400, 98)[0], 60);
+  EXPECT_LT(r.image.at<cv::Vec3b>(400, 102)[0], 60);
+  EXPECT_EQ(r.image.at<cv::Vec3b>(400, 95), kGrey);
+  EXPECT_EQ(r.image.at<cv::Vec3b>(400, 110), kGrey);
+  // The cup (index 3) has the third colour; the pen (index 2) the second.
+  EXPECT_EQ(r.image.at<cv::Vec3b>(180, 579), render_object_color(2));
+  EXPECT_EQ(r.image.at<cv::Vec3b>(259, 200), render_object_color(1));
+  // Far from every box, the image is as it was.
+  EXPECT_EQ(r.image.at<cv::Vec3b>(470, 5), kGrey);
+  EXPECT_EQ(r.image.at<cv::Vec3b>(470, 630), kGrey);
+}
+
+TEST(RenderAnnotation, ThePanelShowsTheTreeInTheObjectsColours) {
+  const Rendering r = render_annotation(grey_image(), scene(), {});
+  const cv::Mat panel = r.image(r.panel_area);
+  EXPECT_EQ(panel.at<cv::Vec3b>(3, 3), cv::Vec3b(247, 245, 243));  // its background
+  for (std::size_t rank = 0; rank < 3; ++rank) {
+    EXPECT_GT(count_color(panel, render_object_color(rank)), 500) << rank;  // a node per object
+  }
+  // Text: dark pixels.
+  int dark = 0;
+  for (int y = 0; y < panel.rows; ++y) {
+    for (int x = 0; x < panel.cols; ++x) dark += panel.at<cv::Vec3b>(y, x)[1] < 60;
+  }
+  EXPECT_GT(dark, 2000);
+}
+
+TEST(RenderAnnotation, IsDeterministic) {
+  const Rendering a = render_annotation(grey_image(), scene(), {}, nullptr);
+  const vmrn::ImagePredictions p = predictions();
+  const Rendering b = render_annotation(grey_image(), scene(), {}, &p);
+  const Rendering a2 = render_annotation(grey_image(), scene(), {}, nullptr);
+  const Rendering b2 = render_annotation(grey_image(), scene(), {}, &p);
+  ASSERT_EQ(a.image.size(), a2.image.size());
+  ASSERT_EQ(b.image.size(), b2.image.size());
+  EXPECT_EQ(cv::norm(a.image, a2.image, cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(b.image, b2.image, cv::NORM_INF), 0);
+}
+
+TEST(RenderAnnotation, DrawsPredictionsAboveTheThresholdDashed) {
+  const vmrn::ImagePredictions p = predictions();
+  const Rendering plain = render_annotation(grey_image(), scene(), {});
+  const Rendering r = render_annotation(grey_image(), scene(), {}, &p);
+  EXPECT_TRUE(r.warnings.empty());
+  // The predicted tree makes the panel higher.
+  EXPECT_GT(r.panel_area.height, plain.panel_area.height);
+  // The notebook's detection (111, 211, 390, 410) matches it and takes its colour, dashed: along
+  // its left edge (column 110) the colour alternates with the dark outline between dashes.
+  const cv::Vec3b notebook = render_object_color(0);
+  int colored = 0, dark = 0;
+  for (int y = 300; y < 400; ++y) {
+    const cv::Vec3b px = r.image.at<cv::Vec3b>(y, 110);
+    colored += px == notebook;
+    dark += px[0] + px[1] + px[2] < 150;
+  }
+  EXPECT_GT(colored, 40);
+  EXPECT_GT(dark, 5);
+  EXPECT_EQ(plain.image.at<cv::Vec3b>(350, 110), kGrey);  // not there without predictions
+  // The cup's detection (score 0.3) is below 0.5: not drawn.
+  for (int y = 300; y < 400; ++y) EXPECT_EQ(r.image.at<cv::Vec3b>(y, 500), kGrey) << y;
+  // With a threshold of 0.25 it is, in grey (it matches no cup: IoU 0).
+  RenderOptions low;
+  low.relation_score_threshold = 0.25;
+  const Rendering all = render_annotation(grey_image(), scene(), low, &p);
+  int changed = 0;
+  for (int y = 300; y < 400; ++y) changed += all.image.at<cv::Vec3b>(y, 500) != kGrey;
+  EXPECT_GT(changed, 20);
+}
+
+TEST(RenderAnnotation, ACycleIsDrawnMarkedAndReported) {
+  Annotation a;
+  a.size = {640, 480, 3};
+  a.objects.push_back(object("box", 1, {101, 101, 300, 300}, {2}, {2}));
+  a.objects.push_back(object("box", 2, {201, 201, 400, 400}, {1}, {1}));
+  const Rendering r = render_annotation(grey_image(), a, {});
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0],
+            "the relations form a cycle (each rests on the next): 1 -> 2 -> 1; the objects on or "
+            "under it have no pick layer (\"?\")");
+  EXPECT_GT(count_color(r.image(r.panel_area), cv::Vec3b(36, 28, 215)), 300);  // red marks
+  EXPECT_EQ(r.image.at<cv::Vec3b>(350, 200), render_object_color(1));          // boxes drawn
+}
+
+TEST(RenderAnnotation, ReportsWhatDoesNotFit) {
+  Annotation a = scene();
+  a.size = {800, 600, 3};
+  vmrn::ImagePredictions p = predictions();
+  p.detections[0].label = "notebok";
+  const Rendering r = render_annotation(grey_image(), a, {}, &p);
+  ASSERT_EQ(r.warnings.size(), 2u);
+  EXPECT_EQ(r.warnings[0], "the annotation's <size> is 800x600, the image is 640x480");
+  EXPECT_EQ(r.warnings[1], "detection d0: class \"notebok\" is not in the class list");
+}
+
+TEST(RenderAnnotation, TakesGreyAndFourChannelImagesAndRefusesAnEmptyOne) {
+  const cv::Mat grey(480, 640, CV_8UC1, cv::Scalar(128));
+  EXPECT_EQ(render_annotation(grey, scene(), {}).image.type(), CV_8UC3);
+  const cv::Mat bgra(480, 640, CV_8UC4, cv::Scalar(128, 128, 128, 255));
+  EXPECT_EQ(render_annotation(bgra, scene(), {}).image.at<cv::Vec3b>(400, 100),
+            render_object_color(0));
+  EXPECT_THROW(render_annotation(cv::Mat(), scene(), {}), std::invalid_argument);
+}
+
+// A dataset with the sample's image 00002 under id `id` and the given annotation.
+fs::path dataset(const testing::TempDir& dir, const std::string& id, const Annotation& a,
+                 bool image = true) {
+  fs::create_directories(dir / "ds/Annotations");
+  write_annotation(dir / ("ds/Annotations/" + id + ".xml"), a);
+  if (image) {
+    fs::create_directories(dir / "ds/JPEGImages");
+    fs::copy_file(testing::test_data_dir() / "sample/JPEGImages/00002.jpg",
+                  dir / ("ds/JPEGImages/" + id + ".jpg"));
+  }
+  return dir / "ds";
+}
+
+TEST(RenderToFile, WritesThePngItDescribesTheSameEachTime) {
+  testing::TempDir dir;
+  RenderFileOptions o;
+  o.root = testing::test_data_dir() / "sample";
+  o.id = "00002";
+  o.output = dir / "a.png";
+  const RenderFileResult r = render_to_file(o);
+  EXPECT_EQ(read_image_header(o.output), (ImageHeader{"png", r.width, r.height, 3}));
+  EXPECT_GT(r.width, 640);
+  EXPECT_GE(r.height, 480);
+  EXPECT_TRUE(r.warnings.empty());
+  EXPECT_EQ(r.relation_score_threshold, 0.5);
+  const std::string first = read_file(o.output);
+  render_to_file(o);  // replaces it
+  EXPECT_EQ(read_file(o.output), first);
+}
+
+TEST(RenderToFile, UsesTheThresholdOfTheFileUnlessOverridden) {
+  testing::TempDir dir;
+  const fs::path root = dataset(dir, "x", scene());
+  testing::write_text(dir / "pred.json",
+                      R"({"format": "vmrd-predictions", "version": 1,
+                          "relation_score_threshold": 0.25, "images": [{"id": "x",
+                          "detections": [{"label": "cup", "score": 0.3, "box": [1, 2, 30, 40]}]}]})");
+  RenderFileOptions o;
+  o.root = root;
+  o.id = "x";
+  o.output = dir / "p.png";
+  o.predictions = dir / "pred.json";
+  EXPECT_EQ(render_to_file(o).relation_score_threshold, 0.25);
+  o.relation_score_threshold = 0.75;
+  EXPECT_EQ(render_to_file(o).relation_score_threshold, 0.75);
+  // An image the file does not mention: a warning (and a note in the picture).
+  o.id = "y";
+  write_annotation(root / "Annotations/y.xml", scene());
+  fs::copy_file(root / "JPEGImages/x.jpg", root / "JPEGImages/y.jpg");
+  const RenderFileResult r = render_to_file(o);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0],
+            (dir / "pred.json").string() + " has no image \"y\": no predictions drawn");
+}
+
+TEST(RenderToFile, NamesWhatItCannotRead) {
+  testing::TempDir dir;
+  const fs::path root = dataset(dir, "x", scene(), false);
+  RenderFileOptions o;
+  o.root = root;
+  o.id = "x";
+  o.output = dir / "a.png";
+  try {
+    render_to_file(o);
+    FAIL() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(std::string(e.what()), (root / "JPEGImages/x.jpg").string() +
+                                         ": cannot read the image: No such file or directory");
+  }
+  testing::write_text(root / "JPEGImages/x.jpg", "not a JPEG");
+  try {
+    render_to_file(o);
+    FAIL() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(std::string(e.what()), (root / "JPEGImages/x.jpg").string() +
+                                         ": cannot read the image: not a picture OpenCV decodes");
+  }
+  o.id = "nope";
+  EXPECT_THROW(render_to_file(o), ParseError);
+  EXPECT_FALSE(fs::exists(o.output));
+}
+
+TEST(RenderToFile, RefusesToWriteOverAnInputOrAnythingButPng) {
+  testing::TempDir dir;
+  const fs::path root = dataset(dir, "x", scene());
+  const std::string image = read_file(root / "JPEGImages/x.jpg");
+  RenderFileOptions o;
+  o.root = root;
+  o.id = "x";
+  o.output = root / "JPEGImages/../JPEGImages/x.jpg";
+  try {
+    render_to_file(o);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              o.output.string() + ": refusing to write over the input image");
+  }
+  EXPECT_EQ(read_file(root / "JPEGImages/x.jpg"), image);
+  o.output = dir / "a.jpg";
+  EXPECT_THROW(render_to_file(o), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(o.output));
+}
+
+}  // namespace
+}  // namespace vmrd
