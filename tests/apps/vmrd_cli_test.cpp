@@ -548,5 +548,66 @@ TEST(VmrdCli, RenderRefusesToWriteOverTheInputImage) {
   EXPECT_EQ(r.err, (dir / "a.jpg").string() + ": the picture is a PNG file: name it FILE.png\n");
 }
 
+// --- vmrd synth ------------------------------------------------------------------------------
+
+TEST(VmrdCli, SynthWritesAValidDatasetAndRefusesToOverwrite) {
+  testing::TempDir dir;
+  Result r = vmrd("synth " + q(dir / "s") + " --images 12 --seed 4 --max-objects 4 --urdf");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("wrote 12 images to " + (dir / "s").string() + " (", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find(", and a URDF scene per image\n"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "s" / "Scenes" / "00012.urdf"));
+  EXPECT_EQ(read_image_header(dir / "s" / "JPEGImages" / "00001.jpg").width, 640);
+  r = vmrd("validate " + q(dir / "s"));
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(r.out, "12 annotations checked: no findings\n");
+  const std::string first = read_file(dir / "s" / "Annotations" / "00007.xml");
+  r = vmrd("synth " + q(dir / "s") + " --images 12 --seed 4");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir / "s").string() +
+                       ": folder exists and is not empty (use --force to write into it)\n");
+  // The same options, another thread count: the same bytes.
+  r = vmrd("synth " + q(dir / "t") + " --images 12 --seed 4 --max-objects 4 --threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(dir / "t" / "Annotations" / "00007.xml"), first);
+  r = vmrd("synth " + q(dir / "u") + " --images 2 --seed 1 --size 640by480");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "vmrd synth: --size must be WIDTHxHEIGHT, e.g. 640x480, not \"640by480\"\n");
+  r = vmrd("synth " + q(dir / "v") + " --images 2 --seed 1 --size 320x240");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_image_header(dir / "v" / "JPEGImages" / "00002.jpg").width, 320);
+}
+
+TEST(VmrdCli, SynthWithUserObjects) {
+  testing::TempDir dir;
+  // A cup of one's own: a plain red cylinder. Every cup in the output is then this one.
+  testing::write_text(dir / "objects" / "red_cup.urdf",
+                      "<robot name=\"cup\"><link name=\"grasp_body\"><visual><geometry>"
+                      "<cylinder radius=\"0.04\" length=\"0.1\"/></geometry><material "
+                      "name=\"red\"><color rgba=\"0.9 0.1 0.1 1\"/></material></visual><inertial>"
+                      "<mass value=\"0.2\"/><inertia ixx=\"1e-4\" ixy=\"0\" ixz=\"0\" iyy=\"1e-4\" "
+                      "iyz=\"0\" izz=\"1e-4\"/></inertial></link></robot>\n");
+  Result r = vmrd("synth " + q(dir / "s") + " --images 30 --seed 2 --urdf --objects " +
+                  q(dir / "objects"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  int cups = 0;
+  for (const auto& e : fs::directory_iterator(dir / "s" / "Scenes")) {
+    if (e.path().extension() != ".urdf") continue;
+    const std::string text = read_file(e.path());
+    for (std::size_t at = text.find("class=\"cup\""); at != std::string::npos;
+         at = text.find("class=\"cup\"", at + 1)) {
+      ++cups;
+      EXPECT_NE(text.find((dir / "objects" / "red_cup.urdf").string(), at), std::string::npos);
+    }
+  }
+  EXPECT_GT(cups, 0);
+  // A model that is not one: exit 2 naming the file.
+  testing::write_text(dir / "bad" / "spoon.urdf",
+                      "<robot name=\"spoon\"><link name=\"a\"/></robot>");
+  r = vmrd("synth " + q(dir / "t") + " --images 2 --seed 2 --objects " + q(dir / "bad"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind((dir / "bad" / "spoon.urdf").string() + ": ", 0), 0u) << r.err;
+}
+
 }  // namespace
 }  // namespace vmrd

@@ -25,12 +25,16 @@ struct Part {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // part frame -> object frame
   Eigen::Vector3d color{0.5, 0.5, 0.5};                    // the link material's RGB, in [0, 1]
-  bool graspable = false;  // a part a gripper closes on (see grasp_parts)
+  // A part a gripper closes on: the parts of links whose name starts with "grasp"; when no link
+  // of the model has such a name, every part.
+  bool graspable = false;
 };
 
 struct ObjectModel {
   std::string class_name;  // a VMRD class: the `name` of the URDF <robot>
   std::string source;      // where it was read: a file path, or "builtin:<file name>"
+  // The root link's visuals first, then the other links depth first (children in joint-name
+  // order), each link's visuals in file order.
   std::vector<Part> parts;
   double mass = 0;                                // sum of the links' <inertial> masses
   Eigen::Vector3d com = Eigen::Vector3d::Zero();  // centre of mass, object frame
@@ -49,8 +53,10 @@ ObjectModel load_object_model(const std::filesystem::path& path,
 // The models compiled into the library: at least one per VMRD class.
 const std::vector<ObjectModel>& builtin_object_models();
 
-// The builtin models, with the *.urdf files of `dir` (when not empty) added; a model of `dir`
-// replaces the builtin ones of its class. Errors name the file.
+// The builtin models of the classes in `classes` (file-name order), with the *.urdf files of
+// `dir` (when not empty; file-name order) after them; a model of `dir` replaces the builtin ones
+// of its class. A model's class must be in `classes`; class_name takes the list's spelling.
+// Errors name the file.
 std::vector<ObjectModel> load_object_library(const std::filesystem::path& dir,
                                              const std::vector<std::string>& classes);
 
