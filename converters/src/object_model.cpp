@@ -435,10 +435,61 @@ ObjectModel build_model(const urdf::ModelInterface& urdf_model, const std::strin
   return model;
 }
 
+// The links must form one tree: checked on the XML before urdfdom sees it, because urdfdom
+// builds a link cycle out of shared pointers that it never frees (LeakSanitizer reports it).
+void check_link_tree(std::string_view text, const std::string& source) {
+  pugi::xml_document document;
+  if (!document.load_buffer(text.data(), text.size())) return;  // urdfdom reports it
+  const pugi::xml_node robot = document.child("robot");
+  if (!robot) return;
+  std::vector<std::string> links;
+  for (const pugi::xml_node& link : robot.children("link")) {
+    links.emplace_back(link.attribute("name").value());
+  }
+  std::map<std::string, std::pair<std::string, std::string>> joints;  // name -> (parent, child)
+  for (const pugi::xml_node& joint : robot.children("joint")) {
+    joints[joint.attribute("name").value()] = {joint.child("parent").attribute("link").value(),
+                                               joint.child("child").attribute("link").value()};
+  }
+  std::map<std::string, std::string> parent_joint;
+  for (const auto& entry : joints) {
+    const std::string& child = entry.second.second;
+    const auto inserted = parent_joint.emplace(child, entry.first);
+    if (!inserted.second) {
+      fail(source, link_prefix(child) + "it is the child of two joints (" +
+                       in_quotes(inserted.first->second) + " and " + in_quotes(entry.first) + ")");
+    }
+  }
+  std::vector<std::string> roots;
+  for (const std::string& link : links) {
+    if (!parent_joint.count(link)) roots.push_back(link);
+  }
+  if (roots.empty() && !links.empty()) {
+    fail(source, "not a URDF robot (its links form a cycle: no link is the root)");
+  }
+  if (roots.size() != 1) return;  // none, or several: urdfdom reports it
+  std::set<std::string> reached{roots[0]};
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& entry : joints) {
+      if (reached.count(entry.second.first) && reached.insert(entry.second.second).second) {
+        grew = true;
+      }
+    }
+  }
+  for (const std::string& link : links) {
+    if (!reached.count(link)) {
+      fail(source,
+           link_prefix(link) + "it is not connected to the root link " + in_quotes(roots[0]));
+    }
+  }
+}
+
 }  // namespace
 
 ObjectModel parse_object_model(std::string_view text, const std::string& source,
                                const std::vector<std::string>& classes) {
+  check_link_tree(text, source);
   urdf::ModelInterfaceSharedPtr urdf_model;
   try {
     urdf_model = urdf::parseURDF(std::string(text));
