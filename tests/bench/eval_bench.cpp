@@ -64,6 +64,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_util.hpp"
 #include "support/random_annotation.hpp"
 #include "support/random_predictions.hpp"
 #include "vmrd/dataset.hpp"
@@ -104,60 +105,14 @@ struct Results {
   bool wrong = false;       // a measurement saw other data or computed other metrics
 };
 
-// prefix followed by n. (Not `"literal" + std::to_string(n)`: GCC 12 at -O2 and above warns
-// about that with a false -Wrestrict, an error under VMRD_WERROR.)
-std::string numbered(const char* prefix, long long n) {
-  std::string s = prefix;
-  s += std::to_string(n);
-  return s;
-}
+using vmrd::bench::cpu_seconds;
+using vmrd::bench::median;
+using vmrd::bench::numbered;
+using vmrd::bench::seconds_since;
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// User + system CPU time of this process, all its threads, in seconds.
-double cpu_seconds() {
-  struct rusage usage {};
-  ::getrusage(RUSAGE_SELF, &usage);
-  auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
-  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
-
-// Forks a child that runs `job` (or nothing) and exits; returns the child's peak RSS in MB. Throws
-// when the child fails.
 template <typename Job>
 double child_peak_rss_mb(Job&& job) {
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    int code = 0;
-    try {
-      job();
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "vmrn_eval_bench: child: %s\n", e.what());
-      code = 2;
-    }
-    std::fflush(nullptr);
-    ::_exit(code);  // no destructors: the peak has been reached
-  }
-  int status = 0;
-  struct rusage usage {};
-  while (::wait4(pid, &status, 0, &usage) < 0) {
-    if (errno != EINTR) throw std::runtime_error(std::string("wait4: ") + std::strerror(errno));
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw std::runtime_error("a child process failed (its error is above)");
-  }
-  return static_cast<double>(usage.ru_maxrss) * 1024.0 / kMB;  // ru_maxrss is in KiB
+  return vmrd::bench::child_peak_rss_mb("vmrn_eval_bench", std::forward<Job>(job));
 }
 
 bool parse_int_option(const char* text, int& out) {

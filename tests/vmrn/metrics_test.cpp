@@ -12,6 +12,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "support/json_near.hpp"
 #include "support/random_annotation.hpp"
 #include "support/random_predictions.hpp"
 #include "support/temp_dir.hpp"
@@ -537,21 +538,7 @@ TEST(EvaluateErrors, NameTheFileTheImageAndTheEntry) {
 
 // --- the golden fixture -------------------------------------------------------------------------
 
-void expect_near_json(const nlohmann::json& actual, const nlohmann::json& expected,
-                      const std::string& path) {
-  if (expected.is_object()) {
-    ASSERT_TRUE(actual.is_object()) << path;
-    for (const auto& [key, value] : expected.items()) {
-      ASSERT_TRUE(actual.contains(key)) << path << "." << key;
-      expect_near_json(actual[key], value, path + "." + key);
-    }
-  } else if (expected.is_number()) {
-    ASSERT_TRUE(actual.is_number()) << path << ": " << actual.dump();
-    EXPECT_NEAR(actual.get<double>(), expected.get<double>(), 1e-9) << path;
-  } else {
-    EXPECT_EQ(actual, expected) << path;
-  }
-}
+using vmrd::testing::expect_near_json;
 
 TEST(Golden, ReproducesTheExpectedMetrics) {
   const auto root = vmrd::testing::fixtures_dir() / "eval-golden";
