@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/json_near.hpp"
 #include "support/random_annotation.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/classes.hpp"
@@ -301,21 +302,7 @@ std::string eval_golden(const std::string& extra) {
          extra;
 }
 
-void expect_near_json(const nlohmann::json& actual, const nlohmann::json& expected,
-                      const std::string& path) {
-  if (expected.is_object()) {
-    ASSERT_TRUE(actual.is_object()) << path;
-    for (const auto& [key, value] : expected.items()) {
-      ASSERT_TRUE(actual.contains(key)) << path << "." << key;
-      expect_near_json(actual[key], value, path + "." + key);
-    }
-  } else if (expected.is_number()) {
-    ASSERT_TRUE(actual.is_number()) << path;
-    EXPECT_NEAR(actual.get<double>(), expected.get<double>(), 1e-9) << path;
-  } else {
-    EXPECT_EQ(actual, expected) << path;
-  }
-}
+using testing::expect_near_json;
 
 TEST(VmrdCli, EvalReproducesTheGoldenMetrics) {
   const Result r = vmrd(eval_golden("--json"));
