@@ -6,6 +6,8 @@
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(HDF5 REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json REQUIRED)
 
 # The builtin object models (objects/*.urdf) are compiled into the library, so that `vmrd synth`
 # needs no data files at run time.
@@ -22,6 +24,12 @@ add_custom_command(
   VERBATIM)
 
 add_library(vmrd_converters
+  src/coco.cpp
+  src/dataset_writer.cpp
+  src/labelimg.cpp
+  src/regrad.cpp
+  src/scene_graph.cpp
+  src/tensors.cpp
   src/object_model.cpp
   src/raster.cpp
   src/render.cpp
@@ -38,4 +46,6 @@ target_include_directories(vmrd_converters PUBLIC
 target_include_directories(vmrd_converters PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vmrd_converters
   PUBLIC vmrd::core vmrn::metrics Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc opencv_imgcodecs urdfdom::urdfdom_model pugixml::pugixml)
+  PRIVATE opencv_imgproc opencv_imgcodecs urdfdom::urdfdom_model pugixml::pugixml
+          nlohmann_json::nlohmann_json ${HDF5_CXX_LIBRARIES})
+target_include_directories(vmrd_converters SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})

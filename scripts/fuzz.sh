@@ -19,7 +19,7 @@ fi
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$root/build-fuzz"
 export CC="${CC:-clang}" CXX="${CXX:-clang++}"
-targets=(annotation grasp image_set predictions validate)
+targets=(annotation coco grasp image_set predictions validate regrad)
 
 mkdir -p "$build"
 generator=()

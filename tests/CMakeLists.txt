@@ -46,8 +46,16 @@ if(VMRD_BUILD_TESTS)
                                                    nlohmann_json::nlohmann_json)
   gtest_discover_tests(vmrn_metrics_tests DISCOVERY_TIMEOUT 60)
 
-  add_executable(vmrd_converters_tests converters/object_model_test.cpp converters/raster_test.cpp
-                                       converters/render_test.cpp converters/synth_test.cpp)
+  add_executable(vmrd_converters_tests
+    converters/coco_test.cpp
+    converters/labelimg_test.cpp
+    converters/object_model_test.cpp
+    converters/raster_test.cpp
+    converters/regrad_test.cpp
+    converters/render_test.cpp
+    converters/scene_graph_test.cpp
+    converters/synth_test.cpp
+    converters/tensors_test.cpp)
   vmrd_target_defaults(vmrd_converters_tests)
   find_package(urdfdom REQUIRED)
   target_link_libraries(vmrd_converters_tests PRIVATE vmrd_test_support vmrd::converters
@@ -84,6 +92,10 @@ if(VMRD_BUILD_TESTS)
              COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPAGE=docs/evaluation.md
                      -DEXAMPLE=docs/examples/evaluate.cpp
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_snippet_test.cmake)
+    # The training tensors read from Python (h5py, numpy): shapes and values (docs/tensors.md).
+    add_test(NAME python_tensors
+             COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_tensors.py $<TARGET_FILE:vmrd>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/data/sample)
   endif()
 
   # find_package(vmrd) works for a consumer: install into a temporary prefix and build a tiny

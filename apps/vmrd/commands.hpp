@@ -146,4 +146,30 @@ struct RenderCommand {
 int run_render(const RenderCommand& cmd, std::ostream& out, std::ostream& err);
 CLI::App* add_render_command(CLI::App& app, Runner& run);
 
+// vmrd convert (convert_command.cpp).
+struct ConvertCommand {
+  std::string from;  // vmrd, coco, labelimg, regrad
+  std::string to;    // vmrd, coco, labelimg, scene-graph
+  std::filesystem::path input;
+  std::filesystem::path output;
+  std::string split;
+  bool force = false;
+  unsigned threads = 0;
+};
+int run_convert(const ConvertCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_convert_command(CLI::App& app, Runner& run);
+
+struct ExportTensorsCommand {
+  std::filesystem::path root;
+  std::string split;
+  int size = 300;
+  std::filesystem::path output;
+  bool compress = false;
+  bool force = false;
+};
+int run_export_tensors(const ExportTensorsCommand& cmd, std::ostream& out, std::ostream& err);
+
+// vmrd export-tensors (export_tensors_command.cpp).
+CLI::App* add_export_tensors_command(CLI::App& app, Runner& run);
+
 }  // namespace vmrd::app

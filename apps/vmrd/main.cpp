@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<CLI::App*, Runner>> commands;
   for (auto add : {add_validate_command, add_fix_command, add_split_command, add_stats_command,
                    add_order_command, add_copy_command, add_eval_command, add_render_command,
-                   add_synth_command}) {
+                   add_synth_command, add_convert_command, add_export_tensors_command}) {
     Runner run;
     CLI::App* sub = add(app, run);
     commands.emplace_back(sub, std::move(run));

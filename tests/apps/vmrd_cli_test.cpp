@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/json_near.hpp"
 #include "support/random_annotation.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/classes.hpp"
@@ -301,21 +302,7 @@ std::string eval_golden(const std::string& extra) {
          extra;
 }
 
-void expect_near_json(const nlohmann::json& actual, const nlohmann::json& expected,
-                      const std::string& path) {
-  if (expected.is_object()) {
-    ASSERT_TRUE(actual.is_object()) << path;
-    for (const auto& [key, value] : expected.items()) {
-      ASSERT_TRUE(actual.contains(key)) << path << "." << key;
-      expect_near_json(actual[key], value, path + "." + key);
-    }
-  } else if (expected.is_number()) {
-    ASSERT_TRUE(actual.is_number()) << path;
-    EXPECT_NEAR(actual.get<double>(), expected.get<double>(), 1e-9) << path;
-  } else {
-    EXPECT_EQ(actual, expected) << path;
-  }
-}
+using testing::expect_near_json;
 
 TEST(VmrdCli, EvalReproducesTheGoldenMetrics) {
   const Result r = vmrd(eval_golden("--json"));
@@ -607,6 +594,115 @@ TEST(VmrdCli, SynthWithUserObjects) {
   r = vmrd("synth " + q(dir / "t") + " --images 2 --seed 2 --objects " + q(dir / "bad"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err.rfind((dir / "bad" / "spoon.urdf").string() + ": ", 0), 0u) << r.err;
+}
+
+TEST(VmrdCli, ExportTensorsWritesRefusesToOverwriteAndNamesAMissingImage) {
+  testing::TempDir dir;
+  const fs::path out = dir / "t.h5";
+  Result r = vmrd("export-tensors " + q(kSample) + " --split trainval --size 32 -o " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("wrote 7 images (32x32), ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find(" to " + out.string() + " ("), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::is_regular_file(out));
+
+  r = vmrd("export-tensors " + q(kSample) + " --split trainval --size 32 -o " + q(out));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, out.string() + ": exists (use --force to replace it)\n");
+  r = vmrd("export-tensors " + q(kSample) + " --split test --size 32 -o " + q(out) +
+           " --force --compress");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("wrote 1 image (32x32), ", 0), 0u) << r.out;
+
+  const fs::path copy = dir / "ds";
+  fs::copy(kSample, copy, fs::copy_options::recursive);
+  fs::remove(copy / "JPEGImages" / "00003.jpg");
+  r = vmrd("export-tensors " + q(copy) + " --split trainval -o " + q(dir / "u.h5"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (copy / "JPEGImages" / "00003.jpg").string() +
+                       ": cannot read the image: No such file or directory\n");
+  EXPECT_FALSE(fs::exists(dir / "u.h5"));
+
+  r = vmrd("export-tensors " + q(kSample) + " --split nope -o " + q(dir / "v.h5"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nope.txt"), std::string::npos) << r.err;
+}
+
+TEST(VmrdCli, ConvertCocoRoundTrip) {
+  testing::TempDir dir;
+  Result r = vmrd("convert --from vmrd --to coco " + q(kSample) + " -o " + q(dir / "coco.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(
+      r.out.rfind("wrote " + (dir / "coco.json").string() + " (coco): 8 images, 33 objects, ", 0),
+      0u)
+      << r.out;
+  // Grasps have no place in COCO: said out loud.
+  EXPECT_NE(r.err.find("dropped: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" grasps (COCO has no grasp rectangles)\n"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(read_file(dir / "coco.json"));
+  EXPECT_EQ(j["images"].size(), 8u);
+  EXPECT_EQ(j["annotations"].size(), 33u);
+  EXPECT_FALSE(j["relationships"].empty());
+  // An existing file is not replaced without --force.
+  r = vmrd("convert --from vmrd --to coco " + q(kSample) + " -o " + q(dir / "coco.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("file exists (use --force to replace it)"), std::string::npos) << r.err;
+
+  r = vmrd("convert --from coco --to vmrd " + q(dir / "coco.json") + " -o " + q(dir / "back"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  Dataset original = load_dataset(kSample);
+  Dataset back = load_dataset(dir / "back");
+  back.root = original.root;
+  EXPECT_EQ(back, original);
+}
+
+TEST(VmrdCli, ConvertSplitToSceneGraphAndLabelImg) {
+  testing::TempDir dir;
+  Result r = vmrd("convert --from vmrd --to scene-graph " + q(kSample) + " --split test -o " +
+                  q(dir / "sg.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(read_file(dir / "sg.json"));
+  EXPECT_EQ(j.size(), load_dataset(kSample,
+                                   [] {
+                                     LoadOptions o;
+                                     o.split = "test";
+                                     return o;
+                                   }())
+                          .ids.size());
+  r = vmrd("convert --from vmrd --to labelimg " + q(kSample) + " -o " + q(dir / "li"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("dropped: 16 relations (LabelImg VOC has no <father>/<children>)\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(fs::exists(dir / "li" / "00001.xml"));
+  r = vmrd("convert --from labelimg --to vmrd " + q(dir / "li") + " -o " + q(dir / "vmrd"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(load_dataset(dir / "vmrd").ids.size(), 8u);
+}
+
+TEST(VmrdCli, ConvertErrors) {
+  testing::TempDir dir;
+  testing::write_text(dir / "bad.json", "{\"images\": [\n}");
+  Result r = vmrd("convert --from coco --to vmrd " + q(dir / "bad.json") + " -o " + q(dir / "o"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind((dir / "bad.json").string() + ":2:1: not valid JSON: ", 0), 0u) << r.err;
+  r = vmrd("convert --from coco --to labelimg " + q(dir / "bad.json") + " -o " + q(dir / "o"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("one of --from and --to must be vmrd"), std::string::npos) << r.err;
+  r = vmrd("convert --from vmrd --to pdf " + q(kSample) + " -o " + q(dir / "o"));
+  EXPECT_EQ(r.exit_code, 2);
+  // A non-empty output folder needs --force.
+  testing::write_text(dir / "full" / "x", "x");
+  r = vmrd("convert --from coco --to vmrd " +
+           q(testing::test_data_dir() / "convert" / "coco" / "instances.json") + " -o " +
+           q(dir / "full"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("use --force"), std::string::npos) << r.err;
+  r = vmrd("convert --from coco --to vmrd " +
+           q(testing::test_data_dir() / "convert" / "coco" / "instances.json") + " -o " +
+           q(dir / "full") + " --force");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("dropped: 1 segmentation (VMRD has boxes only)\n"), std::string::npos);
+  EXPECT_EQ(read_file(dir / "full" / "classes.txt"), "notebook\ncup\n");
 }
 
 }  // namespace

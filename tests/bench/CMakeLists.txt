@@ -42,3 +42,7 @@ vmrd_add_benchmark(vmrn_eval_bench eval_bench.cpp vmrn::metrics)
 add_executable(vmrd_synth_bench synth_bench.cpp)
 vmrd_target_defaults(vmrd_synth_bench)
 target_link_libraries(vmrd_synth_bench PRIVATE vmrd::converters opencv_imgcodecs)
+
+# vmrd_tensors_bench: the time and peak memory of `vmrd export-tensors` on 20,000 generated images.
+# Usage at the top of tensors_bench.cpp.
+vmrd_add_benchmark(vmrd_tensors_bench tensors_bench.cpp vmrd::converters opencv_imgcodecs)

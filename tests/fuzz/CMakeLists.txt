@@ -5,7 +5,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "VMRD_FUZZ needs clang (configure with CXX=clang++)")
 endif()
 
-foreach(name annotation grasp image_set predictions validate)
+foreach(name annotation coco grasp image_set predictions validate regrad)
   add_executable(vmrd_${name}_fuzz ${name}_fuzz.cpp)
   vmrd_target_defaults(vmrd_${name}_fuzz)
   # Undefined behaviour in the fuzz target itself aborts (the library's checks are made fatal at
@@ -20,6 +20,11 @@ endforeach()
 target_link_libraries(vmrd_validate_fuzz PRIVATE vmrd::validators)
 # The predictions reader and writer, and the metrics on what it reads.
 target_link_libraries(vmrd_predictions_fuzz PRIVATE vmrn::metrics)
+# The COCO reader and writer (parse(format(d)) == d).
+target_link_libraries(vmrd_coco_fuzz PRIVATE vmrd::converters)
+# The REGRAD reader (parse_regrad_view).
+target_link_libraries(vmrd_regrad_fuzz PRIVATE vmrd::converters)
 
-add_custom_target(vmrd_fuzzers DEPENDS vmrd_annotation_fuzz vmrd_grasp_fuzz vmrd_image_set_fuzz
-                                       vmrd_predictions_fuzz vmrd_validate_fuzz)
+add_custom_target(vmrd_fuzzers DEPENDS vmrd_annotation_fuzz vmrd_coco_fuzz vmrd_grasp_fuzz
+                                       vmrd_image_set_fuzz vmrd_predictions_fuzz vmrd_validate_fuzz
+                                       vmrd_regrad_fuzz)

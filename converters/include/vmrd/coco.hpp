@@ -1,0 +1,48 @@
+// COCO detection JSON, both ways, with VMRD's manipulation relations kept (docs/conversions.md).
+//
+// Boxes: VMRD's are 1-based inclusive pixels (xmin..xmax); COCO's `bbox` is [x, y, width,
+// height] with (x, y) the top-left corner of the top-left pixel in 0-based continuous
+// coordinates. So x = xmin - 1, y = ymin - 1, width = xmax - xmin + 1, height = ymax - ymin + 1,
+// and back xmin = x + 1, xmax = x + width: a 1-pixel box [5,5,5,5] is [4,4,1,1], a box covering a
+// 640x480 image [1,1,640,480] is [0,0,640,480]. Exact for integers and for the decimals whose
+// arithmetic is exact in binary (halves, quarters...); where it is not, the VMRD box rides along
+// on the annotation as `vmrd_box` so that a round trip gives the same bits.
+//
+// Relations: a top-level `relationships` array, one entry per (parent, child) pair,
+// {"image_id", "subject_id", "object_id", "predicate": "parent"}: the subject is the parent of
+// the object, i.e. the object (an annotation id) rests on the subject. Each annotation keeps its
+// VMRD node index (`vmrd_index`) and its own <father>/<children> lists (`vmrd_parents`,
+// `vmrd_children`, which fix their order when they agree with `relationships`).
+//
+// vmrd -> coco -> vmrd gives an equal Dataset (Dataset::root aside), except for what COCO cannot
+// hold, which format_coco reports: grasps and unknown XML elements.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "vmrd/conversion.hpp"
+#include "vmrd/types.hpp"
+
+namespace vmrd {
+
+// The COCO JSON of a dataset (its ids in order). Reports what COCO cannot hold (grasps from
+// ROOT/Grasps, unknown XML elements, relations to indices no object has) in report.dropped, and
+// categories added for classes not in the class list in report.notes.
+std::string format_coco(const Dataset& dataset, ConversionReport& report);
+void write_coco(const Dataset& dataset, const std::filesystem::path& path,
+                ConversionReport& report);  // atomic
+
+// Reads COCO JSON as written by format_coco or by other tools (pycocotools, labelme2coco, CVAT):
+// images become annotations (id: `vmrd_id`, else the stem of `file_name`, else the image id),
+// categories the class list in id order, annotations the objects of their image in file order
+// (index `vmrd_index`, else 1..n), relationships with predicate "parent" the relations. Splits
+// come from `vmrd_splits`, else one split "all" of every image. Throws vmrd::ParseError naming
+// `source` with line:column for JSON syntax errors and the entry for the others
+// (`annotations[17]: "bbox" must be four numbers`). Ignored content (segmentations,
+// relationships with other predicates) is reported in report.dropped. Dataset::root is empty.
+Dataset parse_coco(std::string_view text, const std::string& source, ConversionReport& report);
+Dataset read_coco(const std::filesystem::path& path, ConversionReport& report);
+
+}  // namespace vmrd

@@ -1,0 +1,307 @@
+// COCO both ways: exact box conversion at the edges, relations and their direction, round trips
+// over random datasets with multi-parent relations, what is reported as dropped, error messages
+// with file and entry, and a file written by other tools' conventions.
+#include "vmrd/coco.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <random>
+
+#include "support/random_annotation.hpp"
+#include "support/temp_dir.hpp"
+#include "vmrd/classes.hpp"
+#include "vmrd/dataset.hpp"
+#include "vmrd/error.hpp"
+#include "vmrd/file_io.hpp"
+#include "vmrd/grasp_io.hpp"
+#include "vmrd/xml_io.hpp"
+
+namespace vmrd {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+Object object(const char* name, int index, Box box, std::vector<int> parents = {},
+              std::vector<int> children = {}) {
+  Object o;
+  o.name = name;
+  o.index = index;
+  o.box = box;
+  o.parents = std::move(parents);
+  o.children = std::move(children);
+  return o;
+}
+
+Dataset one_image(std::vector<Object> objects) {
+  Dataset d;
+  d.classes = vmrd_classes();
+  d.ids = {"00001"};
+  Annotation a;
+  a.filename = "00001.jpg";
+  a.size = {640, 480, 3};
+  a.objects = std::move(objects);
+  d.annotations = {a};
+  d.splits["trainval"] = {"00001"};
+  return d;
+}
+
+Dataset random_dataset(std::uint64_t seed, int count, const testing::RandomOptions& options) {
+  std::mt19937_64 rng(seed);
+  Dataset d;
+  d.classes = vmrd_classes();
+  for (int k = 1; k <= count; ++k) {
+    char id[16];
+    std::snprintf(id, sizeof id, "%05d", k);
+    Annotation a = testing::random_annotation(rng, options);
+    if (k % 3 == 0) a.filename = std::string(id) + ".jpg";
+    if (k % 7 == 0) a.has_folder = false, a.folder.clear();
+    d.ids.emplace_back(id);
+    d.annotations.push_back(std::move(a));
+    d.splits[k % 10 == 0 ? "test" : "trainval"].emplace_back(id);
+  }
+  return d;
+}
+
+Dataset round_trip(const Dataset& d, ConversionReport* report = nullptr) {
+  ConversionReport local;
+  const std::string text = format_coco(d, report ? *report : local);
+  ConversionReport back;
+  return parse_coco(text, "coco.json", back);
+}
+
+std::string parse_error(const std::string& text) {
+  ConversionReport report;
+  try {
+    parse_coco(text, "coco.json", report);
+  } catch (const ParseError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Coco, BoxConversionAtTheEdges) {
+  ConversionReport report;
+  // A 1-pixel box, a box covering the whole image and a decimal box.
+  const Dataset d = one_image({object("pen", 1, {5, 5, 5, 5}), object("paper", 2, {1, 1, 640, 480}),
+                               object("cup", 3, {275.25, 10.5, 300.75, 20})});
+  const json j = json::parse(format_coco(d, report));
+  EXPECT_EQ(j["annotations"][0]["bbox"], json::parse("[4, 4, 1, 1]"));
+  EXPECT_EQ(j["annotations"][0]["area"], 1);
+  EXPECT_EQ(j["annotations"][1]["bbox"], json::parse("[0, 0, 640, 480]"));
+  EXPECT_EQ(j["annotations"][1]["area"], 640 * 480);
+  EXPECT_EQ(j["annotations"][2]["bbox"], json::parse("[274.25, 9.5, 26.5, 10.5]"));
+  EXPECT_FALSE(j["annotations"][0].contains("vmrd_box"));  // exact without help
+  EXPECT_FALSE(j["annotations"][2].contains("vmrd_box"));
+  // Integers are written as integers, as COCO files have them.
+  EXPECT_TRUE(j["annotations"][0]["bbox"][0].is_number_integer());
+  const Dataset back = round_trip(d);
+  EXPECT_EQ(back.annotations[0].objects[0].box, (Box{5, 5, 5, 5}));
+  EXPECT_EQ(back.annotations[0].objects[1].box, (Box{1, 1, 640, 480}));
+  EXPECT_EQ(back.annotations[0].objects[2].box, (Box{275.25, 10.5, 300.75, 20}));
+}
+
+TEST(Coco, DecimalsThatBinaryCannotHoldStayExact) {
+  // 10.1 - 1 and back is not exact in doubles; the VMRD box rides along.
+  const Dataset d = one_image({object("pen", 1, {10.1, 20.3, 30.7, 40.9})});
+  ConversionReport report;
+  const json j = json::parse(format_coco(d, report));
+  EXPECT_TRUE(j["annotations"][0].contains("vmrd_box"));
+  EXPECT_EQ(round_trip(d).annotations[0].objects[0].box, (Box{10.1, 20.3, 30.7, 40.9}));
+}
+
+TEST(Coco, RelationsPointFromParentToChild) {
+  // The apple and the pen rest on the box; the pen also rests on the apple (two parents).
+  const Dataset d = one_image({object("box", 4, {10, 10, 300, 200}, {}, {7, 2}),
+                               object("apple", 7, {50, 20, 120, 80}, {4}, {2}),
+                               object("pen", 2, {60, 30, 100, 50}, {4, 7}, {})});
+  ConversionReport report;
+  const json j = json::parse(format_coco(d, report));
+  ASSERT_EQ(j["relationships"].size(), 3u);
+  // subject: the parent (the support); object: the child, which rests on it.
+  EXPECT_EQ(j["relationships"][0], json::parse(R"({"image_id": 1, "subject_id": 1,
+                                                   "object_id": 2, "predicate": "parent"})"));
+  EXPECT_EQ(j["relationships"][1]["subject_id"], 1);
+  EXPECT_EQ(j["relationships"][1]["object_id"], 3);
+  EXPECT_EQ(j["relationships"][2]["subject_id"], 2);
+  EXPECT_EQ(j["relationships"][2]["object_id"], 3);
+  EXPECT_EQ(j["annotations"][1]["vmrd_index"], 7);
+  EXPECT_EQ(j["annotations"][0]["category_id"], class_position(vmrd_classes(), "box") + 1);
+  EXPECT_EQ(j["categories"].size(), 31u);
+  EXPECT_EQ(j["categories"][0], json::parse(R"({"id": 1, "name": "box", "supercategory":
+                                                "object"})"));
+  EXPECT_EQ(j["images"][0]["file_name"], "00001.jpg");
+  EXPECT_EQ(j["images"][0]["vmrd_id"], "00001");
+  EXPECT_TRUE(report.dropped.empty());
+  EXPECT_EQ(round_trip(d), d);
+}
+
+TEST(Coco, RelationsFromRelationshipsAloneRebuildBothSides) {
+  // Without the vmrd_parents/vmrd_children lists (another tool wrote the file), the
+  // relationships make both sides.
+  ConversionReport report;
+  json j = json::parse(format_coco(one_image({object("box", 4, {10, 10, 300, 200}, {}, {7}),
+                                              object("apple", 7, {50, 20, 120, 80}, {4}, {})}),
+                                   report));
+  for (json& a : j["annotations"]) a.erase("vmrd_parents"), a.erase("vmrd_children");
+  const Dataset back = parse_coco(j.dump(), "coco.json", report);
+  EXPECT_EQ(back.annotations[0].objects[0].children, std::vector<int>{7});
+  EXPECT_EQ(back.annotations[0].objects[1].parents, std::vector<int>{4});
+  // Lists that disagree with relationships lose: relationships are what other tools edit.
+  j["annotations"][1]["vmrd_parents"] = json::array();
+  j["annotations"][0]["vmrd_children"] = json::array();
+  j["annotations"][1]["vmrd_children"] = json::array();
+  j["annotations"][0]["vmrd_parents"] = json::array();
+  EXPECT_EQ(parse_coco(j.dump(), "coco.json", report).annotations[0].objects[1].parents,
+            std::vector<int>{4});
+}
+
+TEST(Coco, RoundTripsRandomDatasets) {
+  testing::RandomOptions options;
+  options.extras = false;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    options.one_sided = seed % 2 == 0;
+    options.odd_names = seed % 3 != 0;
+    options.max_objects = seed % 5 == 0 ? 25 : 10;
+    const Dataset d = random_dataset(seed, 12, options);
+    Dataset back = round_trip(d);
+    // Classes an odd name has no place for are added after the class list.
+    ASSERT_GE(back.classes.size(), d.classes.size());
+    EXPECT_TRUE(std::equal(d.classes.begin(), d.classes.end(), back.classes.begin()));
+    back.classes = d.classes;
+    ASSERT_EQ(back, d) << "seed " << seed;
+  }
+}
+
+TEST(Coco, RoundTripsThroughFiles) {
+  testing::TempDir dir;
+  testing::RandomOptions options;
+  options.extras = false;
+  testing::write_random_dataset(dir / "in", 30, 7, options);
+  const Dataset original = load_dataset(dir / "in");
+  ConversionReport report;
+  write_coco(original, dir / "coco.json", report);
+  Dataset imported = read_coco(dir / "coco.json", report);
+  write_vmrd_dataset(imported, dir / "out", false, dir.path(), &report);
+  Dataset back = load_dataset(dir / "out");
+  back.root = original.root;
+  EXPECT_EQ(back, original);
+  // A split export keeps only that split's images and list.
+  LoadOptions split;
+  split.split = "test";
+  const Dataset test = load_dataset(dir / "in", split);
+  const Dataset test_back = round_trip(test);
+  EXPECT_EQ(test_back.ids, test.ids);
+  ASSERT_EQ(test_back.splits.size(), 1u);
+  EXPECT_EQ(test_back.splits.at("test"), test.ids);
+}
+
+TEST(Coco, ReportsWhatItDrops) {
+  testing::TempDir dir;
+  testing::RandomOptions options;
+  options.extras = false;
+  testing::write_random_dataset(dir / "in", 3, 3, options);
+  // Two grasps, and unknown XML elements.
+  Annotation a = read_annotation(dir / "in" / "Annotations" / "00001.xml");
+  XmlElement source{"source", {}, "", {XmlElement{"database", {}, "VMRD", {}}}};
+  a.extra.push_back({"folder", -1, source});
+  a.objects[0].extra.push_back({"name", -1, XmlElement{"occluded", {}, "0", {}}});
+  write_annotation(dir / "in" / "Annotations" / "00001.xml", a);
+  fs::create_directories(dir / "in" / "Grasps");
+  write_file_atomic(dir / "in" / "Grasps" / "00002.txt", "1 1 5 1 5 5 1 5 1\n2 2 6 2 6 6 2 6 1\n");
+  const Dataset d = load_dataset(dir / "in");
+  ConversionReport report;
+  format_coco(d, report);
+  EXPECT_EQ(report.dropped,
+            (std::vector<std::string>{"2 grasps (COCO has no grasp rectangles)",
+                                      "2 unknown XML elements (<occluded>, <source>)"}));
+}
+
+TEST(Coco, ClassesNotInTheListBecomeCategories) {
+  const Dataset d = one_image({object("spoon", 1, {5, 5, 20, 20}), object("Cup", 2, {1, 1, 9, 9})});
+  ConversionReport report;
+  const json j = json::parse(format_coco(d, report));
+  EXPECT_EQ(j["categories"].size(), 32u);
+  EXPECT_EQ(j["categories"][31]["name"], "spoon");
+  EXPECT_EQ(j["annotations"][0]["category_id"], 32);
+  EXPECT_EQ(j["annotations"][1]["vmrd_name"], "Cup");  // the name as written
+  EXPECT_EQ(report.notes, std::vector<std::string>{
+                              "added 1 category for classes not in the class list: \"spoon\""});
+}
+
+TEST(Coco, ReadsFilesOfOtherTools) {
+  ConversionReport report;
+  const fs::path file = testing::test_data_dir() / "convert" / "coco" / "instances.json";
+  const Dataset d = read_coco(file, report);
+  // Categories in id order make the class list.
+  EXPECT_EQ(d.classes, (std::vector<std::string>{"notebook", "cup"}));
+  EXPECT_TRUE(d.has_class_file);
+  EXPECT_EQ(d.ids, (std::vector<std::string>{"kitchen_01", "kitchen_02"}));
+  EXPECT_EQ(d.splits.at("all"), d.ids);
+  const Annotation& a = d.annotations[0];
+  EXPECT_EQ(a.filename, "kitchen_01.jpg");
+  EXPECT_EQ(a.size, (ImageSize{640, 480, 3}));
+  ASSERT_EQ(a.objects.size(), 3u);
+  EXPECT_EQ(a.objects[0].name, "cup");
+  EXPECT_EQ(a.objects[0].box, (Box{11, 21, 110, 70}));
+  EXPECT_EQ(a.objects[0].index, 1);
+  EXPECT_EQ(a.objects[1].box, (Box{1, 1, 640, 480}));  // the whole image
+  EXPECT_EQ(a.objects[2].box, (Box{201.5, 31.25, 210.5, 30.25 + 10.05}));
+  // The cup rests on the notebook; "next to" has no place in VMRD.
+  EXPECT_EQ(a.objects[0].parents, std::vector<int>{2});
+  EXPECT_EQ(a.objects[1].children, std::vector<int>{1});
+  EXPECT_TRUE(a.objects[2].parents.empty());
+  EXPECT_EQ(d.annotations[1].objects[0].box, (Box{1, 1, 1, 1}));  // a 1-pixel box
+  EXPECT_EQ(report.dropped,
+            (std::vector<std::string>{
+                "1 segmentation (VMRD has boxes only)",
+                "1 relationship with a predicate other than \"parent\" (VMRD holds only which "
+                "object rests on which)"}));
+}
+
+TEST(Coco, SyntaxErrorsHaveLineAndColumn) {
+  EXPECT_EQ(parse_error("{\"images\": [],\n \"annotations\": [,]}"),
+            "coco.json:2:18: not valid JSON: syntax error while parsing value - unexpected ','; "
+            "expected '[', '{', or a literal");
+  EXPECT_EQ(parse_error("{\"images\": [{\"id\": 1e400}]}"),
+            "coco.json:1:20: not valid JSON: number overflow parsing '1e400'");
+  EXPECT_EQ(parse_error("[]"), "coco.json: the top level must be an object");
+}
+
+TEST(Coco, EntryErrorsNameTheEntry) {
+  const std::string head = R"({"categories": [{"id": 1, "name": "cup"}],
+    "images": [{"id": 3, "width": 640, "height": 480, "file_name": "a.jpg"}], "annotations": [
+    {"id": 5, "image_id": 3, "category_id": 1, "bbox": [1, 2, 3, 4]})";
+  EXPECT_EQ(
+      parse_error(head + R"(, {"id": 6, "image_id": 3, "category_id": 1, "bbox": [1, 2, 3]}]})"),
+      "coco.json: annotations[1]: \"bbox\" must be four numbers");
+  EXPECT_EQ(parse_error(head +
+                        R"(, {"id": 6, "image_id": 99, "category_id": 1, "bbox": [1, 2, 3, 4]}]})"),
+            "coco.json: annotations[1]: image_id 99 is not an image");
+  EXPECT_EQ(
+      parse_error(head + R"(, {"id": 6, "image_id": 3, "category_id": 4, "bbox": [1, 2, 3, 4]}]})"),
+      "coco.json: annotations[1]: category_id 4 is not a category");
+  EXPECT_EQ(
+      parse_error(head + R"(, {"id": 5, "image_id": 3, "category_id": 1, "bbox": [1, 2, 3, 4]}]})"),
+      "coco.json: annotations[1]: annotation id 5 is given twice");
+  EXPECT_EQ(
+      parse_error(head + R"(, {"id": 6, "image_id": 3, "category_id": 1, "bbox": [1, 2, 0, 4]}]})"),
+      "coco.json: annotations[1]: \"bbox\" width and height must be positive");
+  EXPECT_EQ(
+      parse_error(head + R"(], "relationships": [{"image_id": 3, "subject_id": 5, "object_id": 8,
+            "predicate": "parent"}]})"),
+      "coco.json: relationships[0]: object_id 8 is not an annotation of image 3");
+  EXPECT_EQ(parse_error(head + R"(], "relationships": [{"image_id": 3, "subject_id": 5}]})"),
+            "coco.json: relationships[0]: has no \"object_id\"");
+  EXPECT_EQ(parse_error(R"({"categories": [], "annotations": [], "images": [{"id": 1}]})"),
+            "coco.json: images[0]: has no \"width\"");
+  EXPECT_EQ(parse_error(R"({"categories": [{"id": 1, "name": "cup"}, {"id": 2, "name": " Cup"}],
+                            "annotations": [], "images": []})"),
+            "coco.json: categories[1]: category \" Cup\" is the same class as categories[0]");
+  EXPECT_EQ(parse_error(R"({"categories": [], "annotations": []})"),
+            "coco.json: has no \"images\"");
+}
+
+}  // namespace
+}  // namespace vmrd

@@ -1,0 +1,26 @@
+<annotation>
+	<folder>images</folder>
+	<filename>pen.jpg</filename>
+	<path>/home/user/images/pen.jpg</path>
+	<source>
+		<database>Unknown</database>
+	</source>
+	<size>
+		<width>320</width>
+		<height>240</height>
+		<depth>3</depth>
+	</size>
+	<segmented>0</segmented>
+	<object>
+		<name>pen</name>
+		<pose>Unspecified</pose>
+		<truncated>0</truncated>
+		<difficult>0</difficult>
+		<bndbox>
+			<xmin>5</xmin>
+			<ymin>5</ymin>
+			<xmax>5</xmax>
+			<ymax>5</ymax>
+		</bndbox>
+	</object>
+</annotation>
