@@ -58,9 +58,11 @@ if(VMRD_BUILD_TESTS)
     converters/tensors_test.cpp)
   vmrd_target_defaults(vmrd_converters_tests)
   find_package(urdfdom REQUIRED)
+  find_package(HDF5 REQUIRED COMPONENTS CXX)  # the tensor tests edit files to be refused
   target_link_libraries(vmrd_converters_tests PRIVATE vmrd_test_support vmrd::converters
                                                       vmrd::validators urdfdom::urdfdom_model
-                                                      GTest::gtest_main)
+                                                      GTest::gtest_main ${HDF5_CXX_LIBRARIES})
+  target_include_directories(vmrd_converters_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
   gtest_discover_tests(vmrd_converters_tests DISCOVERY_TIMEOUT 60)
 
   if(VMRD_BUILD_APPS)
@@ -91,6 +93,16 @@ if(VMRD_BUILD_TESTS)
     add_test(NAME docs_snippet_matches_evaluate_example
              COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPAGE=docs/evaluation.md
                      -DEXAMPLE=docs/examples/evaluate.cpp
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_snippet_test.cmake)
+    # The tensors example of docs/tensors.md, on the bundled sample.
+    add_test(NAME docs_example_tensors
+             COMMAND example_tensors ${CMAKE_CURRENT_SOURCE_DIR}/data/sample
+                     ${CMAKE_CURRENT_BINARY_DIR}/docs_example_tensors.h5)
+    set_tests_properties(docs_example_tensors PROPERTIES PASS_REGULAR_EXPRESSION
+                         "7 images, 28 objects, 28 grasps\n00001 \\(640 x 480\\): 3 objects, image 64 x 64\n  3 pen \\[0.232812, 0.45625, 0.5625, 0.510417\\] relations 0 2 3\n")
+    add_test(NAME docs_snippet_matches_tensors_example
+             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPAGE=docs/tensors.md
+                     -DEXAMPLE=docs/examples/tensors.cpp
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_snippet_test.cmake)
     # The training tensors read from Python (h5py, numpy): shapes and values (docs/tensors.md).
     add_test(NAME python_tensors

@@ -6,3 +6,7 @@ target_link_libraries(example_pick_order PRIVATE vmrd::core)
 add_executable(example_evaluate evaluate.cpp)
 vmrd_target_defaults(example_evaluate)
 target_link_libraries(example_evaluate PRIVATE vmrd::core vmrn::metrics)
+
+add_executable(example_tensors tensors.cpp)
+vmrd_target_defaults(example_tensors)
+target_link_libraries(example_tensors PRIVATE vmrd::converters)

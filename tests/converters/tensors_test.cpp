@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <H5Cpp.h>
+
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
@@ -234,6 +236,59 @@ TEST(Tensors, ReaderRefusesFilesThatAreNotOurs) {
     EXPECT_EQ(std::string(e.what()),
               (dir / "missing.h5").string() + ": cannot open: No such file or directory");
   }
+}
+
+// A file we wrote, then edited: its format attribute removed or changed, or its version raised.
+TEST(Tensors, ReaderRefusesOtherFormatsAndVersions) {
+  testing::TempDir dir;
+  write_dataset(dir / "ds", 2);
+  const fs::path good = dir / "good.h5";
+  export_tensors(dir / "ds", good, {});
+  const auto edited = [&](const std::string& name, const auto& edit) {
+    const fs::path path = dir / (name + ".h5");
+    fs::copy_file(good, path);
+    H5::H5File file(path.string(), H5F_ACC_RDWR);
+    edit(file);
+    file.close();
+    return path;
+  };
+  const auto refusal = [](const fs::path& path) -> std::string {
+    try {
+      TensorFile f(path);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "no exception";
+  };
+  const fs::path no_format = edited("no-format", [](H5::H5File& f) { f.removeAttr("format"); });
+  EXPECT_EQ(refusal(no_format),
+            no_format.string() + ": not a vmrd-tensors file: no format attribute");
+
+  const fs::path other = edited("other", [](H5::H5File& f) {
+    f.removeAttr("format");
+    const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+    f.createAttribute("format", type, H5::DataSpace(H5S_SCALAR)).write(type, std::string("coco"));
+  });
+  EXPECT_EQ(refusal(other), other.string() + ": not a vmrd-tensors file: format is \"coco\"");
+
+  const fs::path no_version =
+      edited("no-version", [](H5::H5File& f) { f.removeAttr("format_version"); });
+  EXPECT_EQ(refusal(no_version),
+            no_version.string() + ": not a vmrd-tensors file: no format_version attribute");
+
+  const fs::path v2 = edited("v2", [](H5::H5File& f) {
+    const std::int32_t version = 2;
+    f.openAttribute("format_version").write(H5::PredType::NATIVE_INT32, &version);
+  });
+  EXPECT_EQ(refusal(v2), v2.string() +
+                             ": vmrd-tensors format version 2 is not supported (this reader "
+                             "reads version 1)");
+
+  const fs::path no_boxes = edited("no-boxes", [](H5::H5File& f) { f.unlink("boxes"); });
+  EXPECT_EQ(refusal(no_boxes), no_boxes.string() + ": not a vmrd-tensors file: no dataset boxes");
+
+  // The original still reads.
+  EXPECT_EQ(TensorFile(good).size(), 2u);
 }
 
 }  // namespace
