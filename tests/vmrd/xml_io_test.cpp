@@ -309,6 +309,20 @@ TEST(XmlIo, MixedContentKeepsItsTextExactly) {
   EXPECT_EQ(parse_annotation(xml, "b.xml"), a);
 }
 
+TEST(XmlIo, AttributesOfTheRootAreKept) {
+  // LabelImg marks a verified image with verified="yes" on <annotation>.
+  const Annotation a = parse_annotation(
+      "<annotation verified=\"yes\" note=\"a &amp; b\"><folder>VMRD</folder></annotation>",
+      "a.xml");
+  ASSERT_EQ(a.attributes.size(), 2u);
+  EXPECT_EQ(a.attributes[0], (std::pair<std::string, std::string>{"verified", "yes"}));
+  EXPECT_EQ(a.attributes[1], (std::pair<std::string, std::string>{"note", "a & b"}));
+  const std::string xml = format_annotation(a);
+  EXPECT_EQ(xml.substr(0, xml.find('\n')), "<annotation verified=\"yes\" note=\"a &amp; b\">");
+  EXPECT_EQ(parse_annotation(xml, "b.xml"), a);
+  EXPECT_EQ(format_annotation(Annotation{}).substr(0, 13), "<annotation>\n");
+}
+
 TEST(XmlIo, WhiteSpaceAndControlCharactersRoundTrip) {
   // Found by fuzzing: each of these read back differently before the writer escaped them.
   for (const std::string xml : {

@@ -498,6 +498,7 @@ Annotation parse(std::string_view xml, const std::string& path, AnnotationDetail
   Annotation ann;
   ann.has_folder = ann.has_filename = ann.has_size = false;
   ann.folder.clear();
+  for (pugi::xml_attribute a : root.attributes()) ann.attributes.emplace_back(a.name(), a.value());
   std::string_view after;
   int objects_seen = 0;
   for (pugi::xml_node child = root.first_child(); child; child = child.next_sibling()) {
@@ -581,7 +582,15 @@ Annotation read_annotation(const std::filesystem::path& path) {
 std::string format_annotation(const Annotation& ann) {
   std::string out;
   out.reserve(256 + ann.objects.size() * 400);
-  out += "<annotation>\n";
+  out += "<annotation";
+  for (const auto& [name, value] : ann.attributes) {
+    out += ' ';
+    out += name;
+    out += "=\"";
+    append_escaped(out, value, true);
+    out += '"';
+  }
+  out += ">\n";
   write_extras(out, ann.extra, 1, "");
   if (ann.has_folder) write_leaf(out, 1, "folder", ann.folder);
   write_extras(out, ann.extra, 1, "folder");

@@ -76,6 +76,9 @@ struct Annotation {
   ImageSize size;
   std::vector<Object> objects;
   std::vector<ExtraElement> extra;
+  // The attributes of the <annotation> element, in file order, kept and written back (LabelImg
+  // writes verified="yes" there when an image was marked verified; the annotator does the same).
+  std::vector<std::pair<std::string, std::string>> attributes;
   // Where the known optional elements were present (written back only if they were, so that a
   // rewrite adds nothing the file did not have). A new annotation writes all of them.
   bool has_folder = true;
