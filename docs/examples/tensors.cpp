@@ -14,8 +14,8 @@ int main(int argc, char** argv) {
     options.size = 64;
     options.force = true;  // replace OUTPUT.h5 if it exists
     const vmrd::TensorExportSummary written = vmrd::export_tensors(argv[1], argv[2], options);
-    std::cout << written.images << " images, " << written.objects << " objects, "
-              << written.grasps << " grasps\n";
+    std::cout << written.images << " images, " << written.objects << " objects, " << written.grasps
+              << " grasps\n";
 
     vmrd::TensorFile file(argv[2]);  // throws naming the file if it is not ours
     // Images 0..2 only, one read per dataset; the rest of the file is not touched.
@@ -26,8 +26,8 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < s.objects(); ++i) {
         const auto& b = s.boxes[i];
         const int c = s.classes[i];  // -1: a name not in the class list
-        std::cout << "  " << s.indices[i] << " " << (c < 0 ? "?" : file.classes()[c]) << " [" << b[0]
-                  << ", " << b[1] << ", " << b[2] << ", " << b[3] << "] relations";
+        std::cout << "  " << s.indices[i] << " " << (c < 0 ? "?" : file.classes()[c]) << " ["
+                  << b[0] << ", " << b[1] << ", " << b[2] << ", " << b[3] << "] relations";
         for (std::size_t j = 0; j < s.objects(); ++j) std::cout << " " << int(s.relation(i, j));
         std::cout << "\n";
       }
