@@ -1,1 +1,24 @@
-# The annotation session library and its OpenCV window land here.
+# vmrd::annotator: the annotation session (edits, undo/redo, atomic saves, the recovery journal),
+# script mode and the drawing of the canvas, with no UI. Depends on vmrd::core, vmrd::converters
+# (export of training tensors) and OpenCV core/imgproc/imgcodecs.
+#
+# vmrd::annotator_window: the OpenCV window on top of it (highgui, Qt here); built only with
+# VMRD_WITH_GUI, so that a build without a GUI toolkit still has everything else.
+option(VMRD_WITH_GUI "Build the annotator's window (OpenCV highgui)" ON)
+
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+add_library(vmrd_annotator
+  src/session.cpp
+  src/journal.cpp
+  src/script.cpp)
+add_library(vmrd::annotator ALIAS vmrd_annotator)
+set_target_properties(vmrd_annotator PROPERTIES EXPORT_NAME annotator POSITION_INDEPENDENT_CODE ON)
+vmrd_target_defaults(vmrd_annotator)
+target_include_directories(vmrd_annotator PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(vmrd_annotator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(vmrd_annotator
+  PUBLIC vmrd::core opencv_core
+  PRIVATE vmrd::converters opencv_imgproc opencv_imgcodecs)

@@ -65,6 +65,15 @@ if(VMRD_BUILD_TESTS)
   target_include_directories(vmrd_converters_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
   gtest_discover_tests(vmrd_converters_tests DISCOVERY_TIMEOUT 60)
 
+  add_executable(vmrd_annotator_tests
+    annotator/crash_test.cpp
+    annotator/script_test.cpp
+    annotator/session_test.cpp)
+  vmrd_target_defaults(vmrd_annotator_tests)
+  target_link_libraries(vmrd_annotator_tests PRIVATE vmrd_test_support vmrd::annotator
+                                                     vmrd::converters GTest::gtest_main)
+  gtest_discover_tests(vmrd_annotator_tests DISCOVERY_TIMEOUT 60)
+
   if(VMRD_BUILD_APPS)
     find_package(nlohmann_json REQUIRED)
     add_executable(vmrd_cli_tests apps/vmrd_cli_test.cpp)

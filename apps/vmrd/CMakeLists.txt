@@ -2,9 +2,14 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs plot)
 
-add_executable(vmrd main.cpp common.cpp terminal.cpp convert_command.cpp copy_command.cpp eval_command.cpp export_tensors_command.cpp fix_command.cpp order_command.cpp render_command.cpp split_command.cpp
+add_executable(vmrd main.cpp common.cpp annotate_command.cpp terminal.cpp convert_command.cpp copy_command.cpp eval_command.cpp export_tensors_command.cpp fix_command.cpp order_command.cpp render_command.cpp split_command.cpp
                     stats_command.cpp stats_plot.cpp synth_command.cpp validate_command.cpp)
 vmrd_target_defaults(vmrd)
 target_link_libraries(vmrd PRIVATE vmrd::core vmrd::validators vmrn::metrics vmrd::converters CLI11::CLI11 nlohmann_json::nlohmann_json
                                    ${OpenCV_LIBS})
+target_link_libraries(vmrd PRIVATE vmrd::annotator)
+if(TARGET vmrd::annotator_window)
+  target_link_libraries(vmrd PRIVATE vmrd::annotator_window)
+  target_compile_definitions(vmrd PRIVATE VMRD_WITH_GUI=1)
+endif()
 install(TARGETS vmrd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -172,4 +172,18 @@ int run_export_tensors(const ExportTensorsCommand& cmd, std::ostream& out, std::
 // vmrd export-tensors (export_tensors_command.cpp).
 CLI::App* add_export_tensors_command(CLI::App& app, Runner& run);
 
+struct AnnotateCommand {
+  std::filesystem::path root;
+  std::filesystem::path script;  // empty: the window
+  bool keep_going = false;
+  bool recover = false;           // restore the recovered edits of an earlier session
+  bool discard_recovery = false;  // drop them
+  double autosave = 30;           // seconds; 0: journal after every change
+  bool no_journal = false;
+};
+int run_annotate(const AnnotateCommand& cmd, std::ostream& out, std::ostream& err);
+
+// vmrd annotate (annotate_command.cpp).
+CLI::App* add_annotate_command(CLI::App& app, Runner& run);
+
 }  // namespace vmrd::app

@@ -15,9 +15,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "vmrd 0.1.0");
 
   std::vector<std::pair<CLI::App*, Runner>> commands;
-  for (auto add : {add_validate_command, add_fix_command, add_split_command, add_stats_command,
-                   add_order_command, add_copy_command, add_eval_command, add_render_command,
-                   add_synth_command, add_convert_command, add_export_tensors_command}) {
+  for (auto add :
+       {add_validate_command, add_fix_command, add_split_command, add_stats_command,
+        add_order_command, add_copy_command, add_eval_command, add_render_command,
+        add_synth_command, add_convert_command, add_export_tensors_command, add_annotate_command}) {
     Runner run;
     CLI::App* sub = add(app, run);
     commands.emplace_back(sub, std::move(run));

@@ -13,6 +13,7 @@
 #include "vmrd/dataset.hpp"
 #include "vmrd/file_io.hpp"
 #include "vmrd/image_header.hpp"
+#include "vmrd/xml_io.hpp"
 
 namespace vmrd {
 namespace {
@@ -703,6 +704,69 @@ TEST(VmrdCli, ConvertErrors) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("dropped: 1 segmentation (VMRD has boxes only)\n"), std::string::npos);
   EXPECT_EQ(read_file(dir / "full" / "classes.txt"), "notebook\ncup\n");
+}
+
+TEST(VmrdCli, AnnotateScriptEditsSavesAndReports) {
+  testing::TempDir dir;
+  const fs::path root = dir / "ds";
+  fs::copy(kSample, root, fs::copy_options::recursive);
+  testing::write_text(dir / "s.txt",
+                      "open 00002\nbox cup 10 20 60 80\nlink 5 1\nsave\nbox knife 1 1 9 9\n");
+  Result r = vmrd("annotate " + q(root) + " --script " + q(dir / "s.txt"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "5\n6\n");
+  EXPECT_EQ(r.err, "vmrd annotate: 1 image has unsaved changes, kept in the recovery journal (" +
+                       root.string() + "/.vmrd-annotate/journal)\n");
+  const Annotation a = read_annotation(root / "Annotations" / "00002.xml");
+  ASSERT_NE(a.find(5), nullptr);
+  EXPECT_EQ(a.find(5)->box, (Box{10, 20, 60, 80}));
+  EXPECT_EQ(a.find(5)->parents, std::vector<int>{1});
+  EXPECT_EQ(a.find(6), nullptr);  // not saved
+
+  // The next start reports the journalled edit and runs nothing until told what to do with it.
+  testing::write_text(dir / "t.txt", "save\n");
+  r = vmrd("annotate " + q(root) + " --script " + q(dir / "t.txt"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "vmrd annotate: the recovery journal (" + root.string() +
+                       "/.vmrd-annotate/journal) holds unsaved edits of an earlier session for 1 "
+                       "image: 00002\nvmrd annotate: run again with --recover to restore them, or "
+                       "--discard-recovery to drop them\n");
+  r = vmrd("annotate " + q(root) + " --script " + q(dir / "t.txt") + " --recover");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(read_annotation(root / "Annotations" / "00002.xml").find(6), nullptr);
+  EXPECT_FALSE(fs::exists(root / ".vmrd-annotate" / "journal" / "00002.xml"));
+}
+
+TEST(VmrdCli, AnnotateScriptErrors) {
+  testing::TempDir dir;
+  const fs::path root = dir / "ds";
+  fs::copy(kSample, root, fs::copy_options::recursive);
+  // A bad line: nothing runs, exit 2.
+  testing::write_text(dir / "bad.txt", "box cup 1 1 5 5\nsave\njump 3\n");
+  Result r = vmrd("annotate " + q(root) + " --script " + q(dir / "bad.txt"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir / "bad.txt").string() + ":3:1: unknown command \"jump\"\n");
+  EXPECT_EQ(read_annotation(root / "Annotations" / "00001.xml").objects.size(), 3u);
+  // A refused command: exit 1, the rest not run.
+  testing::write_text(dir / "refused.txt", "link 1 3\nbox cup 1 1 5 5\nsave\n");
+  r = vmrd("annotate " + q(root) + " --script " + q(dir / "refused.txt"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, (dir / "refused.txt").string() +
+                       ":1: link 1 3: 1 cannot rest on 3: that would make the cycle 1 -> 3 -> 1\n");
+  EXPECT_EQ(read_annotation(root / "Annotations" / "00001.xml").objects.size(), 3u);
+  // --keep-going runs the rest; the status stays 1.
+  r = vmrd("annotate " + q(root) + " --script " + q(dir / "refused.txt") + " --keep-going");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(read_annotation(root / "Annotations" / "00001.xml").objects.size(), 4u);
+  // Without a display and without a script.
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(VMRD_EXE) +
+                          " annotate " + q(root) + " 2>" + q(dir / "err") + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2);
+  EXPECT_EQ(read_file(dir / "err"),
+            "vmrd annotate: no display (DISPLAY is not set): run it on a desktop, or use --script "
+            "FILE without one\n")
+      << r.err;
 }
 
 }  // namespace

@@ -1,0 +1,124 @@
+// vmrd annotate: the annotator's window, or its script mode (docs/annotator.md).
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "vmrd/annotator/script.hpp"
+#include "vmrd/annotator/session.hpp"
+#include "vmrd/file_io.hpp"
+#if VMRD_WITH_GUI
+#include "vmrd/annotator/window.hpp"
+#endif
+
+namespace vmrd::app {
+
+namespace {
+
+std::string id_list(const std::vector<annotator::RecoveredImage>& images) {
+  std::string out;
+  for (std::size_t k = 0; k < images.size() && k < 10; ++k) out += (k ? ", " : "") + images[k].id;
+  if (images.size() > 10) out += ", ...";
+  return out;
+}
+
+bool has_display() {
+  const char* x = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  return (x && *x) || (wayland && *wayland);
+}
+
+}  // namespace
+
+int run_annotate(const AnnotateCommand& cmd, std::ostream& out, std::ostream& err) {
+  return guarded(err, [&]() -> int {
+    if (cmd.script.empty() && !has_display()) {
+      err << "vmrd annotate: no display (DISPLAY is not set): run it on a desktop, or use "
+             "--script FILE without one\n";
+      return kExitUsage;
+    }
+    // The script is read and checked before the dataset is touched.
+    std::vector<annotator::ScriptCommand> commands;
+    if (!cmd.script.empty()) {
+      commands = annotator::parse_script(read_file(cmd.script), cmd.script.string());
+    }
+    annotator::SessionOptions options;
+    options.autosave_interval =
+        std::chrono::milliseconds(static_cast<long long>(cmd.autosave * 1000.0 + 0.5));
+    options.journal = !cmd.no_journal;
+    annotator::Session session(cmd.root, options);
+
+    const auto& recovered = session.recovery();
+    if (!recovered.empty()) {
+      err << "vmrd annotate: the recovery journal (" << cmd.root.string()
+          << "/.vmrd-annotate/journal) holds unsaved edits of an earlier session for "
+          << plural(recovered.size(), "image", "images") << ": " << id_list(recovered) << "\n";
+      if (cmd.recover) {
+        err << "vmrd annotate: restored them (unsaved: save to keep them)\n";
+        session.restore();
+      } else if (cmd.discard_recovery) {
+        err << "vmrd annotate: discarded them\n";
+        session.discard();
+      } else if (!cmd.script.empty()) {
+        err << "vmrd annotate: run again with --recover to restore them, or --discard-recovery "
+               "to drop them\n";
+        session.close();
+        return kExitUsage;
+      }
+    }
+
+    int status = kExitOk;
+    if (!cmd.script.empty()) {
+      annotator::ScriptOptions script_options;
+      script_options.keep_going = cmd.keep_going;
+      status = annotator::run_script(session, commands, cmd.script.string(), script_options, out,
+                                     err);
+    } else {
+#if VMRD_WITH_GUI
+      annotator::WindowOptions window;
+      window.screenshot_dir = cmd.root;
+      status = annotator::run_window(session, window);
+#else
+      err << "vmrd annotate: this vmrd was built without the window (VMRD_WITH_GUI=OFF); use "
+             "--script FILE\n";
+      return kExitUsage;
+#endif
+    }
+    const std::vector<std::string> unsaved = session.modified_ids();
+    session.close();
+    if (!unsaved.empty() && options.journal) {
+      err << "vmrd annotate: " << plural(unsaved.size(), "image has", "images have")
+          << " unsaved changes, kept in the recovery journal (" << cmd.root.string()
+          << "/.vmrd-annotate/journal)\n";
+    }
+    return status;
+  });
+}
+
+CLI::App* add_annotate_command(CLI::App& app, Runner& run) {
+  auto cmd = std::make_shared<AnnotateCommand>();
+  CLI::App* sub = app.add_subcommand(
+      "annotate", "Relabel boxes, classes and the relationship tree (a window, or --script)");
+  sub->add_option("ROOT", cmd->root, "Dataset folder (Annotations/, JPEGImages/)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--script", cmd->script, "Run the commands of FILE instead of opening a window")
+      ->check(CLI::ExistingFile);
+  sub->add_flag("--keep-going", cmd->keep_going,
+                "Script mode: run the commands after a refused one (the exit status stays 1)");
+  auto* recover = sub->add_flag("--recover", cmd->recover,
+                                "Restore the unsaved edits an earlier session left in the journal");
+  sub->add_flag("--discard-recovery", cmd->discard_recovery,
+                "Drop the unsaved edits an earlier session left in the journal")
+      ->excludes(recover);
+  sub->add_option("--autosave", cmd->autosave,
+                  "Journal unsaved changes this many seconds after they were made (default 30; "
+                  "0: after every change)")
+      ->check(CLI::Range(0.0, 86400.0));
+  sub->add_flag("--no-journal", cmd->no_journal,
+                "Keep no recovery journal (unsaved changes are lost on a crash)");
+  run = [cmd] { return run_annotate(*cmd, std::cout, std::cerr); };
+  return sub;
+}
+
+}  // namespace vmrd::app

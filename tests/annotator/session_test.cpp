@@ -1,0 +1,481 @@
+// The annotation session: each operation, undo/redo, cycle refusal, class list protection,
+// saving and the recovery journal. Runs on copies of the bundled sample (tests/data/sample).
+#include "vmrd/annotator/session.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "support/temp_dir.hpp"
+#include "vmrd/classes.hpp"
+#include "vmrd/dataset.hpp"
+#include "vmrd/error.hpp"
+#include "vmrd/file_io.hpp"
+#include "vmrd/tensors.hpp"
+#include "vmrd/xml_io.hpp"
+
+namespace vmrd::annotator {
+namespace {
+
+namespace fs = std::filesystem;
+using std::chrono::milliseconds;
+
+// 00001 of the sample: 3 pen [150 220 360 245] on 1 notebook [120 140 380 330]; 2 apple.
+fs::path copy_sample(const testing::TempDir& dir) {
+  const fs::path root = dir / "ds";
+  fs::copy(testing::test_data_dir() / "sample", root, fs::copy_options::recursive);
+  return root;
+}
+
+std::string refusal(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Refused& e) {
+    return e.what();
+  }
+  return "not refused";
+}
+
+SessionOptions no_autosave() {
+  SessionOptions o;
+  o.autosave_interval = std::chrono::hours(1);
+  return o;
+}
+
+TEST(Session, OpensWithoutReadingAndListsImagesWithoutAnnotations) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  fs::copy_file(root / "JPEGImages" / "00001.jpg", root / "JPEGImages" / "00100.jpg");
+  fs::copy_file(root / "JPEGImages" / "00001.jpg", root / "JPEGImages" / "00200.JPG");
+  // An unreadable annotation is only an error once it is visited.
+  testing::write_text(root / "Annotations" / "00050.xml", "<annotation><object>");
+  Session s(root, no_autosave());
+  ASSERT_EQ(s.size(), 11u);
+  EXPECT_EQ(s.id(0), "00001");
+  EXPECT_EQ(s.id(8), "00050");
+  EXPECT_EQ(s.id(9), "00100");
+  EXPECT_EQ(s.current_id(), "00001");
+  EXPECT_EQ(s.classes(), vmrd_classes());
+
+  s.go_to("00100");
+  EXPECT_EQ(s.position(), 9u);
+  const Annotation& fresh = s.annotation();
+  EXPECT_TRUE(fresh.objects.empty());
+  EXPECT_EQ(fresh.size, (ImageSize{640, 480, 3}));
+  EXPECT_EQ(fresh.filename, "00100.jpg");
+  EXPECT_FALSE(s.modified());
+  s.next();
+  EXPECT_EQ(s.image_file(), root / "JPEGImages" / "00200.JPG");
+
+  s.go_to("00050");
+  EXPECT_THROW(s.annotation(), ParseError);
+}
+
+TEST(Session, RefusesWhatIsNotADataset) {
+  testing::TempDir dir;
+  try {
+    Session s(dir / "missing");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "missing").string() + ": not a folder");
+  }
+  try {
+    Session s(dir.path());
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), dir.path().string() + ": has neither Annotations/ nor JPEGImages/");
+  }
+}
+
+TEST(Session, Navigation) {
+  testing::TempDir dir;
+  Session s(copy_sample(dir), no_autosave());
+  EXPECT_EQ(refusal([&] { s.prev(); }), "already at the first image");
+  s.go_to(s.size() - 1);
+  EXPECT_EQ(refusal([&] { s.next(); }), "already at the last image");
+  EXPECT_EQ(refusal([&] { s.go_to(8); }), "there is no image 9 (the dataset has 8)");
+  EXPECT_EQ(refusal([&] { s.go_to("nope"); }), "no image has the id \"nope\"");
+  s.prev();
+  EXPECT_EQ(s.current_id(), "00007");
+}
+
+TEST(Session, AddBoxTakesTheNextIndexAndTheListsSpelling) {
+  testing::TempDir dir;
+  Session s(copy_sample(dir), no_autosave());
+  EXPECT_EQ(s.add_box("  Mobile Phone ", {10, 20, 30, 40}), 4);
+  const Object& o = s.annotation().objects.back();
+  EXPECT_EQ(o.name, "mobile phone");
+  EXPECT_EQ(o.box, (Box{10, 20, 30, 40}));
+  EXPECT_EQ(o.index, 4);
+  EXPECT_TRUE(o.parents.empty());
+  EXPECT_TRUE(o.children.empty());
+  EXPECT_EQ(s.add_box("cup", {1, 1, 640, 480}), 5);  // the whole image is inside
+  EXPECT_TRUE(s.modified());
+
+  EXPECT_EQ(refusal([&] { s.add_box("unicorn", {1, 1, 2, 2}); }),
+            "\"unicorn\" is not in the class list (31 classes); add it to the list first");
+  EXPECT_EQ(refusal([&] { s.add_box("cup", {0, 5, 10, 20}); }),
+            "new box: box 0 5 10 20 is outside the image (x 1..640, y 1..480)");
+  EXPECT_EQ(refusal([&] { s.add_box("cup", {5, 5, 641, 20}); }),
+            "new box: box 5 5 641 20 is outside the image (x 1..640, y 1..480)");
+  EXPECT_EQ(refusal([&] { s.add_box("cup", {20, 5, 10, 20}); }),
+            "new box: box 20 5 10 20 has xmin > xmax or ymin > ymax");
+  EXPECT_EQ(s.annotation().objects.size(), 5u);  // refusals changed nothing
+}
+
+TEST(Session, SetClassMoveResize) {
+  testing::TempDir dir;
+  Session s(copy_sample(dir), no_autosave());
+  s.set_class(2, "Banana");
+  EXPECT_EQ(s.annotation().find(2)->name, "banana");
+  s.move(3, 10.5, -20);
+  EXPECT_EQ(s.annotation().find(3)->box, (Box{160.5, 200, 370.5, 225}));
+  EXPECT_EQ(refusal([&] { s.move(3, 300, 0); }),
+            "moving 3 by 300 0: box 460.5 200 670.5 225 is outside the image (x 1..640, y 1..480)");
+  s.resize(1, {1, 1, 100, 100});
+  EXPECT_EQ(s.annotation().find(1)->box, (Box{1, 1, 100, 100}));
+  EXPECT_EQ(refusal([&] { s.resize(9, {1, 1, 2, 2}); }), "no object has index 9 in 00001");
+  EXPECT_EQ(refusal([&] { s.set_class(1, "dragon"); }),
+            "\"dragon\" is not in the class list (31 classes); add it to the list first");
+  // Relations are untouched by geometry.
+  EXPECT_EQ(s.annotation().find(3)->parents, std::vector<int>{1});
+}
+
+TEST(Session, RemoveTakesTheObjectOutOfEveryRelationList) {
+  testing::TempDir dir;
+  Session s(copy_sample(dir), no_autosave());
+  s.link(2, 1);  // the apple also rests on the notebook
+  s.remove(1);
+  const Annotation& a = s.annotation();
+  ASSERT_EQ(a.objects.size(), 2u);
+  EXPECT_EQ(a.find(1), nullptr);
+  EXPECT_TRUE(a.find(3)->parents.empty());
+  EXPECT_TRUE(a.find(2)->parents.empty());
+  EXPECT_EQ(refusal([&] { s.remove(1); }), "no object has index 1 in 00001");
+}
+
+TEST(Session, LinkWritesBothSidesAndRefusesCycles) {
+  testing::TempDir dir;
+  Session s(copy_sample(dir), no_autosave());
+  s.link(1, 2);  // the notebook rests on the apple: 3 -> 1 -> 2
+  const Annotation& a = s.annotation();
+  EXPECT_EQ(a.find(1)->parents, std::vector<int>{2});
+  EXPECT_EQ(a.find(2)->children, std::vector<int>{1});
+  EXPECT_EQ(refusal([&] { s.link(2, 3); }),
+            "2 cannot rest on 3: that would make the cycle 2 -> 3 -> 1 -> 2");
+  EXPECT_EQ(refusal([&] { s.link(1, 3); }),
+            "1 cannot rest on 3: that would make the cycle 1 -> 3 -> 1");
+  EXPECT_EQ(refusal([&] { s.link(3, 3); }), "an object cannot rest on itself");
+  EXPECT_EQ(refusal([&] { s.link(3, 1); }), "3 already rests on 1");
+  EXPECT_EQ(refusal([&] { s.link(3, 7); }), "no object has index 7 in 00001");
+  // Two supports (multi-parent) are fine.
+  s.link(3, 2);
+  EXPECT_EQ(a.find(3)->parents, (std::vector<int>{1, 2}));
+  EXPECT_EQ(a.find(2)->children, (std::vector<int>{1, 3}));
+}
+
+TEST(Session, LinkCompletesAOneSidedRelationAndUnlinkClearsBothSides) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  Annotation a = read_annotation(annotation_path(root, "00001"));
+  a.find(1)->children.clear();  // 3 rests on 1 written on the pen's side only
+  write_annotation(annotation_path(root, "00001"), a);
+  Session s(root, no_autosave());
+  s.link(3, 1);
+  EXPECT_EQ(s.annotation().find(1)->children, std::vector<int>{3});
+  s.undo();
+  s.unlink(3, 1);
+  EXPECT_TRUE(s.annotation().find(3)->parents.empty());
+  EXPECT_TRUE(s.annotation().find(1)->children.empty());
+  EXPECT_EQ(refusal([&] { s.unlink(3, 1); }), "3 does not rest on 1");
+}
+
+TEST(Session, VerifiedIsLabelImgsAttribute) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  Session s(root, no_autosave());
+  EXPECT_FALSE(s.verified());
+  s.set_verified(true);
+  EXPECT_TRUE(s.verified());
+  s.save();
+  const std::string xml = read_file(annotation_path(root, "00001"));
+  EXPECT_EQ(xml.substr(0, xml.find('\n')), "<annotation verified=\"yes\">");
+  s.set_verified(false);
+  s.save();
+  EXPECT_EQ(read_file(annotation_path(root, "00001")).substr(0, 13), "<annotation>\n");
+}
+
+TEST(Session, UndoAndRedoWithoutLimitAcrossSavesAndImages) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  Session s(root, no_autosave());
+  const Annotation original = s.annotation();
+  std::vector<Annotation> states{original};
+  for (int k = 0; k < 200; ++k) {
+    s.move(2, k % 2 == 0 ? 1 : -0.5, 0);
+    states.push_back(s.annotation());
+    if (k == 100) s.save();
+  }
+  // Another image's edits keep their own history.
+  s.go_to("00002");
+  const Annotation second = s.annotation();
+  s.remove(1);
+  s.go_to("00001");
+  for (int k = 200; k > 0; --k) {
+    ASSERT_EQ(s.annotation(), states[static_cast<std::size_t>(k)]) << k;
+    s.undo();
+  }
+  EXPECT_EQ(s.annotation(), original);
+  EXPECT_TRUE(s.modified());  // the file holds state 101 since the save
+  EXPECT_EQ(refusal([&] { s.undo(); }), "nothing to undo in 00001");
+  for (int k = 1; k <= 150; ++k) s.redo();
+  EXPECT_EQ(s.annotation(), states[150]);
+  s.set_class(1, "box");  // a new edit drops the redo steps
+  EXPECT_FALSE(s.can_redo());
+  EXPECT_EQ(refusal([&] { s.redo(); }), "nothing to redo in 00001");
+  s.go_to("00002");
+  s.undo();
+  EXPECT_EQ(s.annotation(), second);
+  EXPECT_FALSE(s.modified());
+}
+
+TEST(Session, TheClassListChangesOnlyWhenAsked) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  Session s(root, no_autosave());
+  EXPECT_EQ(refusal([&] { s.add_class(" Cup "); }), "\"cup\" is already in the class list");
+  EXPECT_EQ(refusal([&] { s.add_class("  "); }), "a class needs a name");
+  s.add_class(" Rubber Duck ");
+  EXPECT_TRUE(s.classes_changed());
+  EXPECT_EQ(s.classes().back(), "Rubber Duck");
+  EXPECT_FALSE(fs::exists(root / "classes.txt"));
+  s.add_box("rubber duck", {1, 1, 5, 5});
+  EXPECT_EQ(s.annotation().objects.back().name, "Rubber Duck");
+  s.save();
+  std::vector<std::string> expected = vmrd_classes();
+  expected.push_back("Rubber Duck");
+  EXPECT_EQ(read_class_file(root / "classes.txt"), expected);
+  EXPECT_FALSE(s.classes_changed());
+  // A class in a file but not in the list is kept as it is until the user changes it.
+  Annotation a = read_annotation(annotation_path(root, "00002"));
+  a.objects[0].name = "gizmo";
+  write_annotation(annotation_path(root, "00002"), a);
+  s.go_to("00002");
+  EXPECT_EQ(s.annotation().objects[0].name, "gizmo");
+  s.move(s.annotation().objects[0].index, 1, 0);
+  EXPECT_EQ(s.annotation().objects[0].name, "gizmo");
+}
+
+TEST(Session, SaveWritesOnlyWhatChangedAtomically) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  const std::string before = read_file(annotation_path(root, "00003"));
+  Session s(root, no_autosave());
+  EXPECT_EQ(s.save(), 0u);
+  s.move(2, 1, 1);
+  s.go_to("00005");
+  s.add_box("cup", {1, 1, 10, 10});
+  s.go_to("00003");
+  s.move(1, 1, 1);
+  s.undo();  // back to the file: not modified
+  EXPECT_EQ(s.modified_ids(), (std::vector<std::string>{"00001", "00005"}));
+  EXPECT_EQ(s.save(), 2u);
+  EXPECT_TRUE(s.modified_ids().empty());
+  EXPECT_EQ(read_file(annotation_path(root, "00003")), before);
+  EXPECT_EQ(read_annotation(annotation_path(root, "00005")).objects.back().box, (Box{1, 1, 10, 10}));
+  // No temporaries are left beside the files.
+  for (const auto& e : fs::directory_iterator(root / "Annotations")) {
+    EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+  }
+}
+
+TEST(Session, SavingAnImageWithoutAnnotationCreatesTheFile) {
+  testing::TempDir dir;
+  const fs::path root = dir / "images-only";
+  fs::create_directories(root / "JPEGImages");
+  fs::copy_file(testing::test_data_dir() / "sample" / "JPEGImages" / "00001.jpg",
+                root / "JPEGImages" / "a.jpg");
+  Session s(root, no_autosave());
+  s.add_box("cup", {10, 10, 50, 50});
+  s.save();
+  const Annotation a = read_annotation(root / "Annotations" / "a.xml");
+  EXPECT_EQ(a.filename, "a.jpg");
+  EXPECT_EQ(a.size, (ImageSize{640, 480, 3}));
+  ASSERT_EQ(a.objects.size(), 1u);
+  EXPECT_EQ(a.objects[0].index, 1);
+}
+
+fs::path journal_file(const fs::path& root, const std::string& id) {
+  return root / ".vmrd-annotate" / "journal" / (id + ".xml");
+}
+
+TEST(Session, JournalsOnSwitchingImagesAndRecoversAfterACrash) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  const std::string saved = read_file(annotation_path(root, "00001"));
+  Annotation edited;
+  {
+    Session s(root, no_autosave());
+    s.move(2, 5, 5);
+    s.link(2, 1);
+    EXPECT_FALSE(fs::exists(journal_file(root, "00001")));
+    s.go_to("00002");  // switching journals 00001
+    EXPECT_TRUE(fs::exists(journal_file(root, "00001")));
+    edited = read_annotation(journal_file(root, "00001"));
+    s.go_to("00001");
+    EXPECT_EQ(s.annotation(), edited);
+  }  // the destructor journals too (here: nothing new)
+  EXPECT_EQ(read_file(annotation_path(root, "00001")), saved);  // the file is untouched
+
+  Session s(root, no_autosave());
+  ASSERT_EQ(s.recovery().size(), 1u);
+  EXPECT_EQ(s.recovery()[0].id, "00001");
+  EXPECT_EQ(s.recovery()[0].annotation, edited);
+  EXPECT_TRUE(s.recovery()[0].had_file);
+  const std::string pending =
+      "the recovery journal holds unsaved edits of an earlier session (1 images): restore or "
+      "discard them first";
+  EXPECT_EQ(refusal([&] { s.move(2, 1, 1); }), pending);
+  EXPECT_EQ(refusal([&] { s.save(); }), pending);
+  s.restore();
+  EXPECT_TRUE(s.recovery().empty());
+  EXPECT_EQ(s.annotation(), edited);
+  EXPECT_TRUE(s.modified());
+  s.undo();  // back to the file
+  EXPECT_FALSE(s.modified());
+  s.redo();
+  s.save();
+  EXPECT_FALSE(fs::exists(journal_file(root, "00001")));
+  EXPECT_EQ(read_annotation(annotation_path(root, "00001")), edited);
+}
+
+TEST(Session, DiscardDropsTheRecoveredEdits) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  {
+    Session s(root, no_autosave());
+    s.remove(1);
+    s.add_class("widget");
+    s.write_journal();
+  }
+  Session s(root, no_autosave());
+  ASSERT_EQ(s.recovery().size(), 1u);
+  s.discard();
+  EXPECT_FALSE(fs::exists(journal_file(root, "00001")));
+  EXPECT_FALSE(fs::exists(root / ".vmrd-annotate" / "journal" / "classes.txt"));
+  EXPECT_EQ(s.annotation().objects.size(), 3u);
+  EXPECT_EQ(s.classes(), vmrd_classes());
+  s.move(2, 1, 1);  // edits work again
+}
+
+TEST(Session, RecoveredClassesComeBackWithTheEdits) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  {
+    Session s(root, no_autosave());
+    s.add_class("widget");
+    s.add_box("widget", {1, 1, 9, 9});
+    s.close();
+  }
+  Session s(root, no_autosave());
+  s.restore();
+  EXPECT_EQ(s.classes().back(), "widget");
+  EXPECT_TRUE(s.classes_changed());
+  EXPECT_EQ(s.annotation().objects.back().name, "widget");
+}
+
+TEST(Session, AJournalEntryEqualToTheFileIsDroppedOnOpen) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  fs::create_directories(root / ".vmrd-annotate" / "journal");
+  fs::copy_file(annotation_path(root, "00004"), journal_file(root, "00004"));
+  // What a write killed before its rename leaves.
+  testing::write_text(root / ".vmrd-annotate" / "journal" / ".00004.xml.tmp.AbC123", "<annot");
+  testing::write_text(root / "Annotations" / ".00004.xml.tmp.XyZ789", "<annot");
+  Session s(root, no_autosave());
+  EXPECT_TRUE(s.recovery().empty());
+  EXPECT_FALSE(fs::exists(journal_file(root, "00004")));
+  EXPECT_FALSE(fs::exists(root / ".vmrd-annotate" / "journal" / ".00004.xml.tmp.AbC123"));
+  EXPECT_FALSE(fs::exists(root / "Annotations" / ".00004.xml.tmp.XyZ789"));
+}
+
+TEST(Session, AutosaveEveryIntervalAndAfterEveryChange) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  {
+    SessionOptions o;
+    o.autosave_interval = milliseconds(50);
+    Session s(root, o);
+    s.move(2, 1, 1);
+    EXPECT_FALSE(s.tick());  // too soon
+    EXPECT_FALSE(fs::exists(journal_file(root, "00001")));
+    std::this_thread::sleep_for(milliseconds(60));
+    EXPECT_TRUE(s.tick());
+    EXPECT_EQ(read_annotation(journal_file(root, "00001")), s.annotation());
+    EXPECT_FALSE(s.tick());  // nothing new
+    s.undo();                // back to the file: the entry goes
+    std::this_thread::sleep_for(milliseconds(60));
+    EXPECT_TRUE(s.tick());
+    EXPECT_FALSE(fs::exists(journal_file(root, "00001")));
+    s.close(true);
+  }
+  SessionOptions every;
+  every.autosave_interval = milliseconds(0);
+  Session s(root, every);
+  s.move(2, 1, 1);
+  EXPECT_EQ(read_annotation(journal_file(root, "00001")), s.annotation());
+  s.close(true);  // discards: the entry goes
+  EXPECT_FALSE(fs::exists(journal_file(root, "00001")));
+}
+
+TEST(Session, ASecondSessionOnTheSameDatasetIsRefused) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  auto first = std::make_unique<Session>(root);
+  try {
+    Session second(root);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              root.string() + ": another vmrd annotate session has this dataset open");
+  }
+  first.reset();
+  Session again(root);  // the lock went with the first session
+  SessionOptions no_journal;
+  no_journal.journal = false;
+  Session read_only(root, no_journal);  // without a journal there is no lock
+}
+
+TEST(Session, ExportTensorsNeedsSavedData) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  Session s(root, no_autosave());
+  s.move(2, 1, 1);
+  EXPECT_EQ(refusal([&] { s.export_tensors(dir / "t.h5", 32); }),
+            "save first: 1 images have unsaved changes");
+  s.save();
+  s.export_tensors(dir / "t.h5", 32);
+  TensorFile file(dir / "t.h5");
+  EXPECT_EQ(file.size(), 8u);
+  EXPECT_EQ(file.image_size(), 32);
+  EXPECT_EQ(refusal([&] { s.export_tensors(dir / "t.h5", 32); }),
+            "export: " + (dir / "t.h5").string() + ": exists (use --force to replace it)");
+}
+
+TEST(Session, OnChangeIsCalledForEveryChange) {
+  testing::TempDir dir;
+  Session s(copy_sample(dir), no_autosave());
+  int calls = 0;
+  s.on_change([&] { ++calls; });
+  s.move(2, 1, 1);
+  s.undo();
+  s.next();
+  s.save();
+  EXPECT_EQ(calls, 4);
+  EXPECT_EQ(refusal([&] { s.move(99, 1, 1); }), "no object has index 99 in 00002");
+  EXPECT_EQ(calls, 4);
+}
+
+}  // namespace
+}  // namespace vmrd::annotator
