@@ -19,7 +19,7 @@ fi
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$root/build-fuzz"
 export CC="${CC:-clang}" CXX="${CXX:-clang++}"
-targets=(annotation coco grasp image_set predictions validate regrad)
+targets=(annotation coco grasp image_set predictions validate regrad script)
 
 mkdir -p "$build"
 generator=()
@@ -29,7 +29,7 @@ cmake -S "$root" -B "$build" "${generator[@]}" \
   -DCMAKE_C_COMPILER="$CC" -DCMAKE_CXX_COMPILER="$CXX" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
   -DVMRD_FUZZ=ON -DVMRD_BUILD_TESTS=OFF -DVMRD_BUILD_BENCHMARKS=OFF -DVMRD_BUILD_APPS=OFF \
-  -DVMRD_BUILD_DOCS_EXAMPLES=OFF > "$build/fuzz-configure.log" 2>&1 || {
+  -DVMRD_BUILD_DOCS_EXAMPLES=OFF -DVMRD_WITH_GUI=OFF > "$build/fuzz-configure.log" 2>&1 || {
   cat "$build/fuzz-configure.log" >&2
   echo "fuzz.sh: configuring $build failed" >&2
   exit 1

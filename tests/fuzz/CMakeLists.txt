@@ -5,7 +5,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "VMRD_FUZZ needs clang (configure with CXX=clang++)")
 endif()
 
-foreach(name annotation coco grasp image_set predictions validate regrad)
+foreach(name annotation coco grasp image_set predictions validate regrad script)
   add_executable(vmrd_${name}_fuzz ${name}_fuzz.cpp)
   vmrd_target_defaults(vmrd_${name}_fuzz)
   # Undefined behaviour in the fuzz target itself aborts (the library's checks are made fatal at
@@ -24,7 +24,11 @@ target_link_libraries(vmrd_predictions_fuzz PRIVATE vmrn::metrics)
 target_link_libraries(vmrd_coco_fuzz PRIVATE vmrd::converters)
 # The REGRAD reader (parse_regrad_view).
 target_link_libraries(vmrd_regrad_fuzz PRIVATE vmrd::converters)
+# The annotator's script mode, run on a copy of the bundled sample.
+target_link_libraries(vmrd_script_fuzz PRIVATE vmrd::annotator)
+target_compile_definitions(vmrd_script_fuzz PRIVATE
+                           VMRD_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 
 add_custom_target(vmrd_fuzzers DEPENDS vmrd_annotation_fuzz vmrd_coco_fuzz vmrd_grasp_fuzz
                                        vmrd_image_set_fuzz vmrd_predictions_fuzz vmrd_validate_fuzz
-                                       vmrd_regrad_fuzz)
+                                       vmrd_regrad_fuzz vmrd_script_fuzz)
