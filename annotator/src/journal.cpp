@@ -51,8 +51,8 @@ Journal::Journal(const fs::path& root, bool enabled)
   std::error_code ec;
   fs::create_directories(folder_, ec);
   if (ec) {
-    throw std::runtime_error(folder_.string() + ": cannot create the recovery journal: " +
-                             ec.message());
+    throw std::runtime_error(folder_.string() +
+                             ": cannot create the recovery journal: " + ec.message());
   }
   const fs::path lock = folder_.parent_path() / "lock";
   lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);

@@ -84,8 +84,8 @@ int index_count(const std::string& verb) {
 std::string rest_of_line(const std::string& line, const std::vector<Token>& words,
                          std::size_t from) {
   const std::size_t start = static_cast<std::size_t>(words[from].column - 1);
-  const std::size_t end = static_cast<std::size_t>(words.back().column - 1) +
-                          words.back().text.size();
+  const std::size_t end =
+      static_cast<std::size_t>(words.back().column - 1) + words.back().text.size();
   return line.substr(start, end - start);
 }
 

@@ -145,8 +145,7 @@ struct Session::Impl {
   void refuse_while_recovering() const {
     if (recovery.empty() && !has_recovered_classes) return;
     throw Refused("the recovery journal holds unsaved edits of an earlier session (" +
-                  std::to_string(recovery.size()) +
-                  " images): restore or discard them first");
+                  std::to_string(recovery.size()) + " images): restore or discard them first");
   }
 
   // Applies one edit to the current image as one undo step. `edit` throws Refused (nothing
@@ -194,8 +193,8 @@ struct Session::Impl {
   std::string class_name(const std::string& name) const {
     const int k = class_position(classes, name);
     if (k < 0) {
-      throw Refused("\"" + name + "\" is not in the class list (" +
-                    std::to_string(classes.size()) + " classes); add it to the list first");
+      throw Refused("\"" + name + "\" is not in the class list (" + std::to_string(classes.size()) +
+                    " classes); add it to the list first");
     }
     return classes[static_cast<std::size_t>(k)];
   }
@@ -393,7 +392,8 @@ void Session::add_class(const std::string& name) {
   }
   const int k = class_position(m.classes, name);
   if (k >= 0) {
-    throw Refused("\"" + m.classes[static_cast<std::size_t>(k)] + "\" is already in the class list");
+    throw Refused("\"" + m.classes[static_cast<std::size_t>(k)] +
+                  "\" is already in the class list");
   }
   // Trimmed, as class_key compares; the spelling otherwise as given.
   const std::size_t a = name.find_first_not_of(" \t"), b = name.find_last_not_of(" \t");
@@ -658,8 +658,7 @@ void Session::export_tensors(const fs::path& output, int size, bool force) {
   Impl& m = *impl_;
   const std::vector<std::string> unsaved = modified_ids();
   if (!unsaved.empty() || m.classes_modified()) {
-    throw Refused("save first: " + std::to_string(unsaved.size()) +
-                  " images have unsaved changes" +
+    throw Refused("save first: " + std::to_string(unsaved.size()) + " images have unsaved changes" +
                   (m.classes_modified() ? std::string(", and the class list") : std::string()));
   }
   TensorExportOptions options;

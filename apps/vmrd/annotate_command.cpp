@@ -71,8 +71,8 @@ int run_annotate(const AnnotateCommand& cmd, std::ostream& out, std::ostream& er
     if (!cmd.script.empty()) {
       annotator::ScriptOptions script_options;
       script_options.keep_going = cmd.keep_going;
-      status = annotator::run_script(session, commands, cmd.script.string(), script_options, out,
-                                     err);
+      status =
+          annotator::run_script(session, commands, cmd.script.string(), script_options, out, err);
     } else {
 #if VMRD_WITH_GUI
       annotator::WindowOptions window;

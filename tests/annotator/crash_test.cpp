@@ -33,7 +33,8 @@ void step(Session& s, int k) {
   s.go_to(kEdited[static_cast<std::size_t>(k % 3)]);
   if (k % 4 == 0) {
     const Object* two = s.annotation().find(2);
-    const bool linked = std::find(two->parents.begin(), two->parents.end(), 1) != two->parents.end();
+    const bool linked =
+        std::find(two->parents.begin(), two->parents.end(), 1) != two->parents.end();
     if (linked) {
       s.unlink(2, 1);
     } else {

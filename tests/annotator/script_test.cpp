@@ -90,14 +90,14 @@ TEST(Script, RunsCommandsAndPrintsNewIndices) {
   const fs::path root = copy_sample(dir);
   Session s(root);
   const ScriptRun r = run(s,
-                    "open 00001\n"
-                    "box cup 10 10 60 60\n"
-                    "box mobile phone 100 100 150 130\n"
-                    "link 5 4\n"
-                    "class 4 Wallet\n"
-                    "move 5 1 -1\n"
-                    "verified yes\n"
-                    "save\n");
+                          "open 00001\n"
+                          "box cup 10 10 60 60\n"
+                          "box mobile phone 100 100 150 130\n"
+                          "link 5 4\n"
+                          "class 4 Wallet\n"
+                          "move 5 1 -1\n"
+                          "verified yes\n"
+                          "save\n");
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.out, "4\n5\n");
   EXPECT_EQ(r.err, "");
@@ -118,7 +118,8 @@ TEST(Script, ARefusedCommandStopsTheScriptUnlessKeepGoing) {
     Session s(root);
     const ScriptRun r = run(s, "link 1 3\nmove 2 1 0\n");
     EXPECT_EQ(r.status, 1);
-    EXPECT_EQ(r.err, "s.txt:1: link 1 3: 1 cannot rest on 3: that would make the cycle 1 -> 3 -> 1\n");
+    EXPECT_EQ(r.err,
+              "s.txt:1: link 1 3: 1 cannot rest on 3: that would make the cycle 1 -> 3 -> 1\n");
     EXPECT_FALSE(s.modified());  // the move did not run
     s.close(true);
   }

@@ -84,7 +84,8 @@ TEST(Session, RefusesWhatIsNotADataset) {
     Session s(dir.path());
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), dir.path().string() + ": has neither Annotations/ nor JPEGImages/");
+    EXPECT_EQ(std::string(e.what()),
+              dir.path().string() + ": has neither Annotations/ nor JPEGImages/");
   }
 }
 
@@ -113,13 +114,21 @@ TEST(Session, AddBoxTakesTheNextIndexAndTheListsSpelling) {
   EXPECT_EQ(s.add_box("cup", {1, 1, 640, 480}), 5);  // the whole image is inside
   EXPECT_TRUE(s.modified());
 
-  EXPECT_EQ(refusal([&] { s.add_box("unicorn", {1, 1, 2, 2}); }),
+  EXPECT_EQ(refusal([&] {
+              s.add_box("unicorn", {1, 1, 2, 2});
+            }),
             "\"unicorn\" is not in the class list (31 classes); add it to the list first");
-  EXPECT_EQ(refusal([&] { s.add_box("cup", {0, 5, 10, 20}); }),
+  EXPECT_EQ(refusal([&] {
+              s.add_box("cup", {0, 5, 10, 20});
+            }),
             "new box: box 0 5 10 20 is outside the image (x 1..640, y 1..480)");
-  EXPECT_EQ(refusal([&] { s.add_box("cup", {5, 5, 641, 20}); }),
+  EXPECT_EQ(refusal([&] {
+              s.add_box("cup", {5, 5, 641, 20});
+            }),
             "new box: box 5 5 641 20 is outside the image (x 1..640, y 1..480)");
-  EXPECT_EQ(refusal([&] { s.add_box("cup", {20, 5, 10, 20}); }),
+  EXPECT_EQ(refusal([&] {
+              s.add_box("cup", {20, 5, 10, 20});
+            }),
             "new box: box 20 5 10 20 has xmin > xmax or ymin > ymax");
   EXPECT_EQ(s.annotation().objects.size(), 5u);  // refusals changed nothing
 }
@@ -283,7 +292,8 @@ TEST(Session, SaveWritesOnlyWhatChangedAtomically) {
   EXPECT_EQ(s.save(), 2u);
   EXPECT_TRUE(s.modified_ids().empty());
   EXPECT_EQ(read_file(annotation_path(root, "00003")), before);
-  EXPECT_EQ(read_annotation(annotation_path(root, "00005")).objects.back().box, (Box{1, 1, 10, 10}));
+  EXPECT_EQ(read_annotation(annotation_path(root, "00005")).objects.back().box,
+            (Box{1, 1, 10, 10}));
   // No temporaries are left beside the files.
   for (const auto& e : fs::directory_iterator(root / "Annotations")) {
     EXPECT_NE(e.path().filename().string()[0], '.') << e.path();

@@ -30,10 +30,10 @@
 namespace vmrd::annotator {
 
 struct ScriptCommand {
-  int line = 0;                    // 1-based line in the script
-  std::string verb;                // "box", "link", ...
-  std::string text;                // CLASS, NAME, ID, FILE, "yes"/"no"
-  std::vector<double> numbers;     // the numeric arguments, in order
+  int line = 0;                 // 1-based line in the script
+  std::string verb;             // "box", "link", ...
+  std::string text;             // CLASS, NAME, ID, FILE, "yes"/"no"
+  std::vector<double> numbers;  // the numeric arguments, in order
 };
 
 // Parses a script. Throws vmrd::ParseError(`name:line:column: why`) at the first bad line.

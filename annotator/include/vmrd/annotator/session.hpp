@@ -76,9 +76,9 @@ class Session {
   const std::filesystem::path& root() const;
 
   // Images.
-  std::size_t size() const;                      // number of images
-  const std::string& id(std::size_t i) const;    // the i-th id (sorted)
-  std::size_t position() const;                  // the current image's position
+  std::size_t size() const;                    // number of images
+  const std::string& id(std::size_t i) const;  // the i-th id (sorted)
+  std::size_t position() const;                // the current image's position
   const std::string& current_id() const;
   std::optional<std::size_t> find(const std::string& id) const;
   // Switching journals the current image's unsaved changes first. go_to refuses a position or
@@ -120,7 +120,7 @@ class Session {
   void redo();
 
   // Unsaved changes.
-  bool modified() const;                       // the current image differs from its file
+  bool modified() const;                          // the current image differs from its file
   std::vector<std::string> modified_ids() const;  // every image that differs, sorted
   // Writes every modified annotation (and classes.txt when classes were added) atomically and
   // drops their journal entries. Returns the number of annotation files written.
