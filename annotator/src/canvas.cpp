@@ -1,0 +1,548 @@
+// The canvas. The image is scaled once per image (set_image); a redraw copies it and draws the
+// overlays, so the cost of a redraw is one copy plus a few primitives per object. Boxes are
+// drawn with exact (non-antialiased) lines on their border pixels, so that what is selected is
+// where the pixels say; text, arrows and circles are antialiased.
+#include "vmrd/annotator/canvas.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "vmrd/annotator/keymap.hpp"
+#include "vmrd/classes.hpp"
+#include "vmrd/relation_graph.hpp"
+
+namespace vmrd::annotator {
+
+namespace {
+
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+constexpr double kFontScale = 0.5;
+constexpr double kSmallFont = 0.45;
+constexpr int kLineHeight = 20;  // status line and help rows
+constexpr int kMinImageHeight = 480;
+constexpr int kHandle = 3;  // half the side of a handle square
+const cv::Scalar kOutline(20, 20, 20);
+const cv::Scalar kBand(48, 48, 48);
+const cv::Scalar kBackground(70, 70, 70);
+const cv::Scalar kBlank(128, 128, 128);
+const cv::Scalar kText(235, 235, 235);
+const cv::Scalar kMuted(170, 170, 170);
+const cv::Scalar kUnsaved(0, 165, 255);
+const cv::Scalar kVerified(90, 205, 90);
+const cv::Scalar kError(120, 120, 255);
+const cv::Scalar kUnknownClass(165, 165, 165);
+
+// Distinct colours (BGR) without yellow (selection) and red (cycles).
+const std::array<cv::Scalar, 10> kPalette = {{
+    {180, 119, 31},   // blue
+    {14, 127, 255},   // orange
+    {44, 160, 44},    // green
+    {189, 103, 148},  // purple
+    {207, 190, 23},   // cyan
+    {194, 119, 227},  // pink
+    {34, 189, 188},   // olive
+    {75, 86, 140},    // brown
+    {140, 140, 0},    // teal
+    {200, 60, 200},   // magenta
+}};
+
+int iround(double v) {
+  return static_cast<int>(std::lround(v));
+}
+
+bool is_light(const cv::Scalar& c) {
+  return 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2] > 140;
+}
+
+cv::Point to_point(cv::Point2d p) {
+  return {iround(p.x), iround(p.y)};
+}
+
+double distance_to_segment(double x, double y, const Point& a, const Point& b, double* t_out) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((x - a.x) * dx + (y - a.y) * dy) / len2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  if (t_out) *t_out = t;
+  return std::hypot(x - (a.x + t * dx), y - (a.y + t * dy));
+}
+
+bool box_contains(const Box& b, double x, double y) {
+  return x >= b.xmin && x <= b.xmax && y >= b.ymin && y <= b.ymax;
+}
+
+// Text of at most `width` pixels: cut with "..." when longer.
+std::string fit_text(const std::string& s, double scale, int width) {
+  int baseline = 0;
+  if (cv::getTextSize(s, kFont, scale, 1, &baseline).width <= width) return s;
+  std::string cut = s;
+  while (!cut.empty()) {
+    cut.pop_back();
+    if (cv::getTextSize(cut + "...", kFont, scale, 1, &baseline).width <= width) break;
+  }
+  return cut + "...";
+}
+
+void text(cv::Mat& img, const std::string& s, cv::Point org, const cv::Scalar& colour,
+          double scale = kFontScale) {
+  cv::putText(img, s, org, kFont, scale, colour, 1, cv::LINE_AA);
+}
+
+// A rectangle outline `thickness` pixels wide inside `r`, with a one-pixel dark line outside.
+void outlined_rect(cv::Mat& img, const cv::Rect& r, const cv::Scalar& colour, int thickness) {
+  cv::rectangle(img, cv::Point(r.x - 1, r.y - 1), cv::Point(r.x + r.width, r.y + r.height),
+                kOutline, 1, cv::LINE_8);
+  for (int k = 0; k < thickness && 2 * k < std::min(r.width, r.height); ++k) {
+    cv::rectangle(img, cv::Point(r.x + k, r.y + k),
+                  cv::Point(r.x + r.width - 1 - k, r.y + r.height - 1 - k), colour, 1, cv::LINE_8);
+  }
+}
+
+std::array<std::pair<Handle, cv::Point>, 8> handle_points(const cv::Rect& r) {
+  const int x0 = r.x, y0 = r.y, x1 = r.x + r.width - 1, y1 = r.y + r.height - 1;
+  const int xm = (x0 + x1) / 2, ym = (y0 + y1) / 2;
+  return {{{Handle::top_left, {x0, y0}},
+           {Handle::top_right, {x1, y0}},
+           {Handle::bottom_right, {x1, y1}},
+           {Handle::bottom_left, {x0, y1}},
+           {Handle::top, {xm, y0}},
+           {Handle::right, {x1, ym}},
+           {Handle::bottom, {xm, y1}},
+           {Handle::left, {x0, ym}}}};
+}
+
+void draw_arrow(cv::Mat& img, cv::Point2d from, cv::Point2d to, const cv::Scalar& colour,
+                int thickness) {
+  const double len = std::hypot(to.x - from.x, to.y - from.y);
+  if (len < 2) return;
+  const cv::Point2d dir = (to - from) / len, perp(-dir.y, dir.x);
+  const double head = std::min(13.0 + thickness, len * 0.6);
+  const cv::Point2d base = to - dir * head;
+  const cv::Point2d shaft_end = to - dir * (head * 0.7);
+  cv::line(img, to_point(from), to_point(shaft_end), kOutline, thickness + 2, cv::LINE_AA);
+  cv::line(img, to_point(from), to_point(shaft_end), colour, thickness, cv::LINE_AA);
+  cv::circle(img, to_point(from), thickness + 2, kOutline, cv::FILLED, cv::LINE_AA);
+  cv::circle(img, to_point(from), thickness + 1, colour, cv::FILLED, cv::LINE_AA);
+  const std::array<cv::Point, 3> tri = {to_point(to), to_point(base + perp * (head * 0.45)),
+                                        to_point(base - perp * (head * 0.45))};
+  cv::polylines(img, std::vector<cv::Point>(tri.begin(), tri.end()), true, kOutline, 2,
+                cv::LINE_AA);
+  cv::fillConvexPoly(img, tri.data(), 3, colour, cv::LINE_AA);
+}
+
+// The layer of every node by peeling: a node gets a layer once everything resting on it has
+// one. Nodes on or under a cycle get none.
+std::map<int, int> peel_layers(const Annotation& annotation) {
+  std::set<int> nodes;
+  for (const Object& o : annotation.objects) nodes.insert(o.index);
+  std::map<int, std::vector<int>> resting_on;  // parent -> children
+  for (const auto& [parent, child] : support_edges(annotation)) {
+    resting_on[parent].push_back(child);
+  }
+  std::map<int, int> layer;
+  for (int round = 0;; ++round) {
+    std::vector<int> placed;
+    for (int v : nodes) {
+      if (layer.count(v)) continue;
+      const auto& above = resting_on[v];
+      const bool free = std::all_of(above.begin(), above.end(), [&](int c) {
+        const auto it = layer.find(c);
+        return it != layer.end() && it->second < round;
+      });
+      if (free) placed.push_back(v);
+    }
+    if (placed.empty()) break;
+    for (int v : placed) layer[v] = round;
+  }
+  return layer;
+}
+
+}  // namespace
+
+// --- geometry -----------------------------------------------------------------------------------
+
+Viewport Viewport::fit(int image_width, int image_height, int max_width, int max_height) {
+  Viewport v;
+  v.image_width = std::max(1, image_width);
+  v.image_height = std::max(1, image_height);
+  const double s = std::min({1.0, static_cast<double>(std::max(1, max_width)) / v.image_width,
+                             static_cast<double>(std::max(1, max_height)) / v.image_height});
+  v.width = std::clamp(static_cast<int>(std::floor(v.image_width * s + 1e-9)), 1, v.image_width);
+  v.height = std::clamp(static_cast<int>(std::floor(v.image_height * s + 1e-9)), 1, v.image_height);
+  return v;
+}
+
+double Viewport::scale() const {
+  return static_cast<double>(width) / image_width;
+}
+
+bool Viewport::contains(int col, int row) const {
+  return col >= 0 && row >= 0 && col < width && row < height;
+}
+
+Point Viewport::to_image(int col, int row) const {
+  // Integer arithmetic: exact for every scale.
+  const long long c = std::clamp(col, 0, width - 1), r = std::clamp(row, 0, height - 1);
+  return {static_cast<double>(c * image_width / width + 1),
+          static_cast<double>(r * image_height / height + 1)};
+}
+
+cv::Rect Viewport::to_canvas(const Box& box) const {
+  const double sx = static_cast<double>(width) / image_width;
+  const double sy = static_cast<double>(height) / image_height;
+  auto first = [](double v, double s, int n) {
+    return std::clamp(static_cast<int>(std::floor((v - 1) * s + 1e-9)), 0, n - 1);
+  };
+  auto last = [](double v, double s, int n) {
+    return std::clamp(static_cast<int>(std::ceil(v * s - 1e-9)) - 1, 0, n - 1);
+  };
+  const int x0 = first(box.xmin, sx, width), y0 = first(box.ymin, sy, height);
+  const int x1 = std::max(x0, last(box.xmax, sx, width));
+  const int y1 = std::max(y0, last(box.ymax, sy, height));
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+cv::Point2d Viewport::to_canvas(const Point& p) const {
+  const double sx = static_cast<double>(width) / image_width;
+  const double sy = static_cast<double>(height) / image_height;
+  return {(p.x - 0.5) * sx - 0.5, (p.y - 0.5) * sy - 0.5};
+}
+
+Point box_centre(const Box& box) {
+  return {(box.xmin + box.xmax) / 2, (box.ymin + box.ymax) / 2};
+}
+
+Box span_box(const Point& a, const Point& b) {
+  return {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
+}
+
+std::vector<Arrow> arrows(const Annotation& annotation) {
+  std::vector<Arrow> out;
+  for (const auto& [parent, child] : support_edges(annotation)) {
+    const Object* c = annotation.find(child);
+    const Object* p = annotation.find(parent);
+    if (!c || !p) continue;
+    Arrow a;
+    a.child = child;
+    a.parent = parent;
+    a.from = box_centre(c->box);
+    a.to = box_centre(p->box);
+    if (box_contains(c->box, a.to.x, a.to.y)) {
+      // The bands of the parent's box outside the child's box; the widest one's middle.
+      const Box& pb = p->box;
+      const Box& cb = c->box;
+      struct Band {
+        double room;
+        Point at;
+      };
+      const std::array<Band, 4> bands = {{
+          {cb.xmin - pb.xmin, {(pb.xmin + cb.xmin - 1) / 2, a.to.y}},
+          {pb.xmax - cb.xmax, {(pb.xmax + cb.xmax + 1) / 2, a.to.y}},
+          {cb.ymin - pb.ymin, {a.to.x, (pb.ymin + cb.ymin - 1) / 2}},
+          {pb.ymax - cb.ymax, {a.to.x, (pb.ymax + cb.ymax + 1) / 2}},
+      }};
+      const Band* best = &bands[0];
+      for (const Band& b : bands) {
+        if (b.room > best->room) best = &b;
+      }
+      if (best->room >= 1) a.to = best->at;
+    }
+    out.push_back(a);
+  }
+  return out;
+}
+
+Hit hit_box(const Annotation& annotation, double x, double y) {
+  Hit hit;
+  double best_area = std::numeric_limits<double>::infinity();
+  for (const Object& o : annotation.objects) {
+    if (!box_contains(o.box, x, y)) continue;
+    const double area = o.box.width() * o.box.height();
+    if (area <= best_area) {  // `<=`: the later object, drawn on top, wins a tie
+      best_area = area;
+      hit.kind = Hit::Kind::box;
+      hit.index = o.index;
+    }
+  }
+  return hit;
+}
+
+Hit hit_test(const Annotation& annotation, double x, double y, double tolerance) {
+  Hit best_link;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const Arrow& a : arrows(annotation)) {
+    double t = 0;
+    const double d = distance_to_segment(x, y, a.from, a.to, &t);
+    if (d > tolerance || d >= best_distance) continue;
+    const double len = std::hypot(a.to.x - a.from.x, a.to.y - a.from.y);
+    const double along = t * len;
+    if (along < 2 * tolerance || len - along < 2 * tolerance) continue;
+    best_distance = d;
+    best_link.kind = Hit::Kind::link;
+    best_link.child = a.child;
+    best_link.parent = a.parent;
+  }
+  if (best_link.kind == Hit::Kind::link) return best_link;
+  return hit_box(annotation, x, y);
+}
+
+Handle handle_at(const Viewport& viewport, const Box& box, int col, int row, int tolerance) {
+  for (const auto& [handle, p] : handle_points(viewport.to_canvas(box))) {
+    if (std::abs(col - p.x) <= tolerance && std::abs(row - p.y) <= tolerance) return handle;
+  }
+  return Handle::none;
+}
+
+Box drag_handle(const Box& box, Handle handle, const Point& to, int image_width, int image_height) {
+  Box b = box;
+  const double x = std::clamp(to.x, 1.0, static_cast<double>(image_width));
+  const double y = std::clamp(to.y, 1.0, static_cast<double>(image_height));
+  const bool moves_left =
+      handle == Handle::top_left || handle == Handle::left || handle == Handle::bottom_left;
+  const bool moves_right =
+      handle == Handle::top_right || handle == Handle::right || handle == Handle::bottom_right;
+  const bool moves_top =
+      handle == Handle::top_left || handle == Handle::top || handle == Handle::top_right;
+  const bool moves_bottom =
+      handle == Handle::bottom_left || handle == Handle::bottom || handle == Handle::bottom_right;
+  if (moves_left) b.xmin = std::min(x, b.xmax);
+  if (moves_right) b.xmax = std::max(x, b.xmin);
+  if (moves_top) b.ymin = std::min(y, b.ymax);
+  if (moves_bottom) b.ymax = std::max(y, b.ymin);
+  return b;
+}
+
+Point clamp_move(const Box& box, double dx, double dy, int image_width, int image_height) {
+  const double x = std::clamp(dx, 1 - box.xmin, std::max(1 - box.xmin, image_width - box.xmax));
+  const double y = std::clamp(dy, 1 - box.ymin, std::max(1 - box.ymin, image_height - box.ymax));
+  return {x, y};
+}
+
+cv::Scalar class_colour(const std::vector<std::string>& classes, const std::string& name) {
+  const int position = class_position(classes, name);
+  if (position < 0) return kUnknownClass;
+  return kPalette[static_cast<std::size_t>(position) % kPalette.size()];
+}
+
+std::vector<std::pair<int, std::string>> pick_labels(const Annotation& annotation) {
+  std::map<int, int> layer;
+  try {
+    const auto layers = pick_layers(annotation);
+    for (std::size_t l = 0; l < layers.size(); ++l) {
+      for (int index : layers[l]) layer[index] = static_cast<int>(l);
+    }
+  } catch (const CycleError&) {
+    layer = peel_layers(annotation);
+  }
+  std::vector<std::pair<int, std::string>> labels;
+  std::set<int> seen;
+  for (const Object& o : annotation.objects) {
+    if (!seen.insert(o.index).second) continue;
+    const auto it = layer.find(o.index);
+    labels.push_back({o.index, it == layer.end() ? "!" : std::to_string(it->second + 1)});
+  }
+  return labels;
+}
+
+// --- the canvas ---------------------------------------------------------------------------------
+
+void Canvas::set_image(const cv::Mat& image, int max_width, int max_height) {
+  viewport_ = Viewport::fit(image.cols, image.rows, max_width, max_height);
+  cv::Mat bgr;
+  if (image.empty()) {
+    set_blank(1, 1, max_width, max_height);
+    return;
+  }
+  if (image.channels() == 1) {
+    cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
+  } else if (image.channels() == 4) {
+    cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
+  } else {
+    bgr = image;
+  }
+  if (viewport_.width == bgr.cols && viewport_.height == bgr.rows) {
+    bgr.copyTo(scaled_);
+  } else {
+    cv::resize(bgr, scaled_, cv::Size(viewport_.width, viewport_.height), 0, 0, cv::INTER_AREA);
+  }
+}
+
+void Canvas::set_blank(int width, int height, int max_width, int max_height) {
+  viewport_ = Viewport::fit(width, height, max_width, max_height);
+  scaled_.create(viewport_.height, viewport_.width, CV_8UC3);
+  scaled_.setTo(kBlank);
+}
+
+int Canvas::status_height() const {
+  return 2 * kLineHeight + 10;
+}
+
+cv::Size Canvas::size() const {
+  return {std::max(viewport_.width, kMinWidth),
+          std::max(viewport_.height, kMinImageHeight) + status_height()};
+}
+
+cv::Point Canvas::pick_centre(const Box& box) const {
+  const cv::Rect r = viewport_.to_canvas(box);
+  const int inset = kPickRadius + 3;
+  // Inside the top-right corner when the box has room, else on the corner.
+  const int x = r.width >= 2 * inset ? r.x + r.width - 1 - inset : r.x + r.width - 1;
+  const int y = r.height >= 2 * inset ? r.y + inset : r.y;
+  return {x, y};
+}
+
+void Canvas::draw(const Annotation& annotation, const std::vector<std::string>& classes,
+                  const CanvasState& state, cv::Mat& out) const {
+  const cv::Size sz = size();
+  out.create(sz, CV_8UC3);
+  const int vw = viewport_.width, vh = viewport_.height;
+  if (vw < sz.width || vh < sz.height - status_height()) out.setTo(kBackground);
+  if (!scaled_.empty()) scaled_.copyTo(out(cv::Rect(0, 0, vw, vh)));
+  cv::Mat image_area = out(cv::Rect(0, 0, vw, vh));
+
+  // Which relations lie on a cycle (drawn red).
+  std::set<std::pair<int, int>> cycle_edges;  // (child, parent)
+  const std::vector<int> cycle = find_cycle(annotation);
+  for (std::size_t k = 0; k < cycle.size(); ++k) {
+    cycle_edges.insert({cycle[k], cycle[(k + 1) % cycle.size()]});
+  }
+
+  // Boxes, the selected one last.
+  const Object* selected = state.selected ? annotation.find(*state.selected) : nullptr;
+  for (const Object& o : annotation.objects) {
+    if (&o == selected) continue;
+    const int thickness = state.link_from && *state.link_from == o.index ? 4 : 2;
+    const cv::Scalar colour = state.link_from && *state.link_from == o.index
+                                  ? kSelectedColour
+                                  : class_colour(classes, o.name);
+    outlined_rect(image_area, viewport_.to_canvas(o.box), colour, thickness);
+  }
+  if (selected) outlined_rect(image_area, viewport_.to_canvas(selected->box), kSelectedColour, 3);
+
+  // Arrows: from the child to its support.
+  for (const Arrow& a : arrows(annotation)) {
+    const bool is_selected =
+        state.selected_link && *state.selected_link == std::pair{a.child, a.parent};
+    const cv::Scalar& colour = is_selected                              ? kSelectedColour
+                               : cycle_edges.count({a.child, a.parent}) ? kCycleColour
+                                                                        : kArrowColour;
+    draw_arrow(image_area, viewport_.to_canvas(a.from), viewport_.to_canvas(a.to), colour,
+               is_selected ? 3 : 2);
+  }
+
+  // Labels: "<index> <class>" above the box, or inside its top when there is no room above.
+  int baseline = 0;
+  const int label_height =
+      cv::getTextSize("Hg", kFont, kSmallFont, 1, &baseline).height + baseline + 4;
+  for (const Object& o : annotation.objects) {
+    const cv::Rect r = viewport_.to_canvas(o.box);
+    const std::string label = std::to_string(o.index) + " " + o.name;
+    const cv::Size t = cv::getTextSize(label, kFont, kSmallFont, 1, &baseline);
+    const bool is_selected = &o == selected;
+    const cv::Scalar colour = is_selected ? kSelectedColour : class_colour(classes, o.name);
+    int y = r.y - label_height - 1;
+    if (y < 0) y = r.y + 3;
+    const int x = std::clamp(r.x, 0, std::max(0, vw - t.width - 6));
+    const cv::Rect back(x, y, t.width + 6, label_height);
+    cv::rectangle(image_area, back, colour, cv::FILLED);
+    cv::rectangle(image_area, back, kOutline, 1);
+    cv::putText(image_area, label, {x + 3, y + label_height - baseline - 2}, kFont, kSmallFont,
+                is_light(colour) ? kOutline : cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  }
+
+  // Handles of the selected box.
+  if (selected) {
+    for (const auto& [handle, p] : handle_points(viewport_.to_canvas(selected->box))) {
+      cv::rectangle(image_area, {p.x - kHandle - 1, p.y - kHandle - 1},
+                    {p.x + kHandle + 1, p.y + kHandle + 1}, kOutline, cv::FILLED);
+      cv::rectangle(image_area, {p.x - kHandle, p.y - kHandle}, {p.x + kHandle, p.y + kHandle},
+                    kSelectedColour, cv::FILLED);
+    }
+  }
+
+  // Pick-order numbers: 1 = free to pick now.
+  for (const auto& [index, label] : pick_labels(annotation)) {
+    const Object* o = annotation.find(index);
+    const cv::Point c = pick_centre(o->box);
+    const bool none = label == "!";
+    cv::circle(image_area, c, kPickRadius + 1, kOutline, cv::FILLED, cv::LINE_AA);
+    cv::circle(image_area, c, kPickRadius, none ? kCycleColour : cv::Scalar(255, 255, 255),
+               cv::FILLED, cv::LINE_AA);
+    const double scale = label.size() > 1 ? 0.4 : 0.5;
+    const cv::Size t = cv::getTextSize(label, kFont, scale, 1, &baseline);
+    cv::putText(image_area, label, {c.x - t.width / 2, c.y + t.height / 2}, kFont, scale,
+                none ? cv::Scalar(255, 255, 255) : kOutline, 1, cv::LINE_AA);
+  }
+
+  if (state.rubber_band) {
+    outlined_rect(image_area, viewport_.to_canvas(*state.rubber_band), kSelectedColour, 1);
+  }
+
+  // The status line.
+  const int top = std::max(vh, kMinImageHeight);
+  cv::rectangle(out, cv::Rect(0, top, sz.width, status_height()), kBand, cv::FILLED);
+  {
+    struct Part {
+      std::string text;
+      cv::Scalar colour;
+    };
+    std::vector<Part> parts;
+    std::string where =
+        "image " + std::to_string(state.position + 1) + " of " + std::to_string(state.count);
+    parts.push_back({where, kText});
+    if (!state.id.empty()) parts.push_back({state.id, kText});
+    parts.push_back(state.modified ? Part{"unsaved", kUnsaved} : Part{"saved", kMuted});
+    if (state.verified) parts.push_back({"verified", kVerified});
+    if (!state.mode.empty()) parts.push_back({"mode: " + state.mode, kText});
+    parts.push_back({"h: help", kMuted});
+    int x = 8;
+    const int y = top + kLineHeight;
+    for (const Part& p : parts) {
+      const std::string s = fit_text(p.text, kFontScale, std::max(0, sz.width - x - 8));
+      text(out, s, {x, y}, p.colour);
+      x += cv::getTextSize(s, kFont, kFontScale, 1, &baseline).width + 18;
+      if (x >= sz.width - 8) break;
+    }
+    if (!state.message.empty()) {
+      text(out, fit_text(state.message, kFontScale, sz.width - 16), {8, top + 2 * kLineHeight + 2},
+           state.message_is_error ? kError : kText);
+    }
+  }
+
+  // The help overlay: the key map (the same table the window dispatches with) and the mouse.
+  if (state.show_help) {
+    std::vector<std::string> lines = {"Keys"};
+    for (const std::string& l : help_lines()) lines.push_back(l);
+    lines.push_back("");
+    lines.push_back("Mouse");
+    lines.push_back("click         select a box or an arrow");
+    lines.push_back("drag a box    move it;  drag a handle: resize it");
+    lines.push_back("Esc           cancel the current mode or prompt; h closes this help");
+    int width = 0;
+    for (const std::string& l : lines) {
+      width = std::max(width, cv::getTextSize(l, kFont, kFontScale, 1, &baseline).width);
+    }
+    const int pad = 12;
+    cv::Rect panel(0, 0, width + 2 * pad, static_cast<int>(lines.size()) * kLineHeight + 2 * pad);
+    panel.x = std::max(0, (sz.width - panel.width) / 2);
+    panel.y = std::max(0, (sz.height - panel.height) / 2);
+    panel &= cv::Rect(0, 0, sz.width, sz.height);
+    cv::Mat roi = out(panel);
+    roi.convertTo(roi, -1, 0.2, 10);
+    cv::rectangle(out, panel, kMuted, 1);
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      const bool heading = lines[k] == "Keys" || lines[k] == "Mouse";
+      text(out, lines[k],
+           {panel.x + pad, panel.y + pad + static_cast<int>(k + 1) * kLineHeight - 5},
+           heading ? kSelectedColour : kText);
+    }
+  }
+}
+
+}  // namespace vmrd::annotator
