@@ -11,7 +11,9 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(vmrd_annotator
   src/session.cpp
   src/journal.cpp
-  src/script.cpp)
+  src/script.cpp
+  src/canvas.cpp
+  src/keymap.cpp)
 add_library(vmrd::annotator ALIAS vmrd_annotator)
 set_target_properties(vmrd_annotator PROPERTIES EXPORT_NAME annotator POSITION_INDEPENDENT_CODE ON)
 vmrd_target_defaults(vmrd_annotator)
@@ -22,3 +24,22 @@ target_include_directories(vmrd_annotator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sr
 target_link_libraries(vmrd_annotator
   PUBLIC vmrd::core opencv_core
   PRIVATE vmrd::converters opencv_imgproc opencv_imgcodecs)
+
+if(VMRD_WITH_GUI)
+  find_package(OpenCV REQUIRED COMPONENTS highgui)
+  add_library(vmrd_annotator_window src/window.cpp)
+  add_library(vmrd::annotator_window ALIAS vmrd_annotator_window)
+  vmrd_target_defaults(vmrd_annotator_window)
+  target_link_libraries(vmrd_annotator_window PUBLIC vmrd::annotator
+                                              PRIVATE opencv_highgui opencv_imgproc)
+  # OpenCV's Qt backend drops Ctrl+key presses (Ctrl+Z/Y/S): the window reads keys from Qt itself
+  # when Qt's headers are there (src/window.cpp).
+  find_package(Qt5 QUIET COMPONENTS Widgets)
+  if(Qt5Widgets_FOUND)
+    target_link_libraries(vmrd_annotator_window PRIVATE Qt5::Widgets)
+    target_compile_definitions(vmrd_annotator_window PRIVATE VMRD_QT_KEYS=1)
+  else()
+    message(WARNING "Qt 5 headers not found (Debian: qtbase5-dev): the annotator's window gets no "
+                    "Ctrl+Z, Ctrl+Y or Ctrl+S")
+  endif()
+endif()

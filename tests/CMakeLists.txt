@@ -66,7 +66,9 @@ if(VMRD_BUILD_TESTS)
   gtest_discover_tests(vmrd_converters_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(vmrd_annotator_tests
+    annotator/canvas_test.cpp
     annotator/crash_test.cpp
+    annotator/keymap_test.cpp
     annotator/script_test.cpp
     annotator/session_test.cpp)
   vmrd_target_defaults(vmrd_annotator_tests)
@@ -113,6 +115,13 @@ if(VMRD_BUILD_TESTS)
              COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPAGE=docs/tensors.md
                      -DEXAMPLE=docs/examples/tensors.cpp
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_snippet_test.cmake)
+    # The annotator's window under a virtual display, driven by xdotool (tests/gui).
+    if(VMRD_WITH_GUI)
+      add_test(NAME annotator_gui
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui/annotate_gui_test.sh $<TARGET_FILE:vmrd>
+                       ${CMAKE_CURRENT_SOURCE_DIR}/data/sample ${CMAKE_CURRENT_BINARY_DIR}/annotator_gui)
+      set_tests_properties(annotator_gui PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+    endif()
     # The training tensors read from Python (h5py, numpy): shapes and values (docs/tensors.md).
     add_test(NAME python_tensors
              COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_tensors.py $<TARGET_FILE:vmrd>

@@ -46,3 +46,9 @@ target_link_libraries(vmrd_synth_bench PRIVATE vmrd::converters opencv_imgcodecs
 # vmrd_tensors_bench: the time and peak memory of `vmrd export-tensors` on 20,000 generated images.
 # Usage at the top of tensors_bench.cpp.
 vmrd_add_benchmark(vmrd_tensors_bench tensors_bench.cpp vmrd::converters opencv_imgcodecs)
+
+# vmrd_annotator_bench: opening a folder of 10,000 images up to the first image drawn, and
+# redrawing an image with 20 boxes and their relations at 1280x960. Usage at the top of
+# annotator_bench.cpp.
+vmrd_add_benchmark(vmrd_annotator_bench annotator_bench.cpp vmrd::annotator opencv_imgcodecs
+                   opencv_imgproc)
