@@ -204,6 +204,12 @@ std::string format_coco(const Dataset& ds, ConversionReport& report) {
         {"vmrd_id", id}};
     if (ann.has_folder) image["vmrd_folder"] = ann.folder;
     if (ann.has_filename) image["vmrd_filename"] = ann.filename;
+    // The attributes of <annotation> (LabelImg's verified="yes"), in order, as [name, value].
+    if (!ann.attributes.empty()) {
+      json attributes = json::array();
+      for (const auto& [name, value] : ann.attributes) attributes.push_back({name, value});
+      image["vmrd_attributes"] = std::move(attributes);
+    }
     images.push_back(std::move(image));
 
     const std::int64_t first = next_annotation;
@@ -386,6 +392,17 @@ Dataset parse_coco(std::string_view text, const std::string& source, ConversionR
       if (const json* f = r.find(im, "vmrd_filename")) {
         ann.filename = r.string(*f, "vmrd_filename", at);
         ann.has_filename = true;
+      }
+      if (const json* attributes = r.find(im, "vmrd_attributes")) {
+        const std::string what = "\"vmrd_attributes\" must be an array of [name, value] strings";
+        if (!attributes->is_array()) r.fail(at, what);
+        for (const json& pair : *attributes) {
+          if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() ||
+              !pair[1].is_string() || pair[0].get<std::string>().empty()) {
+            r.fail(at, what);
+          }
+          ann.attributes.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
+        }
       }
     } else {
       id = file_stem(file_name);

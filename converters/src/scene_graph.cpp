@@ -81,6 +81,13 @@ std::string format_scene_graphs(const Dataset& ds, ConversionReport& report) {
                              count_of(flagged, "object", "objects") +
                              " (scene graphs have no such fields)");
   }
+  std::size_t attributes = 0;
+  for (const Annotation& ann : ds.annotations) attributes += ann.attributes.size();
+  if (attributes > 0) {
+    report.dropped.push_back(count_of(attributes, "attribute", "attributes") +
+                             " of <annotation> (such as verified=\"yes\"; scene graphs have no "
+                             "such field)");
+  }
   if (dangling > 0) {
     report.dropped.push_back(count_of(dangling, "relation", "relations") +
                              " naming an <index> that no object of the image has");

@@ -197,6 +197,26 @@ TEST(Coco, RoundTripsThroughFiles) {
   EXPECT_EQ(test_back.splits.at("test"), test.ids);
 }
 
+TEST(Coco, AnnotationAttributesRoundTrip) {
+  // LabelImg's verified="yes" (the annotator writes it too) travels as vmrd_attributes.
+  testing::TempDir dir;
+  testing::RandomOptions options;
+  options.extras = false;
+  testing::write_random_dataset(dir / "in", 3, 5, options);
+  Dataset d = load_dataset(dir / "in");
+  d.annotations[0].attributes = {{"verified", "yes"}, {"note", "a \"b\""}};
+  d.annotations[2].attributes = {{"verified", "no"}};
+  const Dataset back = round_trip(d);
+  ASSERT_EQ(back.annotations.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(back.annotations[k], d.annotations[k]) << k;
+  const std::string image = R"({"categories": [], "annotations": [], "images": [{"id": 1,
+    "width": 9, "height": 9, "vmrd_id": "a", "vmrd_attributes": )";
+  EXPECT_EQ(parse_error(image + R"([["verified"]]}]})"),
+            "coco.json: images[0]: \"vmrd_attributes\" must be an array of [name, value] strings");
+  EXPECT_EQ(parse_error(image + R"({"verified": "yes"}}]})"),
+            "coco.json: images[0]: \"vmrd_attributes\" must be an array of [name, value] strings");
+}
+
 TEST(Coco, ReportsWhatItDrops) {
   testing::TempDir dir;
   testing::RandomOptions options;

@@ -48,7 +48,8 @@ TEST(LabelImg, ReadsFilesAsLabelImgWritesThem) {
 }
 
 TEST(LabelImg, WritesBackTheSameBytes) {
-  // LabelImg's own elements (<path>, <source>, <segmented>) are kept in place.
+  // LabelImg's own elements (<path>, <source>, <segmented>) are kept in place, and its
+  // verified="yes" on <annotation> (pen.xml).
   for (const char* name : {"cup_on_book.xml", "pen.xml"}) {
     const std::string text = read_file(kLabelImg / name);
     ConversionReport report;

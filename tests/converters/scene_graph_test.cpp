@@ -40,6 +40,7 @@ TEST(SceneGraph, OnPointsFromTheObjectOnTopToItsSupport) {
   b.objects = {object("cup", 1, {10, 10, 20, 20}, {}, {}),
                object("knife", 2, {1, 1, 2, 2}, {1}, {})};
   b.objects[1].difficult = true;
+  b.attributes = {{"verified", "yes"}};
   d.annotations = {a, b};
   ConversionReport report;
   const json j = json::parse(format_scene_graphs(d, report));
@@ -67,10 +68,10 @@ TEST(SceneGraph, OnPointsFromTheObjectOnTopToItsSupport) {
   EXPECT_EQ(j[1]["relationships"][0],
             json::parse(R"({"relationship_id": 4, "predicate": "on", "subject_id": 5,
                             "object_id": 4})"));
-  EXPECT_EQ(report.dropped,
-            std::vector<std::string>{
-                "the pose/truncated/difficult flags of 1 object (scene graphs have no such "
-                "fields)"});
+  const std::vector<std::string> dropped = {
+      "the pose/truncated/difficult flags of 1 object (scene graphs have no such fields)",
+      "1 attribute of <annotation> (such as verified=\"yes\"; scene graphs have no such field)"};
+  EXPECT_EQ(report.dropped, dropped);
 }
 
 TEST(SceneGraph, OneSidedAndDanglingRelations) {

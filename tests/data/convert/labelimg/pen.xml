@@ -1,4 +1,4 @@
-<annotation>
+<annotation verified="yes">
 	<folder>images</folder>
 	<filename>pen.jpg</filename>
 	<path>/home/user/images/pen.jpg</path>
