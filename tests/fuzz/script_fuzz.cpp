@@ -37,7 +37,8 @@ namespace fs = std::filesystem;
 
 const fs::path& sample() {
   static const fs::path root = [] {
-    const fs::path dir = fs::temp_directory_path() / ("vmrd_script_fuzz_" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("vmrd_script_fuzz_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::copy(fs::path(VMRD_TEST_DATA_DIR) / "sample", dir, fs::copy_options::recursive);
     return dir;
