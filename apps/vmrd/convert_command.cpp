@@ -6,6 +6,8 @@
 #include "commands.hpp"
 #include "vmrd/coco.hpp"
 #include "vmrd/conversion.hpp"
+#include "vmrd/dataset.hpp"
+#include "vmrd/file_io.hpp"
 #include "vmrd/labelimg.hpp"
 #include "vmrd/regrad.hpp"
 #include "vmrd/scene_graph.hpp"
@@ -59,6 +61,7 @@ int run_convert(const ConvertCommand& cmd, std::ostream& out, std::ostream& err)
     ConversionReport report;
     Dataset ds;
     fs::path images_from;
+    std::vector<fs::path> regrad_images;  // --from regrad: each view's rgb.jpg
     // The dispatch on --from: one library call per format.
     if (cmd.from == "vmrd") {
       ds = load_with_progress(cmd.input, cmd.split, cmd.threads);
@@ -70,13 +73,26 @@ int run_convert(const ConvertCommand& cmd, std::ostream& out, std::ostream& err)
       images_from = cmd.input;
     } else if (cmd.from == "regrad") {
       // --from regrad: see regrad.hpp
-      ds = import_regrad(cmd.input, report);
+      ds = import_regrad(cmd.input, report, &regrad_images);
     } else {
       return usage("--from " + cmd.from + " cannot be read");
     }
 
     if (cmd.to == "vmrd") {
       write_vmrd_dataset(ds, cmd.output, cmd.force, images_from, &report);
+      std::size_t copied = 0;
+      for (std::size_t k = 0; k < regrad_images.size(); ++k) {
+        if (regrad_images[k].empty()) continue;
+        if (copied == 0) fs::create_directories(cmd.output / "JPEGImages");
+        write_file_atomic(image_path(cmd.output, ds.ids[k]), read_file(regrad_images[k]), false);
+        ++copied;
+      }
+      if (copied > 0) {
+        sync_folder(cmd.output / "JPEGImages");
+        report.notes.push_back("copied " + plural(copied, "image", "images") +
+                               " (<scene>/<view>/rgb.jpg) to " +
+                               (cmd.output / "JPEGImages").string());
+      }
     } else if (cmd.to == "coco") {
       check_output_file(cmd.output, cmd.input, cmd.force);
       write_coco(ds, cmd.output, report);

@@ -239,7 +239,8 @@ void count(std::vector<std::string>& out, std::size_t n, const std::string& what
 
 }  // namespace
 
-Dataset import_regrad(const fs::path& input, ConversionReport& report) {
+Dataset import_regrad(const fs::path& input, ConversionReport& report,
+                      std::vector<fs::path>* images_out) {
   std::error_code ec;
   if (!fs::is_directory(input, ec)) {
     throw ParseError(input.string(), 0, 0, "not a folder (expected a REGRAD split folder)");
@@ -247,6 +248,7 @@ Dataset import_regrad(const fs::path& input, ConversionReport& report) {
   struct Entry {
     std::string id;
     Annotation annotation;
+    fs::path image;  // the view's rgb.jpg, when there is one
   };
   std::vector<Entry> entries;
   std::set<std::string> classes;
@@ -291,6 +293,7 @@ Dataset import_regrad(const fs::path& input, ConversionReport& report) {
       const fs::path rgb = view_folder / "rgb.jpg";
       if (fs::is_regular_file(rgb, ec)) {
         ++images;
+        entry.image = rgb;
         const ImageHeader header = read_image_header(rgb);
         entry.annotation.size = {header.width, header.height,
                                  header.channels > 0 ? header.channels : 3};
@@ -310,9 +313,11 @@ Dataset import_regrad(const fs::path& input, ConversionReport& report) {
   dataset.root = input;
   dataset.classes.assign(classes.begin(), classes.end());
   dataset.has_class_file = true;
+  if (images_out) images_out->clear();
   for (Entry& e : entries) {
     dataset.ids.push_back(e.id);
     dataset.annotations.push_back(std::move(e.annotation));
+    if (images_out) images_out->push_back(std::move(e.image));
   }
   dataset.splits["all"] = dataset.ids;
 

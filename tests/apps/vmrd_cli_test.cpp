@@ -706,6 +706,28 @@ TEST(VmrdCli, ConvertErrors) {
   EXPECT_EQ(read_file(dir / "full" / "classes.txt"), "notebook\ncup\n");
 }
 
+TEST(VmrdCli, ConvertRegradCopiesTheViewsImages) {
+  testing::TempDir dir;
+  const fs::path input = testing::test_data_dir() / "regrad";
+  Result r = vmrd("convert --from regrad --to vmrd " + q(input) + " -o " + q(dir / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote " + (dir / "out").string() +
+                       " (vmrd): 4 images, 12 objects, 8 relations\n"
+                       "images: looked for <scene>/<view>/rgb.jpg below " +
+                       input.string() +
+                       ": found 1 of 4\ncopied 1 image (<scene>/<view>/rgb.jpg) to " +
+                       (dir / "out" / "JPEGImages").string() + "\n");
+  EXPECT_NE(r.err.find("dropped: 2 relations with an object not visible in the view\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(read_file(dir / "out" / "JPEGImages" / "00001_2.jpg"),
+            read_file(input / "00001" / "2" / "rgb.jpg"));
+  EXPECT_EQ(list_annotation_ids(dir / "out"),
+            (std::vector<std::string>{"00001_1", "00001_2", "00002_1", "00002_2"}));
+  const Annotation a = read_annotation(dir / "out" / "Annotations" / "00001_1.xml");
+  EXPECT_EQ(a.find(1)->parents, (std::vector<int>{2, 4}));  // the table rests on two objects
+}
+
 TEST(VmrdCli, AnnotateScriptEditsSavesAndReports) {
   testing::TempDir dir;
   const fs::path root = dir / "ds";

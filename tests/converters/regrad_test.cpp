@@ -107,7 +107,8 @@ TEST(RegradView, SemanticErrorsNameTheEntry) {
 TEST(RegradImport, HandMadeFolder) {
   ConversionReport report;
   const std::filesystem::path input = testing::test_data_dir() / "regrad";
-  const Dataset d = import_regrad(input, report);
+  std::vector<std::filesystem::path> images;
+  const Dataset d = import_regrad(input, report, &images);
 
   const std::vector<std::string> ids = {"00001_1", "00001_2", "00002_1", "00002_2"};
   EXPECT_EQ(d.ids, ids);
@@ -120,8 +121,13 @@ TEST(RegradImport, HandMadeFolder) {
   for (std::size_t i = 0; i < ids.size(); ++i) {
     EXPECT_EQ(d.annotations[i].filename, ids[i] + ".jpg");
     EXPECT_EQ(d.annotations[i].folder, "REGRAD");
-    EXPECT_FALSE(d.annotations[i].has_size);  // no rgb.jpg in the test folder
   }
+  // Only view 2 of scene 00001 has an rgb.jpg (640x480): it gives the size.
+  EXPECT_EQ(images,
+            (std::vector<std::filesystem::path>{{}, input / "00001" / "2" / "rgb.jpg", {}, {}}));
+  EXPECT_TRUE(d.annotations[1].has_size);
+  EXPECT_EQ(d.annotations[1].size, (ImageSize{640, 480, 3}));
+  EXPECT_FALSE(d.annotations[0].has_size);
   // The documented example, all visible.
   EXPECT_EQ(d.annotations[0].objects,
             (std::vector<Object>{object("table", 1, {11, 21, 110, 120}, {2, 4}, {}),
@@ -154,7 +160,7 @@ TEST(RegradImport, HandMadeFolder) {
                 "1 scene state files (final_state.json)"}));
   ASSERT_EQ(report.notes.size(), 1u);
   EXPECT_EQ(report.notes[0],
-            "images: looked for <scene>/<view>/rgb.jpg below " + input.string() + ": found 0 of 4");
+            "images: looked for <scene>/<view>/rgb.jpg below " + input.string() + ": found 1 of 4");
 }
 
 TEST(RegradImport, ErrorsNameTheFileBelowTheInput) {

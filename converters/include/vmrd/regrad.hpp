@@ -59,7 +59,10 @@ RegradView parse_regrad_view(std::string_view info_json, std::string_view mrt_js
 // Reads a REGRAD folder: every <scene>/<view>/info.json below `input` whose scene has an
 // mrt.json. One annotation per view, id "<scene>_<view>", ids sorted; classes = the model names
 // met, sorted (has_class_file = true); splits["all"] = every id; root = input. What VMRD cannot
-// hold is counted in report.dropped; where images were looked for goes to report.notes.
-Dataset import_regrad(const std::filesystem::path& input, ConversionReport& report);
+// hold is counted in report.dropped; where images were looked for goes to report.notes. With
+// `images`, it receives each view's <scene>/<view>/rgb.jpg, parallel to the ids (an empty path
+// for a view without one), for the caller to copy as JPEGImages/<id>.jpg.
+Dataset import_regrad(const std::filesystem::path& input, ConversionReport& report,
+                      std::vector<std::filesystem::path>* images = nullptr);
 
 }  // namespace vmrd
