@@ -8,5 +8,7 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DVMRD_WERROR=ON \
   -DVMRD_SANITIZE=address,undefined -DVMRD_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan
 cd build-asan
+# scripts/lsan.supp: leaks of third-party libraries only (Qt's D-Bus, in the annotator's window).
+LSAN_OPTIONS="suppressions=$PWD/../scripts/lsan.supp" \
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --output-on-failure -j "$(nproc)" -E '^install_consumer$'

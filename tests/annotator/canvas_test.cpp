@@ -137,8 +137,8 @@ TEST(Geometry, AnArrowLeavesAChildLyingInsideItsSupport) {
   EXPECT_EQ(list[0].parent, 1);
   EXPECT_EQ(list[0].from, (Point{255, 232.5}));
   EXPECT_EQ(list[0].to, (Point{250, 288}));
-  const Box& pen = desk().find(3)->box;
-  EXPECT_GT(list[0].to.y, pen.ymax);
+  const Annotation d = desk();
+  EXPECT_GT(list[0].to.y, d.find(3)->box.ymax);
 }
 
 TEST(Geometry, OneSidedRelationsStillHaveAnArrow) {
