@@ -7,6 +7,7 @@ option(VMRD_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VMRD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(VMRD_BUILD_APPS "Build the vmrd program" ON)
 option(VMRD_BUILD_DOCS_EXAMPLES "Build the examples in docs/" ON)
+option(VMRD_WITH_TORCH "Build the network (vmrn::net) and its tests on libtorch" ON)
 option(VMRD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 set(VMRD_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 

@@ -65,6 +65,19 @@ if(VMRD_BUILD_TESTS)
   target_include_directories(vmrd_converters_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
   gtest_discover_tests(vmrd_converters_tests DISCOVERY_TIMEOUT 60)
 
+  # The network on libtorch (vmrn::net): CPU only, each test under a minute.
+  if(VMRD_WITH_TORCH)
+    add_executable(vmrn_net_tests vmrn_net/augment_test.cpp vmrn_net/data_loader_test.cpp
+                                  vmrn_net/op2l_test.cpp vmrn_net/ssd_test.cpp
+                                  vmrn_net/vmrn_model_test.cpp)
+    vmrd_target_defaults(vmrn_net_tests)
+    find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+    find_package(Torch REQUIRED)  # its imported targets are local to the folder that finds it
+    target_link_libraries(vmrn_net_tests PRIVATE vmrd_test_support vmrn::net vmrd::converters
+                                                 opencv_imgproc GTest::gtest_main)
+    gtest_discover_tests(vmrn_net_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 120)
+  endif()
+
   if(VMRD_BUILD_APPS)
     find_package(nlohmann_json REQUIRED)
     add_executable(vmrd_cli_tests apps/vmrd_cli_test.cpp)

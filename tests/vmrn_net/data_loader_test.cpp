@@ -1,0 +1,106 @@
+// The data loader over the bundled sample's training tensors: tensors equal the file's values,
+// augmentation leaves relations and classes alone, and seek() replays batches exactly.
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include "support/temp_dir.hpp"
+#include "vmrd/tensors.hpp"
+#include "vmrn/data_loader.hpp"
+
+namespace vmrn {
+namespace {
+
+std::filesystem::path sample_tensors(const vmrd::testing::TempDir& dir) {
+  vmrd::TensorExportOptions options;
+  options.size = 64;
+  vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "sample.h5", options);
+  return dir / "sample.h5";
+}
+
+TEST(DataLoader, BatchesHoldTheFilesValues) {
+  vmrd::testing::TempDir dir;
+  const auto path = sample_tensors(dir);
+  DataLoaderOptions options;
+  options.batch_size = 3;
+  options.shuffle = false;
+  DataLoader loader(path, options);
+  const vmrd::TensorFile file(path);
+  EXPECT_EQ(loader.batches_per_epoch(), (file.size() + 2) / 3);
+  const Batch batch = loader.next();
+  ASSERT_EQ(batch.size(), 3u);
+  EXPECT_EQ(batch.images.sizes(), (std::vector<std::int64_t>{3, 3, 64, 64}));
+  for (std::size_t k = 0; k < 3; ++k) {
+    const vmrd::TensorSample s = file.sample(k);
+    EXPECT_EQ(batch.ids[k], s.id);
+    EXPECT_EQ(batch.indices[k], k);
+    const auto n = static_cast<std::int64_t>(s.objects());
+    ASSERT_EQ(batch.boxes[k].sizes(), (std::vector<std::int64_t>{n, 4}));
+    for (std::int64_t i = 0; i < n; ++i) {
+      EXPECT_EQ(batch.classes[k][i].item<std::int64_t>(), s.classes[static_cast<std::size_t>(i)]);
+      EXPECT_EQ(batch.boxes[k][i][2].item<float>(), s.boxes[static_cast<std::size_t>(i)][2]);
+      for (std::int64_t j = 0; j < n; ++j)
+        EXPECT_EQ(batch.relations[k][i][j].item<std::int64_t>(),
+                  s.relation(static_cast<std::size_t>(i), static_cast<std::size_t>(j)));
+    }
+    // Pixel (row 5, column 7), green channel: (value / 255 - mean) / std.
+    const double green = s.image.at<cv::Vec3b>(5, 7)[1];
+    EXPECT_NEAR(batch.images[k][1][5][7].item<double>(),
+                (green / 255 - kImageMean[1]) / kImageStd[1], 1e-5);
+  }
+  // The last batch of the epoch is smaller, then the next epoch starts.
+  Batch last;
+  for (std::size_t b = 1; b < loader.batches_per_epoch(); ++b) last = loader.next();
+  EXPECT_EQ(last.size(), file.size() - 3 * (loader.batches_per_epoch() - 1));
+  loader.next();
+  EXPECT_EQ(loader.epoch(), 1u);
+}
+
+TEST(DataLoader, AugmentationKeepsRelationsClassesAndObjects) {
+  vmrd::testing::TempDir dir;
+  const auto path = sample_tensors(dir);
+  DataLoaderOptions plain;
+  plain.batch_size = 4;
+  plain.seed = 3;
+  DataLoaderOptions augmented = plain;
+  augmented.augment = true;
+  DataLoader a(path, plain), b(path, augmented);
+  int moved = 0;
+  for (int k = 0; k < 4; ++k) {
+    const Batch x = a.next(), y = b.next();
+    EXPECT_EQ(x.ids, y.ids);  // the same order: shuffling does not depend on augmentation
+    EXPECT_EQ(y.images.sizes(), x.images.sizes());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      EXPECT_TRUE(torch::equal(x.relations[i], y.relations[i]));
+      EXPECT_TRUE(torch::equal(x.classes[i], y.classes[i]));
+      ASSERT_EQ(x.boxes[i].sizes(), y.boxes[i].sizes());
+      if (!torch::allclose(x.boxes[i], y.boxes[i])) ++moved;
+    }
+  }
+  EXPECT_GT(moved, 0);
+}
+
+TEST(DataLoader, SeekReplaysTheSameBatches) {
+  vmrd::testing::TempDir dir;
+  const auto path = sample_tensors(dir);
+  DataLoaderOptions options;
+  options.batch_size = 2;
+  options.augment = true;
+  options.seed = 8;
+  DataLoader first(path, options);
+  std::vector<Batch> seen;
+  for (int k = 0; k < 6; ++k) seen.push_back(first.next());  // crosses into epoch 1
+  DataLoader again(path, options);
+  again.seek(1, 1);
+  const Batch replay = again.next();
+  const Batch& want = seen[static_cast<std::size_t>(first.batches_per_epoch()) + 1];
+  EXPECT_EQ(replay.ids, want.ids);
+  EXPECT_TRUE(torch::equal(replay.images, want.images));
+  for (std::size_t i = 0; i < want.size(); ++i)
+    EXPECT_TRUE(torch::equal(replay.boxes[i], want.boxes[i]));
+  EXPECT_NE(first.epoch_order(0), first.epoch_order(1));
+}
+
+}  // namespace
+}  // namespace vmrn

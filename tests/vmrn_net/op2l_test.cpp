@@ -1,0 +1,185 @@
+// ROI align against a direct bilinear computation, OP2L's pairs, union boxes and features, and
+// the averaging of the two directions of a pair.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include "vmrn/op2l.hpp"
+#include "vmrn/relation_head.hpp"
+#include "vmrn/roi_align.hpp"
+
+namespace vmrn {
+namespace {
+
+// Bilinear interpolation of an H x W map at (y, x) in cell-centre units, the coordinate clamped
+// to the map.
+double bilinear(const at::Tensor& map, double y, double x) {
+  const auto h = map.size(0), w = map.size(1);
+  y = std::clamp(y, 0.0, static_cast<double>(h - 1));
+  x = std::clamp(x, 0.0, static_cast<double>(w - 1));
+  const auto y0 = static_cast<std::int64_t>(std::floor(y));
+  const auto x0 = static_cast<std::int64_t>(std::floor(x));
+  const auto y1 = std::min(y0 + 1, h - 1), x1 = std::min(x0 + 1, w - 1);
+  const double ly = y - static_cast<double>(y0), lx = x - static_cast<double>(x0);
+  const auto at = [&](std::int64_t r, std::int64_t c) { return map[r][c].item<double>(); };
+  return (1 - ly) * (1 - lx) * at(y0, x0) + (1 - ly) * lx * at(y0, x1) +
+         ly * (1 - lx) * at(y1, x0) + ly * lx * at(y1, x1);
+}
+
+TEST(RoiAlign, MatchesADirectBilinearComputation) {
+  torch::manual_seed(7);
+  const int out = 7, s = 2;
+  const at::Tensor features = torch::randn({2, 3, 9, 11});
+  // (image, x0, y0, x1, y1): inside, a thin one, one reaching past the borders, a tiny one.
+  const at::Tensor rois = torch::tensor({0.0f, 0.1f,  0.2f,  0.7f,  0.9f,   //
+                                         1.0f, 0.3f,  0.05f, 0.35f, 0.95f,  //
+                                         1.0f, -0.1f, 0.6f,  1.05f, 1.2f,   //
+                                         0.0f, 0.5f,  0.5f,  0.52f, 0.51f})
+                              .view({4, 5});
+  const at::Tensor got = roi_align(features, rois, out, s);
+  ASSERT_EQ(got.sizes(), (std::vector<std::int64_t>{4, 3, out, out}));
+  const double h = 9, w = 11;
+  for (std::int64_t r = 0; r < rois.size(0); ++r) {
+    const auto b = rois[r][0].item<std::int64_t>();
+    const double x0 = rois[r][1].item<double>(), y0 = rois[r][2].item<double>();
+    const double bw = (rois[r][3].item<double>() - x0) / out;
+    const double bh = (rois[r][4].item<double>() - y0) / out;
+    for (std::int64_t c = 0; c < 3; ++c)
+      for (int i = 0; i < out; ++i)
+        for (int j = 0; j < out; ++j) {
+          double sum = 0;
+          for (int sy = 0; sy < s; ++sy)
+            for (int sx = 0; sx < s; ++sx) {
+              const double y = (y0 + (i + (sy + 0.5) / s) * bh) * h - 0.5;
+              const double x = (x0 + (j + (sx + 0.5) / s) * bw) * w - 0.5;
+              sum += bilinear(features[b][c], y, x);
+            }
+          EXPECT_NEAR(got[r][c][i][j].item<double>(), sum / (s * s), 1e-5)
+              << "roi " << r << " channel " << c << " bin " << i << "," << j;
+        }
+  }
+}
+
+TEST(RoiAlign, GradientsReachTheFeatures) {
+  torch::manual_seed(2);
+  const at::Tensor features = torch::randn({2, 4, 10, 10}, torch::requires_grad());
+  const at::Tensor rois =
+      torch::tensor({1.0f, 0.0f, 0.0f, 0.3f, 0.3f, 1.0f, 0.5f, 0.5f, 0.9f, 0.8f}).view({2, 5});
+  roi_align(features, rois, 7, 2).sum().backward();
+  const at::Tensor g = features.grad();
+  ASSERT_TRUE(g.defined());
+  // Each output is a weighted mean of cells (weights summing to 1): the gradient of the sum
+  // over 2 boxes, 4 channels and 49 bins adds up to 4 * 2 * 49 over image 1.
+  EXPECT_NEAR(g[1].sum().item<double>(), 4 * 2 * 49, 1e-3);
+  EXPECT_EQ(g[0].abs().sum().item<double>(), 0.0);  // no box on image 0
+  // Cells far from both boxes get nothing.
+  EXPECT_EQ(g[1][0][9][0].item<double>(), 0.0);
+  EXPECT_GT(g[1][0][0][0].item<double>(), 0.0);
+}
+
+TEST(Op2l, AllOrderedPairsInSubjectMajorOrder) {
+  const at::Tensor p = all_ordered_pairs(3);
+  const std::vector<std::int64_t> expected{0, 1, 0, 2, 1, 0, 1, 2, 2, 0, 2, 1};
+  ASSERT_EQ(p.sizes(), (std::vector<std::int64_t>{6, 2}));
+  EXPECT_TRUE(torch::equal(p.reshape({-1}), torch::tensor(expected, torch::kLong)));
+  for (std::int64_t n : {0, 1, 2, 5}) {
+    const at::Tensor q = all_ordered_pairs(n);
+    EXPECT_EQ(q.size(0), n * (n - 1));
+    for (std::int64_t r = 0; r < q.size(0); ++r) {
+      const auto i = q[r][0].item<std::int64_t>(), j = q[r][1].item<std::int64_t>();
+      EXPECT_EQ(r, i * (n - 1) + (j < i ? j : j - 1));  // the documented row formula
+    }
+  }
+}
+
+TEST(Op2l, UnionBoxesAndTargets) {
+  const at::Tensor boxes =
+      torch::tensor({0.1f, 0.2f, 0.3f, 0.4f, 0.25f, 0.1f, 0.6f, 0.35f, 0.7f, 0.7f, 0.8f, 0.9f})
+          .view({3, 4});
+  const at::Tensor u = union_boxes(boxes, all_ordered_pairs(3));
+  EXPECT_TRUE(torch::allclose(u[0], torch::tensor({0.1f, 0.1f, 0.6f, 0.4f})));  // (0, 1)
+  EXPECT_TRUE(torch::allclose(u[4], torch::tensor({0.1f, 0.2f, 0.8f, 0.9f})));  // (2, 0)
+  EXPECT_TRUE(torch::allclose(u[2], u[0]));                                     // (1, 0)
+  // Object 1 lies on object 0: (0, 1) parent, (1, 0) child; object 2 apart.
+  const at::Tensor relations = torch::tensor({0, 1, 3, 2, 0, 3, 3, 3, 0}).view({3, 3});
+  const at::Tensor t = relation_targets(relations, all_ordered_pairs(3));
+  EXPECT_TRUE(torch::equal(t, torch::tensor({0, 2, 1, 2, 2, 2}, torch::kLong)));
+}
+
+TEST(Op2l, OnePassForTheBatchWithBoxAndUnionFeatures) {
+  torch::manual_seed(4);
+  const at::Tensor features = torch::randn({2, 5, 12, 12});
+  const std::vector<at::Tensor> boxes{
+      torch::tensor({0.1f, 0.1f, 0.4f, 0.5f, 0.5f, 0.2f, 0.9f, 0.6f, 0.2f, 0.6f, 0.5f, 0.9f})
+          .view({3, 4}),
+      torch::tensor({0.0f, 0.0f, 0.5f, 0.5f, 0.4f, 0.4f, 1.0f, 1.0f}).view({2, 4})};
+  const std::vector<at::Tensor> pairs{all_ordered_pairs(3), all_ordered_pairs(2)};
+  const PairFeatures f = op2l(features, boxes, pairs, 7, 2);
+  EXPECT_EQ(f.pairs(), 6 + 2);
+  EXPECT_EQ(f.box_features.sizes(), (std::vector<std::int64_t>{5, 5, 7, 7}));
+  EXPECT_EQ(f.union_features.sizes(), (std::vector<std::int64_t>{8, 5, 7, 7}));
+  EXPECT_TRUE(torch::equal(f.image, torch::tensor({0, 0, 0, 0, 0, 0, 1, 1}, torch::kLong)));
+  EXPECT_TRUE(torch::equal(f.subject, torch::tensor({0, 0, 1, 1, 2, 2, 3, 4}, torch::kLong)));
+  EXPECT_TRUE(torch::equal(f.object, torch::tensor({1, 2, 0, 2, 0, 1, 4, 3}, torch::kLong)));
+  // Features equal those of roi_align on each box and union box alone.
+  const auto alone = [&](std::int64_t image, const at::Tensor& box) {
+    return roi_align(
+        features, torch::cat({torch::full({1, 1}, static_cast<float>(image)), box.view({1, 4})}, 1),
+        7, 2)[0];
+  };
+  EXPECT_TRUE(torch::allclose(f.box_features[4], alone(1, boxes[1][1]), 1e-5, 1e-6));
+  EXPECT_TRUE(torch::allclose(f.union_features[3], alone(0, union_boxes(boxes[0], pairs[0])[3]),
+                              1e-5, 1e-6));
+  EXPECT_TRUE(torch::allclose(f.union_features[7],
+                              alone(1, torch::tensor({0.0f, 0.0f, 1.0f, 1.0f})), 1e-5, 1e-6));
+  // A subset of pairs works as well (online data drops some).
+  const PairFeatures some = op2l(features, boxes, {pairs[0].narrow(0, 1, 2), pairs[1]}, 7, 2);
+  EXPECT_EQ(some.pairs(), 4);
+  EXPECT_TRUE(torch::equal(some.subject, torch::tensor({0, 1, 3, 4}, torch::kLong)));
+}
+
+TEST(Op2l, RelationHeadGivesOneRowPerPairAndGradientsToTheFeatures) {
+  torch::manual_seed(5);
+  const at::Tensor features = torch::randn({1, 16, 10, 10}, torch::requires_grad());
+  RelationHead head(16, 8, 32, 7, true);
+  const std::vector<at::Tensor> boxes{
+      torch::tensor({0.1f, 0.1f, 0.4f, 0.5f, 0.5f, 0.2f, 0.9f, 0.6f, 0.2f, 0.6f, 0.5f, 0.9f})
+          .view({3, 4})};
+  const at::Tensor logits = head->forward(op2l(features, boxes, {all_ordered_pairs(3)}));
+  EXPECT_EQ(logits.sizes(), (std::vector<std::int64_t>{6, 3}));
+  logits.sum().backward();
+  EXPECT_GT(features.grad().abs().sum().item<double>(), 0.0);
+}
+
+TEST(Op2l, BothDirectionsAreAveragedWithParentAndChildSwapped) {
+  // Three boxes; logits of (0,1), (0,2), (1,0), (1,2), (2,0), (2,1).
+  const at::Tensor logits = torch::tensor({2.0f, 0.0f, 0.0f,   // (0,1): parent
+                                           0.0f, 0.0f, 3.0f,   // (0,2): none
+                                           0.0f, 1.0f, 0.0f,   // (1,0): child
+                                           1.0f, 1.0f, 1.0f,   // (1,2)
+                                           0.0f, 2.0f, 1.0f,   // (2,0)
+                                           0.0f, 0.0f, 0.0f})  // (2,1)
+                                .view({6, 3});
+  const at::Tensor p = torch::softmax(logits, 1);
+  const at::Tensor scores = unordered_pair_scores(logits, 3);
+  ASSERT_EQ(scores.sizes(), (std::vector<std::int64_t>{3, 3}));
+  const auto expect = [&](int row, int ab, int ba) {
+    for (int k = 0; k < 3; ++k) {
+      const int swapped = k == 0 ? 1 : k == 1 ? 0 : 2;
+      EXPECT_NEAR(scores[row][k].item<float>(),
+                  (p[ab][k].item<float>() + p[ba][swapped].item<float>()) / 2, 1e-6);
+    }
+  };
+  expect(0, 0, 2);  // (0, 1) with (1, 0)
+  expect(1, 1, 4);  // (0, 2) with (2, 0)
+  expect(2, 3, 5);  // (1, 2) with (2, 1)
+  // (0, 1): parent from one side, child of the reverse: parent wins clearly.
+  EXPECT_EQ(scores[0].argmax().item<std::int64_t>(), 0);
+  EXPECT_EQ(unordered_pair_scores(torch::zeros({0, 3}), 1).size(0), 0);
+}
+
+}  // namespace
+}  // namespace vmrn

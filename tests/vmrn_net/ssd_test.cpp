@@ -1,0 +1,211 @@
+// SSD parts: default boxes, box coding, matching, hard negative mining, NMS, detection output.
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include "vmrn/backbone.hpp"
+#include "vmrn/box_coding.hpp"
+#include "vmrn/default_boxes.hpp"
+#include "vmrn/detection_output.hpp"
+#include "vmrn/multibox_loss.hpp"
+
+namespace vmrn {
+namespace {
+
+TEST(DefaultBoxes, Ssd300HasExactly8732OverSixMaps) {
+  const NetConfig config = make_config("vgg16", 31, 300);
+  const Backbone backbone(config);
+  EXPECT_EQ(backbone->map_sizes(), (std::vector<int>{38, 19, 10, 5, 3, 1}));
+  EXPECT_EQ(backbone->channels(), (std::vector<int>{512, 1024, 512, 256, 256, 256}));
+  EXPECT_EQ(default_box_count(config, backbone->map_sizes()), 8732);
+  const at::Tensor boxes = default_boxes(config, backbone->map_sizes());
+  ASSERT_EQ(boxes.sizes(), (std::vector<std::int64_t>{8732, 4}));
+  // First cell of the 38 x 38 map: the small square, the large square, then ratio 2 both ways.
+  const double c = 0.5 / 38, s = 0.1, l = std::sqrt(0.1 * 0.2), q = std::sqrt(2.0);
+  const std::vector<std::vector<double>> expected{
+      {c, c, s, s}, {c, c, l, l}, {c, c, s * q, s / q}, {c, c, s / q, s * q}};
+  for (std::size_t k = 0; k < expected.size(); ++k)
+    for (std::size_t v = 0; v < 4; ++v)
+      EXPECT_NEAR(boxes[k][v].item<float>(), expected[k][v], 1e-6) << k << " " << v;
+  // Second cell (row 0, column 1) starts at box 4.
+  EXPECT_NEAR(boxes[4][0].item<float>(), 1.5 / 38, 1e-6);
+  // The last box: the 1 x 1 map's ratio-1/2 box, centred, clamped to the image.
+  EXPECT_NEAR(boxes[8731][0].item<float>(), 0.5, 1e-6);
+  EXPECT_NEAR(boxes[8731][3].item<float>(), std::min(1.0, 0.88 * q), 1e-6);
+  EXPECT_GE(boxes.min().item<float>(), 0.0f);
+  EXPECT_LE(boxes.max().item<float>(), 1.0f);
+}
+
+TEST(DefaultBoxes, CompactHasTheSameMapsAt300AndItsOutputsMatchThem) {
+  const NetConfig config = make_config("compact", 5, 300);
+  Backbone backbone(config);
+  EXPECT_EQ(backbone->map_sizes(), (std::vector<int>{38, 19, 10, 5, 3, 1}));
+  torch::NoGradGuard no_grad;
+  backbone->eval();
+  const std::vector<at::Tensor> maps = backbone->forward(torch::zeros({1, 3, 300, 300}));
+  ASSERT_EQ(maps.size(), 6u);
+  for (std::size_t k = 0; k < maps.size(); ++k) {
+    EXPECT_EQ(maps[k].size(1), backbone->channels()[k]);
+    EXPECT_EQ(maps[k].size(2), backbone->map_sizes()[k]);
+    EXPECT_EQ(maps[k].size(3), backbone->map_sizes()[k]);
+  }
+  // A smaller input also gives six maps, computed without a dry run.
+  Backbone small(make_config("compact", 5, 128));
+  EXPECT_EQ(small->map_sizes(), (std::vector<int>{16, 8, 4, 2, 1, 1}));
+  small->eval();
+  const std::vector<at::Tensor> small_maps = small->forward(torch::zeros({1, 3, 128, 128}));
+  for (std::size_t k = 0; k < small_maps.size(); ++k)
+    EXPECT_EQ(small_maps[k].size(2), small->map_sizes()[k]);
+}
+
+TEST(DefaultBoxes, ConfigsRefuseWhatTheyCannotTake) {
+  EXPECT_THROW(make_config("resnet", 3), std::invalid_argument);
+  EXPECT_THROW(make_config("compact", 0), std::invalid_argument);
+  EXPECT_THROW(make_config("vgg16", 3, 267), std::invalid_argument);
+  EXPECT_NO_THROW(Backbone(make_config("vgg16", 3, 268)));
+}
+
+TEST(BoxCoding, KnownOffsets) {
+  const at::Tensor prior = torch::tensor({0.5f, 0.5f, 0.2f, 0.2f}).view({1, 4});
+  const at::Tensor gt = torch::tensor({0.45f, 0.4f, 0.65f, 0.6f}).view({1, 4});  // centre 0.55
+  const at::Tensor t = encode_boxes(gt, prior);
+  EXPECT_NEAR(t[0][0].item<float>(), 0.05 / (0.1 * 0.2), 1e-5);
+  EXPECT_NEAR(t[0][1].item<float>(), 0.0, 1e-6);
+  EXPECT_NEAR(t[0][2].item<float>(), 0.0, 1e-6);
+  EXPECT_NEAR(t[0][3].item<float>(), 0.0, 1e-6);
+  const at::Tensor wide = torch::tensor({0.3f, 0.4f, 0.7f, 0.6f}).view({1, 4});  // w 0.4 = 2 p_w
+  EXPECT_NEAR(encode_boxes(wide, prior)[0][2].item<float>(), std::log(2.0) / 0.2, 1e-5);
+}
+
+TEST(BoxCoding, EncodeDecodeRoundTrip) {
+  torch::manual_seed(3);
+  const at::Tensor priors =
+      torch::cat({torch::rand({500, 2}), torch::rand({500, 2}) * 0.8 + 0.05}, 1);  // centre form
+  const at::Tensor lo = torch::rand({500, 2}) * 0.7;
+  const at::Tensor boxes = torch::cat({lo, lo + torch::rand({500, 2}) * 0.3 + 0.01}, 1);
+  const at::Tensor back = decode_boxes(encode_boxes(boxes, priors), priors);
+  EXPECT_LT((back - boxes).abs().max().item<float>(), 1e-5);
+  // And the other way: offsets -> boxes -> offsets.
+  const at::Tensor loc = torch::randn({500, 4});
+  const at::Tensor again = encode_boxes(decode_boxes(loc, priors), priors);
+  EXPECT_LT((again - loc).abs().max().item<float>(), 1e-3);
+  // Batched decoding broadcasts over the leading dimension.
+  EXPECT_EQ(decode_boxes(loc.unsqueeze(0).repeat({2, 1, 1}), priors).sizes(),
+            (std::vector<std::int64_t>{2, 500, 4}));
+}
+
+TEST(BoxCoding, IouOfKnownBoxes) {
+  const at::Tensor a = torch::tensor({0.0f, 0.0f, 0.5f, 0.5f, 0.2f, 0.2f, 0.2f, 0.2f}).view({2, 4});
+  const at::Tensor b = torch::tensor({0.25f, 0.0f, 0.75f, 0.5f}).view({1, 4});
+  const at::Tensor iou = box_iou(a, b);
+  EXPECT_NEAR(iou[0][0].item<float>(), 0.125 / 0.375, 1e-6);
+  EXPECT_EQ(iou[1][0].item<float>(), 0.0f);  // an empty box
+  EXPECT_EQ(box_iou(a.narrow(0, 1, 1), a.narrow(0, 1, 1))[0][0].item<float>(), 0.0f);
+}
+
+TEST(Matching, ThresholdAndForcedBestDefaultBox) {
+  // Three default boxes; ground truth 0 overlaps box 0 well, ground truth 1 overlaps nothing by
+  // 0.5 but box 2 best.
+  const at::Tensor priors = to_center(
+      torch::tensor({0.0f, 0.0f, 0.4f, 0.4f, 0.5f, 0.5f, 0.9f, 0.9f, 0.6f, 0.0f, 1.0f, 0.3f})
+          .view({3, 4}));
+  const at::Tensor gt =
+      torch::tensor({0.0f, 0.0f, 0.4f, 0.45f, 0.7f, 0.0f, 0.9f, 0.1f}).view({2, 4});
+  const at::Tensor classes = torch::tensor({4, 7}, torch::kLong);
+  ASSERT_LT(box_iou(gt.narrow(0, 1, 1), to_corners(priors)).max().item<float>(), 0.5f);
+  const MatchResult m = match_default_boxes(gt, classes, priors);
+  EXPECT_EQ(m.labels[0].item<std::int64_t>(), 5);
+  EXPECT_EQ(m.labels[1].item<std::int64_t>(), 0);  // background
+  EXPECT_EQ(m.labels[2].item<std::int64_t>(), 8);  // forced
+  EXPECT_EQ(m.gt[2].item<std::int64_t>(), 1);
+  EXPECT_EQ(m.gt[1].item<std::int64_t>(), -1);
+  EXPECT_TRUE(
+      torch::allclose(m.loc[2], encode_boxes(gt.narrow(0, 1, 1), priors.narrow(0, 2, 1))[0]));
+  EXPECT_EQ(m.loc[1].abs().sum().item<float>(), 0.0f);
+  // No ground truth: all background.
+  const MatchResult none =
+      match_default_boxes(torch::zeros({0, 4}), torch::zeros({0}, torch::kLong), priors);
+  EXPECT_EQ(none.labels.sum().item<std::int64_t>(), 0);
+}
+
+TEST(MultiboxLoss, HardNegativesAreThreeTimesThePositivesAndTheHardest) {
+  torch::manual_seed(1);
+  const at::Tensor loss = torch::rand({2, 40});
+  at::Tensor positive = torch::zeros({2, 40}, torch::kBool);
+  positive[0][3] = true;
+  positive[0][17] = true;  // image 0: 2 positives, image 1: none
+  const at::Tensor neg = hard_negative_mask(loss, positive, 3);
+  EXPECT_EQ(neg[0].sum().item<std::int64_t>(), 6);
+  EXPECT_EQ(neg[1].sum().item<std::int64_t>(), 0);
+  EXPECT_FALSE((neg & positive).any().item<bool>());
+  // The kept negatives are the six largest losses among negatives.
+  const at::Tensor candidates = loss[0].masked_fill(positive[0], -1);
+  const float sixth = std::get<0>(candidates.topk(6))[5].item<float>();
+  EXPECT_GE(loss[0].masked_select(neg[0]).min().item<float>(), sixth);
+  // Fewer negatives than 3 x positives: all of them.
+  at::Tensor crowded = torch::ones({1, 5}, torch::kBool);
+  crowded[0][0] = false;
+  EXPECT_EQ(hard_negative_mask(torch::rand({1, 5}), crowded, 3).sum().item<std::int64_t>(), 1);
+}
+
+TEST(MultiboxLoss, PerfectPredictionsCostAlmostNothingAndMiningKeepsTheRatio) {
+  const NetConfig config = make_config("compact", 3, 300);
+  const at::Tensor priors = default_boxes(config, {38, 19, 10, 5, 3, 1});
+  const std::vector<at::Tensor> gt{
+      torch::tensor({0.1f, 0.1f, 0.4f, 0.5f, 0.5f, 0.2f, 0.9f, 0.7f}).view({2, 4})};
+  const std::vector<at::Tensor> cls{torch::tensor({0, 2}, torch::kLong)};
+  const MatchResult m = match_default_boxes(gt[0], cls[0], priors);
+  const at::Tensor conf = torch::one_hot(m.labels, 4).to(torch::kFloat) * 40;  // confident
+  const MultiboxLoss perfect =
+      multibox_loss(m.loc.unsqueeze(0), conf.unsqueeze(0), gt, cls, priors, config);
+  EXPECT_GT(perfect.positives, 2);
+  EXPECT_EQ(perfect.negatives, 3 * perfect.positives);
+  EXPECT_LT(perfect.loc.item<float>(), 1e-6);
+  EXPECT_LT(perfect.conf.item<float>(), 1e-6);
+  // Uniform logits: cross entropy log(4) on each of the 4 * positives boxes, per positive.
+  const MultiboxLoss flat =
+      multibox_loss(torch::zeros({1, priors.size(0), 4}), torch::zeros({1, priors.size(0), 4}), gt,
+                    cls, priors, config);
+  EXPECT_NEAR(flat.conf.item<float>(), 4 * std::log(4.0), 1e-4);
+  EXPECT_GT(flat.loc.item<float>(), 0.0f);
+}
+
+TEST(Detection, NmsKeepsTheBestOfOverlappingBoxes) {
+  const at::Tensor boxes = torch::tensor({0.0f, 0.0f, 0.5f, 0.5f,     // 0
+                                          0.02f, 0.0f, 0.52f, 0.5f,   // 1: IoU 0.92 with 0
+                                          0.6f, 0.6f, 0.9f, 0.9f,     // 2: apart
+                                          0.25f, 0.0f, 0.75f, 0.5f})  // 3: IoU 1/3 with 0
+                               .view({4, 4});
+  const at::Tensor scores = torch::tensor({0.8f, 0.9f, 0.3f, 0.5f});
+  EXPECT_EQ(nms(boxes, scores, 0.45), (std::vector<std::int64_t>{1, 3, 2}));
+  EXPECT_EQ(nms(boxes, scores, 0.2), (std::vector<std::int64_t>{1, 2}));
+}
+
+TEST(Detection, DecodesPerClassAndCapsTheCount) {
+  NetConfig config = make_config("compact", 2, 300);
+  const at::Tensor priors = to_center(
+      torch::tensor({0.1f, 0.1f, 0.3f, 0.3f, 0.12f, 0.1f, 0.32f, 0.3f, 0.6f, 0.6f, 0.8f, 0.9f})
+          .view({3, 4}));
+  // Prior 0 and 1 (overlapping) say class 0, prior 2 says class 1; background elsewhere.
+  at::Tensor conf = torch::zeros({1, 3, 3});
+  conf[0][0][1] = 5;
+  conf[0][1][1] = 4;
+  conf[0][2][2] = 6;
+  const at::Tensor loc = torch::zeros({1, 3, 4});
+  const std::vector<Detections> d = detect(loc, conf, priors, config, 0.5, 100);
+  ASSERT_EQ(d.size(), 1u);
+  ASSERT_EQ(d[0].scores.size(0), 2);
+  EXPECT_EQ(d[0].labels[0].item<std::int64_t>(), 1);  // best first
+  EXPECT_EQ(d[0].labels[1].item<std::int64_t>(), 0);
+  EXPECT_TRUE(torch::allclose(d[0].boxes[1], to_corners(priors)[0]));
+  EXPECT_NEAR(d[0].scores[0].item<float>(), std::exp(6.0) / (std::exp(6.0) + 2), 1e-5);
+  EXPECT_EQ(detect(loc, conf, priors, config, 0.5, 1)[0].scores.size(0), 1);
+  // The default threshold 0.01 lets everything through but NMS still applies.
+  // Class 0: prior 1 suppressed by prior 0; class 1: prior 2 and prior 1 (probability 0.018).
+  EXPECT_EQ(detect(loc, conf, priors, config)[0].scores.size(0), 3);
+}
+
+}  // namespace
+}  // namespace vmrn

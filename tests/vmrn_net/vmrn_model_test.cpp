@@ -1,0 +1,218 @@
+// The full VMRN: shapes, the loss's weighting, where the relation gradient goes (and does not
+// with --no-rel-grad), online relation data, and overfitting 8 synthetic images.
+#include <chrono>
+#include <iostream>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include "support/temp_dir.hpp"
+#include "vmrd/synth.hpp"
+#include "vmrd/tensors.hpp"
+#include "vmrn/data_loader.hpp"
+#include "vmrn/op2l.hpp"
+#include "vmrn/relation_data.hpp"
+#include "vmrn/vmrn_model.hpp"
+
+namespace vmrn {
+namespace {
+
+// Two random 64 x 64 images: three objects (1 on 0, 2 apart) and two objects (0 on 1).
+Batch tiny_batch() {
+  torch::manual_seed(9);
+  Batch b;
+  b.images = torch::randn({2, 3, 64, 64});
+  b.boxes = {
+      torch::tensor({0.1f, 0.1f, 0.6f, 0.6f, 0.2f, 0.2f, 0.4f, 0.4f, 0.7f, 0.6f, 0.95f, 0.9f})
+          .view({3, 4}),
+      torch::tensor({0.3f, 0.1f, 0.5f, 0.3f, 0.1f, 0.1f, 0.9f, 0.9f}).view({2, 4})};
+  b.classes = {torch::tensor({0, 1, 2}, torch::kLong), torch::tensor({1, 0}, torch::kLong)};
+  b.relations = {torch::tensor({0, 1, 3, 2, 0, 3, 3, 3, 0}, torch::kLong).view({3, 3}),
+                 torch::tensor({0, 2, 1, 0}, torch::kLong).view({2, 2})};
+  b.ids = {"a", "b"};
+  return b;
+}
+
+double gradient_mass(const std::vector<at::Tensor>& parameters) {
+  double sum = 0;
+  for (const at::Tensor& p : parameters)
+    if (p.grad().defined()) sum += p.grad().abs().sum().item<double>();
+  return sum;
+}
+
+TEST(Vmrn, OutputsOneRowPerDefaultBox) {
+  Vmrn net(make_config("compact", 4, 300));
+  net->eval();
+  torch::NoGradGuard no_grad;
+  const VmrnOutput out = net->forward(torch::zeros({2, 3, 300, 300}));
+  EXPECT_EQ(net->priors().size(0), 8732);
+  EXPECT_EQ(out.loc.sizes(), (std::vector<std::int64_t>{2, 8732, 4}));
+  EXPECT_EQ(out.conf.sizes(), (std::vector<std::int64_t>{2, 8732, 5}));
+  EXPECT_EQ(out.shared().sizes(), (std::vector<std::int64_t>{2, 64, 38, 38}));
+  const std::vector<Detections> d = net->detect(out);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_LE(d[0].scores.size(0), 100);
+  const std::vector<at::Tensor> s =
+      net->relation_scores(out.shared(), {tiny_batch().boxes[0], torch::zeros({1, 4})});
+  EXPECT_EQ(s[0].sizes(), (std::vector<std::int64_t>{3, 3}));
+  EXPECT_EQ(s[1].size(0), 0);
+  EXPECT_TRUE(torch::allclose(s[0].sum(1), torch::ones({3})));
+}
+
+TEST(Vmrn, RelationLossReachesTheBackboneUnlessNoRelGrad) {
+  for (bool relation_grad : {true, false}) {
+    SCOPED_TRACE(relation_grad ? "relation gradient" : "--no-rel-grad");
+    NetConfig config = make_config("compact", 3, 64);
+    config.mu = 0;  // the relation loss only
+    config.online = false;
+    config.relation_grad = relation_grad;
+    torch::manual_seed(1);
+    Vmrn net(config);
+    const VmrnLoss loss = net->loss(tiny_batch());
+    EXPECT_EQ(loss.offline_pairs, 6 + 2);
+    loss.total.backward();
+    EXPECT_GT(gradient_mass(net->relation_head()->parameters()), 0.0);
+    const double backbone = gradient_mass(net->backbone()->parameters());
+    if (relation_grad)
+      EXPECT_GT(backbone, 0.0);
+    else
+      EXPECT_EQ(backbone, 0.0);
+  }
+  // The detector-only warm-up leaves the relation head alone.
+  Vmrn net(make_config("compact", 3, 64));
+  net->loss(tiny_batch(), false).total.backward();
+  EXPECT_EQ(gradient_mass(net->relation_head()->parameters()), 0.0);
+  EXPECT_GT(gradient_mass(net->backbone()->parameters()), 0.0);
+}
+
+TEST(Vmrn, LossWeighsDetectionOnlineAndOffline) {
+  NetConfig config = make_config("compact", 3, 64);
+  config.mu = 0.3;
+  config.lambda = 0.6;
+  config.online_score = 0.0;    // every detection of the untrained detector...
+  config.online_min_iou = 0.0;  // ...takes a ground truth
+  torch::manual_seed(2);
+  Vmrn net(config);
+  const VmrnLoss l = net->loss(tiny_batch());
+  EXPECT_GT(l.online_pairs, 0);
+  EXPECT_EQ(l.offline_pairs, 8);
+  const double expected = 0.3 * l.detection.item<double>() +
+                          0.7 * (0.6 * l.online.item<double>() + 0.4 * l.offline.item<double>());
+  EXPECT_NEAR(l.total.item<double>(), expected, 1e-5);
+  EXPECT_NEAR(l.detection.item<double>(), l.loc.item<double>() + l.conf.item<double>(), 1e-5);
+  // Offline data only: it takes the whole 1 - mu.
+  config.online = false;
+  torch::manual_seed(2);
+  Vmrn offline(config);
+  const VmrnLoss o = offline->loss(tiny_batch());
+  EXPECT_NEAR(o.total.item<double>(),
+              0.3 * o.detection.item<double>() + 0.7 * o.offline.item<double>(), 1e-5);
+  EXPECT_EQ(o.online_pairs, 0);
+}
+
+TEST(RelationData, OnlineDetectionsTakeTheGroundTruthTheyOverlapMost) {
+  const at::Tensor gt =
+      torch::tensor({0.1f, 0.1f, 0.5f, 0.5f, 0.3f, 0.3f, 0.7f, 0.7f, 0.6f, 0.0f, 0.9f, 0.3f})
+          .view({3, 4});
+  // Object 1 lies on 0, 2 apart (rows: 0 parent of 1).
+  const at::Tensor relations =
+      torch::tensor({0, 1, 3, 2, 0, 3, 3, 3, 0}, torch::kLong).view({3, 3});
+  const at::Tensor dets = torch::tensor({0.31f, 0.3f,  0.7f,  0.72f,   // ~ gt 1
+                                         0.1f,  0.12f, 0.5f,  0.5f,    // ~ gt 0
+                                         0.32f, 0.28f, 0.69f, 0.7f,    // ~ gt 1 again
+                                         0.0f,  0.8f,  0.2f,  1.0f,    // nothing
+                                         0.35f, 0.35f, 0.55f, 0.55f})  // gt 0 and 1 a bit, < 0.5
+                              .view({5, 4});
+  const at::Tensor assigned = assign_detections(dets, gt, 0.5);
+  EXPECT_TRUE(torch::equal(assigned, torch::tensor({1, 0, 1, -1, -1}, torch::kLong)));
+  EXPECT_EQ(assign_detections(dets, gt, 0.0)[4].item<std::int64_t>(), 1);  // the larger IoU
+  const RelationSamples s = online_relation_samples(dets, gt, relations, 0.5);
+  ASSERT_EQ(s.boxes.size(0), 3);  // detections 0, 1, 2
+  EXPECT_TRUE(torch::equal(s.gt, torch::tensor({1, 0, 1}, torch::kLong)));
+  // Pairs of kept detections except (0, 2) and (2, 0), which map to the same ground truth.
+  EXPECT_TRUE(
+      torch::equal(s.pairs.reshape({-1}), torch::tensor({0, 1, 1, 0, 1, 2, 2, 1}, torch::kLong)));
+  // (det 0 ~ gt 1, det 1 ~ gt 0): gt 1 is gt 0's child.
+  EXPECT_TRUE(torch::equal(s.targets, torch::tensor({1, 0, 0, 1}, torch::kLong)));
+  EXPECT_TRUE(torch::allclose(s.boxes[1], dets[1]));
+  // No ground truth or no detection: nothing.
+  EXPECT_EQ(
+      online_relation_samples(dets, torch::zeros({0, 4}), torch::zeros({0, 0}, torch::kLong), 0.5)
+          .pairs.size(0),
+      0);
+  const RelationSamples off = offline_relation_samples(gt, relations);
+  EXPECT_EQ(off.pairs.size(0), 6);
+  EXPECT_TRUE(torch::equal(off.targets, torch::tensor({0, 2, 1, 2, 2, 2}, torch::kLong)));
+}
+
+// Share of unordered ground-truth pairs whose averaged prediction is the true label.
+double relation_accuracy_on_ground_truth(Vmrn& net, const Batch& batch) {
+  net->eval();
+  torch::NoGradGuard no_grad;
+  const VmrnOutput out = net->forward(batch.images);
+  const std::vector<at::Tensor> scores = net->relation_scores(out.shared(), batch.boxes);
+  std::int64_t right = 0, all = 0;
+  for (std::size_t b = 0; b < batch.size(); ++b) {
+    const std::int64_t n = batch.boxes[b].size(0);
+    std::int64_t row = 0;
+    for (std::int64_t i = 0; i < n; ++i)
+      for (std::int64_t j = i + 1; j < n; ++j, ++row) {
+        const std::int64_t want = batch.relations[b][i][j].item<std::int64_t>() - 1;
+        right += scores[b][row].argmax().item<std::int64_t>() == want ? 1 : 0;
+        ++all;
+      }
+  }
+  net->train();
+  return all == 0 ? 0.0 : static_cast<double>(right) / static_cast<double>(all);
+}
+
+TEST(Vmrn, OverfitsEightSyntheticImagesToPerfectRelationsOnGroundTruth) {
+  at::set_num_threads(2);
+  const auto start = std::chrono::steady_clock::now();
+  vmrd::testing::TempDir dir;
+  vmrd::SynthOptions synth;
+  synth.images = 8;
+  synth.seed = 21;
+  synth.width = 320;
+  synth.height = 240;
+  synth.threads = 2;
+  vmrd::synthesize_dataset(dir / "ds", synth);
+  vmrd::TensorExportOptions tensors;
+  tensors.size = 128;
+  vmrd::export_tensors(dir / "ds", dir / "t.h5", tensors);
+
+  DataLoaderOptions options;
+  options.batch_size = 8;
+  options.shuffle = false;
+  DataLoader loader(dir / "t.h5", options);
+  const Batch batch = loader.next();
+  ASSERT_EQ(batch.size(), 8u);
+  std::int64_t pairs = 0, parents = 0;
+  for (const at::Tensor& r : batch.relations) {
+    pairs += r.size(0) * (r.size(0) - 1) / 2;
+    parents += (r == 1).sum().item<std::int64_t>();
+  }
+  ASSERT_GT(parents, 0);  // the scenes have stacks, not only NONE pairs
+
+  torch::manual_seed(0);
+  Vmrn net(make_config("compact", static_cast<int>(loader.file().classes().size()), 128));
+  torch::optim::Adam optimiser(net->parameters(), torch::optim::AdamOptions(2e-3));
+  double accuracy = 0;
+  int iterations = 0;
+  for (int it = 1; it <= 400 && accuracy < 1.0; ++it) {
+    optimiser.zero_grad();
+    net->loss(batch).total.backward();
+    optimiser.step();
+    iterations = it;
+    if (it % 10 == 0) accuracy = relation_accuracy_on_ground_truth(net, batch);
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "overfit: " << pairs << " unordered pairs, accuracy " << accuracy << " after "
+            << iterations << " iterations, " << seconds << " s\n";
+  EXPECT_EQ(accuracy, 1.0);
+}
+
+}  // namespace
+}  // namespace vmrn

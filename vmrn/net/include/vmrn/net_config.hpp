@@ -1,0 +1,76 @@
+// The configuration of a VMRN network: which backbone, the SSD default boxes and matching, the
+// Object Pairing Pooling Layer (OP2L) and relation head, and the weights of the training loss.
+// Plain values, no libtorch, so that programs can parse and print it cheaply.
+//
+// Two configs share every interface (vmrn::Vmrn takes either):
+// - "vgg16": VGG-16 convolutions up to conv4_3 (stride 8, 512 channels: the shared map), then
+//   pool4, conv5_1..conv5_3, pool5 (3x3, stride 1), conv6 (3x3, dilation 6, 1024) and conv7 (1x1,
+//   1024), then the SSD300 extra layers conv8..conv11. At 300 x 300 the six source maps are
+//   38, 19, 10, 5, 3 and 1 cells wide: 8732 default boxes. Relation branches of 128 channels, two
+//   fully connected layers of 2048.
+// - "compact": five 3x3 convolutions to the stride-8 shared map (16, 32, 32, 64, 64 channels),
+//   then five 3x3 extra layers of 128 channels (stride 2, or stride 1 without padding where the
+//   map is 3 cells wide), so at 300 x 300 the source maps are also 38, 19, 10, 5, 3, 1. Relation
+//   branches of 32 channels and two fully connected layers of 256: at 2 CPU cores the paper's
+//   2048 would cost more than the rest of the network.
+// Both use batch normalisation after every backbone convolution and group normalisation in the
+// relation branches (no pretrained weights exist here: everything trains from scratch).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace vmrn {
+
+struct NetConfig {
+  std::string name;      // "compact" or "vgg16"
+  int num_classes = 0;   // object classes (the tensor file's class list); background excluded
+  int image_size = 300;  // square input, pixels
+  bool batch_norm = true;
+
+  // SSD default boxes, one entry per source map. Sizes are fractions of the image side (SSD300:
+  // 30, 60, 111, 162, 213, 264 and 315 pixels of 300).
+  std::vector<double> min_sizes{0.1, 0.2, 0.37, 0.54, 0.71, 0.88};
+  std::vector<double> max_sizes{0.2, 0.37, 0.54, 0.71, 0.88, 1.05};
+  std::vector<std::vector<int>> aspect_ratios{{2}, {2, 3}, {2, 3}, {2, 3}, {2}, {2}};
+  double variance_center = 0.1, variance_size = 0.2;
+  double match_iou = 0.5;  // a default box is positive from this IoU with a ground truth
+  int negatives_per_positive = 3;
+
+  // Inference: per class, scores >= score_threshold, the top_k_per_class best, greedy NMS at
+  // nms_iou; then at most max_detections per image, best first.
+  double score_threshold = 0.01, nms_iou = 0.45;
+  int top_k_per_class = 200, max_detections = 100;
+
+  // OP2L and the relation head.
+  int roi_size = 7;      // ROI-aligned features are roi_size x roi_size
+  int roi_sampling = 2;  // bilinear samples per bin and axis, averaged
+  int relation_branch_channels = 128;
+  int relation_fc = 2048;
+
+  // Training loss: mu * L_det + (1 - mu) * (lambda * L_online + (1 - lambda) * L_offline).
+  double mu = 0.5, lambda = 0.5;
+  bool relation_grad = true;  // false: --no-rel-grad, the shared map is detached before OP2L
+  bool online = true, offline = true;  // which relation data (--rel-data)
+  // Online data: detections with score >= online_score (at most online_max_detections per
+  // image, best first), each labelled by the ground truth it overlaps most if that IoU is at
+  // least online_min_iou (else dropped).
+  double online_score = 0.5, online_min_iou = 0.5;
+  int online_max_detections = 10;
+
+  // Default boxes per cell of source map k: 2 + 2 * aspect_ratios[k].size().
+  int boxes_per_cell(std::size_t k) const {
+    return 2 + 2 * static_cast<int>(aspect_ratios[k].size());
+  }
+};
+
+// The config named `name` ("compact" or "vgg16") for `num_classes` classes and square images of
+// `image_size` pixels. Throws std::invalid_argument for another name, num_classes < 1, or an
+// image size the backbone cannot take (vgg16 needs at least 268 pixels, compact 16).
+NetConfig make_config(std::string_view name, int num_classes, int image_size = 300);
+
+// The names make_config accepts.
+std::vector<std::string> config_names();
+
+}  // namespace vmrn

@@ -1,0 +1,73 @@
+// The full VMRN: shared features -> SSD head (detections) and OP2L + relation head (manipulation
+// relations), trained end to end with
+//   L = mu * L_det + (1 - mu) * (lambda * L_online + (1 - lambda) * L_offline),
+// L_det the multibox loss (loc + conf), L_online and L_offline the mean cross entropy over the
+// pairs of the online and offline relation data (relation_data.hpp). With only one kind of
+// relation data enabled (config.online / config.offline) it takes the whole (1 - mu). A kind of
+// data with no pair in the batch adds 0. With config.relation_grad off (--no-rel-grad) OP2L pools
+// from a detached copy of the shared map, so the relation loss trains only the relation head.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <torch/nn/module.h>
+#include <torch/nn/modules/container/modulelist.h>
+
+#include "vmrn/backbone.hpp"
+#include "vmrn/batch.hpp"
+#include "vmrn/detection_output.hpp"
+#include "vmrn/net_config.hpp"
+#include "vmrn/relation_head.hpp"
+
+namespace vmrn {
+
+struct VmrnOutput {
+  std::vector<at::Tensor> maps;  // the backbone's source maps; maps[0] is the shared map
+  at::Tensor loc;                // [B, P, 4] offsets to the default boxes
+  at::Tensor conf;               // [B, P, C + 1] class logits, 0 background
+  const at::Tensor& shared() const { return maps.front(); }
+};
+
+struct VmrnLoss {
+  at::Tensor total, detection, loc, conf, online, offline;  // scalars
+  std::int64_t positives = 0, online_pairs = 0, offline_pairs = 0;
+};
+
+class VmrnImpl : public torch::nn::Module {
+ public:
+  explicit VmrnImpl(NetConfig config);
+
+  const NetConfig& config() const { return config_; }
+  // [P, 4] default boxes (centre form), a buffer (moves with the module).
+  const at::Tensor& priors() const { return priors_; }
+  Backbone backbone() const { return backbone_; }
+  RelationHead relation_head() const { return relation_; }
+
+  VmrnOutput forward(const at::Tensor& images);
+
+  // OP2L and the relation head on `shared` [B, C, H, W] for boxes[b] and pairs[b] of each
+  // image: [sum p_b, 3] logits, images in order.
+  at::Tensor relation_logits(const at::Tensor& shared, const std::vector<at::Tensor>& boxes,
+                             const std::vector<at::Tensor>& pairs);
+  // Per image, relation probabilities of every unordered pair of boxes[b]
+  // (unordered_pair_scores: both directions averaged), [n_b (n_b - 1) / 2, 3].
+  std::vector<at::Tensor> relation_scores(const at::Tensor& shared,
+                                          const std::vector<at::Tensor>& boxes);
+
+  std::vector<Detections> detect(const VmrnOutput& out) const;
+
+  // The training loss of a batch. `relations` off: the detector-only warm-up (total = L_det, the
+  // relation terms 0 and not computed).
+  VmrnLoss loss(const Batch& batch, bool relations = true);
+
+ private:
+  NetConfig config_;
+  Backbone backbone_{nullptr};
+  torch::nn::ModuleList loc_heads_{nullptr}, conf_heads_{nullptr};
+  RelationHead relation_{nullptr};
+  at::Tensor priors_;
+};
+TORCH_MODULE(Vmrn);
+
+}  // namespace vmrn

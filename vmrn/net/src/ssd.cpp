@@ -1,0 +1,276 @@
+// The SSD parts that are plain tensor arithmetic: default boxes, box coding and matching, the
+// multibox loss and the detection output. They share one translation unit because every file
+// that includes libtorch costs tens of seconds to compile.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include <ATen/ATen.h>
+
+#include "vmrn/box_coding.hpp"
+#include "vmrn/default_boxes.hpp"
+#include "vmrn/detection_output.hpp"
+#include "vmrn/multibox_loss.hpp"
+
+namespace vmrn {
+
+// ---- default boxes ----
+
+std::int64_t default_box_count(const NetConfig& config, const std::vector<int>& map_sizes) {
+  std::int64_t count = 0;
+  for (std::size_t k = 0; k < map_sizes.size(); ++k)
+    count += std::int64_t{map_sizes[k]} * map_sizes[k] * config.boxes_per_cell(k);
+  return count;
+}
+
+at::Tensor default_boxes(const NetConfig& config, const std::vector<int>& map_sizes) {
+  if (map_sizes.size() != config.min_sizes.size() || map_sizes.size() != config.max_sizes.size() ||
+      map_sizes.size() != config.aspect_ratios.size())
+    throw std::invalid_argument("default_boxes: one map size per source map is needed");
+  std::vector<float> values;
+  values.reserve(static_cast<std::size_t>(default_box_count(config, map_sizes)) * 4);
+  const auto push = [&](double cx, double cy, double w, double h) {
+    for (double v : {cx, cy, w, h}) values.push_back(static_cast<float>(std::clamp(v, 0.0, 1.0)));
+  };
+  for (std::size_t k = 0; k < map_sizes.size(); ++k) {
+    const int f = map_sizes[k];
+    const double s = config.min_sizes[k];
+    const double s_prime = std::sqrt(s * config.max_sizes[k]);
+    for (int i = 0; i < f; ++i) {
+      for (int j = 0; j < f; ++j) {
+        const double cx = (j + 0.5) / f, cy = (i + 0.5) / f;
+        push(cx, cy, s, s);
+        push(cx, cy, s_prime, s_prime);
+        for (int r : config.aspect_ratios[k]) {
+          const double q = std::sqrt(static_cast<double>(r));
+          push(cx, cy, s * q, s / q);
+          push(cx, cy, s / q, s * q);
+        }
+      }
+    }
+  }
+  const auto n = static_cast<std::int64_t>(values.size() / 4);
+  return at::from_blob(values.data(), {n, 4}, at::kFloat).clone();
+}
+
+// ---- box coding ----
+
+at::Tensor to_corners(const at::Tensor& c) {
+  const at::Tensor half = c.narrow(-1, 2, 2) / 2;
+  return at::cat({c.narrow(-1, 0, 2) - half, c.narrow(-1, 0, 2) + half}, -1);
+}
+
+at::Tensor to_center(const at::Tensor& b) {
+  return at::cat(
+      {(b.narrow(-1, 0, 2) + b.narrow(-1, 2, 2)) / 2, b.narrow(-1, 2, 2) - b.narrow(-1, 0, 2)}, -1);
+}
+
+at::Tensor box_iou(const at::Tensor& a, const at::Tensor& b) {
+  const at::Tensor lt = at::max(a.narrow(1, 0, 2).unsqueeze(1), b.narrow(1, 0, 2).unsqueeze(0));
+  const at::Tensor rb = at::min(a.narrow(1, 2, 2).unsqueeze(1), b.narrow(1, 2, 2).unsqueeze(0));
+  const at::Tensor wh = (rb - lt).clamp_min(0);
+  const at::Tensor inter = wh.select(2, 0) * wh.select(2, 1);
+  const auto area = [](const at::Tensor& x) {
+    return (x.select(1, 2) - x.select(1, 0)).clamp_min(0) *
+           (x.select(1, 3) - x.select(1, 1)).clamp_min(0);
+  };
+  const at::Tensor uni = area(a).unsqueeze(1) + area(b).unsqueeze(0) - inter;
+  // An empty union (two empty boxes) gives 0, not NaN.
+  return at::where(uni > 0, inter / uni.clamp_min(1e-12), at::zeros_like(inter));
+}
+
+at::Tensor encode_boxes(const at::Tensor& matched, const at::Tensor& priors, double v0, double v1) {
+  const at::Tensor g = to_center(matched);
+  const at::Tensor p_c = priors.narrow(-1, 0, 2), p_wh = priors.narrow(-1, 2, 2);
+  const at::Tensor t_c = (g.narrow(-1, 0, 2) - p_c) / (p_wh * v0);
+  // A degenerate ground truth would give log(0); 1e-6 of the image keeps the loss finite.
+  const at::Tensor t_wh = at::log(g.narrow(-1, 2, 2).clamp_min(1e-6) / p_wh) / v1;
+  return at::cat({t_c, t_wh}, -1);
+}
+
+at::Tensor decode_boxes(const at::Tensor& loc, const at::Tensor& priors, double v0, double v1) {
+  const at::Tensor p_c = priors.narrow(-1, 0, 2), p_wh = priors.narrow(-1, 2, 2);
+  const at::Tensor c = p_c + loc.narrow(-1, 0, 2) * v0 * p_wh;
+  const at::Tensor wh = p_wh * at::exp(loc.narrow(-1, 2, 2) * v1);
+  return to_corners(at::cat({c, wh}, -1));
+}
+
+MatchResult match_default_boxes(const at::Tensor& gt_boxes, const at::Tensor& gt_classes,
+                                const at::Tensor& priors, double threshold, double v0, double v1) {
+  const std::int64_t p = priors.size(0);
+  const auto long_options = priors.options().dtype(at::kLong);
+  MatchResult r;
+  if (gt_boxes.size(0) == 0) {
+    r.loc = at::zeros({p, 4}, priors.options());
+    r.labels = at::zeros({p}, long_options);
+    r.gt = at::full({p}, -1, long_options);
+    return r;
+  }
+  const at::Tensor overlaps = box_iou(gt_boxes, to_corners(priors));  // [n, P]
+  const at::Tensor best_prior = overlaps.argmax(1);                   // [n]
+  auto [best_overlap, best_gt] = overlaps.max(0);                     // [P]
+  best_overlap = best_overlap.clone();
+  best_gt = best_gt.clone();
+  best_overlap.index_fill_(0, best_prior, 2.0);
+  // Forced matches in ground-truth order, so a later ground truth wins a shared default box.
+  const at::Tensor best_prior_cpu = best_prior.cpu();
+  const auto* bp = best_prior_cpu.data_ptr<std::int64_t>();
+  for (std::int64_t j = 0; j < gt_boxes.size(0); ++j) best_gt[bp[j]] = j;
+  const at::Tensor positive = best_overlap >= threshold;
+  const at::Tensor matched = gt_boxes.index_select(0, best_gt);
+  r.labels =
+      at::where(positive, gt_classes.index_select(0, best_gt) + 1, at::zeros({p}, long_options));
+  r.loc = encode_boxes(matched, priors, v0, v1) * positive.unsqueeze(1).to(priors.scalar_type());
+  r.gt = at::where(positive, best_gt, at::full({p}, -1, long_options));
+  return r;
+}
+
+// ---- multibox loss ----
+
+at::Tensor hard_negative_mask(const at::Tensor& conf_loss, const at::Tensor& positive, int ratio) {
+  const at::Tensor loss =
+      conf_loss.detach().masked_fill(positive, -std::numeric_limits<double>::infinity());
+  // Stable descending sort: among equal losses the earlier default box ranks first.
+  const at::Tensor order = std::get<1>(at::sort(loss, /*stable=*/true, 1, /*descending=*/true));
+  const at::Tensor rank = order.argsort(std::int64_t{1}, false);
+  const at::Tensor num_pos = positive.sum(1, /*keepdim=*/true);
+  const at::Tensor num_neg = at::min(num_pos * ratio, positive.size(1) - num_pos);
+  return rank < num_neg;
+}
+
+MultiboxLoss multibox_loss(const at::Tensor& loc, const at::Tensor& conf,
+                           const std::vector<at::Tensor>& gt_boxes,
+                           const std::vector<at::Tensor>& gt_classes, const at::Tensor& priors,
+                           const NetConfig& config) {
+  const std::int64_t batch = loc.size(0), classes = conf.size(2);
+  std::vector<at::Tensor> loc_targets, label_targets;
+  for (std::int64_t b = 0; b < batch; ++b) {
+    MatchResult m = match_default_boxes(gt_boxes[b], gt_classes[b], priors, config.match_iou,
+                                        config.variance_center, config.variance_size);
+    loc_targets.push_back(m.loc);
+    label_targets.push_back(m.labels);
+  }
+  const at::Tensor loc_t = at::stack(loc_targets);     // [B, P, 4]
+  const at::Tensor labels = at::stack(label_targets);  // [B, P]
+  const at::Tensor positive = labels > 0;
+  MultiboxLoss out;
+  out.positives = positive.sum().item<std::int64_t>();
+  const double n = static_cast<double>(std::max<std::int64_t>(out.positives, 1));
+
+  const at::Tensor pos_index = positive.reshape({-1}).nonzero().squeeze(1);
+  out.loc =
+      at::smooth_l1_loss(loc.reshape({-1, 4}).index_select(0, pos_index),
+                         loc_t.reshape({-1, 4}).index_select(0, pos_index), at::Reduction::Sum) /
+      n;
+
+  // Mining ranks the default boxes by their cross entropy against their own target (the
+  // background for negatives), without gradient.
+  at::Tensor per_box;
+  {
+    at::NoGradGuard no_grad;
+    per_box = -at::log_softmax(conf.detach(), 2).gather(2, labels.unsqueeze(2)).squeeze(2);
+  }
+  const at::Tensor negative = hard_negative_mask(per_box, positive, config.negatives_per_positive);
+  out.negatives = negative.sum().item<std::int64_t>();
+  const at::Tensor selected = (positive | negative).reshape({-1}).nonzero().squeeze(1);
+  out.conf = at::cross_entropy_loss(conf.reshape({-1, classes}).index_select(0, selected),
+                                    labels.reshape({-1}).index_select(0, selected), {},
+                                    at::Reduction::Sum) /
+             n;
+  return out;
+}
+
+// ---- detection output ----
+
+std::vector<std::int64_t> nms(const at::Tensor& boxes, const at::Tensor& scores, double iou) {
+  const at::Tensor b = boxes.detach().to(at::kCPU, at::kFloat).contiguous();
+  const at::Tensor s = scores.detach().to(at::kCPU, at::kFloat).contiguous();
+  const std::int64_t k = s.size(0);
+  const float* bp = b.data_ptr<float>();
+  const float* sp = s.data_ptr<float>();
+  std::vector<std::int64_t> order(static_cast<std::size_t>(k));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::int64_t x, std::int64_t y) { return sp[x] > sp[y]; });
+  const auto area = [&](std::int64_t i) {
+    return std::max(0.0f, bp[4 * i + 2] - bp[4 * i]) *
+           std::max(0.0f, bp[4 * i + 3] - bp[4 * i + 1]);
+  };
+  std::vector<char> suppressed(static_cast<std::size_t>(k), 0);
+  std::vector<std::int64_t> keep;
+  for (std::size_t a = 0; a < order.size(); ++a) {
+    const std::int64_t i = order[a];
+    if (suppressed[static_cast<std::size_t>(i)]) continue;
+    keep.push_back(i);
+    for (std::size_t c = a + 1; c < order.size(); ++c) {
+      const std::int64_t j = order[c];
+      if (suppressed[static_cast<std::size_t>(j)]) continue;
+      const float w = std::min(bp[4 * i + 2], bp[4 * j + 2]) - std::max(bp[4 * i], bp[4 * j]);
+      const float h =
+          std::min(bp[4 * i + 3], bp[4 * j + 3]) - std::max(bp[4 * i + 1], bp[4 * j + 1]);
+      if (w <= 0 || h <= 0) continue;
+      const float inter = w * h;
+      const float uni = area(i) + area(j) - inter;
+      if (uni > 0 && inter / uni > iou) suppressed[static_cast<std::size_t>(j)] = 1;
+    }
+  }
+  return keep;
+}
+
+std::vector<Detections> detect(const at::Tensor& loc, const at::Tensor& conf,
+                               const at::Tensor& priors, const NetConfig& config) {
+  return detect(loc, conf, priors, config, config.score_threshold, config.max_detections);
+}
+
+std::vector<Detections> detect(const at::Tensor& loc, const at::Tensor& conf,
+                               const at::Tensor& priors, const NetConfig& config,
+                               double score_threshold, int max_detections) {
+  at::NoGradGuard no_grad;
+  const at::Tensor probs_all = at::softmax(conf.detach(), 2).to(at::kCPU, at::kFloat);
+  const at::Tensor boxes_all =
+      decode_boxes(loc.detach().to(at::kCPU, at::kFloat), priors.to(at::kCPU, at::kFloat),
+                   config.variance_center, config.variance_size)
+          .clamp(0, 1);
+  std::vector<Detections> out;
+  for (std::int64_t b = 0; b < loc.size(0); ++b) {
+    const at::Tensor probs = probs_all[b], boxes = boxes_all[b];
+    std::vector<at::Tensor> kept_boxes, kept_scores, kept_labels;
+    for (std::int64_t c = 1; c < probs.size(1); ++c) {
+      const at::Tensor s = probs.select(1, c);
+      at::Tensor candidates = (s >= score_threshold).nonzero().squeeze(1);
+      if (candidates.numel() == 0) continue;
+      at::Tensor cs = s.index_select(0, candidates);
+      if (cs.size(0) > config.top_k_per_class) {
+        const at::Tensor top = std::get<1>(cs.topk(config.top_k_per_class));
+        candidates = candidates.index_select(0, top);
+        cs = cs.index_select(0, top);
+      }
+      const at::Tensor cb = boxes.index_select(0, candidates);
+      const std::vector<std::int64_t> keep = nms(cb, cs, config.nms_iou);
+      const at::Tensor k = at::tensor(keep, at::kLong);
+      kept_boxes.push_back(cb.index_select(0, k));
+      kept_scores.push_back(cs.index_select(0, k));
+      kept_labels.push_back(at::full({k.size(0)}, c - 1, at::kLong));
+    }
+    Detections d;
+    if (kept_scores.empty()) {
+      d.boxes = at::zeros({0, 4}, at::kFloat);
+      d.scores = at::zeros({0}, at::kFloat);
+      d.labels = at::zeros({0}, at::kLong);
+    } else {
+      const at::Tensor sb = at::cat(kept_boxes), ss = at::cat(kept_scores),
+                       sl = at::cat(kept_labels);
+      at::Tensor order = std::get<1>(at::sort(ss, /*stable=*/true, 0, /*descending=*/true));
+      if (order.size(0) > max_detections) order = order.narrow(0, 0, max_detections);
+      d.boxes = sb.index_select(0, order);
+      d.scores = ss.index_select(0, order);
+      d.labels = sl.index_select(0, order);
+    }
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+}  // namespace vmrn

@@ -1,0 +1,301 @@
+// The backbones, the SSD head, the relation training data and the full VMRN module.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <torch/torch.h>
+
+#include "vmrn/backbone.hpp"
+#include "vmrn/box_coding.hpp"
+#include "vmrn/default_boxes.hpp"
+#include "vmrn/multibox_loss.hpp"
+#include "vmrn/op2l.hpp"
+#include "vmrn/relation_data.hpp"
+#include "vmrn/vmrn_model.hpp"
+
+namespace vmrn {
+
+namespace nn = torch::nn;
+
+namespace {
+
+// Appends layers to a stage and follows the channels and the map size through them.
+struct StageBuilder {
+  bool batch_norm;
+  int channels;
+  int size;
+  nn::Sequential stage;
+
+  void conv(int out, int kernel, int stride = 1, int padding = -1, int dilation = 1) {
+    if (padding < 0) padding = kernel / 2 * dilation;
+    stage->push_back(nn::Conv2d(nn::Conv2dOptions(channels, out, kernel)
+                                    .stride(stride)
+                                    .padding(padding)
+                                    .dilation(dilation)
+                                    .bias(!batch_norm)));
+    if (batch_norm) stage->push_back(nn::BatchNorm2d(out));
+    stage->push_back(nn::ReLU(nn::ReLUOptions(true)));
+    channels = out;
+    size = (size + 2 * padding - dilation * (kernel - 1) - 1) / stride + 1;
+  }
+  void pool(int kernel, int stride, int padding = 0, bool ceil = false) {
+    stage->push_back(nn::MaxPool2d(
+        nn::MaxPool2dOptions(kernel).stride(stride).padding(padding).ceil_mode(ceil)));
+    const int span = size + 2 * padding - kernel;
+    int out = (ceil ? (span + stride - 1) / stride : span / stride) + 1;
+    // As in PyTorch: the last window must start inside the input (or its left padding).
+    if (ceil && (out - 1) * stride >= size + padding) --out;
+    size = out;
+  }
+  nn::Sequential take() {
+    nn::Sequential s = stage;
+    stage = nn::Sequential();
+    return s;
+  }
+};
+
+void check_sizes(const std::vector<int>& sizes, const NetConfig& config) {
+  for (int s : sizes)
+    if (s < 1)
+      throw std::invalid_argument(config.name + ": images of " + std::to_string(config.image_size) +
+                                  " pixels are too small for the source maps");
+}
+
+}  // namespace
+
+// ---- backbone ----
+
+BackboneImpl::BackboneImpl(const NetConfig& config) {
+  StageBuilder b{config.batch_norm, 3, config.image_size, nn::Sequential()};
+  std::vector<nn::Sequential> stages;
+  const auto finish = [&] {
+    channels_.push_back(b.channels);
+    sizes_.push_back(b.size);
+    stages.push_back(b.take());
+  };
+  if (config.name == "vgg16") {
+    for (int c : {64, 64}) b.conv(c, 3);
+    b.pool(2, 2);
+    for (int c : {128, 128}) b.conv(c, 3);
+    b.pool(2, 2);
+    for (int c : {256, 256, 256}) b.conv(c, 3);
+    b.pool(2, 2, 0, true);  // 75 -> 38 at 300 pixels, as in SSD300
+    for (int c : {512, 512, 512}) b.conv(c, 3);
+    finish();  // conv4_3: stride 8, the shared map
+    b.pool(2, 2);
+    for (int c : {512, 512, 512}) b.conv(c, 3);
+    b.pool(3, 1, 1);
+    b.conv(1024, 3, 1, 6, 6);  // conv6, dilated
+    b.conv(1024, 1);           // conv7
+    finish();
+    b.conv(256, 1), b.conv(512, 3, 2, 1), finish();  // conv8
+    b.conv(128, 1), b.conv(256, 3, 2, 1), finish();  // conv9
+    b.conv(128, 1), b.conv(256, 3, 1, 0), finish();  // conv10
+    b.conv(128, 1), b.conv(256, 3, 1, 0), finish();  // conv11
+  } else if (config.name == "compact") {
+    b.conv(16, 3, 2);
+    b.conv(32, 3, 2);
+    b.conv(32, 3);
+    b.conv(64, 3, 2);
+    b.conv(64, 3);
+    finish();  // stride 8, the shared map
+    for (int k = 0; k < 5; ++k) {
+      if (b.size == 3)
+        b.conv(128, 3, 1, 0);  // 3 -> 1, as SSD300's last layers
+      else
+        b.conv(128, 3, 2, 1);
+      finish();
+    }
+  } else {
+    throw std::invalid_argument("unknown network config '" + config.name + "'");
+  }
+  check_sizes(sizes_, config);
+  for (std::size_t k = 0; k < stages.size(); ++k)
+    stages_.push_back(register_module("stage" + std::to_string(k), stages[k]));
+}
+
+std::vector<at::Tensor> BackboneImpl::forward(const at::Tensor& images) {
+  std::vector<at::Tensor> maps;
+  at::Tensor x = images;
+  for (auto& stage : stages_) {
+    x = stage->forward(x);
+    maps.push_back(x);
+  }
+  return maps;
+}
+
+// ---- relation data ----
+
+at::Tensor assign_detections(const at::Tensor& detections, const at::Tensor& gt_boxes,
+                             double min_iou) {
+  const std::int64_t m = detections.size(0);
+  const auto long_options = detections.options().dtype(at::kLong);
+  if (gt_boxes.size(0) == 0 || m == 0) return at::full({m}, -1, long_options);
+  const at::Tensor iou = box_iou(detections.to(gt_boxes.scalar_type()), gt_boxes);  // [m, n]
+  const auto [best, index] = iou.max(1);  // first maximum on ties
+  return at::where(best >= min_iou, index, at::full({m}, -1, long_options));
+}
+
+RelationSamples offline_relation_samples(const at::Tensor& gt_boxes, const at::Tensor& relations) {
+  RelationSamples s;
+  const std::int64_t n = gt_boxes.size(0);
+  s.boxes = gt_boxes;
+  s.pairs = all_ordered_pairs(n).to(gt_boxes.device());
+  s.targets = relation_targets(relations, s.pairs);
+  s.gt = at::arange(n, gt_boxes.options().dtype(at::kLong));
+  return s;
+}
+
+RelationSamples online_relation_samples(const at::Tensor& detections, const at::Tensor& gt_boxes,
+                                        const at::Tensor& relations, double min_iou) {
+  const at::Tensor assigned = assign_detections(detections, gt_boxes, min_iou);
+  const at::Tensor kept = (assigned >= 0).nonzero().squeeze(1);
+  RelationSamples s;
+  s.boxes = detections.index_select(0, kept);
+  s.gt = assigned.index_select(0, kept);
+  const at::Tensor gt_cpu = s.gt.to(at::kCPU).contiguous();
+  const auto* g = gt_cpu.data_ptr<std::int64_t>();
+  std::vector<std::int64_t> pairs;
+  const std::int64_t m = gt_cpu.size(0);
+  for (std::int64_t i = 0; i < m; ++i)
+    for (std::int64_t j = 0; j < m; ++j)
+      if (i != j && g[i] != g[j]) {
+        pairs.push_back(i);
+        pairs.push_back(j);
+      }
+  s.pairs = at::tensor(pairs, at::kLong).view({-1, 2}).to(detections.device());
+  if (s.pairs.size(0) == 0) {
+    s.targets = at::zeros({0}, s.pairs.options());
+    return s;
+  }
+  const at::Tensor gt_pairs = at::stack(
+      {s.gt.index_select(0, s.pairs.select(1, 0)), s.gt.index_select(0, s.pairs.select(1, 1))}, 1);
+  s.targets = relation_targets(relations, gt_pairs);
+  return s;
+}
+
+// ---- VMRN ----
+
+VmrnImpl::VmrnImpl(NetConfig config) : config_(std::move(config)) {
+  backbone_ = register_module("backbone", Backbone(config_));
+  const auto& channels = backbone_->channels();
+  loc_heads_ = register_module("loc", nn::ModuleList());
+  conf_heads_ = register_module("conf", nn::ModuleList());
+  for (std::size_t k = 0; k < channels.size(); ++k) {
+    const int a = config_.boxes_per_cell(k);
+    loc_heads_->push_back(nn::Conv2d(nn::Conv2dOptions(channels[k], a * 4, 3).padding(1)));
+    conf_heads_->push_back(
+        nn::Conv2d(nn::Conv2dOptions(channels[k], a * (config_.num_classes + 1), 3).padding(1)));
+  }
+  relation_ = register_module(
+      "relation", RelationHead(channels[0], config_.relation_branch_channels, config_.relation_fc,
+                               config_.roi_size, config_.batch_norm));
+  priors_ = register_buffer("priors", default_boxes(config_, backbone_->map_sizes()));
+}
+
+VmrnOutput VmrnImpl::forward(const at::Tensor& images) {
+  VmrnOutput out;
+  out.maps = backbone_->forward(images);
+  const std::int64_t batch = images.size(0);
+  std::vector<at::Tensor> loc, conf;
+  for (std::size_t k = 0; k < out.maps.size(); ++k) {
+    // [B, A * 4, H, W] -> [B, H, W, A * 4] -> [B, H * W * A, 4]: the default boxes' order.
+    loc.push_back(loc_heads_[k]
+                      ->as<nn::Conv2d>()
+                      ->forward(out.maps[k])
+                      .permute({0, 2, 3, 1})
+                      .reshape({batch, -1, 4}));
+    conf.push_back(conf_heads_[k]
+                       ->as<nn::Conv2d>()
+                       ->forward(out.maps[k])
+                       .permute({0, 2, 3, 1})
+                       .reshape({batch, -1, config_.num_classes + 1}));
+  }
+  out.loc = at::cat(loc, 1);
+  out.conf = at::cat(conf, 1);
+  return out;
+}
+
+at::Tensor VmrnImpl::relation_logits(const at::Tensor& shared, const std::vector<at::Tensor>& boxes,
+                                     const std::vector<at::Tensor>& pairs) {
+  return relation_->forward(op2l(shared, boxes, pairs, config_.roi_size, config_.roi_sampling));
+}
+
+std::vector<at::Tensor> VmrnImpl::relation_scores(const at::Tensor& shared,
+                                                  const std::vector<at::Tensor>& boxes) {
+  std::vector<at::Tensor> pairs;
+  for (const at::Tensor& b : boxes) pairs.push_back(all_ordered_pairs(b.size(0)));
+  const at::Tensor logits = relation_logits(shared, boxes, pairs);
+  std::vector<at::Tensor> out;
+  std::int64_t offset = 0;
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    const std::int64_t p = pairs[b].size(0);
+    out.push_back(unordered_pair_scores(logits.narrow(0, offset, p), boxes[b].size(0)));
+    offset += p;
+  }
+  return out;
+}
+
+std::vector<Detections> VmrnImpl::detect(const VmrnOutput& out) const {
+  return vmrn::detect(out.loc, out.conf, priors_, config_);
+}
+
+namespace {
+
+// Mean cross entropy of the relation data of a batch, and the number of pairs.
+std::pair<at::Tensor, std::int64_t> relation_loss(VmrnImpl& net, const at::Tensor& shared,
+                                                  const std::vector<RelationSamples>& samples) {
+  std::vector<at::Tensor> boxes, pairs, targets;
+  std::int64_t count = 0;
+  for (const RelationSamples& s : samples) {
+    boxes.push_back(s.boxes);
+    pairs.push_back(s.pairs);
+    targets.push_back(s.targets);
+    count += s.pairs.size(0);
+  }
+  if (count == 0) return {at::zeros({}, shared.options()), 0};
+  const at::Tensor logits = net.relation_logits(shared, boxes, pairs);
+  return {at::cross_entropy_loss(logits, at::cat(targets).to(logits.device())), count};
+}
+
+}  // namespace
+
+VmrnLoss VmrnImpl::loss(const Batch& batch, bool relations) {
+  const VmrnOutput out = forward(batch.images);
+  const MultiboxLoss mb =
+      multibox_loss(out.loc, out.conf, batch.boxes, batch.classes, priors_, config_);
+  VmrnLoss l;
+  l.loc = mb.loc;
+  l.conf = mb.conf;
+  l.detection = mb.loc + mb.conf;
+  l.positives = mb.positives;
+  l.online = at::zeros({}, l.detection.options());
+  l.offline = at::zeros({}, l.detection.options());
+  if (!relations || (!config_.online && !config_.offline)) {
+    l.total = l.detection;
+    return l;
+  }
+  const at::Tensor shared = config_.relation_grad ? out.shared() : out.shared().detach();
+  if (config_.offline) {
+    std::vector<RelationSamples> samples;
+    for (std::size_t b = 0; b < batch.size(); ++b)
+      samples.push_back(offline_relation_samples(batch.boxes[b], batch.relations[b]));
+    std::tie(l.offline, l.offline_pairs) = relation_loss(*this, shared, samples);
+  }
+  if (config_.online) {
+    const std::vector<Detections> dets = vmrn::detect(
+        out.loc, out.conf, priors_, config_, config_.online_score, config_.online_max_detections);
+    std::vector<RelationSamples> samples;
+    for (std::size_t b = 0; b < batch.size(); ++b)
+      samples.push_back(online_relation_samples(dets[b].boxes.to(batch.boxes[b].device()),
+                                                batch.boxes[b], batch.relations[b],
+                                                config_.online_min_iou));
+    std::tie(l.online, l.online_pairs) = relation_loss(*this, shared, samples);
+  }
+  const double lambda = !config_.online ? 0.0 : !config_.offline ? 1.0 : config_.lambda;
+  l.total =
+      config_.mu * l.detection + (1 - config_.mu) * (lambda * l.online + (1 - lambda) * l.offline);
+  return l;
+}
+
+}  // namespace vmrn
