@@ -67,7 +67,8 @@ if(VMRD_BUILD_TESTS)
 
   # The network on libtorch (vmrn::net): CPU only, each test under a minute.
   if(VMRD_WITH_TORCH)
-    add_executable(vmrn_net_tests vmrn_net/augment_test.cpp vmrn_net/data_loader_test.cpp
+    add_executable(vmrn_net_tests vmrn_net/augment_test.cpp vmrn_net/checkpoint_test.cpp
+                                  vmrn_net/data_loader_test.cpp
                                   vmrn_net/op2l_test.cpp vmrn_net/ssd_test.cpp
                                   vmrn_net/vmrn_model_test.cpp)
     vmrd_target_defaults(vmrn_net_tests)

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "vmrd/geometry.hpp"
 #include "vmrn/augment.hpp"
 
 namespace vmrn {
@@ -68,6 +69,33 @@ TEST(Augment, QuarterTurnsRotateKnownBoxClockwise) {
   const auto original = u.boxes[0];
   rotate_quarter_turns(u.image, u.boxes, 4);
   expect_box(u.boxes[0], original, 1e-6);
+}
+
+// The tensor file's boxes, x0 = (xmin - 1) / width, ..., x1 = xmax / width (docs/tensors.md).
+std::array<float, 4> normalised(const vmrd::Box& b, vmrd::ImageSize size) {
+  return {static_cast<float>((b.xmin - 1) / size.width),
+          static_cast<float>((b.ymin - 1) / size.height), static_cast<float>(b.xmax / size.width),
+          static_cast<float>(b.ymax / size.height)};
+}
+
+TEST(Augment, AgreesWithTheCoreGeometryOnVmrdBoxes) {
+  // vmrd::rotate_box turns 1-based pixel boxes counter-clockwise; a clockwise turn here is
+  // -1 there.
+  const vmrd::ImageSize size{40, 30, 3};
+  const vmrd::Box box{6, 4, 15, 10};
+  for (int turns = 0; turns < 4; ++turns) {
+    SCOPED_TRACE(turns);
+    cv::Mat image(size.height, size.width, CV_8UC3, cv::Scalar(0, 0, 0));
+    NormalisedBoxes boxes{normalised(box, size)};
+    rotate_quarter_turns(image, boxes, turns);
+    expect_box(boxes[0],
+               normalised(vmrd::rotate_box(box, size, -turns), vmrd::rotate_size(size, -turns)),
+               1e-6);
+  }
+  cv::Mat image(size.height, size.width, CV_8UC3, cv::Scalar(0, 0, 0));
+  NormalisedBoxes boxes{normalised(box, size)};
+  flip_horizontal(image, boxes);
+  expect_box(boxes[0], normalised(vmrd::flip_box(box, size), size), 1e-6);
 }
 
 TEST(Augment, ExpandAndCropMoveBoxesWithThePixels) {

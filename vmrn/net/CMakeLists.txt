@@ -8,6 +8,7 @@ find_package(Torch REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 add_library(vmrn_net
   src/augment.cpp
+  src/checkpoint.cpp
   src/data_loader.cpp
   src/net_config.cpp
   src/op2l.cpp

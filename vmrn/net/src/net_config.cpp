@@ -1,6 +1,11 @@
 #include "vmrn/net_config.hpp"
 
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace vmrn {
 
@@ -26,6 +31,168 @@ NetConfig make_config(std::string_view name, int num_classes, int image_size) {
   } else {
     throw std::invalid_argument("unknown network config '" + std::string(name) +
                                 "' (compact or vgg16)");
+  }
+  return c;
+}
+
+namespace {
+
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+// The fields other than name, num_classes and image_size, by key: how to print and parse each.
+struct Field {
+  std::function<std::string(const NetConfig&)> print;
+  std::function<void(NetConfig&, std::istringstream&)> parse;
+};
+
+template <typename T>
+Field scalar(T NetConfig::*member) {
+  return {[member](const NetConfig& c) {
+            if constexpr (std::is_same_v<T, bool>)
+              return std::string(c.*member ? "1" : "0");
+            else if constexpr (std::is_same_v<T, double>)
+              return number(c.*member);
+            else
+              return std::to_string(c.*member);
+          },
+          [member](NetConfig& c, std::istringstream& in) {
+            if constexpr (std::is_same_v<T, bool>) {
+              int v = 0;
+              if (in >> v && (v == 0 || v == 1))
+                c.*member = v == 1;
+              else
+                in.setstate(std::ios::failbit);
+            } else {
+              in >> c.*member;
+            }
+          }};
+}
+
+Field list(std::vector<double> NetConfig::*member) {
+  return {[member](const NetConfig& c) {
+            std::string s;
+            for (double v : c.*member) s += (s.empty() ? "" : " ") + number(v);
+            return s;
+          },
+          [member](NetConfig& c, std::istringstream& in) {
+            std::vector<double> values;
+            double v = 0;
+            while (in >> v) values.push_back(v);
+            if (!in.eof()) return;  // failbit set by a word that is not a number
+            in.clear(std::ios::eofbit);
+            c.*member = values;
+          }};
+}
+
+// Aspect ratios: each map's ratios separated by spaces and ended by ";" ("2;2 3;...;2;"), so that
+// a map without ratios is an empty field.
+Field ratios() {
+  return {[](const NetConfig& c) {
+            std::string s;
+            for (const auto& map : c.aspect_ratios) {
+              for (std::size_t k = 0; k < map.size(); ++k)
+                s += (k > 0 ? " " : "") + std::to_string(map[k]);
+              s += ";";
+            }
+            return s;
+          },
+          [](NetConfig& c, std::istringstream& in) {
+            std::vector<std::vector<int>> maps;
+            std::string part;
+            while (std::getline(in, part, ';')) {
+              std::istringstream p(part);
+              std::vector<int> r;
+              int v = 0;
+              while (p >> v) r.push_back(v);
+              if (!p.eof()) {
+                in.setstate(std::ios::failbit);
+                return;
+              }
+              maps.push_back(r);
+            }
+            in.clear(std::ios::eofbit);
+            c.aspect_ratios = maps;
+          }};
+}
+
+const std::map<std::string, Field>& fields() {
+  static const std::map<std::string, Field> f{
+      {"batch_norm", scalar(&NetConfig::batch_norm)},
+      {"min_sizes", list(&NetConfig::min_sizes)},
+      {"max_sizes", list(&NetConfig::max_sizes)},
+      {"aspect_ratios", ratios()},
+      {"variance_center", scalar(&NetConfig::variance_center)},
+      {"variance_size", scalar(&NetConfig::variance_size)},
+      {"match_iou", scalar(&NetConfig::match_iou)},
+      {"negatives_per_positive", scalar(&NetConfig::negatives_per_positive)},
+      {"score_threshold", scalar(&NetConfig::score_threshold)},
+      {"nms_iou", scalar(&NetConfig::nms_iou)},
+      {"top_k_per_class", scalar(&NetConfig::top_k_per_class)},
+      {"max_detections", scalar(&NetConfig::max_detections)},
+      {"roi_size", scalar(&NetConfig::roi_size)},
+      {"roi_sampling", scalar(&NetConfig::roi_sampling)},
+      {"relation_branch_channels", scalar(&NetConfig::relation_branch_channels)},
+      {"relation_fc", scalar(&NetConfig::relation_fc)},
+      {"mu", scalar(&NetConfig::mu)},
+      {"lambda", scalar(&NetConfig::lambda)},
+      {"relation_grad", scalar(&NetConfig::relation_grad)},
+      {"online", scalar(&NetConfig::online)},
+      {"offline", scalar(&NetConfig::offline)},
+      {"online_score", scalar(&NetConfig::online_score)},
+      {"online_min_iou", scalar(&NetConfig::online_min_iou)},
+      {"online_max_detections", scalar(&NetConfig::online_max_detections)},
+  };
+  return f;
+}
+
+}  // namespace
+
+std::string to_text(const NetConfig& c) {
+  std::string s = "name " + c.name + "\nnum_classes " + std::to_string(c.num_classes) +
+                  "\nimage_size " + std::to_string(c.image_size) + "\n";
+  for (const auto& [key, field] : fields()) s += key + " " + field.print(c) + "\n";
+  return s;
+}
+
+NetConfig config_from_text(std::string_view text) {
+  std::map<std::string, std::pair<int, std::string>> lines;  // key -> (line number, value)
+  std::istringstream in{std::string(text)};
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const auto space = line.find(' ');
+    const std::string key = line.substr(0, space);
+    const std::string value = space == std::string::npos ? "" : line.substr(space + 1);
+    if (key != "name" && key != "num_classes" && key != "image_size" && !fields().count(key))
+      throw std::invalid_argument("config line " + std::to_string(number) + ": unknown key '" +
+                                  key + "'");
+    lines[key] = {number, value};
+  }
+  for (const char* key : {"name", "num_classes", "image_size"})
+    if (!lines.count(key))
+      throw std::invalid_argument(std::string("config: no '") + key + "' line");
+  const auto integer = [&](const std::string& key) {
+    try {
+      return std::stoi(lines[key].second);
+    } catch (const std::exception&) {
+      throw std::invalid_argument("config line " + std::to_string(lines[key].first) + ": '" + key +
+                                  "' is not an integer");
+    }
+  };
+  NetConfig c = make_config(lines["name"].second, integer("num_classes"), integer("image_size"));
+  for (const auto& [key, field] : fields()) {
+    const auto it = lines.find(key);
+    if (it == lines.end()) continue;
+    std::istringstream value(it->second.second);
+    field.parse(c, value);
+    std::string rest;
+    if (value.fail() || (value >> rest))
+      throw std::invalid_argument("config line " + std::to_string(it->second.first) +
+                                  ": bad value for '" + key + "': " + it->second.second);
   }
   return c;
 }

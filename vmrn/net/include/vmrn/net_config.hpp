@@ -59,6 +59,8 @@ struct NetConfig {
   double online_score = 0.5, online_min_iou = 0.5;
   int online_max_detections = 10;
 
+  bool operator==(const NetConfig&) const = default;
+
   // Default boxes per cell of source map k: 2 + 2 * aspect_ratios[k].size().
   int boxes_per_cell(std::size_t k) const {
     return 2 + 2 * static_cast<int>(aspect_ratios[k].size());
@@ -72,5 +74,12 @@ NetConfig make_config(std::string_view name, int num_classes, int image_size = 3
 
 // The names make_config accepts.
 std::vector<std::string> config_names();
+
+// Every field as "key value" lines (lists space-separated, numbers exact: %.17g), and back:
+// config_from_text(to_text(c)) == c. config_from_text starts from make_config(name, classes,
+// image size) of the text and then sets each key given; it throws std::invalid_argument naming
+// the line for an unknown key or a value that does not parse.
+std::string to_text(const NetConfig& config);
+NetConfig config_from_text(std::string_view text);
 
 }  // namespace vmrn

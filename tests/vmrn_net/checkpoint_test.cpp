@@ -1,0 +1,153 @@
+// Checkpoints: the config's text round trip, refusals, and a resumed run taking exactly the
+// steps of the uninterrupted one (weights, batch-norm statistics, momentum, data position).
+#include <fstream>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include "support/temp_dir.hpp"
+#include "vmrd/tensors.hpp"
+#include "vmrn/checkpoint.hpp"
+#include "vmrn/data_loader.hpp"
+
+namespace vmrn {
+namespace {
+
+TEST(Checkpoint, ConfigTextRoundTripsExactly) {
+  for (const std::string& name : config_names()) {
+    SCOPED_TRACE(name);
+    NetConfig c = make_config(name, 7, 300);
+    c.mu = 0.25;
+    c.min_sizes[2] = 0.1 + 0.2;  // not a short decimal
+    c.relation_grad = false;
+    c.online = false;
+    c.aspect_ratios[0] = {2, 3};
+    c.aspect_ratios[5] = {};
+    c.online_max_detections = 4;
+    const NetConfig back = config_from_text(to_text(c));
+    EXPECT_EQ(back, c) << to_text(back);
+  }
+}
+
+TEST(Checkpoint, ConfigTextRefusesUnknownKeysAndBadValues) {
+  const std::string good = to_text(make_config("compact", 3));
+  const auto message = [](const std::string& text) {
+    try {
+      config_from_text(text);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(good + "colour blue\n"), "config line 28: unknown key 'colour'");
+  EXPECT_EQ(message(good + "mu half\n"), "config line 28: bad value for 'mu': half");
+  EXPECT_EQ(message(good + "online 2\n"), "config line 28: bad value for 'online': 2");
+  EXPECT_EQ(message(good + "min_sizes 0.1 x\n"),
+            "config line 28: bad value for 'min_sizes': 0.1 x");
+  EXPECT_EQ(message("name compact\nimage_size 300\n"), "config: no 'num_classes' line");
+}
+
+struct Steps {
+  std::vector<double> losses;
+  std::vector<at::Tensor> parameters;
+};
+
+torch::optim::SGDOptions sgd() {
+  return torch::optim::SGDOptions(0.01).momentum(0.9).nesterov(true).weight_decay(5e-4);
+}
+
+// `steps` optimiser steps on the loader's next batches.
+void train(Vmrn& net, torch::optim::Optimizer& optimiser, DataLoader& loader, int steps,
+           Steps* run) {
+  net->train();
+  for (int k = 0; k < steps; ++k) {
+    optimiser.zero_grad();
+    const VmrnLoss loss = net->loss(loader.next());
+    loss.total.backward();
+    optimiser.step();
+    if (run) run->losses.push_back(loss.total.item<double>());
+  }
+  if (run)
+    for (const at::Tensor& p : net->parameters()) run->parameters.push_back(p.detach().clone());
+}
+
+TEST(Checkpoint, ResumeTakesExactlyTheSameNextSteps) {
+  vmrd::testing::TempDir dir;
+  vmrd::TensorExportOptions tensors;
+  tensors.size = 64;
+  vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "t.h5", tensors);
+  DataLoaderOptions options;
+  options.batch_size = 2;
+  options.augment = true;
+  options.seed = 4;
+  const int classes = static_cast<int>(vmrd::TensorFile(dir / "t.h5").classes().size());
+
+  // The uninterrupted run: 3 steps, a checkpoint, 2 more.
+  torch::manual_seed(0);
+  Vmrn a(make_config("compact", classes, 64));
+  torch::optim::SGD a_opt(a->parameters(), sgd());
+  DataLoader a_data(dir / "t.h5", options);
+  train(a, a_opt, a_data, 3, nullptr);
+  const TrainState saved{3, a_data.epoch(), a_data.position(), options.seed};
+  save_checkpoint(dir / "ckpt.pt", *a, a_opt, saved);
+  Steps want;
+  train(a, a_opt, a_data, 2, &want);
+
+  // Resumed: another initialisation, overwritten by the checkpoint.
+  const NetConfig config = read_checkpoint_config(dir / "ckpt.pt");
+  EXPECT_EQ(config, a->config());
+  torch::manual_seed(123);
+  Vmrn b(config);
+  torch::optim::SGD b_opt(b->parameters(), sgd());
+  const TrainState state = load_checkpoint(dir / "ckpt.pt", *b, b_opt);
+  EXPECT_EQ(state, saved);
+  DataLoader b_data(dir / "t.h5", options);
+  b_data.seek(state.epoch, state.position);
+  Steps got;
+  train(b, b_opt, b_data, 2, &got);
+  EXPECT_EQ(got.losses, want.losses);
+  ASSERT_EQ(got.parameters.size(), want.parameters.size());
+  for (std::size_t k = 0; k < want.parameters.size(); ++k)
+    EXPECT_TRUE(torch::equal(got.parameters[k], want.parameters[k])) << "parameter " << k;
+  const auto a_buffers = a->buffers(), b_buffers = b->buffers();
+  for (std::size_t k = 0; k < a_buffers.size(); ++k)
+    EXPECT_TRUE(torch::equal(a_buffers[k], b_buffers[k])) << "buffer " << k;
+
+  // The optimiser's state matters: the same weights with a fresh optimiser step elsewhere.
+  torch::manual_seed(5);
+  Vmrn c(config);
+  torch::optim::SGD c_opt(c->parameters(), sgd());
+  load_checkpoint(dir / "ckpt.pt", *c, c_opt);
+  torch::optim::SGD fresh(c->parameters(), sgd());
+  DataLoader c_data(dir / "t.h5", options);
+  c_data.seek(state.epoch, state.position);
+  Steps other;
+  train(c, fresh, c_data, 2, &other);
+  EXPECT_EQ(other.losses.front(), want.losses.front());  // the first loss precedes any step
+  bool differs = false;
+  for (std::size_t k = 0; k < want.parameters.size(); ++k)
+    differs = differs || !torch::equal(other.parameters[k], want.parameters[k]);
+  EXPECT_TRUE(differs);
+}
+
+TEST(Checkpoint, RefusesOtherFilesAndOtherConfigs) {
+  vmrd::testing::TempDir dir;
+  vmrd::testing::write_text(dir / "not.pt", "hello\n");
+  try {
+    read_checkpoint_config(dir / "not.pt");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "not.pt").string() + ": not a vmrn checkpoint");
+  }
+  Vmrn net(make_config("compact", 3, 64));
+  torch::optim::SGD opt(net->parameters(), sgd());
+  save_checkpoint(dir / "c.pt", *net, opt, {});
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.pt.tmp"));
+  Vmrn other(make_config("compact", 4, 64));
+  torch::optim::SGD other_opt(other->parameters(), sgd());
+  EXPECT_THROW(load_checkpoint(dir / "c.pt", *other, other_opt), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace vmrn

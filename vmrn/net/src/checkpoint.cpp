@@ -1,0 +1,88 @@
+#include "vmrn/checkpoint.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include <torch/torch.h>
+
+namespace vmrn {
+
+namespace {
+
+constexpr const char* kFormat = "vmrn-checkpoint 1";
+
+torch::serialize::InputArchive open(const std::filesystem::path& path) {
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path.string());
+    c10::IValue format;
+    archive.read("format", format);
+    if (!format.isString() || format.toStringRef() != kFormat) throw std::runtime_error("");
+  } catch (const std::exception&) {
+    throw std::runtime_error(path.string() + ": not a vmrn checkpoint");
+  }
+  return archive;
+}
+
+std::int64_t read_int(torch::serialize::InputArchive& archive, const char* key) {
+  c10::IValue v;
+  archive.read(key, v);
+  return v.toInt();
+}
+
+}  // namespace
+
+void save_checkpoint(const std::filesystem::path& path, VmrnImpl& net,
+                     torch::optim::Optimizer& optimiser, const TrainState& state) {
+  torch::serialize::OutputArchive archive, weights, optimiser_state;
+  archive.write("format", c10::IValue(std::string(kFormat)));
+  archive.write("config", c10::IValue(to_text(net.config())));
+  archive.write("iteration", c10::IValue(state.iteration));
+  archive.write("epoch", c10::IValue(static_cast<std::int64_t>(state.epoch)));
+  archive.write("position", c10::IValue(static_cast<std::int64_t>(state.position)));
+  archive.write("seed", c10::IValue(static_cast<std::int64_t>(state.seed)));
+  net.save(weights);
+  optimiser.save(optimiser_state);
+  archive.write("model", weights);
+  archive.write("optimiser", optimiser_state);
+  std::filesystem::path temporary = path;
+  temporary += ".tmp";
+  try {
+    archive.save_to(temporary.string());
+    std::filesystem::rename(temporary, path);
+  } catch (const std::exception& e) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw std::runtime_error(path.string() + ": cannot write the checkpoint: " + e.what());
+  }
+}
+
+NetConfig read_checkpoint_config(const std::filesystem::path& path) {
+  torch::serialize::InputArchive archive = open(path);
+  c10::IValue text;
+  archive.read("config", text);
+  return config_from_text(text.toStringRef());
+}
+
+TrainState load_checkpoint(const std::filesystem::path& path, VmrnImpl& net,
+                           torch::optim::Optimizer& optimiser) {
+  torch::serialize::InputArchive archive = open(path);
+  c10::IValue text;
+  archive.read("config", text);
+  if (config_from_text(text.toStringRef()) != net.config())
+    throw std::runtime_error(path.string() +
+                             ": the checkpoint's config differs from the network's");
+  torch::serialize::InputArchive weights, optimiser_state;
+  archive.read("model", weights);
+  archive.read("optimiser", optimiser_state);
+  net.load(weights);
+  optimiser.load(optimiser_state);
+  TrainState state;
+  state.iteration = read_int(archive, "iteration");
+  state.epoch = static_cast<std::uint64_t>(read_int(archive, "epoch"));
+  state.position = static_cast<std::uint64_t>(read_int(archive, "position"));
+  state.seed = static_cast<std::uint64_t>(read_int(archive, "seed"));
+  return state;
+}
+
+}  // namespace vmrn
