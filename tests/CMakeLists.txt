@@ -70,12 +70,13 @@ if(VMRD_BUILD_TESTS)
     add_executable(vmrn_net_tests vmrn_net/augment_test.cpp vmrn_net/checkpoint_test.cpp
                                   vmrn_net/data_loader_test.cpp
                                   vmrn_net/op2l_test.cpp vmrn_net/ssd_test.cpp
-                                  vmrn_net/vmrn_model_test.cpp)
+                                  vmrn_net/trainer_test.cpp vmrn_net/vmrn_model_test.cpp)
     vmrd_target_defaults(vmrn_net_tests)
     find_package(OpenCV REQUIRED COMPONENTS core imgproc)
     find_package(Torch REQUIRED)  # its imported targets are local to the folder that finds it
     target_link_libraries(vmrn_net_tests PRIVATE vmrd_test_support vmrn::net vmrd::converters
-                                                 opencv_imgproc GTest::gtest_main)
+                                                 opencv_imgproc nlohmann_json::nlohmann_json
+                                                 GTest::gtest_main)
     gtest_discover_tests(vmrn_net_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 120)
   endif()
 

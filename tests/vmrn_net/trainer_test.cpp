@@ -1,0 +1,111 @@
+// The training loop: the run folder's files, the warm-up and schedule, and a run stopped and
+// resumed ending exactly where the uninterrupted run ends.
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+#include <nlohmann/json.hpp>
+
+#include "support/temp_dir.hpp"
+#include "vmrd/tensors.hpp"
+#include "vmrn/checkpoint.hpp"
+#include "vmrn/trainer.hpp"
+
+namespace vmrn {
+namespace {
+
+std::vector<nlohmann::json> read_log(const std::filesystem::path& path) {
+  std::vector<nlohmann::json> lines;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
+  return lines;
+}
+
+std::vector<at::Tensor> checkpoint_parameters(const std::filesystem::path& path) {
+  Vmrn net(read_checkpoint_config(path));
+  torch::optim::SGD opt(net->parameters(), torch::optim::SGDOptions(0.1).momentum(0.9));
+  load_checkpoint(path, *net, opt);
+  return net->parameters();
+}
+
+TEST(Trainer, ResumedRunEndsExactlyWhereTheUninterruptedOneEnds) {
+  vmrd::testing::TempDir dir;
+  vmrd::TensorExportOptions tensors;
+  tensors.size = 64;
+  vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "t.h5", tensors);
+  TrainOptions o;
+  o.data = dir / "t.h5";
+  o.out = dir / "whole";
+  o.iterations = 4;
+  o.batch_size = 2;
+  o.checkpoint_every = 2;
+  o.threads = 1;
+  o.seed = 6;
+  o.warmup = 1;
+  o.lr_steps = {3};
+  std::vector<std::int64_t> seen;
+  o.progress = [&](const TrainProgress& p) { seen.push_back(p.iteration); };
+  EXPECT_EQ(train(o).iterations, 4);
+  EXPECT_EQ(seen, (std::vector<std::int64_t>{1, 2, 3, 4}));
+  EXPECT_TRUE(std::filesystem::exists(o.out / "train.json"));
+  EXPECT_THROW(train(o), std::runtime_error);  // the folder holds a run
+
+  TrainOptions first = o;
+  first.out = dir / "split";
+  first.iterations = 2;
+  first.progress = nullptr;
+  train(first);
+  // Pretend the interrupted run went on past its checkpoint: those lines are dropped on resume.
+  std::ofstream(first.out / "metrics.jsonl", std::ios::app)
+      << R"({"iteration": 3, "loss": 99, "seconds": 1})"
+      << "\n";
+  TrainOptions resume = first;
+  resume.iterations = 4;
+  resume.resume = true;
+  resume.lr = 123;  // ignored: a resumed run keeps its own options
+  EXPECT_EQ(train(resume).iterations, 4);
+
+  const auto whole = read_log(o.out / "metrics.jsonl");
+  const auto split = read_log(first.out / "metrics.jsonl");
+  ASSERT_EQ(whole.size(), 4u);
+  ASSERT_EQ(split.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(split[k]["iteration"], whole[k]["iteration"]);
+    EXPECT_EQ(split[k]["loss"], whole[k]["loss"]);
+    EXPECT_EQ(split[k]["lr"], whole[k]["lr"]);
+    EXPECT_EQ(split[k]["offline_pairs"], whole[k]["offline_pairs"]);
+  }
+  EXPECT_EQ(whole[0]["offline_pairs"], 0);  // the warm-up trains the detector only
+  EXPECT_GT(whole[1]["offline_pairs"].get<int>(), 0);
+  EXPECT_DOUBLE_EQ(whole[2]["lr"].get<double>(), 0.01);
+  EXPECT_DOUBLE_EQ(whole[3]["lr"].get<double>(), 0.01 * 0.1);  // the step at iteration 3
+  EXPECT_GE(split[3]["seconds"].get<double>(), split[1]["seconds"].get<double>());
+
+  const auto a = checkpoint_parameters(o.out / "checkpoint.pt");
+  const auto b = checkpoint_parameters(first.out / "checkpoint.pt");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k)
+    EXPECT_TRUE(torch::equal(a[k], b[k])) << "parameter " << k;
+}
+
+TEST(Trainer, RefusesRunsWithoutBoundOrToResumeNothing) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o;
+  o.data = dir / "missing.h5";
+  o.out = dir / "run";
+  EXPECT_THROW(train(o), std::invalid_argument);
+  o.iterations = 1;
+  o.resume = true;
+  EXPECT_THROW(train(o), std::runtime_error);
+  o.resume = false;
+  o.rel_data = "sometimes";
+  EXPECT_THROW(train(o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vmrn

@@ -1,0 +1,67 @@
+// The training loop behind `vmrn train`: SGD with Nesterov momentum and weight decay, a step
+// learning-rate schedule, a detector-only warm-up, checkpoints and exact resumption.
+//
+// The run folder holds:
+// - train.json: the training options of the run (written when the run starts; a resumed run
+//   reads them back, so only the stopping criteria, the thread count and the progress callback
+//   of a resume's options count);
+// - checkpoint.pt: the latest checkpoint (checkpoint.hpp), written every checkpoint_every
+//   iterations and at the end;
+// - metrics.jsonl: one JSON object a line per iteration: iteration, lr, loss, detection, loc,
+//   conf, online, offline, online_pairs, offline_pairs, seconds (since the run began, resumed
+//   runs included) and images_per_second (over the iteration). A resumed run first drops the lines
+//   after the checkpoint's iteration.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace vmrn {
+
+struct TrainProgress {
+  std::int64_t iteration = 0;   // iterations done
+  std::int64_t iterations = 0;  // to do in all (0 when the run is bounded by time only)
+  double loss = 0, detection = 0, online = 0, offline = 0, lr = 0;
+  double images_per_second = 0;  // over the latest iteration
+  double seconds = 0;            // since this call began
+  double seconds_left = -1;      // estimated, -1 when unknown
+};
+
+struct TrainOptions {
+  std::filesystem::path data;  // training tensors (docs/tensors.md)
+  std::filesystem::path out;   // the run folder, created when missing
+  std::string config = "compact";
+  std::int64_t iterations = 0;  // stop after this many iterations in all (0: no bound)
+  double minutes = 0;           // stop after this many minutes of this call (0: no bound)
+  std::uint64_t seed = 0;
+  int threads = 0;      // libtorch intra-op threads; 0: all cores
+  bool resume = false;  // continue the run in `out` from its checkpoint
+  std::size_t batch_size = 8;
+  bool augment = true;
+  double lr = 0.01, momentum = 0.9, weight_decay = 5e-4;
+  std::vector<std::int64_t>
+      lr_steps;  // at each of these iterations the rate is multiplied by gamma
+  double gamma = 0.1;
+  std::int64_t warmup = 0;        // detector-only iterations at the start
+  bool relation_grad = true;      // false: --no-rel-grad
+  std::string rel_data = "both";  // online, offline or both
+  std::int64_t checkpoint_every = 500;
+  std::function<void(const TrainProgress&)> progress;  // after every iteration
+};
+
+struct TrainSummary {
+  std::int64_t iterations = 0;  // in all, resumed runs included
+  double seconds = 0;           // of this call
+  std::filesystem::path checkpoint;
+};
+
+// Trains (or resumes) a run. Throws std::invalid_argument for options that make no sense (no
+// bound at all, a batch size of 0, an unknown config or rel_data), std::runtime_error when `out`
+// holds a run and `resume` is off, or `resume` is on and `out` has no checkpoint, and what
+// the tensor file reader and the checkpoint throw.
+TrainSummary train(const TrainOptions& options);
+
+}  // namespace vmrn

@@ -1,0 +1,199 @@
+#include "vmrn/trainer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <torch/torch.h>
+#include <nlohmann/json.hpp>
+
+#include "vmrn/checkpoint.hpp"
+#include "vmrn/data_loader.hpp"
+#include "vmrn/vmrn_model.hpp"
+
+namespace vmrn {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+// The options that define the run (not the stopping criteria, threads or callback).
+json options_json(const TrainOptions& o) {
+  return {{"data", o.data.string()}, {"config", o.config},
+          {"seed", o.seed},          {"batch_size", o.batch_size},
+          {"augment", o.augment},    {"lr", o.lr},
+          {"momentum", o.momentum},  {"weight_decay", o.weight_decay},
+          {"lr_steps", o.lr_steps},  {"gamma", o.gamma},
+          {"warmup", o.warmup},      {"relation_grad", o.relation_grad},
+          {"rel_data", o.rel_data},  {"checkpoint_every", o.checkpoint_every}};
+}
+
+TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
+  TrainOptions o = resume;  // stopping criteria, threads, callback, out
+  o.data = j.at("data").get<std::string>();
+  o.config = j.at("config").get<std::string>();
+  o.seed = j.at("seed").get<std::uint64_t>();
+  o.batch_size = j.at("batch_size").get<std::size_t>();
+  o.augment = j.at("augment").get<bool>();
+  o.lr = j.at("lr").get<double>();
+  o.momentum = j.at("momentum").get<double>();
+  o.weight_decay = j.at("weight_decay").get<double>();
+  o.lr_steps = j.at("lr_steps").get<std::vector<std::int64_t>>();
+  o.gamma = j.at("gamma").get<double>();
+  o.warmup = j.at("warmup").get<std::int64_t>();
+  o.relation_grad = j.at("relation_grad").get<bool>();
+  o.rel_data = j.at("rel_data").get<std::string>();
+  o.checkpoint_every = j.at("checkpoint_every").get<std::int64_t>();
+  return o;
+}
+
+double learning_rate(const TrainOptions& o, std::int64_t iteration) {
+  double lr = o.lr;
+  for (std::int64_t step : o.lr_steps)
+    if (iteration >= step) lr *= o.gamma;
+  return lr;
+}
+
+// Keeps the lines of metrics.jsonl up to `iteration` (a resumed run redoes the rest).
+void truncate_log(const std::filesystem::path& path, std::int64_t iteration) {
+  std::ifstream in(path);
+  std::string kept, line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (json::parse(line).at("iteration").get<std::int64_t>() <= iteration) kept += line + "\n";
+  }
+  in.close();
+  std::ofstream(path, std::ios::trunc) << kept;
+}
+
+}  // namespace
+
+TrainSummary train(const TrainOptions& given) {
+  if (given.iterations <= 0 && given.minutes <= 0)
+    throw std::invalid_argument("train: give a number of iterations or of minutes");
+  const auto start = Clock::now();
+  const std::filesystem::path out = given.out;
+  const std::filesystem::path options_path = out / "train.json",
+                              checkpoint_path = out / "checkpoint.pt",
+                              log_path = out / "metrics.jsonl";
+  TrainOptions o = given;
+  if (given.resume) {
+    if (!std::filesystem::exists(checkpoint_path) || !std::filesystem::exists(options_path))
+      throw std::runtime_error(out.string() +
+                               ": no run to resume (no checkpoint.pt or train.json)");
+    std::ifstream in(options_path);
+    o = options_from_json(json::parse(in), given);
+  } else {
+    if (std::filesystem::exists(options_path) || std::filesystem::exists(checkpoint_path))
+      throw std::runtime_error(out.string() +
+                               ": holds a run already (use --resume, or another folder)");
+    if (o.batch_size == 0) throw std::invalid_argument("train: batch size 0");
+    if (o.rel_data != "online" && o.rel_data != "offline" && o.rel_data != "both")
+      throw std::invalid_argument("train: rel_data is online, offline or both, not '" + o.rel_data +
+                                  "'");
+    std::filesystem::create_directories(out);
+    std::ofstream(options_path) << options_json(o).dump(2) << "\n";
+  }
+  torch::set_num_threads(o.threads > 0
+                             ? o.threads
+                             : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+
+  DataLoaderOptions data;
+  data.batch_size = o.batch_size;
+  data.augment = o.augment;
+  data.seed = o.seed;
+  DataLoader loader(o.data, data);
+  NetConfig config = make_config(o.config, static_cast<int>(loader.file().classes().size()),
+                                 loader.file().image_size());
+  config.relation_grad = o.relation_grad;
+  config.online = o.rel_data != "offline";
+  config.offline = o.rel_data != "online";
+
+  torch::manual_seed(o.seed);
+  Vmrn net(config);
+  torch::optim::SGD optimiser(net->parameters(), torch::optim::SGDOptions(o.lr)
+                                                     .momentum(o.momentum)
+                                                     .nesterov(true)
+                                                     .weight_decay(o.weight_decay));
+  TrainState state;
+  state.seed = o.seed;
+  if (given.resume) {
+    state = load_checkpoint(checkpoint_path, *net, optimiser);
+    loader.seek(state.epoch, state.position);
+    truncate_log(log_path, state.iteration);
+  }
+  double seconds_before = 0;  // of earlier calls, from the log
+  if (given.resume) {
+    std::ifstream in(log_path);
+    std::string line, last;
+    while (std::getline(in, line))
+      if (!line.empty()) last = line;
+    if (!last.empty()) seconds_before = json::parse(last).at("seconds").get<double>();
+  }
+  std::ofstream log(log_path, std::ios::app);
+
+  const auto save = [&] {
+    state.epoch = loader.epoch();
+    state.position = loader.position();
+    save_checkpoint(checkpoint_path, *net, optimiser, state);
+  };
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  net->train();
+  while ((o.iterations <= 0 || state.iteration < o.iterations) &&
+         (o.minutes <= 0 || elapsed() < o.minutes * 60)) {
+    const auto t0 = Clock::now();
+    const double lr = learning_rate(o, state.iteration);
+    for (auto& group : optimiser.param_groups())
+      static_cast<torch::optim::SGDOptions&>(group.options()).lr(lr);
+    const Batch batch = loader.next();
+    optimiser.zero_grad();
+    const VmrnLoss loss = net->loss(batch, state.iteration >= o.warmup);
+    loss.total.backward();
+    optimiser.step();
+    ++state.iteration;
+    const double step_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+
+    TrainProgress p;
+    p.iteration = state.iteration;
+    p.iterations = o.iterations;
+    p.loss = loss.total.item<double>();
+    p.detection = loss.detection.item<double>();
+    p.online = loss.online.item<double>();
+    p.offline = loss.offline.item<double>();
+    p.lr = lr;
+    p.images_per_second = static_cast<double>(batch.size()) / std::max(step_seconds, 1e-9);
+    p.seconds = elapsed();
+    if (o.iterations > 0)
+      p.seconds_left = step_seconds * static_cast<double>(o.iterations - state.iteration);
+    if (o.minutes > 0)
+      p.seconds_left = p.seconds_left < 0 ? o.minutes * 60 - p.seconds
+                                          : std::min(p.seconds_left, o.minutes * 60 - p.seconds);
+    json line{{"iteration", p.iteration},
+              {"lr", lr},
+              {"loss", p.loss},
+              {"detection", p.detection},
+              {"loc", loss.loc.item<double>()},
+              {"conf", loss.conf.item<double>()},
+              {"online", p.online},
+              {"offline", p.offline},
+              {"online_pairs", loss.online_pairs},
+              {"offline_pairs", loss.offline_pairs},
+              {"seconds", seconds_before + p.seconds},
+              {"images_per_second", p.images_per_second}};
+    log << line.dump() << "\n" << std::flush;
+    if (o.progress) o.progress(p);
+    if (o.checkpoint_every > 0 && state.iteration % o.checkpoint_every == 0) save();
+  }
+  save();
+  TrainSummary summary;
+  summary.iterations = state.iteration;
+  summary.seconds = elapsed();
+  summary.checkpoint = checkpoint_path;
+  return summary;
+}
+
+}  // namespace vmrn
