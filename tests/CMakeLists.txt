@@ -78,6 +78,15 @@ if(VMRD_BUILD_TESTS)
                                                  opencv_imgproc nlohmann_json::nlohmann_json
                                                  GTest::gtest_main)
     gtest_discover_tests(vmrn_net_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 120)
+    if(VMRD_BUILD_APPS)
+      add_executable(vmrn_cli_tests apps/vmrn_cli_test.cpp)
+      vmrd_target_defaults(vmrn_cli_tests)
+      target_link_libraries(vmrn_cli_tests PRIVATE vmrd_test_support vmrd::converters
+                                                   GTest::gtest_main)
+      target_compile_definitions(vmrn_cli_tests PRIVATE VMRN_EXE="$<TARGET_FILE:vmrn>")
+      add_dependencies(vmrn_cli_tests vmrn)
+      gtest_discover_tests(vmrn_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+    endif()
   endif()
 
   if(VMRD_BUILD_APPS)

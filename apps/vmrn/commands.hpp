@@ -1,0 +1,24 @@
+// The vmrn subcommands: each parses its options into a plain struct and calls the library
+// (vmrn::net); main.cpp only wires them up. Exit codes as vmrd's (docs/cli.md): 0 done, 2 usage
+// errors and unreadable input.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <iosfwd>
+
+#include "vmrn/trainer.hpp"
+
+namespace vmrn::app {
+
+constexpr int kExitOk = 0;
+constexpr int kExitUsage = 2;
+
+using Runner = std::function<int()>;
+
+// vmrn train: the options map one to one onto vmrn::TrainOptions.
+int run_train(TrainOptions options, std::ostream& out, std::ostream& err);
+CLI::App* add_train_command(CLI::App& app, Runner& run);
+
+}  // namespace vmrn::app

@@ -1,0 +1,41 @@
+// vmrn: the network's command line. Each subcommand declares its options and its runner in its
+// own file (commands.hpp); this file only wires them up and maps parse errors to exit code 2.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <utility>
+#include <vector>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace vmrn::app;
+  CLI::App app{"vmrn: train the Visual Manipulation Relationship Network", "vmrn"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "vmrn 0.1.0");
+
+  std::vector<std::pair<CLI::App*, Runner>> commands;
+  for (auto add : {add_train_command}) {
+    Runner run;
+    CLI::App* sub = add(app, run);
+    commands.emplace_back(sub, std::move(run));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    const auto parsed = app.get_subcommands();
+    const std::string where = parsed.empty() ? "" : " " + parsed[0]->get_name();
+    std::cerr << "vmrn" << where << ": " << e.what() << "\nRun 'vmrn" << where
+              << " --help' for usage.\n";
+    return kExitUsage;
+  }
+  for (auto& [sub, run] : commands)
+    if (sub->parsed()) return run();
+  return kExitUsage;
+}

@@ -1,0 +1,100 @@
+// vmrn train: trains or resumes a run (vmrn/trainer.hpp) with progress on a terminal.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "vmrn/net_config.hpp"
+
+namespace vmrn::app {
+
+namespace {
+
+std::string clock_time(double seconds) {
+  const long s = seconds < 0 ? 0 : static_cast<long>(seconds + 0.5);
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+  return buffer;
+}
+
+}  // namespace
+
+int run_train(TrainOptions options, std::ostream& out, std::ostream& err) {
+  // Progress on stderr only when both streams are terminals (as vmrd's progress lines).
+  const bool terminal = isatty(fileno(stdout)) && isatty(fileno(stderr));
+  if (terminal)
+    options.progress = [](const TrainProgress& p) {
+      std::fprintf(stderr,
+                   "\riteration %lld%s  loss %.4f (det %.4f, online %.4f, offline %.4f)  %.1f "
+                   "images/s  %s left ",
+                   static_cast<long long>(p.iteration),
+                   p.iterations > 0 ? ("/" + std::to_string(p.iterations)).c_str() : "", p.loss,
+                   p.detection, p.online, p.offline, p.images_per_second,
+                   p.seconds_left < 0 ? "?" : clock_time(p.seconds_left).c_str());
+      std::fflush(stderr);
+    };
+  try {
+    const TrainSummary s = train(options);
+    if (terminal) std::fputc('\n', stderr);
+    out << "trained to iteration " << s.iterations << " in " << clock_time(s.seconds)
+        << "; checkpoint " << s.checkpoint.string() << "\n";
+    return kExitOk;
+  } catch (const std::exception& e) {
+    if (terminal) std::fputc('\n', stderr);
+    err << e.what() << "\n";
+    return kExitUsage;
+  }
+}
+
+CLI::App* add_train_command(CLI::App& app, Runner& run) {
+  auto o = std::make_shared<TrainOptions>();
+  auto no_augment = std::make_shared<bool>(false);
+  auto no_rel_grad = std::make_shared<bool>(false);
+  CLI::App* sub = app.add_subcommand("train", "Train (or resume) VMRN on training tensors");
+  sub->add_option("--data", o->data, "Training tensors (vmrd export-tensors)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--out", o->out, "Run folder: train.json, checkpoint.pt, metrics.jsonl")
+      ->required();
+  sub->add_option("--config", o->config, "Network: compact or vgg16 (default compact)")
+      ->check(CLI::IsMember(config_names()));
+  auto* iters = sub->add_option("--iters", o->iterations, "Stop at this iteration")
+                    ->check(CLI::PositiveNumber);
+  auto* minutes = sub->add_option("--minutes", o->minutes, "Stop after this many minutes")
+                      ->check(CLI::PositiveNumber);
+  iters->excludes(minutes);
+  sub->add_option("--seed", o->seed, "Seed of the initial weights, the order and augmentation");
+  sub->add_option("--threads", o->threads, "libtorch threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--resume", o->resume, "Continue the run in --out from its checkpoint");
+  sub->add_option("--batch", o->batch_size, "Images per batch (default 8)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--lr", o->lr, "Learning rate (default 0.01)")->check(CLI::PositiveNumber);
+  sub->add_option("--lr-steps", o->lr_steps, "Iterations at which the rate is multiplied by 0.1")
+      ->delimiter(',');
+  sub->add_option("--warmup", o->warmup, "Detector-only iterations at the start (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--checkpoint-every", o->checkpoint_every,
+                  "Iterations between checkpoints (default 500)")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--no-augment", *no_augment, "Train on the images as they are");
+  sub->add_flag("--no-rel-grad", *no_rel_grad,
+                "The relation loss does not reach the shared features");
+  sub->add_option("--rel-data", o->rel_data, "Relation data: online, offline or both (default)")
+      ->check(CLI::IsMember({"online", "offline", "both"}));
+  sub->callback([sub] {
+    if (sub->count("--iters") == 0 && sub->count("--minutes") == 0)
+      throw CLI::ValidationError("--iters or --minutes is required");
+  });
+  run = [o, no_augment, no_rel_grad] {
+    TrainOptions options = *o;
+    options.augment = !*no_augment;
+    options.relation_grad = !*no_rel_grad;
+    return run_train(options, std::cout, std::cerr);
+  };
+  return sub;
+}
+
+}  // namespace vmrn::app
