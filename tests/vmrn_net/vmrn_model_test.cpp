@@ -1,6 +1,7 @@
 // The full VMRN: shapes, the loss's weighting, where the relation gradient goes (and does not
 // with --no-rel-grad), online relation data, and overfitting 8 synthetic images.
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <vector>
 
@@ -58,6 +59,38 @@ TEST(Vmrn, OutputsOneRowPerDefaultBox) {
   EXPECT_EQ(s[0].sizes(), (std::vector<std::int64_t>{3, 3}));
   EXPECT_EQ(s[1].size(0), 0);
   EXPECT_TRUE(torch::allclose(s[0].sum(1), torch::ones({3})));
+}
+
+TEST(Vmrn, Vgg16TrainsAndPredictsOnTheCpu) {
+  at::set_num_threads(2);
+  torch::manual_seed(3);
+  Vmrn net(make_config("vgg16", 3, 300));
+  EXPECT_EQ(net->priors().size(0), 8732);
+  Batch batch = tiny_batch();
+  batch.images = torch::randn({1, 3, 300, 300});
+  batch.boxes.resize(1);
+  batch.classes.resize(1);
+  batch.relations.resize(1);
+  batch.ids.resize(1);
+  torch::optim::Adam optimiser(net->parameters(), torch::optim::AdamOptions(1e-4));
+  std::vector<double> losses;
+  for (int k = 0; k < 3; ++k) {
+    optimiser.zero_grad();
+    const VmrnLoss loss = net->loss(batch);
+    ASSERT_TRUE(std::isfinite(loss.total.item<double>()));
+    EXPECT_EQ(loss.offline_pairs, 6);
+    loss.total.backward();
+    optimiser.step();
+    losses.push_back(loss.total.item<double>());
+  }
+  EXPECT_LT(losses.back(), losses.front());
+  net->eval();
+  torch::NoGradGuard no_grad;
+  const VmrnOutput out = net->forward(batch.images);
+  EXPECT_EQ(out.shared().sizes(), (std::vector<std::int64_t>{1, 512, 38, 38}));
+  const std::vector<Detections> d = net->detect(out);
+  EXPECT_LE(d[0].scores.size(0), 100);
+  EXPECT_EQ(net->relation_scores(out.shared(), batch.boxes)[0].size(0), 3);
 }
 
 TEST(Vmrn, RelationLossReachesTheBackboneUnlessNoRelGrad) {

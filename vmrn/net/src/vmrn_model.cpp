@@ -21,10 +21,11 @@ namespace {
 
 // Appends layers to a stage and follows the channels and the map size through them.
 struct StageBuilder {
-  bool batch_norm;
+  bool norm;
   int channels;
   int size;
   nn::Sequential stage;
+  bool group_norm = false;  // the SSD extra layers: maps too small for batch statistics
 
   void conv(int out, int kernel, int stride = 1, int padding = -1, int dilation = 1) {
     if (padding < 0) padding = kernel / 2 * dilation;
@@ -32,8 +33,11 @@ struct StageBuilder {
                                     .stride(stride)
                                     .padding(padding)
                                     .dilation(dilation)
-                                    .bias(!batch_norm)));
-    if (batch_norm) stage->push_back(nn::BatchNorm2d(out));
+                                    .bias(!norm)));
+    if (norm && group_norm)
+      stage->push_back(nn::GroupNorm(nn::GroupNormOptions(std::min(32, out), out)));
+    else if (norm)
+      stage->push_back(nn::BatchNorm2d(out));
     stage->push_back(nn::ReLU(nn::ReLUOptions(true)));
     channels = out;
     size = (size + 2 * padding - dilation * (kernel - 1) - 1) / stride + 1;
@@ -88,6 +92,7 @@ BackboneImpl::BackboneImpl(const NetConfig& config) {
     b.conv(1024, 3, 1, 6, 6);  // conv6, dilated
     b.conv(1024, 1);           // conv7
     finish();
+    b.group_norm = true;
     b.conv(256, 1), b.conv(512, 3, 2, 1), finish();  // conv8
     b.conv(128, 1), b.conv(256, 3, 2, 1), finish();  // conv9
     b.conv(128, 1), b.conv(256, 3, 1, 0), finish();  // conv10
@@ -99,6 +104,7 @@ BackboneImpl::BackboneImpl(const NetConfig& config) {
     b.conv(64, 3, 2);
     b.conv(64, 3);
     finish();  // stride 8, the shared map
+    b.group_norm = true;
     for (int k = 0; k < 5; ++k) {
       if (b.size == 3)
         b.conv(128, 3, 1, 0);  // 3 -> 1, as SSD300's last layers

@@ -13,8 +13,11 @@
 //   map is 3 cells wide), so at 300 x 300 the source maps are also 38, 19, 10, 5, 3, 1. Relation
 //   branches of 32 channels and two fully connected layers of 256: at 2 CPU cores the paper's
 //   2048 would cost more than the rest of the network.
-// Both use batch normalisation after every backbone convolution and group normalisation in the
-// relation branches (no pretrained weights exist here: everything trains from scratch).
+// No pretrained weights exist here, so both train from scratch and normalise (with batch_norm
+// on): batch normalisation after every convolution up to the shared map (and vgg16's conv5 to
+// conv7), group normalisation (32 groups) in the SSD extra layers, whose maps are too small for
+// batch statistics (a 1 x 1 map at batch 1 has none), and in the relation branches, whose batch is
+// a varying number of pairs.
 #pragma once
 
 #include <string>
@@ -24,10 +27,10 @@
 namespace vmrn {
 
 struct NetConfig {
-  std::string name;      // "compact" or "vgg16"
-  int num_classes = 0;   // object classes (the tensor file's class list); background excluded
-  int image_size = 300;  // square input, pixels
-  bool batch_norm = true;
+  std::string name;        // "compact" or "vgg16"
+  int num_classes = 0;     // object classes (the tensor file's class list); background excluded
+  int image_size = 300;    // square input, pixels
+  bool batch_norm = true;  // the normalisation layers above; off: none (convolutions get biases)
 
   // SSD default boxes, one entry per source map. Sizes are fractions of the image side (SSD300:
   // 30, 60, 111, 162, 213, 264 and 315 pixels of 300).
