@@ -69,7 +69,8 @@ if(VMRD_BUILD_TESTS)
   if(VMRD_WITH_TORCH)
     add_executable(vmrn_net_tests vmrn_net/augment_test.cpp vmrn_net/checkpoint_test.cpp
                                   vmrn_net/data_loader_test.cpp
-                                  vmrn_net/op2l_test.cpp vmrn_net/ssd_test.cpp
+                                  vmrn_net/op2l_test.cpp vmrn_net/predictor_test.cpp
+                                  vmrn_net/ssd_test.cpp
                                   vmrn_net/trainer_test.cpp vmrn_net/vmrn_model_test.cpp)
     vmrd_target_defaults(vmrn_net_tests)
     find_package(OpenCV REQUIRED COMPONENTS core imgproc)

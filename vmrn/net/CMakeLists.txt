@@ -1,10 +1,10 @@
 # vmrn::net: the VMRN network on libtorch (docs in the headers): configs, SSD default boxes,
 # matching, multibox loss and detection output, ROI align, OP2L, the relation head, the full
 # module, relation training data, augmentation, the data loader over the training tensors,
-# checkpoints and the training loop.
+# checkpoints, the training loop and the predictor.
 # Every file that includes libtorch takes tens of seconds to compile, so the libtorch sources are
 # few and grouped by part (ssd.cpp, op2l.cpp, vmrn_model.cpp, data_loader.cpp, checkpoint.cpp,
-# trainer.cpp); net_config.cpp and augment.cpp do not include libtorch.
+# trainer.cpp, predictor.cpp); net_config.cpp and augment.cpp do not include libtorch.
 find_package(Torch REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(nlohmann_json REQUIRED)
@@ -14,6 +14,7 @@ add_library(vmrn_net
   src/data_loader.cpp
   src/net_config.cpp
   src/op2l.cpp
+  src/predictor.cpp
   src/ssd.cpp
   src/trainer.cpp
   src/vmrn_model.cpp)
@@ -22,5 +23,5 @@ set_target_properties(vmrn_net PROPERTIES EXPORT_NAME net POSITION_INDEPENDENT_C
 vmrd_target_defaults(vmrn_net)
 target_include_directories(vmrn_net PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(vmrn_net PUBLIC vmrd::converters opencv_core ${TORCH_LIBRARIES}
+target_link_libraries(vmrn_net PUBLIC vmrd::converters vmrn::metrics opencv_core ${TORCH_LIBRARIES}
                                PRIVATE opencv_imgproc nlohmann_json::nlohmann_json)

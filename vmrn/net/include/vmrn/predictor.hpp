@@ -1,0 +1,43 @@
+// Predictions of a trained network for the images of a tensor file, as the predictions file of
+// docs/evaluation.md (vmrn::Predictions) that `vmrd eval` reads.
+//
+// Per image:
+// - detections: Vmrn::detect (per class score >= config.score_threshold, NMS, at most
+//   config.max_detections, best first), boxes turned back into the annotations' 1-based
+//   inclusive pixels by inverting the tensor file's convention: xmin = x0 w + 1,
+//   ymin = y0 h + 1, xmax = x1 w, ymax = y1 h (w, h the original image's size), with xmax and
+//   ymax raised to xmin and ymin for boxes under a pixel wide;
+// - relations: for every unordered pair of the detections with score >= relation_threshold
+//   (positions a < b in `detections`), the scores [parent, child, none] of a with respect to b,
+//   both directions averaged (unordered_pair_scores); the file's relation_score_threshold is set
+//   to relation_threshold, so the evaluator keeps the same detections;
+// - gt_relations: the same on the ground-truth boxes of every object (class known or not), subject
+//   and object their <index> values: what Rel. scores.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+
+#include "vmrd/tensors.hpp"
+#include "vmrn/predictions.hpp"
+#include "vmrn/vmrn_model.hpp"
+
+namespace vmrn {
+
+struct PredictOptions {
+  double relation_threshold = kDefaultRelationThreshold;
+  std::size_t batch_size = 8;
+  std::function<void(std::size_t done, std::size_t total)> progress;  // after each batch
+};
+
+// Runs `net` in evaluation mode without gradients over every image of `file`, in file order.
+// Throws std::invalid_argument when the file's class list has another size than the network's
+// classes, or for a batch size of 0.
+Predictions predict(VmrnImpl& net, const vmrd::TensorFile& file,
+                    const PredictOptions& options = {});
+
+// The inverse of the tensor file's box convention (above) for a normalised corner-form box of an
+// image of `width` x `height` pixels.
+vmrd::Box to_pixel_box(const std::array<float, 4>& box, int width, int height);
+
+}  // namespace vmrn

@@ -1,0 +1,100 @@
+#include "vmrn/predictor.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <torch/torch.h>
+
+#include "vmrn/data_loader.hpp"
+
+namespace vmrn {
+
+vmrd::Box to_pixel_box(const std::array<float, 4>& b, int width, int height) {
+  vmrd::Box box;
+  box.xmin = double{b[0]} * width + 1;
+  box.ymin = double{b[1]} * height + 1;
+  box.xmax = std::max(double{b[2]} * width, box.xmin);
+  box.ymax = std::max(double{b[3]} * height, box.ymin);
+  return box;
+}
+
+namespace {
+
+// Unordered-pair scores of `boxes` [n, 4] on image `b` of `shared` as PairPredictions, subject and
+// object named by `names` (positions or <index> values).
+std::vector<PairPrediction> pairs_of(VmrnImpl& net, const at::Tensor& shared, std::int64_t b,
+                                     const at::Tensor& boxes, const std::vector<int>& names) {
+  std::vector<PairPrediction> out;
+  const auto n = static_cast<std::int64_t>(names.size());
+  if (n < 2) return out;
+  const at::Tensor scores = net.relation_scores(shared.narrow(0, b, 1), {boxes})[0]
+                                .to(at::kCPU, at::kDouble)
+                                .contiguous();
+  const double* s = scores.data_ptr<double>();
+  std::int64_t row = 0;
+  for (std::int64_t i = 0; i < n; ++i)
+    for (std::int64_t j = i + 1; j < n; ++j, ++row)
+      out.push_back({names[static_cast<std::size_t>(i)], names[static_cast<std::size_t>(j)],
+                     RelationScores{s[3 * row], s[3 * row + 1], s[3 * row + 2]}});
+  return out;
+}
+
+}  // namespace
+
+Predictions predict(VmrnImpl& net, const vmrd::TensorFile& file, const PredictOptions& options) {
+  if (static_cast<int>(file.classes().size()) != net.config().num_classes)
+    throw std::invalid_argument("predict: the tensor file has " +
+                                std::to_string(file.classes().size()) + " classes, the network " +
+                                std::to_string(net.config().num_classes));
+  if (options.batch_size == 0) throw std::invalid_argument("predict: batch size 0");
+  const bool was_training = net.is_training();
+  net.eval();
+  torch::NoGradGuard no_grad;
+  const auto device = net.priors().device();
+  Predictions predictions;
+  predictions.relation_score_threshold = options.relation_threshold;
+  for (std::size_t first = 0; first < file.size(); first += options.batch_size) {
+    const vmrd::TensorBatch batch =
+        file.batch(first, std::min(options.batch_size, file.size() - first));
+    const at::Tensor images = make_batch(batch.samples).images.to(device);
+    const VmrnOutput out = net.forward(images);
+    const std::vector<Detections> detections = net.detect(out);
+    for (std::size_t k = 0; k < batch.samples.size(); ++k) {
+      const vmrd::TensorSample& s = batch.samples[k];
+      const auto b = static_cast<std::int64_t>(k);
+      ImagePredictions image;
+      image.id = s.id;
+      const Detections& d = detections[k];
+      const at::Tensor boxes = d.boxes.to(at::kCPU, at::kFloat).contiguous();
+      const float* bp = boxes.data_ptr<float>();
+      std::vector<int> kept;
+      for (std::int64_t i = 0; i < d.scores.size(0); ++i) {
+        Detection det;
+        det.label = file.classes()[static_cast<std::size_t>(d.labels[i].item<std::int64_t>())];
+        det.score = d.scores[i].item<double>();
+        det.box = to_pixel_box({bp[4 * i], bp[4 * i + 1], bp[4 * i + 2], bp[4 * i + 3]}, s.width,
+                               s.height);
+        if (det.score >= options.relation_threshold) kept.push_back(static_cast<int>(i));
+        image.detections.push_back(std::move(det));
+      }
+      const at::Tensor kept_boxes =
+          d.boxes
+              .index_select(
+                  0, at::tensor(std::vector<std::int64_t>(kept.begin(), kept.end()), at::kLong))
+              .to(device);
+      image.relations = pairs_of(net, out.shared(), b, kept_boxes, kept);
+
+      std::vector<float> gt;
+      for (const auto& box : s.boxes) gt.insert(gt.end(), box.begin(), box.end());
+      const at::Tensor gt_boxes =
+          at::tensor(gt, at::kFloat).view({static_cast<std::int64_t>(s.objects()), 4}).to(device);
+      image.gt_relations = pairs_of(net, out.shared(), b, gt_boxes, s.indices);
+      predictions.images.push_back(std::move(image));
+    }
+    if (options.progress) options.progress(first + batch.samples.size(), file.size());
+  }
+  if (was_training) net.train();
+  return predictions;
+}
+
+}  // namespace vmrn
