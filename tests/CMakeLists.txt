@@ -84,8 +84,9 @@ if(VMRD_BUILD_TESTS)
       vmrd_target_defaults(vmrn_cli_tests)
       target_link_libraries(vmrn_cli_tests PRIVATE vmrd_test_support vmrd::converters
                                                    GTest::gtest_main)
-      target_compile_definitions(vmrn_cli_tests PRIVATE VMRN_EXE="$<TARGET_FILE:vmrn>")
-      add_dependencies(vmrn_cli_tests vmrn)
+      target_compile_definitions(vmrn_cli_tests PRIVATE VMRN_EXE="$<TARGET_FILE:vmrn>"
+                                                        VMRD_EXE="$<TARGET_FILE:vmrd>")
+      add_dependencies(vmrn_cli_tests vmrn vmrd)
       gtest_discover_tests(vmrn_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
     endif()
   endif()

@@ -5,8 +5,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <string>
 
 #include "vmrn/trainer.hpp"
 
@@ -16,6 +18,17 @@ constexpr int kExitOk = 0;
 constexpr int kExitUsage = 2;
 
 using Runner = std::function<int()>;
+
+struct PredictCommand {
+  std::filesystem::path model;  // run folder
+  std::filesystem::path data;   // dataset folder
+  std::string split;
+  std::filesystem::path output;
+  double relation_threshold = 0.5;
+  int threads = 0;
+};
+int run_predict(const PredictCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_predict_command(CLI::App& app, Runner& run);
 
 // vmrn train: the options map one to one onto vmrn::TrainOptions.
 int run_train(TrainOptions options, std::ostream& out, std::ostream& err);

@@ -10,12 +10,12 @@
 
 int main(int argc, char** argv) {
   using namespace vmrn::app;
-  CLI::App app{"vmrn: train the Visual Manipulation Relationship Network", "vmrn"};
+  CLI::App app{"vmrn: train and run the Visual Manipulation Relationship Network", "vmrn"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "vmrn 0.1.0");
 
   std::vector<std::pair<CLI::App*, Runner>> commands;
-  for (auto add : {add_train_command}) {
+  for (auto add : {add_train_command, add_predict_command}) {
     Runner run;
     CLI::App* sub = add(app, run);
     commands.emplace_back(sub, std::move(run));

@@ -9,7 +9,10 @@
 #include <gtest/gtest.h>
 
 #include "support/temp_dir.hpp"
+#include "vmrd/dataset.hpp"
+#include "vmrd/image_sets.hpp"
 #include "vmrd/tensors.hpp"
+#include "vmrn/predictions.hpp"
 
 namespace vmrd {
 namespace {
@@ -73,6 +76,44 @@ TEST(VmrnCli, TrainWritesTheRunAndResumes) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(resumed.out.rfind("trained to iteration 3 in ", 0), 0u) << resumed.out;
   EXPECT_EQ(lines(dir / "run" / "metrics.jsonl"), 3u);
+}
+
+TEST(VmrnCli, PredictWritesAPredictionsFileThatVmrdEvalReads) {
+  testing::TempDir dir;
+  TensorExportOptions options;
+  options.size = 64;
+  const fs::path sample = testing::test_data_dir() / "sample";
+  export_tensors(sample, dir / "t.h5", options);
+  const Result trained = vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / "run") +
+                              " --batch 2 --threads 1 --iters 1");
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  const Result r = vmrn("predict --model " + q(dir / "run") + " --data " + q(sample) +
+                        " --split trainval -o " + q(dir / "pred.json") + " --threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> ids = read_image_set(image_set_path(sample, "trainval"));
+  EXPECT_EQ(r.out, "predicted " + std::to_string(ids.size()) + " images to " +
+                       (dir / "pred.json").string() + "\n");
+  const vmrn::Predictions p = vmrn::read_predictions(dir / "pred.json");
+  ASSERT_EQ(p.images.size(), ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    EXPECT_EQ(p.images[k].id, ids[k]);
+    EXPECT_TRUE(p.images[k].gt_relations.has_value());
+  }
+  EXPECT_EQ(p.relation_score_threshold, 0.5);
+  const std::string eval = std::string(VMRD_EXE) + " eval " + q(sample) +
+                           " --split trainval --pred " + q(dir / "pred.json") + " --json >" +
+                           (dir / "eval.json").string() + " 2>&1";
+  EXPECT_EQ(std::system(eval.c_str()), 0) << read_file(dir / "eval.json");
+  // Rel. is computed (a number, not null) because the file has gt_relations.
+  const std::string metrics = read_file(dir / "eval.json");
+  EXPECT_NE(metrics.find("\"rel_accuracy\":"), std::string::npos) << metrics;
+  EXPECT_EQ(metrics.find("\"rel_accuracy\":null"), std::string::npos) << metrics;
+  // A run folder without a checkpoint.
+  fs::create_directories(dir / "empty");
+  const Result bad = vmrn("predict --model " + q(dir / "empty") + " --data " + q(sample) + " -o " +
+                          q(dir / "p2.json"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, (dir / "empty" / "checkpoint.pt").string() + ": not a vmrn checkpoint\n");
 }
 
 TEST(VmrnCli, UsageErrorsExitWithTwo) {

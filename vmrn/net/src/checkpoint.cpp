@@ -64,14 +64,31 @@ NetConfig read_checkpoint_config(const std::filesystem::path& path) {
   return config_from_text(text.toStringRef());
 }
 
-TrainState load_checkpoint(const std::filesystem::path& path, VmrnImpl& net,
-                           torch::optim::Optimizer& optimiser) {
+namespace {
+
+// Opens the checkpoint and checks that its config is the network's.
+torch::serialize::InputArchive open_for(const std::filesystem::path& path, const VmrnImpl& net) {
   torch::serialize::InputArchive archive = open(path);
   c10::IValue text;
   archive.read("config", text);
   if (config_from_text(text.toStringRef()) != net.config())
     throw std::runtime_error(path.string() +
                              ": the checkpoint's config differs from the network's");
+  return archive;
+}
+
+}  // namespace
+
+void load_weights(const std::filesystem::path& path, VmrnImpl& net) {
+  torch::serialize::InputArchive archive = open_for(path, net);
+  torch::serialize::InputArchive weights;
+  archive.read("model", weights);
+  net.load(weights);
+}
+
+TrainState load_checkpoint(const std::filesystem::path& path, VmrnImpl& net,
+                           torch::optim::Optimizer& optimiser) {
+  torch::serialize::InputArchive archive = open_for(path, net);
   torch::serialize::InputArchive weights, optimiser_state;
   archive.read("model", weights);
   archive.read("optimiser", optimiser_state);

@@ -40,4 +40,7 @@ NetConfig read_checkpoint_config(const std::filesystem::path& path);
 TrainState load_checkpoint(const std::filesystem::path& path, VmrnImpl& net,
                            torch::optim::Optimizer& optimiser);
 
+// Loads only the weights and buffers (for prediction), with the same checks.
+void load_weights(const std::filesystem::path& path, VmrnImpl& net);
+
 }  // namespace vmrn

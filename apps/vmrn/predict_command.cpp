@@ -1,0 +1,75 @@
+// vmrn predict: the predictions file (docs/evaluation.md) of a trained run on a dataset split.
+// The split's images go through vmrd::export_tensors first (into a temporary file), so they are
+// decoded and resized exactly as the training tensors were.
+#include <unistd.h>
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include <torch/torch.h>
+
+#include "commands.hpp"
+#include "vmrd/tensors.hpp"
+#include "vmrn/checkpoint.hpp"
+#include "vmrn/predictor.hpp"
+
+namespace vmrn::app {
+
+int run_predict(const PredictCommand& cmd, std::ostream& out, std::ostream& err) {
+  const std::filesystem::path tensors =
+      std::filesystem::temp_directory_path() / ("vmrn-predict-" + std::to_string(getpid()) + ".h5");
+  try {
+    torch::set_num_threads(
+        cmd.threads > 0 ? cmd.threads
+                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    const std::filesystem::path checkpoint = cmd.model / "checkpoint.pt";
+    Vmrn net(read_checkpoint_config(checkpoint));
+    load_weights(checkpoint, *net);
+    vmrd::TensorExportOptions options;
+    options.split = cmd.split;
+    options.size = net->config().image_size;
+    options.force = true;
+    vmrd::export_tensors(cmd.data, tensors, options);
+    const vmrd::TensorFile file(tensors);
+    if (file.classes().size() != static_cast<std::size_t>(net->config().num_classes))
+      throw std::runtime_error(cmd.data.string() + ": " + std::to_string(file.classes().size()) +
+                               " classes, but the model was trained on " +
+                               std::to_string(net->config().num_classes));
+    PredictOptions predict_options;
+    predict_options.relation_threshold = cmd.relation_threshold;
+    const Predictions predictions = predict(*net, file, predict_options);
+    write_predictions(cmd.output, predictions);
+    std::filesystem::remove(tensors);
+    out << "predicted " << predictions.images.size() << " images to " << cmd.output.string()
+        << "\n";
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::error_code ignored;
+    std::filesystem::remove(tensors, ignored);
+    err << e.what() << "\n";
+    return kExitUsage;
+  }
+}
+
+CLI::App* add_predict_command(CLI::App& app, Runner& run) {
+  auto cmd = std::make_shared<PredictCommand>();
+  CLI::App* sub =
+      app.add_subcommand("predict", "Detections and relations of a trained run on a dataset split");
+  sub->add_option("--model", cmd->model, "Run folder of vmrn train (its checkpoint.pt)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--data", cmd->data, "Dataset folder")->required()->check(CLI::ExistingDirectory);
+  sub->add_option("--split", cmd->split, "Split (ImageSets/Main/NAME.txt); default: every image");
+  sub->add_option("-o,--output", cmd->output, "Predictions file (.json)")->required();
+  sub->add_option("--rel-threshold", cmd->relation_threshold,
+                  "Relations among detections of at least this score (default 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--threads", cmd->threads, "libtorch threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  run = [cmd] { return run_predict(*cmd, std::cout, std::cerr); };
+  return sub;
+}
+
+}  // namespace vmrn::app
