@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Builds the tests under AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/ and runs
 # them (the installed-package test is left out: a sanitized library needs a sanitized consumer).
+# The libtorch part (vmrn::net, vmrn) is left out too: Debian's libtorch is not built with the
+# sanitizers, and its tests (scripts/test.sh runs them) would take most of CI's time under ASan.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DVMRD_WERROR=ON \
-  -DVMRD_SANITIZE=address,undefined -DVMRD_BUILD_BENCHMARKS=OFF >/dev/null
+  -DVMRD_SANITIZE=address,undefined -DVMRD_BUILD_BENCHMARKS=OFF -DVMRD_WITH_TORCH=OFF >/dev/null
 cmake --build build-asan
 cd build-asan
 # scripts/lsan.supp: leaks of third-party libraries only (Qt's D-Bus, in the annotator's window).

@@ -1,0 +1,139 @@
+// The vmrn program: `vmrn train` on the bundled sample's tensors, its files, resume and refusals.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/temp_dir.hpp"
+#include "vmrd/dataset.hpp"
+#include "vmrd/image_sets.hpp"
+#include "vmrd/tensors.hpp"
+#include "vmrn/predictions.hpp"
+
+namespace vmrd {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result vmrn(const std::string& args) {
+  testing::TempDir dir;
+  const std::string cmd = std::string(VMRN_EXE) + " " + args + " >" + (dir / "out").string() +
+                          " 2>" + (dir / "err").string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir / "out"),
+          read_file(dir / "err")};
+}
+
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+std::size_t lines(const fs::path& path) {
+  std::ifstream in(path);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += line.empty() ? 0 : 1;
+  return n;
+}
+
+TEST(VmrnCli, TrainWritesTheRunAndResumes) {
+  testing::TempDir dir;
+  TensorExportOptions options;
+  options.size = 64;
+  export_tensors(testing::test_data_dir() / "sample", dir / "t.h5", options);
+  const std::string common =
+      "train --data " + q(dir / "t.h5") + " --out " + q(dir / "run") + " --batch 2 --threads 1";
+  const Result first = vmrn(common + " --iters 2 --seed 3");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(first.out.rfind("trained to iteration 2 in ", 0), 0u) << first.out;
+  EXPECT_EQ(first.err, "");  // no progress lines when not on a terminal
+  EXPECT_TRUE(fs::exists(dir / "run" / "checkpoint.pt"));
+  EXPECT_TRUE(fs::exists(dir / "run" / "train.json"));
+  EXPECT_EQ(lines(dir / "run" / "metrics.jsonl"), 2u);
+
+  const Result again = vmrn(common + " --iters 2");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_EQ(again.err,
+            (dir / "run").string() + ": holds a run already (use --resume, or another folder)\n");
+
+  const Result resumed = vmrn(common + " --iters 3 --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(resumed.out.rfind("trained to iteration 3 in ", 0), 0u) << resumed.out;
+  EXPECT_EQ(lines(dir / "run" / "metrics.jsonl"), 3u);
+}
+
+TEST(VmrnCli, PredictWritesAPredictionsFileThatVmrdEvalReads) {
+  testing::TempDir dir;
+  TensorExportOptions options;
+  options.size = 64;
+  const fs::path sample = testing::test_data_dir() / "sample";
+  export_tensors(sample, dir / "t.h5", options);
+  const Result trained = vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / "run") +
+                              " --batch 2 --threads 1 --iters 1");
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  const Result r = vmrn("predict --model " + q(dir / "run") + " --data " + q(sample) +
+                        " --split trainval -o " + q(dir / "pred.json") + " --threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<std::string> ids = read_image_set(image_set_path(sample, "trainval"));
+  EXPECT_EQ(r.out, "predicted " + std::to_string(ids.size()) + " images to " +
+                       (dir / "pred.json").string() + "\n");
+  const vmrn::Predictions p = vmrn::read_predictions(dir / "pred.json");
+  ASSERT_EQ(p.images.size(), ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    EXPECT_EQ(p.images[k].id, ids[k]);
+    EXPECT_TRUE(p.images[k].gt_relations.has_value());
+  }
+  EXPECT_EQ(p.relation_score_threshold, 0.5);
+  const std::string eval = std::string(VMRD_EXE) + " eval " + q(sample) +
+                           " --split trainval --pred " + q(dir / "pred.json") + " --json >" +
+                           (dir / "eval.json").string() + " 2>&1";
+  EXPECT_EQ(std::system(eval.c_str()), 0) << read_file(dir / "eval.json");
+  // Rel. is computed (a number, not null) because the file has gt_relations.
+  const std::string metrics = read_file(dir / "eval.json");
+  EXPECT_NE(metrics.find("\"rel_accuracy\":"), std::string::npos) << metrics;
+  EXPECT_EQ(metrics.find("\"rel_accuracy\":null"), std::string::npos) << metrics;
+  // A run folder without a checkpoint.
+  fs::create_directories(dir / "empty");
+  const Result bad = vmrn("predict --model " + q(dir / "empty") + " --data " + q(sample) + " -o " +
+                          q(dir / "p2.json"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, (dir / "empty" / "checkpoint.pt").string() + ": not a vmrn checkpoint\n");
+}
+
+TEST(VmrnCli, UsageErrorsExitWithTwo) {
+  testing::TempDir dir;
+  testing::write_text(dir / "t.h5", "not hdf5\n");
+  const std::string base = "train --data " + q(dir / "t.h5") + " --out " + q(dir / "run");
+  Result r = vmrn(base);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--iters or --minutes is required"), std::string::npos) << r.err;
+  r = vmrn(base + " --iters 2 --minutes 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("excludes"), std::string::npos) << r.err;
+  r = vmrn(base + " --iters 2 --config resnet");
+  EXPECT_EQ(r.exit_code, 2);
+  r = vmrn(base + " --iters 2 --rel-data sometimes");
+  EXPECT_EQ(r.exit_code, 2);
+  r = vmrn(base + " --iters 1");  // parses, but the file is not a tensor file
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("t.h5"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace vmrd
