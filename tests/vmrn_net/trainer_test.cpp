@@ -38,7 +38,8 @@ TEST(Trainer, ResumedRunEndsExactlyWhereTheUninterruptedOneEnds) {
   tensors.size = 64;
   vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "t.h5", tensors);
   TrainOptions o;
-  o.data = dir / "t.h5";
+  o.data = std::filesystem::relative(dir / "t.h5");  // relative: train.json makes it absolute
+  ASSERT_TRUE(o.data.is_relative());
   o.out = dir / "whole";
   o.iterations = 4;
   o.batch_size = 2;
@@ -52,6 +53,12 @@ TEST(Trainer, ResumedRunEndsExactlyWhereTheUninterruptedOneEnds) {
   EXPECT_EQ(train(o).iterations, 4);
   EXPECT_EQ(seen, (std::vector<std::int64_t>{1, 2, 3, 4}));
   EXPECT_TRUE(std::filesystem::exists(o.out / "train.json"));
+  {
+    // The data path is stored absolute, so that --resume works from any working directory.
+    std::ifstream in(o.out / "train.json");
+    const nlohmann::json options = nlohmann::json::parse(in);
+    EXPECT_TRUE(std::filesystem::path(options.at("data").get<std::string>()).is_absolute());
+  }
   EXPECT_THROW(train(o), std::runtime_error);  // the folder holds a run
 
   TrainOptions first = o;
@@ -62,7 +69,8 @@ TEST(Trainer, ResumedRunEndsExactlyWhereTheUninterruptedOneEnds) {
   // Pretend the interrupted run went on past its checkpoint: those lines are dropped on resume.
   std::ofstream(first.out / "metrics.jsonl", std::ios::app)
       << R"({"iteration": 3, "loss": 99, "seconds": 1})"
-      << "\n";
+      << "\n"
+      << R"({"iteration": 4, "lo)";  // and was killed in the middle of a line
   TrainOptions resume = first;
   resume.iterations = 4;
   resume.resume = true;

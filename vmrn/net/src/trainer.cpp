@@ -10,6 +10,7 @@
 #include <torch/torch.h>
 #include <nlohmann/json.hpp>
 
+#include "vmrd/file_io.hpp"
 #include "vmrn/checkpoint.hpp"
 #include "vmrn/data_loader.hpp"
 #include "vmrn/vmrn_model.hpp"
@@ -58,16 +59,21 @@ double learning_rate(const TrainOptions& o, std::int64_t iteration) {
   return lr;
 }
 
-// Keeps the lines of metrics.jsonl up to `iteration` (a resumed run redoes the rest).
+// Keeps the lines of metrics.jsonl up to `iteration` (a resumed run redoes the rest), rewriting
+// the file atomically.
 void truncate_log(const std::filesystem::path& path, std::int64_t iteration) {
   std::ifstream in(path);
   std::string kept, line;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    if (json::parse(line).at("iteration").get<std::int64_t>() <= iteration) kept += line + "\n";
+    // A run killed while appending leaves a torn last line: it is dropped with the lines after
+    // the checkpoint.
+    const json entry = json::parse(line, nullptr, false);
+    if (entry.is_discarded() || !entry.contains("iteration")) continue;
+    if (entry.at("iteration").get<std::int64_t>() <= iteration) kept += line + "\n";
   }
   in.close();
-  std::ofstream(path, std::ios::trunc) << kept;
+  vmrd::write_file_atomic(path, kept);  // a crash here keeps the whole old log
 }
 
 }  // namespace
@@ -95,8 +101,10 @@ TrainSummary train(const TrainOptions& given) {
     if (o.rel_data != "online" && o.rel_data != "offline" && o.rel_data != "both")
       throw std::invalid_argument("train: rel_data is online, offline or both, not '" + o.rel_data +
                                   "'");
+    // Absolute, so that --resume works from any working directory.
+    o.data = std::filesystem::absolute(o.data);
     std::filesystem::create_directories(out);
-    std::ofstream(options_path) << options_json(o).dump(2) << "\n";
+    vmrd::write_file_atomic(options_path, options_json(o).dump(2) + "\n");
   }
   torch::set_num_threads(o.threads > 0
                              ? o.threads
