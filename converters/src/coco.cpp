@@ -12,6 +12,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "json_number.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
@@ -21,15 +22,6 @@ namespace vmrd {
 namespace {
 
 using json = nlohmann::json;
-
-// Integral values as JSON integers (so that files read as COCO's usual integers), others as
-// doubles (nlohmann writes the shortest form that reads back exactly).
-json number(double v) {
-  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 9007199254740992.0) {
-    return json(static_cast<std::int64_t>(v));
-  }
-  return json(v);
-}
 
 std::string in_quotes(std::string_view s) {
   return json(std::string(s)).dump(-1, ' ', false, json::error_handler_t::replace);
@@ -164,10 +156,6 @@ std::string base_name(const std::string& file_name) {
   return slash == std::string::npos ? file_name : file_name.substr(slash + 1);
 }
 
-std::string count_of(std::size_t n, const char* one, const char* many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-
 }  // namespace
 
 std::string format_coco(const Dataset& ds, ConversionReport& report) {
@@ -219,8 +207,9 @@ std::string format_coco(const Dataset& ds, ConversionReport& report) {
       json a = {{"id", next_annotation++},
                 {"image_id", image_id},
                 {"category_id", category + 1},
-                {"bbox", {number(bb[0]), number(bb[1]), number(bb[2]), number(bb[3])}},
-                {"area", number(bb[2] * bb[3])},
+                {"bbox",
+                 {json_number(bb[0]), json_number(bb[1]), json_number(bb[2]), json_number(bb[3])}},
+                {"area", json_number(bb[2] * bb[3])},
                 {"iscrowd", 0},
                 {"segmentation", json::array()},
                 {"vmrd_index", o.index},

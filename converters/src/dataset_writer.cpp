@@ -64,6 +64,10 @@ std::string describe_extras(const Dataset& dataset, std::size_t* count) {
   return out;
 }
 
+std::string count_of(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 std::size_t count_grasps(const Dataset& dataset) {
   if (dataset.root.empty()) return 0;
   std::error_code ec;

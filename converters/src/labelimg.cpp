@@ -22,10 +22,6 @@ bool ends_with(std::string_view s, std::string_view end) {
   return s.size() >= end.size() && s.substr(s.size() - end.size()) == end;
 }
 
-std::string count_of(std::size_t n, const char* one, const char* many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-
 // Whether a file's name is one LabelImg writes and a VMRD id can be made of.
 bool usable_stem(const std::string& stem) {
   if (stem.empty()) return false;

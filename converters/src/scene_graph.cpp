@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "json_number.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/file_io.hpp"
 
@@ -14,17 +15,6 @@ namespace vmrd {
 namespace {
 
 using json = nlohmann::json;
-
-json number(double v) {
-  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 9007199254740992.0) {
-    return json(static_cast<std::int64_t>(v));
-  }
-  return json(v);
-}
-
-std::string count_of(std::size_t n, const char* one, const char* many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
-}
 
 }  // namespace
 
@@ -43,10 +33,10 @@ std::string format_scene_graphs(const Dataset& ds, ConversionReport& report) {
           pos >= 0 ? ds.classes[static_cast<std::size_t>(pos)] : class_key(o.name);
       objects.push_back({{"object_id", next_object++},
                          {"names", {name}},
-                         {"x", number(o.box.xmin - 1)},
-                         {"y", number(o.box.ymin - 1)},
-                         {"w", number(o.box.xmax - o.box.xmin + 1)},
-                         {"h", number(o.box.ymax - o.box.ymin + 1)},
+                         {"x", json_number(o.box.xmin - 1)},
+                         {"y", json_number(o.box.ymin - 1)},
+                         {"w", json_number(o.box.xmax - o.box.xmin + 1)},
+                         {"h", json_number(o.box.ymax - o.box.ymin + 1)},
                          {"vmrd_index", o.index}});
       if (o.difficult || o.truncated != 0 || o.pose != "Unspecified") ++flagged;
     }

@@ -32,6 +32,9 @@ struct ConversionReport {
 std::vector<std::pair<std::size_t, std::size_t>> relation_pairs(const Annotation& annotation,
                                                                 std::size_t* dangling = nullptr);
 
+// "1 relation", "3 relations": a count as the reports print it.
+std::string count_of(std::size_t n, const char* one, const char* many);
+
 // Unknown XML elements (Annotation::extra and Object::extra) of a dataset: how many, and their
 // distinct names as "<a>, <b>" (sorted). Empty when there are none.
 std::string describe_extras(const Dataset& dataset, std::size_t* count = nullptr);
