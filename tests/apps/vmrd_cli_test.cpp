@@ -8,6 +8,7 @@
 
 #include "support/json_near.hpp"
 #include "support/random_annotation.hpp"
+#include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/dataset.hpp"
@@ -20,19 +21,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
+using Result = testing::CommandResult;
 
 Result vmrd(const std::string& args) {
-  testing::TempDir dir;
-  const std::string cmd = std::string(VMRD_EXE) + " " + args + " >" + (dir / "out").string() +
-                          " 2>" + (dir / "err").string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir / "out"),
-          read_file(dir / "err")};
+  return testing::run_command(std::string(VMRD_EXE) + " " + args);
 }
 
 std::string q(const fs::path& p) {
@@ -781,14 +773,12 @@ TEST(VmrdCli, AnnotateScriptErrors) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(read_annotation(root / "Annotations" / "00001.xml").objects.size(), 4u);
   // Without a display and without a script.
-  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(VMRD_EXE) +
-                          " annotate " + q(root) + " 2>" + q(dir / "err") + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2);
-  EXPECT_EQ(read_file(dir / "err"),
+  r = testing::run_command("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(VMRD_EXE) +
+                           " annotate " + q(root));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
             "vmrd annotate: no display (DISPLAY is not set): run it on a desktop, or use --script "
-            "FILE without one\n")
-      << r.err;
+            "FILE without one\n");
 }
 
 }  // namespace

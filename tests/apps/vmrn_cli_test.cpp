@@ -1,6 +1,4 @@
 // The vmrn program: `vmrn train` on the bundled sample's tensors, its files, resume and refusals.
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -8,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/dataset.hpp"
+#include "vmrd/file_io.hpp"
 #include "vmrd/image_sets.hpp"
 #include "vmrd/tensors.hpp"
 #include "vmrn/predictions.hpp"
@@ -19,26 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = testing::CommandResult;
 
 Result vmrn(const std::string& args) {
-  testing::TempDir dir;
-  const std::string cmd = std::string(VMRN_EXE) + " " + args + " >" + (dir / "out").string() +
-                          " 2>" + (dir / "err").string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir / "out"),
-          read_file(dir / "err")};
+  return testing::run_command(std::string(VMRN_EXE) + " " + args);
 }
 
 std::string q(const fs::path& p) {
