@@ -12,7 +12,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "json_number.hpp"
+#include "json_text.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
@@ -285,34 +285,7 @@ void write_coco(const Dataset& ds, const std::filesystem::path& path, Conversion
 }
 
 Dataset parse_coco(std::string_view text, const std::string& source, ConversionReport& report) {
-  json doc;
-  try {
-    doc = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    // e.byte is the count of bytes read, the offending one included.
-    const TextPosition at = position_of(text, e.byte > 0 ? e.byte - 1 : 0);
-    std::string what = e.what();
-    // "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error ..."
-    const std::size_t column = what.find("column ");
-    const std::size_t colon =
-        column == std::string::npos ? what.find("] ") : what.find(": ", column);
-    if (colon != std::string::npos) what = what.substr(colon + 2);
-    throw ParseError(source, at.line, at.column, "not valid JSON: " + what);
-  } catch (const json::exception& e) {
-    // A number too large for a double: "[json.exception.out_of_range.406] number overflow
-    // parsing '1e999'". The parser gives no position; the number's first occurrence is it.
-    std::string what = e.what();
-    const std::size_t bracket = what.find("] ");
-    if (bracket != std::string::npos) what = what.substr(bracket + 2);
-    TextPosition at{0, 0};
-    const std::size_t open = what.find('\'');
-    const std::size_t close = what.rfind('\'');
-    if (open != std::string::npos && close > open + 1) {
-      const std::size_t found = text.find(what.substr(open + 1, close - open - 1));
-      if (found != std::string_view::npos) at = position_of(text, found);
-    }
-    throw ParseError(source, at.line, at.column, "not valid JSON: " + what);
-  }
+  const json doc = parse_json_text<json>(text, source);
   const Reader r(source);
   if (!doc.is_object()) r.fail("", "the top level must be an object");
 

@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_text.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
 #include "vmrd/image_header.hpp"
@@ -32,23 +33,6 @@ using Json = nlohmann::ordered_json;  // keeps mrt.json's key order, so children
 
 std::string in_quotes(std::string_view s) {
   return "\"" + std::string(s) + "\"";
-}
-
-// Parses JSON text, turning nlohmann's byte count into line:column.
-Json parse_json(std::string_view text, const std::string& source) {
-  try {
-    return Json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte counts the bytes read, the offending one included.
-    const TextPosition at = position_of(text, e.byte > 0 ? e.byte - 1 : 0);
-    std::string what = e.what();
-    // "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error ..."
-    const std::size_t column = what.find("column ");
-    const std::size_t colon =
-        column == std::string::npos ? what.find("] ") : what.find(": ", column);
-    if (colon != std::string::npos) what = what.substr(colon + 2);
-    throw ParseError(source, at.line, at.column, "not valid JSON: " + what);
-  }
 }
 
 // The k of "<model_name>-<k>", or nullopt.
@@ -76,7 +60,7 @@ struct Scene {
 };
 
 Scene parse_mrt(std::string_view text, const std::string& source) {
-  const Json root = parse_json(text, source);
+  const Json root = parse_json_text<Json>(text, source);
   if (!root.is_object()) {
     throw ParseError(source, 0, 0,
                      "the top level must be an object mapping \"<name>-<k>\" to a list of names");
@@ -136,7 +120,7 @@ bool present(const Json& entry, const char* key) {
 RegradView parse_regrad_view(std::string_view info_json, std::string_view mrt_json,
                              const std::string& info_source, const std::string& mrt_source) {
   const Scene scene = parse_mrt(mrt_json, mrt_source);
-  const Json info = parse_json(info_json, info_source);
+  const Json info = parse_json_text<Json>(info_json, info_source);
   if (!info.is_array()) {
     throw ParseError(info_source, 0, 0, "the top level must be a list of objects");
   }

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "json_number.hpp"
+#include "json_text.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/file_io.hpp"
 

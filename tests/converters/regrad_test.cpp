@@ -78,6 +78,16 @@ TEST(RegradView, SyntaxErrorAtLineAndColumn) {
             "unexpected '}'; expected '[', '{', or a literal");
 }
 
+// A number beyond a double is nlohmann's out_of_range, not a parse_error: it must still be a
+// ParseError at the number (found by the fuzzer).
+TEST(RegradView, NumberTooLargeIsAParseError) {
+  EXPECT_EQ(error_of(R"([{"model_name": "mug", "obj_id": 1, "bbox": [0, 0, 1e400, 5]}])",
+                     R"({"mug-0": []})"),
+            "scene_3/1/info.json:1:52: not valid JSON: number overflow parsing '1e400'");
+  EXPECT_EQ(error_of("[]", "{\"mug-1\":\n [2e999]}"),
+            "scene_3/mrt.json:2:3: not valid JSON: number overflow parsing '2e999'");
+}
+
 TEST(RegradView, SemanticErrorsNameTheEntry) {
   EXPECT_EQ(error_of("[]", R"({"mug-7": ["box-12"]})"),
             "scene_3/mrt.json: \"mug-7\": parent \"box-12\" is not an object of the scene");
