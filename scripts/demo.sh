@@ -1,36 +1,63 @@
 #!/usr/bin/env bash
-# The main job on the bundled default data: a synthetic dataset made from the builtin URDF object
-# models (checked, summarised and pictured), the statistics and pick orders of the sample dataset
-# in tests/data, then the published metrics of the evaluation worked example.
+# The main job on the bundled default data, end to end: synthesize a dataset from the builtin URDF
+# object models, validate it, export the training tensors, train VMRN (`compact`) for a bounded
+# time, predict on the test split, evaluate with the published metrics, and write a report (the
+# metrics table, the training curves and test images drawn with their predictions) in the run
+# folder. About 10 minutes on 2 cores after the build (8 of them training).
+#
+#   scripts/demo.sh [--minutes M] [--images N] [--out DIR]
+#
+# Defaults: 8 minutes of training, 1500 images (1350 trainval, 150 test; another 100, of another
+# seed, for the validation after every epoch), everything in build/main-job (replaced).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-bash scripts/build.sh --target vmrd >/dev/null
+minutes=8
+images=1500
+out=build/main-job
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --minutes) minutes="$2"; shift 2 ;;
+    --images) images="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    *) echo "usage: $0 [--minutes M] [--images N] [--out DIR]" >&2; exit 2 ;;
+  esac
+done
+start=$(date +%s)
+echo "== building vmrd and vmrn (scripts/build.sh)"
+bash scripts/build.sh --target vmrd vmrn >/dev/null
 vmrd=build/apps/vmrd/vmrd
-data=tests/data/sample
-synth=build/demo-synth
+vmrn=build/apps/vmrn/vmrn
+built=$(date +%s)
+rm -rf "$out"
+mkdir -p "$out"
+data="$out/data"
+val="$out/val"
+run="$out/run"
 
-echo "== vmrd synth $synth --images 200 --seed 1 (synthetic scenes from the builtin URDF models)"
-rm -rf "$synth"
-"$vmrd" synth "$synth" --images 200 --seed 1
-echo
-echo "== vmrd validate $synth"
-"$vmrd" validate "$synth"
-echo
-echo "== vmrd stats $synth"
-"$vmrd" stats "$synth"
-echo
-echo "== vmrd render $synth 00004 -o $synth-00004.png (boxes, what rests on what, the pick order)"
-"$vmrd" render "$synth" 00004 -o "$synth-00004.png"
-echo
+step() { echo; echo "== $*"; }
 
-echo "== vmrd stats $data"
+step "vmrd synth $data --images $images --seed 1 (synthetic scenes from the builtin URDF models)"
+"$vmrd" synth "$data" --images "$images" --seed 1
+step "vmrd synth $val --images 100 --seed 3 (validation images of another seed)"
+"$vmrd" synth "$val" --images 100 --seed 3
+step "vmrd validate $data"
+"$vmrd" validate "$data"
+step "vmrd stats $data"
 "$vmrd" stats "$data"
+step "vmrd export-tensors (trainval and validation, 300x300)"
+"$vmrd" export-tensors "$data" --split trainval -o "$out/train.h5"
+"$vmrd" export-tensors "$val" -o "$out/val.h5"
+step "vmrn train --config compact --minutes $minutes (validation after every epoch)"
+"$vmrn" train --data "$out/train.h5" --val "$out/val.h5" --out "$run" --config compact \
+  --minutes "$minutes" --seed 1
+step "vmrn predict on the test split"
+"$vmrn" predict --model "$run" --data "$data" --split test -o "$run/predictions.json"
+step "vmrd eval $data --split test (the published metrics)"
+"$vmrd" eval "$data" --split test --pred "$run/predictions.json"
+step "vmrn bench (latency per image at batch 1, on a test image)"
+"$vmrn" bench --model "$run" --data "$out/val.h5" --runs 10 | tee "$run/bench.txt"
+step "vmrn report"
+"$vmrn" report --run "$run" --data "$data" --split test --pred "$run/predictions.json"
+end=$(date +%s)
 echo
-echo "== vmrd order $data 00002 (a notebook lying across two boxes, a phone on the notebook)"
-"$vmrd" order "$data" 00002
-echo
-echo "== vmrd order $data 00005 --target 6 (what must go before the paper)"
-"$vmrd" order "$data" 00005 --target 6
-echo
-echo "== vmrd eval tests/data/eval-example (the worked example of docs/evaluation.md)"
-"$vmrd" eval tests/data/eval-example --split test --pred tests/data/eval-example/predictions.json
+echo "main job: $((end - built)) s after a $((built - start)) s build; the report is $run/report.md"

@@ -78,16 +78,19 @@ if(VMRD_BUILD_TESTS)
 
   # The network on libtorch (vmrn::net): CPU only, each test under a minute.
   if(VMRD_WITH_TORCH)
-    add_executable(vmrn_net_tests vmrn_net/augment_test.cpp vmrn_net/checkpoint_test.cpp
-                                  vmrn_net/data_loader_test.cpp
+    add_executable(vmrn_net_tests vmrn_net/augment_test.cpp vmrn_net/bench_test.cpp
+                                  vmrn_net/checkpoint_test.cpp vmrn_net/curves_test.cpp
+                                  vmrn_net/data_loader_test.cpp vmrn_net/device_test.cpp
                                   vmrn_net/op2l_test.cpp vmrn_net/predictor_test.cpp
+                                  vmrn_net/report_test.cpp
                                   vmrn_net/ssd_test.cpp
                                   vmrn_net/trainer_test.cpp vmrn_net/vmrn_model_test.cpp)
     vmrd_target_defaults(vmrn_net_tests)
-    find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+    find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
     find_package(Torch REQUIRED)  # its imported targets are local to the folder that finds it
     target_link_libraries(vmrn_net_tests PRIVATE vmrd_test_support vmrn::net vmrd::converters
-                                                 opencv_imgproc nlohmann_json::nlohmann_json
+                                                 opencv_imgproc opencv_imgcodecs
+                                                 nlohmann_json::nlohmann_json
                                                  GTest::gtest_main)
     gtest_discover_tests(vmrn_net_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 120)
     if(VMRD_BUILD_APPS)

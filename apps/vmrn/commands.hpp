@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "vmrn/trainer.hpp"
 
@@ -26,9 +28,32 @@ struct PredictCommand {
   std::filesystem::path output;
   double relation_threshold = 0.5;
   int threads = 0;
+  std::string device = "auto";
 };
 int run_predict(const PredictCommand& cmd, std::ostream& out, std::ostream& err);
 CLI::App* add_predict_command(CLI::App& app, Runner& run);
+
+struct BenchCommand {
+  std::filesystem::path model;  // run folder, or empty for an untrained `config`
+  std::string config = "compact";
+  std::filesystem::path data;  // tensor file, or empty
+  std::vector<int> objects = {2, 5, 10};
+  int runs = 20;
+  int threads = 0;
+  std::string device = "auto";
+};
+int run_bench(const BenchCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_bench_command(CLI::App& app, Runner& run);
+
+struct ReportCommand {
+  std::filesystem::path run, data;
+  std::string split;
+  std::filesystem::path predictions;
+  std::size_t images = 6;
+  std::optional<double> relation_threshold;
+};
+int run_report(const ReportCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_report_command(CLI::App& app, Runner& run);
 
 // vmrn train: the options map one to one onto vmrn::TrainOptions.
 int run_train(TrainOptions options, std::ostream& out, std::ostream& err);

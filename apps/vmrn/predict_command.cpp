@@ -6,13 +6,11 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
-#include <thread>
-
-#include <torch/torch.h>
 
 #include "commands.hpp"
 #include "vmrd/tensors.hpp"
 #include "vmrn/checkpoint.hpp"
+#include "vmrn/device.hpp"
 #include "vmrn/predictor.hpp"
 
 namespace vmrn::app {
@@ -21,12 +19,12 @@ int run_predict(const PredictCommand& cmd, std::ostream& out, std::ostream& err)
   const std::filesystem::path tensors =
       std::filesystem::temp_directory_path() / ("vmrn-predict-" + std::to_string(getpid()) + ".h5");
   try {
-    torch::set_num_threads(
-        cmd.threads > 0 ? cmd.threads
-                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    set_threads(cmd.threads);
+    const c10::Device device = resolve_device(cmd.device);
     const std::filesystem::path checkpoint = cmd.model / "checkpoint.pt";
     Vmrn net(read_checkpoint_config(checkpoint));
     load_weights(checkpoint, *net);
+    net->to(device);
     vmrd::TensorExportOptions options;
     options.split = cmd.split;
     options.size = net->config().image_size;
@@ -68,6 +66,7 @@ CLI::App* add_predict_command(CLI::App& app, Runner& run) {
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--threads", cmd->threads, "libtorch threads (default: all cores)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--device", cmd->device, device_help());
   run = [cmd] { return run_predict(*cmd, std::cout, std::cerr); };
   return sub;
 }

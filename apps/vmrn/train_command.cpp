@@ -4,8 +4,11 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "commands.hpp"
+#include "vmrn/device.hpp"
 #include "vmrn/net_config.hpp"
 
 namespace vmrn::app {
@@ -35,6 +38,20 @@ int run_train(TrainOptions options, std::ostream& out, std::ostream& err) {
                    p.seconds_left < 0 ? "?" : clock_time(p.seconds_left).c_str());
       std::fflush(stderr);
     };
+  options.validated = [terminal, &out](const ValidationResult& v) {
+    const auto percent = [](const std::optional<double>& x) {
+      char b[16];
+      if (!x) return std::string("n/a");
+      std::snprintf(b, sizeof b, "%.1f", 100 * *x);
+      return std::string(b);
+    };
+    if (terminal) std::fputc('\n', stderr);
+    out << "validation at iteration " << v.iteration << " (epoch " << v.epoch << ", " << v.images
+        << " images): mAP " << percent(v.map) << "  Rel. " << percent(v.rel) << "  Obj. Rec. "
+        << percent(v.obj_recall) << "  Obj. Prec. " << percent(v.obj_precision) << "  Img. "
+        << percent(v.img) << "\n"
+        << std::flush;
+  };
   try {
     const TrainSummary s = train(options);
     if (terminal) std::fputc('\n', stderr);
@@ -56,6 +73,10 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_option("--data", o->data, "Training tensors (vmrd export-tensors)")
       ->required()
       ->check(CLI::ExistingFile);
+  sub->add_option("--val", o->val,
+                  "Validation tensors: the metrics after every epoch, in val.jsonl and curves.png")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--device", o->device, device_help());
   sub->add_option("--out", o->out, "Run folder: train.json, checkpoint.pt, metrics.jsonl")
       ->required();
   sub->add_option("--config", o->config, "Network: compact or vgg16 (default compact)")

@@ -100,6 +100,68 @@ TEST(VmrnCli, PredictWritesAPredictionsFileThatVmrdEvalReads) {
   EXPECT_EQ(bad.err, (dir / "empty" / "checkpoint.pt").string() + ": not a vmrn checkpoint\n");
 }
 
+// The main job's chain on the bundled sample: train with validation, predict, report, bench.
+TEST(VmrnCli, TrainWithValidationThenReportAndBench) {
+  testing::TempDir dir;
+  TensorExportOptions options;
+  options.size = 64;
+  const fs::path sample = testing::test_data_dir() / "sample";
+  export_tensors(sample, dir / "t.h5", options);
+  const fs::path run = dir / "run";
+  const Result trained = vmrn("train --data " + q(dir / "t.h5") + " --val " + q(dir / "t.h5") +
+                              " --out " + q(run) + " --batch 4 --threads 1 --iters 4");
+  ASSERT_EQ(trained.exit_code, 0) << trained.err;
+  // 8 images, batch 4: epochs end at iterations 2 and 4, the last also the end of the call.
+  EXPECT_EQ(trained.out.rfind("validation at iteration 2 (epoch 1, 8 images): mAP ", 0), 0u)
+      << trained.out;
+  EXPECT_NE(trained.out.find("\nvalidation at iteration 4 (epoch 2, 8 images): mAP "),
+            std::string::npos)
+      << trained.out;
+  EXPECT_EQ(lines(run / "val.jsonl"), 2u);
+  EXPECT_TRUE(fs::exists(run / "curves.png"));
+
+  const Result predicted = vmrn("predict --model " + q(run) + " --data " + q(sample) +
+                                " --split trainval -o " + q(run / "pred.json") + " --threads 1");
+  ASSERT_EQ(predicted.exit_code, 0) << predicted.err;
+  const Result report = vmrn("report --run " + q(run) + " --data " + q(sample) +
+                             " --split trainval --pred " + q(run / "pred.json") + " --images 2");
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const std::size_t images = read_image_set(image_set_path(sample, "trainval")).size();
+  EXPECT_EQ(report.out, "wrote " + (run / "report.md").string() + " (" + std::to_string(images) +
+                            " images scored, 2 pictured)\n");
+  const std::string md = read_file(run / "report.md");
+  EXPECT_NE(md.find("| Model | mAP (%) | Rel. (%) | Obj. Rec. (%) | Obj. Prec. (%) | Img. (%) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("\n| compact | "), std::string::npos) << md;
+  EXPECT_NE(md.find("![training curves](curves.png)"), std::string::npos) << md;
+  const Result missing = vmrn("report --run " + q(dir / "nowhere") + " --data " + q(sample) +
+                              " --pred " + q(run / "pred.json"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.err, (dir / "nowhere").string() + ": no such run folder\n");
+
+  const Result bench = vmrn("bench --model " + q(run) + " --data " + q(dir / "t.h5") +
+                            " --runs 2 --objects 2,5 --threads 1");
+  ASSERT_EQ(bench.exit_code, 0) << bench.err;
+  EXPECT_EQ(
+      bench.out.rfind(run.string() + " (compact) at 64x64\nbatch 1, cpu, 1 threads, image ", 0), 0u)
+      << bench.out;
+  EXPECT_NE(bench.out.find("objects  features ms  detector ms  OP2L+head ms  total ms  OP2L+head "
+                           "share\n      2  "),
+            std::string::npos)
+      << bench.out;
+  EXPECT_NE(bench.out.find("\nat 5 objects: "), std::string::npos) << bench.out;
+  const Result untrained = vmrn("bench --config compact --runs 1 --objects 3 --threads 1");
+  ASSERT_EQ(untrained.exit_code, 0) << untrained.err;
+  EXPECT_EQ(untrained.out.rfind("untrained compact at 300x300\n", 0), 0u) << untrained.out;
+  const Result neither = vmrn("bench");
+  EXPECT_EQ(neither.exit_code, 2);
+  EXPECT_NE(neither.err.find("--model or --config is required"), std::string::npos) << neither.err;
+  const Result device = vmrn("bench --config compact --device tpu");
+  EXPECT_EQ(device.exit_code, 2);
+  EXPECT_EQ(device.err, "device 'tpu': use auto, cpu, cuda or cuda:N\n");
+}
+
 TEST(VmrnCli, UsageErrorsExitWithTwo) {
   testing::TempDir dir;
   testing::write_text(dir / "t.h5", "not hdf5\n");

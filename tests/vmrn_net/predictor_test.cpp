@@ -1,11 +1,14 @@
 // The predictor: a predictions file (docs/evaluation.md) for every image of a tensor file, boxes
 // back in VMRD pixels, relations among confident detections, gt_relations by <index>.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
 #include "support/temp_dir.hpp"
+#include "vmrd/dataset.hpp"
 #include "vmrd/tensors.hpp"
 #include "vmrn/op2l.hpp"
 #include "vmrn/predictor.hpp"
@@ -94,6 +97,98 @@ TEST(Predictor, PredictsEveryImageInTheFileFormat) {
 
   Vmrn other(make_config("compact", static_cast<int>(file.classes().size()) + 1, 64));
   EXPECT_THROW(predict(*other, file), std::invalid_argument);
+}
+
+// The tensor file's ground truth is the dataset's: the same objects, relations and boxes (to
+// float32 rounding), so the dataset's own boxes as predictions score perfectly against it.
+TEST(Predictor, GroundTruthOfATensorFileIsTheDatasets) {
+  vmrd::testing::TempDir dir;
+  const auto root = vmrd::testing::test_data_dir() / "sample";
+  vmrd::TensorExportOptions tensors;
+  tensors.size = 64;
+  vmrd::export_tensors(root, dir / "t.h5", tensors);
+  const vmrd::TensorFile file(dir / "t.h5");
+  const vmrd::Dataset truth = ground_truth_of(file);
+  const vmrd::Dataset original = vmrd::load_dataset(root);
+  EXPECT_EQ(truth.classes, file.classes());
+  ASSERT_EQ(truth.ids.size(), file.size());
+  Predictions perfect;
+  std::size_t objects = 0, relations = 0;
+  for (std::size_t k = 0; k < truth.ids.size(); ++k) {
+    SCOPED_TRACE(truth.ids[k]);
+    const auto at = std::find(original.ids.begin(), original.ids.end(), truth.ids[k]);
+    ASSERT_NE(at, original.ids.end());
+    const vmrd::Annotation& a =
+        original.annotations[static_cast<std::size_t>(at - original.ids.begin())];
+    const vmrd::Annotation& t = truth.annotations[k];
+    ASSERT_EQ(t.objects.size(), a.objects.size());
+    ImagePredictions image;
+    image.id = truth.ids[k];
+    std::vector<PairPrediction> pairs;
+    for (std::size_t i = 0; i < a.objects.size(); ++i) {
+      const vmrd::Object& o = a.objects[i];
+      const vmrd::Object& g = t.objects[i];
+      EXPECT_EQ(g.name, o.name);
+      EXPECT_EQ(g.index, o.index);
+      EXPECT_EQ(g.difficult, o.difficult);
+      EXPECT_NEAR(g.box.xmin, o.box.xmin, 1e-3);
+      EXPECT_NEAR(g.box.ymin, o.box.ymin, 1e-3);
+      EXPECT_NEAR(g.box.xmax, o.box.xmax, 1e-3);
+      EXPECT_NEAR(g.box.ymax, o.box.ymax, 1e-3);
+      auto parents = o.parents, children = o.children;
+      std::sort(parents.begin(), parents.end());
+      std::sort(children.begin(), children.end());
+      auto got_parents = g.parents, got_children = g.children;
+      std::sort(got_parents.begin(), got_parents.end());
+      std::sort(got_children.begin(), got_children.end());
+      EXPECT_EQ(got_parents, parents);
+      EXPECT_EQ(got_children, children);
+      relations += parents.size();
+      image.detections.push_back({o.name, 1.0, o.box});
+      for (std::size_t j = i + 1; j < a.objects.size(); ++j) {
+        const vmrd::Object& p = a.objects[j];
+        const auto has = [](const std::vector<int>& v, int x) {
+          return std::find(v.begin(), v.end(), x) != v.end();
+        };
+        const vmrd::Relation r = has(o.children, p.index)  ? vmrd::Relation::parent
+                                 : has(o.parents, p.index) ? vmrd::Relation::child
+                                                           : vmrd::Relation::none;
+        image.relations.push_back({static_cast<int>(i), static_cast<int>(j), r});
+        pairs.push_back({o.index, p.index, r});
+      }
+    }
+    image.gt_relations = pairs;
+    objects += a.objects.size();
+    perfect.images.push_back(std::move(image));
+  }
+  EXPECT_GT(objects, 10u);
+  EXPECT_GT(relations, 3u);
+  const Metrics m = evaluate(truth, perfect);
+  ASSERT_TRUE(m.map.has_value());
+  EXPECT_DOUBLE_EQ(*m.map, 1.0);
+  EXPECT_DOUBLE_EQ(m.obj_recall, 1.0);
+  EXPECT_DOUBLE_EQ(m.obj_precision, 1.0);
+  EXPECT_DOUBLE_EQ(m.img_accuracy, 1.0);
+  ASSERT_TRUE(m.rel_accuracy.has_value());
+  EXPECT_DOUBLE_EQ(*m.rel_accuracy, 1.0);
+}
+
+// Validation during training: evaluate_on gives the metrics of every image of the file.
+TEST(Predictor, EvaluateOnScoresEveryImage) {
+  vmrd::testing::TempDir dir;
+  vmrd::TensorExportOptions tensors;
+  tensors.size = 64;
+  vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "t.h5", tensors);
+  const vmrd::TensorFile file(dir / "t.h5");
+  torch::manual_seed(0);
+  NetConfig config = make_config("compact", static_cast<int>(file.classes().size()), 64);
+  config.max_detections = 5;
+  Vmrn net(config);
+  const Metrics m = evaluate_on(*net, file);
+  EXPECT_EQ(m.images, file.size());
+  ASSERT_TRUE(m.rel_accuracy.has_value());  // gt_relations on every image
+  EXPECT_GT(m.rel_pairs, 0u);
+  EXPECT_TRUE(net->is_training());
 }
 
 }  // namespace

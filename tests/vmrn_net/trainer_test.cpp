@@ -2,11 +2,13 @@
 // resumed ending exactly where the uninterrupted run ends.
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "support/temp_dir.hpp"
 #include "vmrd/tensors.hpp"
@@ -101,6 +103,63 @@ TEST(Trainer, ResumedRunEndsExactlyWhereTheUninterruptedOneEnds) {
     EXPECT_TRUE(torch::equal(a[k], b[k])) << "parameter " << k;
 }
 
+// With a validation file: the metrics after every epoch and at the end of each call, in
+// val.jsonl, the curves redrawn; a resume drops the lines after its checkpoint.
+TEST(Trainer, ValidatesEveryEpochAndAtTheEnd) {
+  vmrd::testing::TempDir dir;
+  vmrd::TensorExportOptions tensors;
+  tensors.size = 64;
+  vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "t.h5", tensors);
+  const std::size_t images = vmrd::TensorFile(dir / "t.h5").size();
+  ASSERT_EQ(images, 8u);
+  TrainOptions o;
+  o.data = dir / "t.h5";
+  o.val = dir / "t.h5";
+  o.out = dir / "run";
+  o.iterations = 5;
+  o.batch_size = 4;  // 2 iterations an epoch
+  o.checkpoint_every = 100;
+  o.threads = 1;
+  o.seed = 2;
+  std::vector<std::pair<std::int64_t, std::size_t>> seen;
+  o.validated = [&](const ValidationResult& v) {
+    seen.emplace_back(v.iteration, v.epoch);
+    EXPECT_EQ(v.images, images);
+  };
+  train(o);
+  // Epochs end at iterations 2 and 4; the call ends at 5, in the third epoch.
+  EXPECT_EQ(seen, (std::vector<std::pair<std::int64_t, std::size_t>>{{2, 1}, {4, 2}, {5, 2}}));
+  auto lines = read_log(o.out / "val.jsonl");
+  ASSERT_EQ(lines.size(), 3u);
+  for (const char* key : {"iteration", "epoch", "seconds", "images", "mAP", "rel_accuracy",
+                          "obj_recall", "obj_precision", "img_accuracy"})
+    EXPECT_TRUE(lines[0].contains(key)) << key;
+  EXPECT_EQ(lines[2]["iteration"], 5);
+  EXPECT_EQ(lines[2]["images"], 8);
+  const cv::Mat curves = cv::imread((o.out / "curves.png").string());
+  EXPECT_FALSE(curves.empty());
+  {
+    std::ifstream in(o.out / "train.json");
+    const nlohmann::json options = nlohmann::json::parse(in);
+    EXPECT_TRUE(std::filesystem::path(options.at("val").get<std::string>()).is_absolute());
+  }
+
+  // A line past the checkpoint (iteration 5) is dropped on resume; the resumed call validates at
+  // the end of the third epoch (6) only.
+  std::ofstream(o.out / "val.jsonl", std::ios::app) << R"({"iteration": 7, "epoch": 3})"
+                                                    << "\n";
+  TrainOptions resume = o;
+  resume.val.clear();  // the run's own validation file is kept
+  resume.iterations = 6;
+  resume.resume = true;
+  seen.clear();
+  train(resume);
+  EXPECT_EQ(seen, (std::vector<std::pair<std::int64_t, std::size_t>>{{6, 3}}));
+  lines = read_log(o.out / "val.jsonl");
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[3]["iteration"], 6);
+}
+
 TEST(Trainer, RefusesRunsWithoutBoundOrToResumeNothing) {
   vmrd::testing::TempDir dir;
   TrainOptions o;
@@ -113,6 +172,18 @@ TEST(Trainer, RefusesRunsWithoutBoundOrToResumeNothing) {
   o.resume = false;
   o.rel_data = "sometimes";
   EXPECT_THROW(train(o), std::invalid_argument);
+  o.rel_data = "both";
+  o.device = "gpu";
+  try {
+    vmrd::TensorExportOptions tensors;
+    tensors.size = 64;
+    vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "t.h5", tensors);
+    o.data = dir / "t.h5";
+    train(o);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "device 'gpu': use auto, cpu, cuda or cuda:N");
+  }
 }
 
 }  // namespace

@@ -11,10 +11,13 @@ namespace {
 
 constexpr const char* kFormat = "vmrn-checkpoint 1";
 
-torch::serialize::InputArchive open(const std::filesystem::path& path) {
+// Tensors are read onto `device`: the network's, so that weights and optimiser state stay where
+// the network is (a checkpoint written on a GPU loads on the CPU and the other way round).
+torch::serialize::InputArchive open(const std::filesystem::path& path,
+                                    const c10::Device& device = c10::Device(c10::kCPU)) {
   torch::serialize::InputArchive archive;
   try {
-    archive.load_from(path.string());
+    archive.load_from(path.string(), device);
     c10::IValue format;
     archive.read("format", format);
     if (!format.isString() || format.toStringRef() != kFormat) throw std::runtime_error("");
@@ -68,7 +71,7 @@ namespace {
 
 // Opens the checkpoint and checks that its config is the network's.
 torch::serialize::InputArchive open_for(const std::filesystem::path& path, const VmrnImpl& net) {
-  torch::serialize::InputArchive archive = open(path);
+  torch::serialize::InputArchive archive = open(path, net.priors().device());
   c10::IValue text;
   archive.read("config", text);
   if (config_from_text(text.toStringRef()) != net.config())

@@ -97,4 +97,56 @@ Predictions predict(VmrnImpl& net, const vmrd::TensorFile& file, const PredictOp
   return predictions;
 }
 
+vmrd::Dataset ground_truth_of(const vmrd::TensorFile& file) {
+  vmrd::Dataset ds;
+  ds.classes = file.classes();
+  ds.has_class_file = true;
+  for (std::size_t first = 0; first < file.size(); first += 64) {
+    const vmrd::TensorBatch batch =
+        file.batch(first, std::min<std::size_t>(64, file.size() - first));
+    for (const vmrd::TensorSample& s : batch.samples) {
+      vmrd::Annotation a;
+      a.filename = s.id + ".jpg";
+      a.size = {s.width, s.height, 3};
+      const std::size_t n = s.objects();
+      for (std::size_t i = 0; i < n; ++i) {
+        if (s.classes[i] < 0) continue;
+        vmrd::Object o;
+        o.name = ds.classes[static_cast<std::size_t>(s.classes[i])];
+        o.index = s.indices[i];
+        o.difficult = s.difficult[i] != 0;
+        o.box = to_pixel_box(s.boxes[i], s.width, s.height);
+        for (std::size_t j = 0; j < n; ++j) {
+          if (j == i || s.classes[j] < 0) continue;
+          // Entry (i, j): 1 when i is j's parent (j in i's <children>), 2 when i rests on j.
+          if (s.relation(i, j) == 1) o.children.push_back(s.indices[j]);
+          if (s.relation(i, j) == 2) o.parents.push_back(s.indices[j]);
+        }
+        a.objects.push_back(std::move(o));
+      }
+      ds.ids.push_back(s.id);
+      ds.annotations.push_back(std::move(a));
+    }
+  }
+  return ds;
+}
+
+Metrics evaluate_on(VmrnImpl& net, const vmrd::TensorFile& file, const PredictOptions& options) {
+  const vmrd::Dataset truth = ground_truth_of(file);
+  Predictions predictions = predict(net, file, options);
+  for (std::size_t k = 0; k < predictions.images.size(); ++k) {
+    const vmrd::Annotation& a = truth.annotations[k];
+    if (!predictions.images[k].gt_relations) continue;
+    auto& pairs = *predictions.images[k].gt_relations;
+    pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
+                               [&](const PairPrediction& p) {
+                                 return a.find(p.subject) == nullptr || a.find(p.object) == nullptr;
+                               }),
+                pairs.end());
+  }
+  EvalOptions eval;
+  eval.source = "validation predictions";
+  return evaluate(truth, predictions, eval);
+}
+
 }  // namespace vmrn

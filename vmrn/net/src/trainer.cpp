@@ -3,16 +3,19 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include <torch/torch.h>
 #include <nlohmann/json.hpp>
 
 #include "vmrd/file_io.hpp"
 #include "vmrn/checkpoint.hpp"
+#include "vmrn/curves.hpp"
 #include "vmrn/data_loader.hpp"
+#include "vmrn/device.hpp"
+#include "vmrn/predictor.hpp"
 #include "vmrn/vmrn_model.hpp"
 
 namespace vmrn {
@@ -24,18 +27,28 @@ using Clock = std::chrono::steady_clock;
 
 // The options that define the run (not the stopping criteria, threads or callback).
 json options_json(const TrainOptions& o) {
-  return {{"data", o.data.string()}, {"config", o.config},
-          {"seed", o.seed},          {"batch_size", o.batch_size},
-          {"augment", o.augment},    {"lr", o.lr},
-          {"momentum", o.momentum},  {"weight_decay", o.weight_decay},
-          {"lr_steps", o.lr_steps},  {"gamma", o.gamma},
-          {"warmup", o.warmup},      {"relation_grad", o.relation_grad},
-          {"rel_data", o.rel_data},  {"checkpoint_every", o.checkpoint_every}};
+  return {{"data", o.data.string()},
+          {"val", o.val.string()},
+          {"config", o.config},
+          {"seed", o.seed},
+          {"batch_size", o.batch_size},
+          {"augment", o.augment},
+          {"lr", o.lr},
+          {"momentum", o.momentum},
+          {"weight_decay", o.weight_decay},
+          {"lr_steps", o.lr_steps},
+          {"gamma", o.gamma},
+          {"warmup", o.warmup},
+          {"relation_grad", o.relation_grad},
+          {"rel_data", o.rel_data},
+          {"checkpoint_every", o.checkpoint_every}};
 }
 
 TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   TrainOptions o = resume;  // stopping criteria, threads, callback, out
   o.data = j.at("data").get<std::string>();
+  // Runs from before --val have no "val"; a resume may add a validation file.
+  if (resume.val.empty() && j.contains("val")) o.val = j.at("val").get<std::string>();
   o.config = j.at("config").get<std::string>();
   o.seed = j.at("seed").get<std::uint64_t>();
   o.batch_size = j.at("batch_size").get<std::size_t>();
@@ -76,6 +89,16 @@ void truncate_log(const std::filesystem::path& path, std::int64_t iteration) {
   vmrd::write_file_atomic(path, kept);  // a crash here keeps the whole old log
 }
 
+// The JSON line of val.jsonl.
+json validation_json(const ValidationResult& v) {
+  const auto optional = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
+  return {{"iteration", v.iteration},   {"epoch", v.epoch},
+          {"seconds", v.seconds},       {"images", v.images},
+          {"mAP", optional(v.map)},     {"rel_accuracy", optional(v.rel)},
+          {"obj_recall", v.obj_recall}, {"obj_precision", v.obj_precision},
+          {"img_accuracy", v.img}};
+}
+
 }  // namespace
 
 TrainSummary train(const TrainOptions& given) {
@@ -85,7 +108,7 @@ TrainSummary train(const TrainOptions& given) {
   const std::filesystem::path out = given.out;
   const std::filesystem::path options_path = out / "train.json",
                               checkpoint_path = out / "checkpoint.pt",
-                              log_path = out / "metrics.jsonl";
+                              log_path = out / "metrics.jsonl", val_path = out / "val.jsonl";
   TrainOptions o = given;
   if (given.resume) {
     if (!std::filesystem::exists(checkpoint_path) || !std::filesystem::exists(options_path))
@@ -103,12 +126,12 @@ TrainSummary train(const TrainOptions& given) {
                                   "'");
     // Absolute, so that --resume works from any working directory.
     o.data = std::filesystem::absolute(o.data);
+    if (!o.val.empty()) o.val = std::filesystem::absolute(o.val);
     std::filesystem::create_directories(out);
     vmrd::write_file_atomic(options_path, options_json(o).dump(2) + "\n");
   }
-  torch::set_num_threads(o.threads > 0
-                             ? o.threads
-                             : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  set_threads(o.threads);
+  const c10::Device device = resolve_device(o.device);
 
   DataLoaderOptions data;
   data.batch_size = o.batch_size;
@@ -121,8 +144,18 @@ TrainSummary train(const TrainOptions& given) {
   config.online = o.rel_data != "offline";
   config.offline = o.rel_data != "online";
 
+  std::optional<vmrd::TensorFile> val;
+  if (!o.val.empty()) {
+    val.emplace(o.val);
+    if (val->classes() != loader.file().classes())
+      throw std::invalid_argument("train: " + o.val.string() +
+                                  " has another class list than the training tensors");
+  }
+
   torch::manual_seed(o.seed);
   Vmrn net(config);
+  // Moved before the optimiser is made and the checkpoint loaded, so that both are on the device.
+  net->to(device);
   torch::optim::SGD optimiser(net->parameters(), torch::optim::SGDOptions(o.lr)
                                                      .momentum(o.momentum)
                                                      .nesterov(true)
@@ -133,6 +166,7 @@ TrainSummary train(const TrainOptions& given) {
     state = load_checkpoint(checkpoint_path, *net, optimiser);
     loader.seek(state.epoch, state.position);
     truncate_log(log_path, state.iteration);
+    if (std::filesystem::exists(val_path)) truncate_log(val_path, state.iteration);
   }
   double seconds_before = 0;  // of earlier calls, from the log
   if (given.resume) {
@@ -143,6 +177,26 @@ TrainSummary train(const TrainOptions& given) {
     if (!last.empty()) seconds_before = json::parse(last).at("seconds").get<double>();
   }
   std::ofstream log(log_path, std::ios::app);
+  std::int64_t validated_at = -1;  // the iteration of the latest validation of this call
+  const auto validate = [&] {
+    const auto t = Clock::now();
+    const Metrics m = evaluate_on(*net, *val);
+    net->train();
+    ValidationResult v;
+    v.iteration = state.iteration;
+    v.epoch = loader.position() == loader.batches_per_epoch() ? loader.epoch() + 1 : loader.epoch();
+    v.seconds = std::chrono::duration<double>(Clock::now() - t).count();
+    v.images = m.images;
+    v.map = m.map;
+    v.rel = m.rel_accuracy;
+    v.obj_recall = m.obj_recall;
+    v.obj_precision = m.obj_precision;
+    v.img = m.img_accuracy;
+    std::ofstream(val_path, std::ios::app) << validation_json(v).dump() << "\n" << std::flush;
+    validated_at = state.iteration;
+    write_training_curves(out);
+    if (o.validated) o.validated(v);
+  };
 
   const auto save = [&] {
     state.epoch = loader.epoch();
@@ -157,7 +211,7 @@ TrainSummary train(const TrainOptions& given) {
     const double lr = learning_rate(o, state.iteration);
     for (auto& group : optimiser.param_groups())
       static_cast<torch::optim::SGDOptions&>(group.options()).lr(lr);
-    const Batch batch = loader.next();
+    const Batch batch = to_device(loader.next(), device);
     optimiser.zero_grad();
     const VmrnLoss loss = net->loss(batch, state.iteration >= o.warmup);
     loss.total.backward();
@@ -194,9 +248,15 @@ TrainSummary train(const TrainOptions& given) {
               {"images_per_second", p.images_per_second}};
     log << line.dump() << "\n" << std::flush;
     if (o.progress) o.progress(p);
-    if (o.checkpoint_every > 0 && state.iteration % o.checkpoint_every == 0) save();
+    if (o.checkpoint_every > 0 && state.iteration % o.checkpoint_every == 0) {
+      save();
+      if (!val) write_training_curves(out);
+    }
+    if (val && loader.position() == loader.batches_per_epoch()) validate();
   }
+  if (val && validated_at != state.iteration) validate();
   save();
+  write_training_curves(out);
   TrainSummary summary;
   summary.iterations = state.iteration;
   summary.seconds = elapsed();

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <torch/torch.h>
 
@@ -200,9 +201,17 @@ VmrnImpl::VmrnImpl(NetConfig config) : config_(std::move(config)) {
 }
 
 VmrnOutput VmrnImpl::forward(const at::Tensor& images) {
+  return heads(features(images));
+}
+
+std::vector<at::Tensor> VmrnImpl::features(const at::Tensor& images) {
+  return backbone_->forward(images);
+}
+
+VmrnOutput VmrnImpl::heads(std::vector<at::Tensor> maps) {
   VmrnOutput out;
-  out.maps = backbone_->forward(images);
-  const std::int64_t batch = images.size(0);
+  out.maps = std::move(maps);
+  const std::int64_t batch = out.maps.front().size(0);
   std::vector<at::Tensor> loc, conf;
   for (std::size_t k = 0; k < out.maps.size(); ++k) {
     // [B, A * 4, H, W] -> [B, H, W, A * 4] -> [B, H * W * A, 4]: the default boxes' order.

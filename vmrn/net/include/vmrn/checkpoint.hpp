@@ -33,6 +33,9 @@ void save_checkpoint(const std::filesystem::path& path, VmrnImpl& net,
 // std::runtime_error naming `path` when it is not a checkpoint.
 NetConfig read_checkpoint_config(const std::filesystem::path& path);
 
+// The loads read the tensors onto the network's device (move the network first), so a checkpoint
+// written on one device loads on another.
+//
 // Loads weights, buffers and optimiser state into a network built from the checkpoint's config
 // (and an optimiser over its parameters, of the type that was saved), and returns the training
 // state. Throws std::runtime_error naming `path` when the file is not a checkpoint or its config

@@ -19,6 +19,8 @@
 #include <functional>
 
 #include "vmrd/tensors.hpp"
+#include "vmrd/types.hpp"
+#include "vmrn/metrics.hpp"
 #include "vmrn/predictions.hpp"
 #include "vmrn/vmrn_model.hpp"
 
@@ -34,6 +36,19 @@ struct PredictOptions {
 // Throws std::invalid_argument when the file's class list has another size than the network's
 // classes, or for a batch size of 0.
 Predictions predict(VmrnImpl& net, const vmrd::TensorFile& file,
+                    const PredictOptions& options = {});
+
+// The ground truth of a tensor file as a dataset that vmrn::evaluate scores predictions against:
+// one annotation per image, ids in file order, the file's class list; each object's class name,
+// <index>, difficult flag and box back in pixels (to_pixel_box: exact to float32 rounding), and
+// the relation matrix as <father> and <children> lists. Objects of a class not in the list
+// (class -1) are left out with their relations, as the data loader leaves them out of training.
+vmrd::Dataset ground_truth_of(const vmrd::TensorFile& file);
+
+// The metrics of `net` on every image of `file` (validation during training): predict, then
+// vmrn::evaluate against ground_truth_of(file). The gt_relations of objects left out of the
+// ground truth are dropped.
+Metrics evaluate_on(VmrnImpl& net, const vmrd::TensorFile& file,
                     const PredictOptions& options = {});
 
 // The inverse of the tensor file's box convention (above) for a normalised corner-form box of an

@@ -10,12 +10,18 @@
 // - metrics.jsonl: one JSON object a line per iteration: iteration, lr, loss, detection, loc,
 //   conf, online, offline, online_pairs, offline_pairs, seconds (since the run began, resumed
 //   runs included) and images_per_second (over the iteration). A resumed run first drops the lines
-//   after the checkpoint's iteration.
+//   after the checkpoint's iteration;
+// - val.jsonl (with a validation file): one JSON object a line per validation, at the end of every
+//   epoch and at the end of each call: iteration, epoch (epochs completed), seconds, images, mAP,
+//   rel_accuracy (null when absent), obj_recall, obj_precision, img_accuracy (fractions, as
+//   vmrd eval --json). A resumed run drops the lines after the checkpoint's iteration;
+// - curves.png: the training curves (curves.hpp), redrawn at every checkpoint and validation.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,9 +36,20 @@ struct TrainProgress {
   double seconds_left = -1;      // estimated, -1 when unknown
 };
 
+struct ValidationResult {
+  std::int64_t iteration = 0;
+  std::size_t epoch = 0;  // epochs completed
+  double seconds = 0;     // the validation's own time
+  std::size_t images = 0;
+  std::optional<double> map, rel;
+  double obj_recall = 0, obj_precision = 0, img = 0;
+};
+
 struct TrainOptions {
-  std::filesystem::path data;  // training tensors (docs/tensors.md)
-  std::filesystem::path out;   // the run folder, created when missing
+  std::filesystem::path data;   // training tensors (docs/tensors.md)
+  std::filesystem::path out;    // the run folder, created when missing
+  std::filesystem::path val;    // validation tensors (empty: none); a resume keeps the run's
+  std::string device = "auto";  // resolve_device (device.hpp); not part of the run's options
   std::string config = "compact";
   std::int64_t iterations = 0;  // stop after this many iterations in all (0: no bound)
   double minutes = 0;           // stop after this many minutes of this call (0: no bound)
@@ -49,7 +66,8 @@ struct TrainOptions {
   bool relation_grad = true;      // false: --no-rel-grad
   std::string rel_data = "both";  // online, offline or both
   std::int64_t checkpoint_every = 500;
-  std::function<void(const TrainProgress&)> progress;  // after every iteration
+  std::function<void(const TrainProgress&)> progress;      // after every iteration
+  std::function<void(const ValidationResult&)> validated;  // after every validation
 };
 
 struct TrainSummary {
@@ -59,7 +77,8 @@ struct TrainSummary {
 };
 
 // Trains (or resumes) a run. Throws std::invalid_argument for options that make no sense (no
-// bound at all, a batch size of 0, an unknown config or rel_data), std::runtime_error when `out`
+// bound at all, a batch size of 0, an unknown config, rel_data or device, a validation file with
+// another class list than the training file's), std::runtime_error when `out`
 // holds a run and `resume` is off, or `resume` is on and `out` has no checkpoint, and what
 // the tensor file reader and the checkpoint throw.
 TrainSummary train(const TrainOptions& options);

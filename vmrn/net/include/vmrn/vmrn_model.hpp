@@ -44,7 +44,12 @@ class VmrnImpl : public torch::nn::Module {
   Backbone backbone() const { return backbone_; }
   RelationHead relation_head() const { return relation_; }
 
+  // forward(images) = heads(features(images)): the two halves, timed apart by `vmrn bench`.
   VmrnOutput forward(const at::Tensor& images);
+  // The backbone's source maps of [B, 3, S, S] images; maps[0] is the shared map.
+  std::vector<at::Tensor> features(const at::Tensor& images);
+  // The SSD head's loc and conf on the source maps (moved into the output).
+  VmrnOutput heads(std::vector<at::Tensor> maps);
 
   // OP2L and the relation head on `shared` [B, C, H, W] for boxes[b] and pairs[b] of each
   // image: [sum p_b, 3] logits, images in order.

@@ -1,0 +1,243 @@
+// The training curves: the run folder's logs read back exactly (torn and foreign lines skipped),
+// and a picture of the documented size for any log, the same bytes for the same log.
+#include "vmrn/curves.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "support/temp_dir.hpp"
+
+namespace vmrn {
+namespace {
+
+using vmrd::testing::TempDir;
+using vmrd::testing::write_text;
+
+bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
+}
+
+bool all_white(const cv::Mat& img) {
+  return cv::countNonZero(img.reshape(1) != 255) == 0;
+}
+
+void expect_picture(const cv::Mat& img) {
+  EXPECT_EQ(img.cols, kCurvesWidth);
+  EXPECT_EQ(img.rows, kCurvesHeight);
+  EXPECT_EQ(img.type(), CV_8UC3);
+  EXPECT_FALSE(all_white(img));
+  // White background: the corners are untouched.
+  EXPECT_EQ(img.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(img.at<cv::Vec3b>(kCurvesHeight - 1, kCurvesWidth - 1), cv::Vec3b(255, 255, 255));
+}
+
+// A log of n iterations with the relation losses 0 before they start, and validations every
+// `every` iterations (none when 0).
+TrainingLog synthetic_log(int n, int every) {
+  TrainingLog log;
+  for (int i = 1; i <= n; ++i) {
+    LossPoint p;
+    p.iteration = i;
+    p.seconds = 0.5 * i;
+    p.lr = 1e-3;
+    p.detection = 20 * std::exp(-i / 300.0) + 3 + std::sin(i * 0.7);
+    p.offline = i > n / 4 ? 0.4 + 0.6 * std::exp(-i / 500.0) : 0;
+    p.online = i > n / 2 && i % 5 != 0 ? 0.8 : 0;
+    p.loss = 0.5 * p.detection + 0.25 * p.online + 0.25 * p.offline;
+    p.images_per_second = 8;
+    log.losses.push_back(p);
+  }
+  for (int i = every; every > 0 && i <= n; i += every) {
+    ValPoint v;
+    v.iteration = i;
+    v.epoch = i / every;
+    v.map = 0.5 * i / n;
+    if (i > every) v.rel = 0.6;
+    v.obj_recall = 0.3;
+    v.obj_precision = 0.35;
+    v.img = 0.1;
+    log.validation.push_back(v);
+  }
+  return log;
+}
+
+TEST(Curves, ReadsLogsSkippingTornAndForeignLines) {
+  TempDir dir;
+  write_text(
+      dir / "metrics.jsonl",
+      "{\"iteration\": 1, \"lr\": 0.001, \"loss\": 12.5, \"detection\": 20.25, \"loc\": 3, "
+      "\"conf\": 17, \"online\": 0, \"offline\": 1.125, \"online_pairs\": 0, "
+      "\"offline_pairs\": 24, \"seconds\": 1.5, \"images_per_second\": 5.25}\n"
+      "{\"lr\": 0.001, \"loss\": 1}\n"  // no iteration: skipped
+      "\n"
+      "[1, 2, 3]\n"  // not an object: skipped
+      "{\"iteration\": 2, \"lr\": 0.0005, \"loss\": 10, \"detection\": 18, \"online\": 0.75, "
+      "\"offline\": 1, \"online_pairs\": 6, \"offline_pairs\": 20, \"seconds\": 3.25, "
+      "\"images_per_second\": 6.5}\n"
+      "{\"iteration\": 3, \"lr\": 0.0005, \"lo");  // torn
+  write_text(dir / "val.jsonl",
+             "{\"iteration\": 2, \"epoch\": 1, \"seconds\": 4.5, \"images\": 30, \"mAP\": null, "
+             "\"rel_accuracy\": 0.625, \"obj_recall\": 0.25, \"obj_precision\": 0.5, "
+             "\"img_accuracy\": 0.125}\n"
+             "{\"epoch\": 2}\n"
+             "{\"iteration\": 4, \"epoch\": 2, \"seconds\": 9, \"images\": 30, \"mAP\": 0.375, "
+             "\"rel_accuracy\": null, \"obj_recall\": 0.5, \"obj_precision\": 0.75, "
+             "\"img_accuracy\": 0.25}\n"
+             "{\"iteration\": 6, \"epo");
+
+  const TrainingLog log = read_training_log(dir.path());
+  ASSERT_EQ(log.losses.size(), 2u);
+  const LossPoint& a = log.losses[0];
+  EXPECT_EQ(a.iteration, 1);
+  EXPECT_EQ(a.lr, 0.001);
+  EXPECT_EQ(a.loss, 12.5);
+  EXPECT_EQ(a.detection, 20.25);
+  EXPECT_EQ(a.online, 0.0);
+  EXPECT_EQ(a.offline, 1.125);
+  EXPECT_EQ(a.online_pairs, 0);
+  EXPECT_EQ(a.offline_pairs, 24);
+  EXPECT_EQ(a.seconds, 1.5);
+  EXPECT_EQ(a.images_per_second, 5.25);
+  const LossPoint b{.iteration = 2,
+                    .seconds = 3.25,
+                    .lr = 0.0005,
+                    .loss = 10,
+                    .detection = 18,
+                    .online = 0.75,
+                    .offline = 1,
+                    .online_pairs = 6,
+                    .offline_pairs = 20,
+                    .images_per_second = 6.5};
+  EXPECT_EQ(log.losses[1], b);
+
+  ASSERT_EQ(log.validation.size(), 2u);
+  const ValPoint& v = log.validation[0];
+  EXPECT_EQ(v.iteration, 2);
+  EXPECT_EQ(v.epoch, 1);
+  EXPECT_EQ(v.seconds, 4.5);
+  EXPECT_EQ(v.images, 30);
+  EXPECT_FALSE(v.map.has_value());
+  ASSERT_TRUE(v.rel.has_value());
+  EXPECT_EQ(*v.rel, 0.625);
+  EXPECT_EQ(v.obj_recall, 0.25);
+  EXPECT_EQ(v.obj_precision, 0.5);
+  EXPECT_EQ(v.img, 0.125);
+  const ValPoint w{.iteration = 4,
+                   .epoch = 2,
+                   .seconds = 9,
+                   .images = 30,
+                   .map = 0.375,
+                   .rel = std::nullopt,
+                   .obj_recall = 0.5,
+                   .obj_precision = 0.75,
+                   .img = 0.25};
+  EXPECT_EQ(log.validation[1], w);
+}
+
+TEST(Curves, MissingValidationLogIsNoValidation) {
+  TempDir dir;
+  write_text(dir / "metrics.jsonl", "{\"iteration\": 1, \"loss\": 2}\n");
+  const TrainingLog log = read_training_log(dir.path());
+  ASSERT_EQ(log.losses.size(), 1u);
+  EXPECT_EQ(log.losses[0].loss, 2.0);
+  EXPECT_EQ(log.losses[0].detection, 0.0);  // missing numbers read as 0
+  EXPECT_TRUE(log.validation.empty());
+}
+
+TEST(Curves, MissingMetricsLogIsAnError) {
+  TempDir dir;
+  try {
+    read_training_log(dir.path());
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "metrics.jsonl").string() + ": cannot open");
+  }
+}
+
+TEST(Curves, MovingAverageIsBiasCorrectedAndSkipsNonPositive) {
+  const std::vector<double> ema = exponential_moving_average({0, 4, -1, 2, 0}, 0.5);
+  ASSERT_EQ(ema.size(), 2u);
+  EXPECT_DOUBLE_EQ(ema[0], 4.0);  // the first value is itself
+  // m1 = 2, m2 = 0.5 * 2 + 0.5 * 2 = 2; weight 1 - 0.25 = 0.75.
+  EXPECT_DOUBLE_EQ(ema[1], 2.0 / 0.75);
+  EXPECT_TRUE(exponential_moving_average({}, 0.02).empty());
+  EXPECT_THROW(exponential_moving_average({1}, 0), std::invalid_argument);
+  EXPECT_THROW(exponential_moving_average({1}, 1.5), std::invalid_argument);
+
+  const TrainingLog log = synthetic_log(10, 0);
+  const FinalLosses f = final_losses(log);
+  ASSERT_TRUE(f.loss && f.detection && f.offline && f.online);
+  EXPECT_DOUBLE_EQ(*f.online, 0.8);  // constant where positive
+  TrainingLog no_relations = log;
+  for (LossPoint& p : no_relations.losses) p.online = p.offline = 0;
+  EXPECT_FALSE(final_losses(no_relations).online.has_value());
+  EXPECT_FALSE(final_losses(no_relations).offline.has_value());
+  EXPECT_FALSE(final_losses(TrainingLog{}).loss.has_value());
+}
+
+TEST(Curves, PlotHasDocumentedSizeAndIsDeterministic) {
+  const TrainingLog log = synthetic_log(1000, 100);
+  const cv::Mat a = plot_training_curves(log);
+  expect_picture(a);
+  EXPECT_TRUE(same_bytes(a, plot_training_curves(log)));
+  // The two panels differ from a log without validation only on the right.
+  TrainingLog no_val = log;
+  no_val.validation.clear();
+  const cv::Mat b = plot_training_curves(no_val);
+  expect_picture(b);
+  EXPECT_TRUE(
+      same_bytes(a(cv::Rect(0, 0, 590, kCurvesHeight)), b(cv::Rect(0, 0, 590, kCurvesHeight))));
+  EXPECT_FALSE(same_bytes(a, b));
+}
+
+TEST(Curves, PlotsEmptyTinyAndDegenerateLogs) {
+  expect_picture(plot_training_curves(TrainingLog{}));
+  expect_picture(plot_training_curves(synthetic_log(1, 1)));
+  expect_picture(plot_training_curves(synthetic_log(2, 1)));
+
+  TrainingLog zeros = synthetic_log(50, 0);  // all losses 0 or negative: nothing drawn, no crash
+  for (LossPoint& p : zeros.losses) p.loss = p.detection = p.online = p.offline = 0;
+  zeros.losses[3].detection = -1;
+  expect_picture(plot_training_curves(zeros));
+
+  TrainingLog extreme = synthetic_log(20, 5);  // tiny, huge and non-finite values
+  extreme.losses[0].loss = 1e-300;
+  extreme.losses[1].loss = 1e300;
+  extreme.losses[2].detection = std::nan("");
+  extreme.losses[3].offline = HUGE_VAL;
+  extreme.validation[0].obj_recall = 7;  // outside [0, 1]: drawn at the edge
+  expect_picture(plot_training_curves(extreme));
+
+  TrainingLog same_iteration;  // several points at one iteration
+  for (int k = 0; k < 3; ++k)
+    same_iteration.losses.push_back({.iteration = 5, .loss = 2, .detection = 3});
+  expect_picture(plot_training_curves(same_iteration));
+}
+
+TEST(Curves, WritesPngOfThePicture) {
+  TempDir dir;
+  std::string lines;
+  for (const LossPoint& p : synthetic_log(30, 0).losses) {
+    lines += "{\"iteration\": " + std::to_string(p.iteration) +
+             ", \"loss\": " + std::to_string(p.loss) +
+             ", \"detection\": " + std::to_string(p.detection) +
+             ", \"online\": " + std::to_string(p.online) +
+             ", \"offline\": " + std::to_string(p.offline) + ", \"seconds\": 1}\n";
+  }
+  write_text(dir / "metrics.jsonl", lines);
+  write_training_curves(dir.path());
+  const cv::Mat png = cv::imread((dir / "curves.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(png.empty());
+  EXPECT_EQ(png.cols, kCurvesWidth);
+  EXPECT_EQ(png.rows, kCurvesHeight);
+  EXPECT_EQ(png.type(), CV_8UC3);
+  EXPECT_TRUE(same_bytes(png, plot_training_curves(read_training_log(dir.path()))));
+}
+
+}  // namespace
+}  // namespace vmrn

@@ -1,0 +1,63 @@
+// Device names: auto, cpu, cuda and cuda:N, refused with a reason; batches moved whole.
+#include "vmrn/device.hpp"
+
+#include <gtest/gtest.h>
+#include <torch/cuda.h>
+#include <torch/torch.h>
+
+#include <string>
+
+namespace vmrn {
+namespace {
+
+std::string error_of(const std::string& name) {
+  try {
+    resolve_device(name);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Device, NamesAndRefusals) {
+  EXPECT_EQ(resolve_device("cpu"), c10::Device(c10::kCPU));
+  EXPECT_EQ(error_of("gpu"), "device 'gpu': use auto, cpu, cuda or cuda:N");
+  EXPECT_EQ(error_of("cuda0"), "device 'cuda0': use auto, cpu, cuda or cuda:N");
+  EXPECT_EQ(error_of("cuda:"), "device 'cuda:': use auto, cpu, cuda or cuda:N");
+  EXPECT_EQ(error_of("cuda:x"), "device 'cuda:x': use auto, cpu, cuda or cuda:N");
+  if (torch::cuda::is_available()) {
+    EXPECT_EQ(resolve_device("auto"), c10::Device(c10::kCUDA, 0));
+    EXPECT_EQ(resolve_device("cuda"), c10::Device(c10::kCUDA, 0));
+    const auto gpus = static_cast<int>(torch::cuda::device_count());
+    EXPECT_EQ(error_of("cuda:" + std::to_string(gpus)),
+              "cuda:" + std::to_string(gpus) + ": this libtorch sees " + std::to_string(gpus) +
+                  (gpus == 1 ? " GPU" : " GPUs"));
+  } else {
+    EXPECT_EQ(resolve_device("auto"), c10::Device(c10::kCPU));
+    EXPECT_EQ(error_of("cuda"), "cuda: no CUDA device is available (this libtorch sees 0 GPUs)");
+    EXPECT_EQ(error_of("cuda:1"),
+              "cuda:1: no CUDA device is available (this libtorch sees 0 GPUs)");
+  }
+}
+
+TEST(Device, BatchMovesWhole) {
+  Batch b;
+  b.images = torch::rand({2, 3, 8, 8});
+  b.boxes = {torch::rand({3, 4}), torch::rand({0, 4})};
+  b.classes = {torch::zeros({3}, torch::kLong), torch::zeros({0}, torch::kLong)};
+  b.relations = {torch::zeros({3, 3}, torch::kLong), torch::zeros({0, 0}, torch::kLong)};
+  b.ids = {"a", "b"};
+  b.indices = {4, 1};
+  const c10::Device device = resolve_device("auto");
+  const Batch moved = to_device(b, device);
+  EXPECT_EQ(moved.images.device(), device);
+  ASSERT_EQ(moved.size(), 2u);
+  EXPECT_EQ(moved.boxes[1].device(), device);
+  EXPECT_EQ(moved.relations[0].device(), device);
+  EXPECT_TRUE(torch::equal(moved.images.cpu(), b.images));
+  EXPECT_EQ(moved.ids, b.ids);
+  EXPECT_EQ(moved.indices, b.indices);
+}
+
+}  // namespace
+}  // namespace vmrn

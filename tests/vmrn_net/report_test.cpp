@@ -1,0 +1,204 @@
+// The run report on the worked example of docs/evaluation.md (tests/data/eval-example): the
+// paper's table with the numbers the page gives, metrics.json, the curves and the pictures; a
+// missing image, a run without logs, and the errors.
+#include "vmrn/report.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "support/temp_dir.hpp"
+#include "vmrd/error.hpp"
+#include "vmrd/file_io.hpp"
+#include "vmrn/curves.hpp"
+
+namespace vmrn {
+namespace {
+
+namespace fs = std::filesystem;
+using vmrd::testing::TempDir;
+using vmrd::testing::write_text;
+
+// A copy of the worked example and a run folder beside it.
+struct Example {
+  TempDir dir;
+  fs::path data = dir / "data";
+  fs::path run = dir / "run";
+  fs::path predictions = dir / "data" / "predictions.json";
+
+  Example() {
+    fs::copy(vmrd::testing::test_data_dir() / "eval-example", data, fs::copy_options::recursive);
+    fs::create_directories(run);
+  }
+
+  void write_logs() const {
+    write_text(run / "train.json",
+               R"({"data": "/somewhere/train.h5", "config": "compact", "seed": 7, "batch_size": 8,
+ "augment": true, "lr": 0.001, "momentum": 0.9, "weight_decay": 0.0005, "lr_steps": [3],
+ "gamma": 0.1, "warmup": 1, "relation_grad": false, "rel_data": "offline",
+ "checkpoint_every": 2, "device": "cpu"})");
+    write_text(run / "metrics.jsonl",
+               "{\"iteration\": 1, \"lr\": 0.001, \"loss\": 11, \"detection\": 22, \"loc\": 2, "
+               "\"conf\": 20, \"online\": 0, \"offline\": 0, \"online_pairs\": 0, "
+               "\"offline_pairs\": 0, \"seconds\": 20.5, \"images_per_second\": 4}\n"
+               "{\"iteration\": 2, \"lr\": 0.001, \"loss\": 10, \"detection\": 19, \"loc\": 2, "
+               "\"conf\": 17, \"online\": 0, \"offline\": 1, \"online_pairs\": 0, "
+               "\"offline_pairs\": 12, \"seconds\": 3700, \"images_per_second\": 6}\n"
+               "{\"iteration\": 3, \"lr\": 0.0001, \"loss\": 9, \"detection\": 17, \"loc\": 2, "
+               "\"conf\": 15, \"online\": 0, \"offline\": 1, \"online_pairs\": 0, "
+               "\"offline_pairs\": 12, \"seconds\": 3725.4, \"images_per_second\": 8}\n"
+               "{\"iteration\": 4, \"lr\": 0.0");  // torn
+  }
+
+  ReportOptions options() const {
+    ReportOptions o;
+    o.run = run;
+    o.data = data;
+    o.split = "test";
+    o.predictions = predictions;
+    return o;
+  }
+};
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(Report, WorkedExample) {
+  Example ex;
+  ex.write_logs();
+  const ReportResult r = write_report(ex.options());
+  EXPECT_EQ(r.report, ex.run / "report.md");
+  const std::string md = vmrd::read_file(r.report);
+
+  EXPECT_EQ(md.rfind("# VMRN run report\n", 0), 0u) << md;
+  // docs/evaluation.md: mAP 75.00, Rel. 83.33, Obj. Rec. 16.67, Obj. Prec. 16.67, Img. 0.00.
+  EXPECT_TRUE(contains(md,
+                       "| Model | mAP (%) | Rel. (%) | Obj. Rec. (%) | Obj. Prec. (%) | "
+                       "Img. (%) |\n"))
+      << md;
+  EXPECT_TRUE(contains(md, "| compact | 75.0 | 83.3 | 16.7 | 16.7 | 0.0 |\n")) << md;
+  EXPECT_TRUE(contains(md, "Relation score threshold: 0.5 (the predictions file's)")) << md;
+  EXPECT_TRUE(contains(md, "Pairs on detections: 1 right, 5 wrong, of 6 ground-truth pairs")) << md;
+  EXPECT_TRUE(contains(md, "Pairs on ground-truth boxes (Rel.): 5 right of 6.")) << md;
+  EXPECT_TRUE(contains(md, "| 4 | 1 | 0 | 0.0 |\n")) << md;  // Img. by number of objects
+  EXPECT_TRUE(contains(md, "| box | 1 | 1 | 0.0 |\n")) << md;
+  EXPECT_TRUE(contains(md, "| notebook | 1 | 1 | 100.0 |\n")) << md;
+  EXPECT_TRUE(contains(md, "| knife | 1 | 1 | 100.0 |\n")) << md;
+  EXPECT_TRUE(contains(md, "| cup | 1 | 2 | 100.0 |\n")) << md;
+  EXPECT_FALSE(contains(md, "| banana |")) << md;  // no ground truth
+  EXPECT_TRUE(contains(md, "27 classes without ground truth in the split not shown.")) << md;
+  // The training table, from train.json and the log (the torn line skipped).
+  EXPECT_TRUE(contains(md, "| config | compact |\n")) << md;
+  EXPECT_TRUE(contains(md, "| iterations | 3 |\n")) << md;
+  EXPECT_TRUE(contains(md, "| training time | 1:02:05 (h:mm:ss) |\n")) << md;
+  EXPECT_TRUE(contains(md, "| images/s | 6.00 (mean over the 3 iterations logged) |\n")) << md;
+  EXPECT_TRUE(contains(md, "| learning rate | 0.001, x 0.1 at iterations 3; last 0.0001 |\n"))
+      << md;
+  EXPECT_TRUE(contains(md, "| rel_data | offline |\n")) << md;
+  EXPECT_TRUE(contains(md, "| relation_grad | false |\n")) << md;
+  EXPECT_TRUE(contains(md, "| final loss: online relation | n/a |\n")) << md;  // never positive
+  EXPECT_TRUE(contains(md, "| final loss: offline relation | 1 |\n")) << md;
+  EXPECT_TRUE(contains(md, "![training curves](curves.png)")) << md;
+  EXPECT_TRUE(contains(md, "![00001](report/00001.png)")) << md;
+
+  // The metrics, as vmrd eval --json gives them.
+  ASSERT_TRUE(r.metrics.map.has_value());
+  EXPECT_EQ(*r.metrics.map, 0.7500000000000002);
+  const nlohmann::json j =
+      nlohmann::json::parse(vmrd::read_file(ex.run / "report" / "metrics.json"));
+  EXPECT_EQ(j.at("mAP").get<double>(), *r.metrics.map);
+  EXPECT_EQ(j.at("rel_accuracy").get<double>(), 5.0 / 6.0);
+  EXPECT_EQ(j.at("obj_recall").get<double>(), 1.0 / 6.0);
+
+  // The pictures and the curves.
+  ASSERT_EQ(r.pictures.size(), 1u);
+  EXPECT_EQ(r.pictures[0], ex.run / "report" / "00001.png");
+  const cv::Mat picture = cv::imread(r.pictures[0].string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(picture.empty());
+  EXPECT_GT(picture.cols, 640);  // the image and the panel beside it
+  EXPECT_GE(picture.rows, 480);
+  const cv::Mat curves = cv::imread((ex.run / "curves.png").string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(curves.empty());
+  EXPECT_EQ(curves.cols, kCurvesWidth);
+  EXPECT_EQ(curves.rows, kCurvesHeight);
+
+  // The same inputs give the same report.
+  const std::string before = vmrd::read_file(r.pictures[0]);
+  write_report(ex.options());
+  EXPECT_EQ(vmrd::read_file(r.report), md);
+  EXPECT_EQ(vmrd::read_file(r.pictures[0]), before);
+}
+
+TEST(Report, RelationThresholdOverridesTheFile) {
+  Example ex;
+  ReportOptions o = ex.options();
+  o.relation_threshold = 0.3;  // keeps the knife (0.40): it matches, and its pairs are right
+  const ReportResult r = write_report(o);
+  EXPECT_EQ(r.metrics.tp, 3u);
+  EXPECT_EQ(r.metrics.fp, 7u);
+  const std::string md = vmrd::read_file(r.report);
+  EXPECT_TRUE(contains(md, "| 75.0 | 83.3 | 50.0 | 30.0 | 0.0 |\n")) << md;
+  EXPECT_TRUE(contains(md, "Relation score threshold: 0.3 (given for the report)")) << md;
+}
+
+TEST(Report, RunWithoutLogsAndImageMissing) {
+  Example ex;
+  fs::remove(ex.data / "JPEGImages" / "00001.jpg");
+  const ReportResult r = write_report(ex.options());
+  const std::string md = vmrd::read_file(r.report);
+  EXPECT_TRUE(contains(md, "| run | 75.0 | 83.3 | 16.7 | 16.7 | 0.0 |\n")) << md;  // the folder
+  EXPECT_TRUE(contains(md, "No curves: the run has no metrics.jsonl.")) << md;
+  EXPECT_FALSE(fs::exists(ex.run / "curves.png"));
+  // The picture is drawn over a grey canvas of the annotation's size.
+  ASSERT_EQ(r.pictures.size(), 1u);
+  const cv::Mat picture = cv::imread(r.pictures[0].string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(picture.empty());
+  EXPECT_GT(picture.cols, 640);
+  EXPECT_EQ(picture.at<cv::Vec3b>(2, 2), cv::Vec3b(190, 190, 190));
+}
+
+TEST(Report, NoPicturesAskedFor) {
+  Example ex;
+  ReportOptions o = ex.options();
+  o.images = 0;
+  const ReportResult r = write_report(o);
+  EXPECT_TRUE(r.pictures.empty());
+  EXPECT_FALSE(fs::exists(ex.run / "report" / "00001.png"));
+  EXPECT_TRUE(contains(vmrd::read_file(r.report), "No pictures asked for.")) << r.report;
+  EXPECT_TRUE(fs::exists(ex.run / "report" / "metrics.json"));
+}
+
+TEST(Report, Errors) {
+  Example ex;
+  ReportOptions o = ex.options();
+  o.run = ex.dir / "no-run";
+  try {
+    write_report(o);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), o.run.string() + ": no such run folder");
+  }
+  EXPECT_FALSE(fs::exists(o.run));
+
+  o = ex.options();
+  o.predictions = ex.dir / "missing.json";
+  EXPECT_THROW(write_report(o), vmrd::ParseError);
+  o = ex.options();
+  o.split = "nosuchsplit";
+  EXPECT_THROW(write_report(o), vmrd::ParseError);
+  o = ex.options();
+  o.data = ex.dir / "nodata";
+  EXPECT_THROW(write_report(o), vmrd::ParseError);
+  EXPECT_FALSE(fs::exists(ex.run / "report.md"));
+
+  write_text(ex.run / "train.json", "{\"config\": ");
+  EXPECT_THROW(write_report(ex.options()), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace vmrn

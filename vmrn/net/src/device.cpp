@@ -1,0 +1,55 @@
+#include "vmrn/device.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <thread>
+
+#include <torch/cuda.h>
+#include <torch/torch.h>
+
+namespace vmrn {
+
+c10::Device resolve_device(const std::string& name) {
+  if (name == "auto")
+    return torch::cuda::is_available() ? c10::Device(c10::kCUDA, 0) : c10::Device(c10::kCPU);
+  if (name == "cpu") return c10::Device(c10::kCPU);
+  if (name.rfind("cuda", 0) != 0)
+    throw std::invalid_argument("device '" + name + "': use auto, cpu, cuda or cuda:N");
+  int index = 0;
+  if (name.size() > 4) {
+    const std::string digits = name.substr(5);
+    if (name[4] != ':' || digits.empty() || digits.size() > 3 ||
+        !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      throw std::invalid_argument("device '" + name + "': use auto, cpu, cuda or cuda:N");
+    index = std::stoi(digits);
+  }
+  const auto gpus = static_cast<int>(torch::cuda::device_count());
+  if (!torch::cuda::is_available() || gpus == 0)
+    throw std::invalid_argument(name + ": no CUDA device is available (this libtorch sees 0 GPUs)");
+  if (index >= gpus)
+    throw std::invalid_argument(name + ": this libtorch sees " + std::to_string(gpus) +
+                                (gpus == 1 ? " GPU" : " GPUs"));
+  return c10::Device(c10::kCUDA, static_cast<c10::DeviceIndex>(index));
+}
+
+const char* device_help() {
+  return "auto (a CUDA GPU when there is one, else the CPU; the default), cpu, cuda or cuda:N";
+}
+
+Batch to_device(const Batch& batch, const c10::Device& device) {
+  Batch out;
+  out.images = batch.images.to(device);
+  for (const at::Tensor& t : batch.boxes) out.boxes.push_back(t.to(device));
+  for (const at::Tensor& t : batch.classes) out.classes.push_back(t.to(device));
+  for (const at::Tensor& t : batch.relations) out.relations.push_back(t.to(device));
+  out.ids = batch.ids;
+  out.indices = batch.indices;
+  return out;
+}
+
+void set_threads(int threads) {
+  torch::set_num_threads(
+      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+}
+
+}  // namespace vmrn
