@@ -1,8 +1,12 @@
 // SSD parts: default boxes, box coding, matching, hard negative mining, NMS, detection output.
+#include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
+
 #include <torch/torch.h>
 
 #include "vmrn/backbone.hpp"
@@ -205,6 +209,56 @@ TEST(Detection, DecodesPerClassAndCapsTheCount) {
   // The default threshold 0.01 lets everything through but NMS still applies.
   // Class 0: prior 1 suppressed by prior 0; class 1: prior 2 and prior 1 (probability 0.018).
   EXPECT_EQ(detect(loc, conf, priors, config)[0].scores.size(0), 3);
+}
+
+// The detection output equals a reference built from tensor operations and the public nms():
+// per class the candidates of probability >= threshold, the best top_k_per_class, NMS, then the
+// best max_detections over all classes.
+TEST(Detection, EqualsAReferenceOnRandomOutputs) {
+  torch::manual_seed(3);
+  NetConfig config = make_config("compact", 6, 300);
+  config.top_k_per_class = 40;
+  const std::int64_t p = 500;
+  const at::Tensor centres = torch::rand({p, 2}) * 0.8 + 0.1;
+  const at::Tensor sizes = torch::rand({p, 2}) * 0.3 + 0.05;
+  const at::Tensor priors = torch::cat({centres, sizes}, 1);
+  const at::Tensor loc = torch::randn({2, p, 4}) * 0.5;
+  const at::Tensor conf = torch::randn({2, p, 7}) * 2;
+  for (const auto& [threshold, max] : {std::pair{0.01, 100}, std::pair{0.3, 25}}) {
+    const std::vector<Detections> d = detect(loc, conf, priors, config, threshold, max);
+    ASSERT_EQ(d.size(), 2u);
+    for (std::int64_t b = 0; b < 2; ++b) {
+      SCOPED_TRACE(b);
+      const at::Tensor probs = at::softmax(conf[b], 1);
+      const at::Tensor boxes =
+          decode_boxes(loc[b], priors, config.variance_center, config.variance_size).clamp(0, 1);
+      std::vector<std::tuple<float, std::int64_t, std::int64_t>> expected;  // score, class, order
+      std::int64_t order = 0;
+      for (std::int64_t c = 1; c < 7; ++c) {
+        const at::Tensor s = probs.select(1, c);
+        at::Tensor idx = (s >= threshold).nonzero().squeeze(1);
+        if (idx.numel() == 0) continue;
+        at::Tensor cs = s.index_select(0, idx);
+        const at::Tensor sorted = std::get<1>(cs.sort(/*stable=*/true, 0, /*descending=*/true));
+        idx = idx.index_select(0, sorted.narrow(0, 0, std::min<std::int64_t>(40, sorted.size(0))));
+        cs = s.index_select(0, idx);
+        for (std::int64_t k : nms(boxes.index_select(0, idx), cs, config.nms_iou))
+          expected.emplace_back(cs[k].item<float>(), c - 1, order++);
+      }
+      std::stable_sort(expected.begin(), expected.end(), [](const auto& x, const auto& y) {
+        return std::get<0>(x) > std::get<0>(y);
+      });
+      if (expected.size() > static_cast<std::size_t>(max))
+        expected.resize(static_cast<std::size_t>(max));
+      ASSERT_EQ(d[b].scores.size(0), static_cast<std::int64_t>(expected.size()));
+      EXPECT_GT(expected.size(), 5u);
+      for (std::size_t k = 0; k < expected.size(); ++k) {
+        const auto j = static_cast<std::int64_t>(k);
+        EXPECT_EQ(d[b].scores[j].item<float>(), std::get<0>(expected[k])) << k;
+        EXPECT_EQ(d[b].labels[j].item<std::int64_t>(), std::get<1>(expected[k])) << k;
+      }
+    }
+  }
 }
 
 }  // namespace

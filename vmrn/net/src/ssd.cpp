@@ -3,6 +3,7 @@
 // that includes libtorch costs tens of seconds to compile.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -184,39 +185,51 @@ MultiboxLoss multibox_loss(const at::Tensor& loc, const at::Tensor& conf,
 
 // ---- detection output ----
 
+namespace {
+
+// Greedy NMS over `order` (positions into `boxes`, corner form, 4 floats each), already sorted
+// best first: the positions kept, in that order.
+std::vector<std::int64_t> greedy_nms(const float* boxes, const std::vector<std::int64_t>& order,
+                                     double iou) {
+  const auto area = [&](std::int64_t i) {
+    return std::max(0.0f, boxes[4 * i + 2] - boxes[4 * i]) *
+           std::max(0.0f, boxes[4 * i + 3] - boxes[4 * i + 1]);
+  };
+  std::vector<char> suppressed(order.size(), 0);
+  std::vector<std::int64_t> keep;
+  for (std::size_t a = 0; a < order.size(); ++a) {
+    if (suppressed[a]) continue;
+    const std::int64_t i = order[a];
+    keep.push_back(i);
+    const float area_i = area(i);
+    for (std::size_t c = a + 1; c < order.size(); ++c) {
+      if (suppressed[c]) continue;
+      const std::int64_t j = order[c];
+      const float w =
+          std::min(boxes[4 * i + 2], boxes[4 * j + 2]) - std::max(boxes[4 * i], boxes[4 * j]);
+      const float h = std::min(boxes[4 * i + 3], boxes[4 * j + 3]) -
+                      std::max(boxes[4 * i + 1], boxes[4 * j + 1]);
+      if (w <= 0 || h <= 0) continue;
+      const float inter = w * h;
+      const float uni = area_i + area(j) - inter;
+      if (uni > 0 && inter / uni > iou) suppressed[c] = 1;
+    }
+  }
+  return keep;
+}
+
+}  // namespace
+
 std::vector<std::int64_t> nms(const at::Tensor& boxes, const at::Tensor& scores, double iou) {
   const at::Tensor b = boxes.detach().to(at::kCPU, at::kFloat).contiguous();
   const at::Tensor s = scores.detach().to(at::kCPU, at::kFloat).contiguous();
   const std::int64_t k = s.size(0);
-  const float* bp = b.data_ptr<float>();
   const float* sp = s.data_ptr<float>();
   std::vector<std::int64_t> order(static_cast<std::size_t>(k));
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::int64_t x, std::int64_t y) { return sp[x] > sp[y]; });
-  const auto area = [&](std::int64_t i) {
-    return std::max(0.0f, bp[4 * i + 2] - bp[4 * i]) *
-           std::max(0.0f, bp[4 * i + 3] - bp[4 * i + 1]);
-  };
-  std::vector<char> suppressed(static_cast<std::size_t>(k), 0);
-  std::vector<std::int64_t> keep;
-  for (std::size_t a = 0; a < order.size(); ++a) {
-    const std::int64_t i = order[a];
-    if (suppressed[static_cast<std::size_t>(i)]) continue;
-    keep.push_back(i);
-    for (std::size_t c = a + 1; c < order.size(); ++c) {
-      const std::int64_t j = order[c];
-      if (suppressed[static_cast<std::size_t>(j)]) continue;
-      const float w = std::min(bp[4 * i + 2], bp[4 * j + 2]) - std::max(bp[4 * i], bp[4 * j]);
-      const float h =
-          std::min(bp[4 * i + 3], bp[4 * j + 3]) - std::max(bp[4 * i + 1], bp[4 * j + 1]);
-      if (w <= 0 || h <= 0) continue;
-      const float inter = w * h;
-      const float uni = area(i) + area(j) - inter;
-      if (uni > 0 && inter / uni > iou) suppressed[static_cast<std::size_t>(j)] = 1;
-    }
-  }
-  return keep;
+  return greedy_nms(b.data_ptr<float>(), order, iou);
 }
 
 std::vector<Detections> detect(const at::Tensor& loc, const at::Tensor& conf,
@@ -227,46 +240,67 @@ std::vector<Detections> detect(const at::Tensor& loc, const at::Tensor& conf,
 std::vector<Detections> detect(const at::Tensor& loc, const at::Tensor& conf,
                                const at::Tensor& priors, const NetConfig& config,
                                double score_threshold, int max_detections) {
+  // The selection runs over plain arrays: per class a few comparisons per default box, where a
+  // chain of small tensor operations per class would cost more than the network's head.
   at::NoGradGuard no_grad;
-  const at::Tensor probs_all = at::softmax(conf.detach(), 2).to(at::kCPU, at::kFloat);
+  const at::Tensor probs_all = at::softmax(conf.detach(), 2).to(at::kCPU, at::kFloat).contiguous();
   const at::Tensor boxes_all =
       decode_boxes(loc.detach().to(at::kCPU, at::kFloat), priors.to(at::kCPU, at::kFloat),
                    config.variance_center, config.variance_size)
-          .clamp(0, 1);
+          .clamp(0, 1)
+          .contiguous();
+  const std::int64_t batch = loc.size(0), p = probs_all.size(1), width = probs_all.size(2);
+  const auto threshold = static_cast<float>(score_threshold);  // compared in float32, as before
+  const auto top_k = static_cast<std::size_t>(std::max(0, config.top_k_per_class));
   std::vector<Detections> out;
-  for (std::int64_t b = 0; b < loc.size(0); ++b) {
-    const at::Tensor probs = probs_all[b], boxes = boxes_all[b];
-    std::vector<at::Tensor> kept_boxes, kept_scores, kept_labels;
-    for (std::int64_t c = 1; c < probs.size(1); ++c) {
-      const at::Tensor s = probs.select(1, c);
-      at::Tensor candidates = (s >= score_threshold).nonzero().squeeze(1);
-      if (candidates.numel() == 0) continue;
-      at::Tensor cs = s.index_select(0, candidates);
-      if (cs.size(0) > config.top_k_per_class) {
-        const at::Tensor top = std::get<1>(cs.topk(config.top_k_per_class));
-        candidates = candidates.index_select(0, top);
-        cs = cs.index_select(0, top);
+  std::vector<std::int64_t> candidates;
+  for (std::int64_t b = 0; b < batch; ++b) {
+    const float* probs = probs_all.data_ptr<float>() + b * p * width;
+    const float* boxes = boxes_all.data_ptr<float>() + b * p * 4;
+    struct Kept {
+      float score;
+      std::int64_t prior, label;
+    };
+    std::vector<Kept> kept;
+    for (std::int64_t c = 1; c < width; ++c) {
+      candidates.clear();
+      for (std::int64_t i = 0; i < p; ++i)
+        if (probs[i * width + c] >= threshold) candidates.push_back(i);
+      if (candidates.empty()) continue;
+      // Best first; equal scores in default-box order.
+      const auto better = [&](std::int64_t x, std::int64_t y) {
+        const float sx = probs[x * width + c], sy = probs[y * width + c];
+        return sx > sy || (sx == sy && x < y);
+      };
+      if (candidates.size() > top_k) {
+        std::partial_sort(candidates.begin(),
+                          candidates.begin() + static_cast<std::ptrdiff_t>(top_k), candidates.end(),
+                          better);
+        candidates.resize(top_k);
+      } else {
+        std::sort(candidates.begin(), candidates.end(), better);
       }
-      const at::Tensor cb = boxes.index_select(0, candidates);
-      const std::vector<std::int64_t> keep = nms(cb, cs, config.nms_iou);
-      const at::Tensor k = at::tensor(keep, at::kLong);
-      kept_boxes.push_back(cb.index_select(0, k));
-      kept_scores.push_back(cs.index_select(0, k));
-      kept_labels.push_back(at::full({k.size(0)}, c - 1, at::kLong));
+      for (std::int64_t i : greedy_nms(boxes, candidates, config.nms_iou))
+        kept.push_back({probs[i * width + c], i, c - 1});
     }
+    // Over all classes, best first; equal scores keep class order, then NMS order.
+    std::stable_sort(kept.begin(), kept.end(),
+                     [](const Kept& x, const Kept& y) { return x.score > y.score; });
+    if (kept.size() > static_cast<std::size_t>(std::max(0, max_detections)))
+      kept.resize(static_cast<std::size_t>(std::max(0, max_detections)));
+    const auto k = static_cast<std::int64_t>(kept.size());
     Detections d;
-    if (kept_scores.empty()) {
-      d.boxes = at::zeros({0, 4}, at::kFloat);
-      d.scores = at::zeros({0}, at::kFloat);
-      d.labels = at::zeros({0}, at::kLong);
-    } else {
-      const at::Tensor sb = at::cat(kept_boxes), ss = at::cat(kept_scores),
-                       sl = at::cat(kept_labels);
-      at::Tensor order = std::get<1>(at::sort(ss, /*stable=*/true, 0, /*descending=*/true));
-      if (order.size(0) > max_detections) order = order.narrow(0, 0, max_detections);
-      d.boxes = sb.index_select(0, order);
-      d.scores = ss.index_select(0, order);
-      d.labels = sl.index_select(0, order);
+    d.boxes = at::empty({k, 4}, at::kFloat);
+    d.scores = at::empty({k}, at::kFloat);
+    d.labels = at::empty({k}, at::kLong);
+    float* db = d.boxes.data_ptr<float>();
+    float* ds = d.scores.data_ptr<float>();
+    std::int64_t* dl = d.labels.data_ptr<std::int64_t>();
+    for (std::int64_t j = 0; j < k; ++j) {
+      const Kept& e = kept[static_cast<std::size_t>(j)];
+      std::copy(boxes + 4 * e.prior, boxes + 4 * e.prior + 4, db + 4 * j);
+      ds[j] = e.score;
+      dl[j] = e.label;
     }
     out.push_back(std::move(d));
   }
