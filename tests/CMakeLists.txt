@@ -59,9 +59,11 @@ if(VMRD_BUILD_TESTS)
   vmrd_target_defaults(vmrd_converters_tests)
   find_package(urdfdom REQUIRED)
   find_package(HDF5 REQUIRED COMPONENTS CXX)  # the tensor tests edit files to be refused
+  find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)  # write_png's test reads it back
   target_link_libraries(vmrd_converters_tests PRIVATE vmrd_test_support vmrd::converters
                                                       vmrd::validators urdfdom::urdfdom_model
-                                                      GTest::gtest_main ${HDF5_CXX_LIBRARIES})
+                                                      opencv_imgcodecs GTest::gtest_main
+                                                      ${HDF5_CXX_LIBRARIES})
   target_include_directories(vmrd_converters_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
   gtest_discover_tests(vmrd_converters_tests DISCOVERY_TIMEOUT 60)
 

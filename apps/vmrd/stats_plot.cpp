@@ -1,6 +1,5 @@
 #include "stats_plot.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/plot.hpp>
 
@@ -10,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "vmrd/file_io.hpp"
+#include "vmrd/render.hpp"
 
 namespace vmrd::app {
 
@@ -166,11 +165,7 @@ void write_stats_plot(const DatasetStats& s, const std::string& title,
   bar_chart(img, {2 * third, 560, third, 400}, "Pick layers per image (depth of the tree)",
             histogram(s.pick_layers), false);
 
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", img, png)) {
-    throw std::runtime_error(file.string() + ": cannot encode the plot as PNG");
-  }
-  write_file_atomic(file, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  write_png(file, img);
 }
 
 }  // namespace vmrd::app

@@ -1452,17 +1452,20 @@ RenderFileResult render_to_file(const RenderFileOptions& options) {
     }
   }
   const Rendering picture = render_annotation(image, annotation, render, entry);
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", picture.image, png, {cv::IMWRITE_PNG_COMPRESSION, 9})) {
-    throw std::runtime_error(options.output.string() + ": cannot encode the picture as PNG");
-  }
-  write_file_atomic(options.output,
-                    std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  write_png(options.output, picture.image);
   result.width = picture.image.cols;
   result.height = picture.image.rows;
   result.relation_score_threshold = render.relation_score_threshold;
   result.warnings.insert(result.warnings.begin(), picture.warnings.begin(), picture.warnings.end());
   return result;
+}
+
+void write_png(const std::filesystem::path& path, const cv::Mat& picture) {
+  std::vector<unsigned char> png;
+  if (picture.empty() || !cv::imencode(".png", picture, png, {cv::IMWRITE_PNG_COMPRESSION, 9})) {
+    throw std::runtime_error(path.string() + ": cannot encode the picture as PNG");
+  }
+  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace vmrd

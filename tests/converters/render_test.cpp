@@ -2,6 +2,7 @@
 // 1-based pixel convention, dashed predictions, the panel), determinism, cycles, and the file
 // front end's errors.
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -298,6 +299,27 @@ TEST(RenderToFile, RefusesToWriteOverAnInputOrAnythingButPng) {
   o.output = dir / "a.jpg";
   EXPECT_THROW(render_to_file(o), std::invalid_argument);
   EXPECT_FALSE(fs::exists(o.output));
+}
+
+// write_png: the picture reads back equal; what cannot be written names the file and leaves
+// nothing behind.
+TEST(WritePng, RoundTripsAndRefusesWithThePath) {
+  testing::TempDir dir;
+  cv::Mat picture(20, 30, CV_8UC3, cv::Scalar(10, 200, 30));
+  picture.at<cv::Vec3b>(5, 7) = {1, 2, 3};
+  write_png(dir / "p.png", picture);
+  const cv::Mat back = cv::imread((dir / "p.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(back.size(), picture.size());
+  EXPECT_EQ(cv::norm(back, picture, cv::NORM_INF), 0);
+  try {
+    write_png(dir / "p2.png", cv::Mat());
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "p2.png").string() + ": cannot encode the picture as PNG");
+  }
+  EXPECT_THROW(write_png(dir / "missing" / "p.png", picture), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(dir / "p2.png"));
 }
 
 }  // namespace

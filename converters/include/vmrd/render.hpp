@@ -88,4 +88,10 @@ struct RenderFileResult {
 // for an output that is not a .png file or that is one of the inputs.
 RenderFileResult render_to_file(const RenderFileOptions& options);
 
+// Writes an 8-bit picture (1, 3 or 4 channels, BGR) to `path` as a PNG, atomically (the old file
+// or the new one, never half of one). Throws std::runtime_error naming `path` when OpenCV cannot
+// encode the picture or the file cannot be written. Every picture the project writes goes
+// through it (render, stats --plot, training curves, reports).
+void write_png(const std::filesystem::path& path, const cv::Mat& picture);
+
 }  // namespace vmrd

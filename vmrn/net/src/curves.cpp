@@ -3,7 +3,6 @@
 // bytes.
 #include "vmrn/curves.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -19,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "vmrd/file_io.hpp"
+#include "vmrd/render.hpp"
 
 namespace vmrn {
 
@@ -531,13 +530,7 @@ cv::Mat plot_training_curves(const TrainingLog& log) {
 
 void write_training_curves(const fs::path& run) {
   const cv::Mat picture = plot_training_curves(read_training_log(run));
-  const fs::path path = run / "curves.png";
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", picture, png)) {
-    throw std::runtime_error(path.string() + ": cannot encode the picture as PNG");
-  }
-  vmrd::write_file_atomic(path,
-                          std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  vmrd::write_png(run / "curves.png", picture);
 }
 
 }  // namespace vmrn

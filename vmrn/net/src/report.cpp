@@ -102,15 +102,6 @@ std::optional<json> read_train_options(const fs::path& run) {
   return j;
 }
 
-void write_png(const fs::path& path, const cv::Mat& picture) {
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", picture, png)) {
-    throw std::runtime_error(path.string() + ": cannot encode the picture as PNG");
-  }
-  vmrd::write_file_atomic(path,
-                          std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-}
-
 // A grey canvas for an annotation whose image cannot be read: its <size>, else room for its boxes.
 cv::Mat grey_canvas(const vmrd::Annotation& a) {
   constexpr int kMax = 10000;
@@ -344,7 +335,7 @@ ReportResult write_report(const ReportOptions& o) {
     }
     const vmrd::Rendering picture = vmrd::render_annotation(image, annotation, render, predicted);
     const fs::path path = folder / (id + ".png");
-    write_png(path, picture.image);
+    vmrd::write_png(path, picture.image);
     result.pictures.push_back(path);
   }
 

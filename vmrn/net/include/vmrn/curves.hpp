@@ -85,7 +85,7 @@ constexpr int kCurvesHeight = 500;
 cv::Mat plot_training_curves(const TrainingLog& log);
 
 // read_training_log(run), then plot_training_curves, written as PNG to RUN/curves.png
-// atomically (vmrd::write_file_atomic). Throws as read_training_log does, and std::runtime_error
+// atomically (vmrd::write_png). Throws as read_training_log does, and std::runtime_error
 // naming the file when it cannot be written.
 void write_training_curves(const std::filesystem::path& run);
 
