@@ -69,6 +69,8 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   auto o = std::make_shared<TrainOptions>();
   auto no_augment = std::make_shared<bool>(false);
   auto no_rel_grad = std::make_shared<bool>(false);
+  auto no_masks = std::make_shared<bool>(false);
+  auto no_geometry = std::make_shared<bool>(false);
   CLI::App* sub = app.add_subcommand("train", "Train (or resume) VMRN on training tensors");
   sub->add_option("--data", o->data, "Training tensors (vmrd export-tensors)")
       ->required()
@@ -93,8 +95,17 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_option("--batch", o->batch_size, "Images per batch (default 8)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--lr", o->lr, "Learning rate (default 0.01)")->check(CLI::PositiveNumber);
-  sub->add_option("--lr-steps", o->lr_steps, "Iterations at which the rate is multiplied by 0.1")
-      ->delimiter(',');
+  auto* steps = sub->add_option("--lr-steps", o->lr_steps,
+                                "Iterations at which the rate is multiplied by 0.1")
+                    ->delimiter(',');
+  auto* decay = sub->add_option("--lr-decay-at", o->lr_decay_at,
+                                "Fractions of the run (of --iters or of --minutes) at which the "
+                                "rate is multiplied by 0.1 (default 0.7,0.9; none with --lr-steps)")
+                    ->delimiter(',');
+  steps->excludes(decay);
+  sub->add_option("--relation-lr", o->relation_lr_scale,
+                  "The relation head's rate as a multiple of --lr (default 1)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--warmup", o->warmup, "Detector-only iterations at the start (default 0)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--checkpoint-every", o->checkpoint_every,
@@ -103,16 +114,24 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_flag("--no-augment", *no_augment, "Train on the images as they are");
   sub->add_flag("--no-rel-grad", *no_rel_grad,
                 "The relation loss does not reach the shared features");
+  sub->add_flag("--no-masks", *no_masks,
+                "The paper's relation head: no spatial masks of the pair in the union branch");
+  sub->add_flag("--no-geometry", *no_geometry,
+                "No pair geometry (the two boxes as numbers) in the relation head");
   sub->add_option("--rel-data", o->rel_data, "Relation data: online, offline or both (default)")
       ->check(CLI::IsMember({"online", "offline", "both"}));
   sub->callback([sub] {
     if (sub->count("--iters") == 0 && sub->count("--minutes") == 0)
       throw CLI::ValidationError("--iters or --minutes is required");
   });
-  run = [o, no_augment, no_rel_grad] {
+  run = [o, no_augment, no_rel_grad, no_masks, no_geometry, sub] {
     TrainOptions options = *o;
     options.augment = !*no_augment;
     options.relation_grad = !*no_rel_grad;
+    options.masks = !*no_masks;
+    options.geometry = !*no_geometry;
+    if (sub->count("--lr-steps") == 0 && sub->count("--lr-decay-at") == 0)
+      options.lr_decay_at = {0.7, 0.9};
     return run_train(options, std::cout, std::cerr);
   };
   return sub;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include "sample_tensors.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/tensors.hpp"
 #include "vmrn/checkpoint.hpp"
@@ -40,12 +41,31 @@ TEST(Checkpoint, ConfigTextRefusesUnknownKeysAndBadValues) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(good + "colour blue\n"), "config line 28: unknown key 'colour'");
-  EXPECT_EQ(message(good + "mu half\n"), "config line 28: bad value for 'mu': half");
-  EXPECT_EQ(message(good + "online 2\n"), "config line 28: bad value for 'online': 2");
+  EXPECT_EQ(message(good + "colour blue\n"), "config line 30: unknown key 'colour'");
+  EXPECT_EQ(message(good + "mu half\n"), "config line 30: bad value for 'mu': half");
+  EXPECT_EQ(message(good + "online 2\n"), "config line 30: bad value for 'online': 2");
   EXPECT_EQ(message(good + "min_sizes 0.1 x\n"),
-            "config line 28: bad value for 'min_sizes': 0.1 x");
+            "config line 30: bad value for 'min_sizes': 0.1 x");
   EXPECT_EQ(message("name compact\nimage_size 300\n"), "config: no 'num_classes' line");
+}
+
+// The spatial masks and the pair geometry are on in both configs; a config text from before
+// them (no relation_masks or relation_geometry line) reads as a head without either, so that
+// older checkpoints still load.
+TEST(Checkpoint, ConfigTextWithoutMasksOrGeometryIsThePapersHead) {
+  for (const std::string name : {"compact", "vgg16"}) {
+    const NetConfig c = make_config(name, 3);
+    EXPECT_TRUE(c.relation_masks);
+    std::string text = to_text(c);
+    EXPECT_NE(text.find("\nrelation_masks 1\n"), std::string::npos);
+    EXPECT_TRUE(config_from_text(text).relation_masks);
+    for (const std::string line : {"relation_masks 1\n", "relation_geometry 1\n"})
+      text.erase(text.find(line), line.size());
+    NetConfig old = c;
+    old.relation_masks = false;
+    old.relation_geometry = false;
+    EXPECT_EQ(config_from_text(text), old);
+  }
 }
 
 struct Steps {
@@ -74,9 +94,7 @@ void train(Vmrn& net, torch::optim::Optimizer& optimiser, DataLoader& loader, in
 
 TEST(Checkpoint, ResumeTakesExactlyTheSameNextSteps) {
   vmrd::testing::TempDir dir;
-  vmrd::TensorExportOptions tensors;
-  tensors.size = 64;
-  vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "t.h5", tensors);
+  vmrd::testing::sample_tensors(dir);
   DataLoaderOptions options;
   options.batch_size = 2;
   options.augment = true;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include "sample_tensors.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/tensors.hpp"
 #include "vmrn/data_loader.hpp"
@@ -12,16 +13,9 @@
 namespace vmrn {
 namespace {
 
-std::filesystem::path sample_tensors(const vmrd::testing::TempDir& dir) {
-  vmrd::TensorExportOptions options;
-  options.size = 64;
-  vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "sample.h5", options);
-  return dir / "sample.h5";
-}
-
 TEST(DataLoader, BatchesHoldTheFilesValues) {
   vmrd::testing::TempDir dir;
-  const auto path = sample_tensors(dir);
+  const auto path = vmrd::testing::sample_tensors(dir);
   DataLoaderOptions options;
   options.batch_size = 3;
   options.shuffle = false;
@@ -59,7 +53,7 @@ TEST(DataLoader, BatchesHoldTheFilesValues) {
 
 TEST(DataLoader, AugmentationKeepsRelationsClassesAndObjects) {
   vmrd::testing::TempDir dir;
-  const auto path = sample_tensors(dir);
+  const auto path = vmrd::testing::sample_tensors(dir);
   DataLoaderOptions plain;
   plain.batch_size = 4;
   plain.seed = 3;
@@ -83,7 +77,7 @@ TEST(DataLoader, AugmentationKeepsRelationsClassesAndObjects) {
 
 TEST(DataLoader, SeekReplaysTheSameBatches) {
   vmrd::testing::TempDir dir;
-  const auto path = sample_tensors(dir);
+  const auto path = vmrd::testing::sample_tensors(dir);
   DataLoaderOptions options;
   options.batch_size = 2;
   options.augment = true;

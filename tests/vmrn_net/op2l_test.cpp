@@ -109,6 +109,96 @@ TEST(Op2l, UnionBoxesAndTargets) {
   EXPECT_TRUE(torch::equal(t, torch::tensor({0, 2, 1, 2, 2, 2}, torch::kLong)));
 }
 
+TEST(Op2l, PairMasksHoldTheCoverageOfEachBin) {
+  // Two boxes side by side in a union of 1 x 1, bins of 0.5: box 0 covers 0.6 of the left bins
+  // along x (0.3 of 0.5) and all along y; box 1 0.6 of the left bins and all of the right ones.
+  const at::Tensor boxes = torch::tensor({0.0, 0.0, 0.3, 1.0, 0.2, 0.0, 1.0, 1.0}).view({2, 4});
+  const at::Tensor m = pair_masks(boxes, all_ordered_pairs(2), 2);
+  ASSERT_EQ(m.sizes(), (std::vector<std::int64_t>{2, 2, 2, 2}));
+  const at::Tensor first = torch::tensor({0.6, 0.0, 0.6, 0.0}).view({2, 2});
+  const at::Tensor second = torch::tensor({0.6, 1.0, 0.6, 1.0}).view({2, 2});
+  EXPECT_TRUE(torch::allclose(m[0][0], first));  // pair (0, 1): subject 0
+  EXPECT_TRUE(torch::allclose(m[0][1], second));
+  EXPECT_TRUE(torch::allclose(m[1][0], second));  // pair (1, 0): channels swapped
+  EXPECT_TRUE(torch::allclose(m[1][1], first));
+  // A degenerate union (two equal points) is covered by both.
+  const at::Tensor point = torch::tensor({0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5}).view({2, 4});
+  EXPECT_TRUE(torch::equal(pair_masks(point, all_ordered_pairs(2), 3),
+                           torch::ones({2, 2, 3, 3}, torch::kDouble)));
+}
+
+TEST(Op2l, PairGeometryDescribesTheTwoBoxes) {
+  // Box 0 of area 0.06, box 1 of area 0.02; they meet in [0.3, 0.4] x [0.2, 0.3] (area 0.01).
+  const at::Tensor boxes = torch::tensor({0.1, 0.1, 0.4, 0.3, 0.3, 0.2, 0.5, 0.3}).view({2, 4});
+  const at::Tensor g = pair_geometry(boxes, all_ordered_pairs(2));
+  ASSERT_EQ(g.sizes(), (std::vector<std::int64_t>{2, kPairGeometry}));
+  const double a0 = 0.3 * 0.2, a1 = 0.2 * 0.1, inter = 0.1 * 0.1;
+  const at::Tensor expected =
+      torch::tensor({0.1, 0.1, 0.4, 0.3, 0.3, 0.2, 0.5, 0.3, -0.2, -0.1, -0.1, 0.0,
+                     std::log(a0 / a1), inter / a0, inter / a1, inter / (a0 + a1 - inter)});
+  EXPECT_TRUE(torch::allclose(g[0], expected));
+  EXPECT_NEAR(g[1][12].item<double>(), std::log(a1 / a0), 1e-6);  // (1, 0): the other way
+  EXPECT_NEAR(g[1][13].item<double>(), inter / a1, 1e-6);
+  // A box of no area: its area counts as 1e-6 and the log ratio stops at 4.
+  const at::Tensor flat = torch::tensor({0.2, 0.2, 0.2, 0.6, 0.0, 0.0, 1.0, 1.0}).view({2, 4});
+  const at::Tensor h = pair_geometry(flat, all_ordered_pairs(2));
+  EXPECT_DOUBLE_EQ(h[0][12].item<double>(), -4.0);
+  EXPECT_DOUBLE_EQ(h[1][12].item<double>(), 4.0);
+  EXPECT_DOUBLE_EQ(h[0][14].item<double>(), 0.0);
+}
+
+// Against a direct count: the share of a fine grid of points in each bin that lies in the box.
+TEST(Op2l, PairMasksMatchADirectCount) {
+  torch::manual_seed(8);
+  const int n = 5, s = 7, fine = 60;  // 60 x 60 points per bin
+  const at::Tensor corners = torch::rand({n, 2, 2}, torch::kDouble);
+  const at::Tensor boxes =
+      torch::cat({std::get<0>(corners.min(1)), std::get<0>(corners.max(1))}, 1);  // [n, 4]
+  const at::Tensor pairs = all_ordered_pairs(n);
+  const at::Tensor m = pair_masks(boxes, pairs, s);
+  const at::Tensor u = union_boxes(boxes, pairs);
+  for (std::int64_t q = 0; q < pairs.size(0); q += 3) {
+    const double ux = u[q][0].item<double>(), uy = u[q][1].item<double>();
+    const double w = (u[q][2].item<double>() - ux) / s, h = (u[q][3].item<double>() - uy) / s;
+    for (int side = 0; side < 2; ++side) {
+      const at::Tensor b = boxes[pairs[q][side].item<std::int64_t>()];
+      const double x0 = b[0].item<double>(), y0 = b[1].item<double>();
+      const double x1 = b[2].item<double>(), y1 = b[3].item<double>();
+      for (int by = 0; by < s; ++by)
+        for (int bx = 0; bx < s; ++bx) {
+          int inside = 0;
+          for (int i = 0; i < fine; ++i)
+            for (int j = 0; j < fine; ++j) {
+              const double y = uy + (by + (i + 0.5) / fine) * h;
+              const double x = ux + (bx + (j + 0.5) / fine) * w;
+              inside += x >= x0 && x <= x1 && y >= y0 && y <= y1;
+            }
+          EXPECT_NEAR(m[q][side][by][bx].item<double>(), inside / double(fine * fine), 2.0 / fine)
+              << "pair " << q << " side " << side << " bin " << by << "," << bx;
+        }
+    }
+  }
+}
+
+// Without masks or geometry the head cannot tell (i, j) from (j, i): on a constant map both
+// boxes pool the same features, and so do the two orders of the pair. Either breaks that
+// symmetry.
+TEST(Op2l, MasksTellTheTwoOrdersOfAPairApart) {
+  torch::manual_seed(9);
+  const at::Tensor features = torch::ones({1, 4, 10, 10});
+  const std::vector<at::Tensor> boxes{
+      torch::tensor({0.1f, 0.1f, 0.5f, 0.5f, 0.3f, 0.3f, 0.9f, 0.8f}).view({2, 4})};
+  const PairFeatures f = op2l(features, boxes, {all_ordered_pairs(2)});
+  ASSERT_EQ(f.union_masks.sizes(), (std::vector<std::int64_t>{2, 2, 7, 7}));
+  EXPECT_TRUE(torch::equal(f.union_masks, pair_masks(boxes[0], all_ordered_pairs(2), 7)));
+  for (const auto& [masks, geometry] : {std::pair{false, false}, {true, false}, {false, true}}) {
+    RelationHead head(4, 4, 16, 7, true, masks, geometry);
+    const at::Tensor logits = head->forward(f);
+    EXPECT_EQ(torch::allclose(logits[0], logits[1], 1e-6, 1e-6), !masks && !geometry)
+        << masks << geometry;
+  }
+}
+
 TEST(Op2l, OnePassForTheBatchWithBoxAndUnionFeatures) {
   torch::manual_seed(4);
   const at::Tensor features = torch::randn({2, 5, 12, 12});
@@ -144,7 +234,7 @@ TEST(Op2l, OnePassForTheBatchWithBoxAndUnionFeatures) {
 TEST(Op2l, RelationHeadGivesOneRowPerPairAndGradientsToTheFeatures) {
   torch::manual_seed(5);
   const at::Tensor features = torch::randn({1, 16, 10, 10}, torch::requires_grad());
-  RelationHead head(16, 8, 32, 7, true);
+  RelationHead head(16, 8, 32, 7, true, true, true);
   const std::vector<at::Tensor> boxes{
       torch::tensor({0.1f, 0.1f, 0.4f, 0.5f, 0.5f, 0.2f, 0.9f, 0.6f, 0.2f, 0.6f, 0.5f, 0.9f})
           .view({3, 4})};

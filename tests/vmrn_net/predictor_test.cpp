@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include "sample_tensors.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/dataset.hpp"
 #include "vmrd/tensors.hpp"
@@ -32,9 +33,7 @@ TEST(Predictor, PixelBoxesInvertTheTensorConvention) {
 
 TEST(Predictor, PredictsEveryImageInTheFileFormat) {
   vmrd::testing::TempDir dir;
-  vmrd::TensorExportOptions tensors;
-  tensors.size = 64;
-  vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "t.h5", tensors);
+  vmrd::testing::sample_tensors(dir);
   const vmrd::TensorFile file(dir / "t.h5");
   torch::manual_seed(0);
   NetConfig config = make_config("compact", static_cast<int>(file.classes().size()), 64);
@@ -104,9 +103,7 @@ TEST(Predictor, PredictsEveryImageInTheFileFormat) {
 TEST(Predictor, GroundTruthOfATensorFileIsTheDatasets) {
   vmrd::testing::TempDir dir;
   const auto root = vmrd::testing::test_data_dir() / "sample";
-  vmrd::TensorExportOptions tensors;
-  tensors.size = 64;
-  vmrd::export_tensors(root, dir / "t.h5", tensors);
+  vmrd::testing::sample_tensors(dir);
   const vmrd::TensorFile file(dir / "t.h5");
   const vmrd::Dataset truth = ground_truth_of(file);
   const vmrd::Dataset original = vmrd::load_dataset(root);
@@ -176,9 +173,7 @@ TEST(Predictor, GroundTruthOfATensorFileIsTheDatasets) {
 // Validation during training: evaluate_on gives the metrics of every image of the file.
 TEST(Predictor, EvaluateOnScoresEveryImage) {
   vmrd::testing::TempDir dir;
-  vmrd::TensorExportOptions tensors;
-  tensors.size = 64;
-  vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "t.h5", tensors);
+  vmrd::testing::sample_tensors(dir);
   const vmrd::TensorFile file(dir / "t.h5");
   torch::manual_seed(0);
   NetConfig config = make_config("compact", static_cast<int>(file.classes().size()), 64);

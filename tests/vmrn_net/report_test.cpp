@@ -39,8 +39,9 @@ struct Example {
     write_text(run / "train.json",
                R"({"data": "/somewhere/train.h5", "config": "compact", "seed": 7, "batch_size": 8,
  "augment": true, "lr": 0.001, "momentum": 0.9, "weight_decay": 0.0005, "lr_steps": [3],
- "gamma": 0.1, "warmup": 1, "relation_grad": false, "rel_data": "offline",
- "checkpoint_every": 2, "device": "cpu"})");
+ "lr_decay_at": [], "gamma": 0.1, "warmup": 1, "relation_grad": false, "rel_data": "offline",
+ "masks": true, "geometry": false, "relation_lr_scale": 10, "checkpoint_every": 2,
+ "device": "cpu"})");
     write_text(run / "metrics.jsonl",
                "{\"iteration\": 1, \"lr\": 0.001, \"loss\": 11, \"detection\": 22, \"loc\": 2, "
                "\"conf\": 20, \"online\": 0, \"offline\": 0, \"online_pairs\": 0, "
@@ -101,6 +102,9 @@ TEST(Report, WorkedExample) {
       << md;
   EXPECT_TRUE(contains(md, "| rel_data | offline |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation_grad | false |\n")) << md;
+  EXPECT_TRUE(contains(md, "| relation head: spatial masks | true |\n")) << md;
+  EXPECT_TRUE(contains(md, "| relation head: pair geometry | false |\n")) << md;
+  EXPECT_TRUE(contains(md, "| relation head: rate x | 10 |\n")) << md;
   EXPECT_TRUE(contains(md, "| final loss: online relation | n/a |\n")) << md;  // never positive
   EXPECT_TRUE(contains(md, "| final loss: offline relation | 1 |\n")) << md;
   EXPECT_TRUE(contains(md, "![training curves](curves.png)")) << md;
@@ -144,6 +148,16 @@ TEST(Report, RelationThresholdOverridesTheFile) {
   const std::string md = vmrd::read_file(r.report);
   EXPECT_TRUE(contains(md, "| 75.0 | 83.3 | 50.0 | 30.0 | 0.0 |\n")) << md;
   EXPECT_TRUE(contains(md, "Relation score threshold: 0.3 (given for the report)")) << md;
+}
+
+TEST(Report, ScheduleByFractionsOfTheRun) {
+  Example ex;
+  write_text(ex.run / "train.json",
+             R"({"config": "compact", "lr": 0.01, "lr_steps": [], "lr_decay_at": [0.7, 0.9],
+ "gamma": 0.1})");
+  const std::string md = vmrd::read_file(write_report(ex.options()).report);
+  EXPECT_TRUE(contains(md, "| learning rate | 0.01, x 0.1 at fractions 0.7, 0.9 of the run |\n"))
+      << md;
 }
 
 TEST(Report, RunWithoutLogsAndImageMissing) {

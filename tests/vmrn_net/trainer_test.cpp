@@ -1,5 +1,6 @@
 // The training loop: the run folder's files, the warm-up and schedule, and a run stopped and
 // resumed ending exactly where the uninterrupted run ends.
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <utility>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "sample_tensors.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/tensors.hpp"
 #include "vmrn/checkpoint.hpp"
@@ -36,9 +38,7 @@ std::vector<at::Tensor> checkpoint_parameters(const std::filesystem::path& path)
 
 TEST(Trainer, ResumedRunEndsExactlyWhereTheUninterruptedOneEnds) {
   vmrd::testing::TempDir dir;
-  vmrd::TensorExportOptions tensors;
-  tensors.size = 64;
-  vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "t.h5", tensors);
+  vmrd::testing::sample_tensors(dir);
   TrainOptions o;
   o.data = std::filesystem::relative(dir / "t.h5");  // relative: train.json makes it absolute
   ASSERT_TRUE(o.data.is_relative());
@@ -107,9 +107,7 @@ TEST(Trainer, ResumedRunEndsExactlyWhereTheUninterruptedOneEnds) {
 // val.jsonl, the curves redrawn; a resume drops the lines after its checkpoint.
 TEST(Trainer, ValidatesEveryEpochAndAtTheEnd) {
   vmrd::testing::TempDir dir;
-  vmrd::TensorExportOptions tensors;
-  tensors.size = 64;
-  vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "t.h5", tensors);
+  vmrd::testing::sample_tensors(dir);
   const std::size_t images = vmrd::TensorFile(dir / "t.h5").size();
   ASSERT_EQ(images, 8u);
   TrainOptions o;
@@ -160,6 +158,116 @@ TEST(Trainer, ValidatesEveryEpochAndAtTheEnd) {
   EXPECT_EQ(lines[3]["iteration"], 6);
 }
 
+// --lr-decay-at: the rate falls at fractions of the iteration bound, or of the time bound.
+TEST(Trainer, DecaysTheRateAtFractionsOfTheRun) {
+  vmrd::testing::TempDir dir;
+  vmrd::testing::sample_tensors(dir);
+  TrainOptions o;
+  o.data = dir / "t.h5";
+  o.out = dir / "iters";
+  o.iterations = 4;
+  o.batch_size = 2;
+  o.threads = 1;
+  o.lr_decay_at = {0.5, 0.75};
+  train(o);
+  const auto lines = read_log(o.out / "metrics.jsonl");
+  ASSERT_EQ(lines.size(), 4u);
+  // Iteration k (1-based) runs with (k - 1) / 4 of the run done.
+  EXPECT_DOUBLE_EQ(lines[0]["lr"].get<double>(), 0.01);
+  EXPECT_DOUBLE_EQ(lines[1]["lr"].get<double>(), 0.01);
+  EXPECT_DOUBLE_EQ(lines[2]["lr"].get<double>(), 0.01 * 0.1);
+  EXPECT_DOUBLE_EQ(lines[3]["lr"].get<double>(), 0.01 * 0.1 * 0.1);
+  {
+    std::ifstream in(o.out / "train.json");
+    const nlohmann::json options = nlohmann::json::parse(in);
+    EXPECT_EQ(options.at("lr_decay_at"), nlohmann::json::parse("[0.5, 0.75]"));
+    EXPECT_EQ(options.at("masks"), true);
+  }
+
+  // Under a time bound (6 s): the first iterations start before half of it, the last after.
+  o.out = dir / "minutes";
+  o.iterations = 0;
+  o.minutes = 0.1;
+  o.lr_decay_at = {0.5};
+  train(o);
+  const auto timed = read_log(o.out / "metrics.jsonl");
+  ASSERT_GE(timed.size(), 2u);
+  EXPECT_DOUBLE_EQ(timed.front()["lr"].get<double>(), 0.01);
+  EXPECT_DOUBLE_EQ(timed.back()["lr"].get<double>(), 0.001);
+
+  const auto message = [&](TrainOptions bad) {
+    bad.out = dir / "refused";
+    try {
+      train(bad);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  o.lr_decay_at = {0.7, 1.5};
+  EXPECT_EQ(message(o), "train: --lr-decay-at fractions are in (0, 1), not 1.5");
+  o.lr_decay_at = {0.7};
+  o.lr_steps = {100};
+  EXPECT_EQ(message(o), "train: --lr-steps and --lr-decay-at do not go together");
+  EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
+}
+
+// --relation-lr: the relation head moves `scale` times as far in the first step (the same
+// gradient: same seed, same batch), the rest of the network exactly as far.
+TEST(Trainer, TheRelationHeadCanHaveItsOwnRate) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o;
+  o.data = vmrd::testing::sample_tensors(dir);
+  o.iterations = 1;
+  o.batch_size = 4;
+  o.threads = 1;
+  o.seed = 3;
+  o.augment = false;
+  o.weight_decay = 0;  // so that the step is the gradient's alone
+  const auto deltas = [&](double scale, const std::string& name) {
+    TrainOptions run = o;
+    run.out = dir / name;
+    run.relation_lr_scale = scale;
+    train(run);
+    const NetConfig config = read_checkpoint_config(run.out / "checkpoint.pt");
+    torch::manual_seed(o.seed);
+    Vmrn initial(config), trained(config);
+    load_weights(run.out / "checkpoint.pt", *trained);
+    std::vector<std::pair<std::string, at::Tensor>> out;
+    for (const auto& p : trained->named_parameters())
+      out.emplace_back(p.key(), p.value() - initial->named_parameters()[p.key()]);
+    return out;
+  };
+  const auto one = deltas(1, "one"), ten = deltas(10, "ten");
+  ASSERT_EQ(one.size(), ten.size());
+  // Tolerance: a float32 weight near 1 (the normalisation gains) moves in steps of 1.2e-7.
+  double head = 0;  // the largest step of the head at the base rate
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    SCOPED_TRACE(one[k].first);
+    if (one[k].first.rfind("relation.", 0) == 0) {
+      head = std::max(head, one[k].second.abs().max().item<double>());
+      EXPECT_TRUE(torch::allclose(ten[k].second, one[k].second * 10, 1e-3, 1e-6));
+    } else {
+      EXPECT_TRUE(torch::allclose(ten[k].second, one[k].second, 1e-3, 1e-6));
+    }
+  }
+  EXPECT_GT(head, 1e-4);  // so that a head moving 1 or 100 times as far would fail
+  {
+    std::ifstream in(dir / "ten" / "train.json");
+    EXPECT_EQ(nlohmann::json::parse(in).at("relation_lr_scale"), 10.0);
+  }
+  // The two parameter groups go through the checkpoint: the run resumes.
+  TrainOptions more = o;
+  more.out = dir / "ten";
+  more.iterations = 2;
+  more.resume = true;
+  EXPECT_EQ(train(more).iterations, 2);
+
+  o.out = dir / "refused";
+  o.relation_lr_scale = 0;
+  EXPECT_THROW(train(o), std::invalid_argument);
+}
+
 TEST(Trainer, RefusesRunsWithoutBoundOrToResumeNothing) {
   vmrd::testing::TempDir dir;
   TrainOptions o;
@@ -175,9 +283,7 @@ TEST(Trainer, RefusesRunsWithoutBoundOrToResumeNothing) {
   o.rel_data = "both";
   o.device = "gpu";
   try {
-    vmrd::TensorExportOptions tensors;
-    tensors.size = 64;
-    vmrd::export_tensors(vmrd::testing::test_data_dir() / "sample", dir / "t.h5", tensors);
+    vmrd::testing::sample_tensors(dir);
     o.data = dir / "t.h5";
     train(o);
     ADD_FAILURE() << "no error";

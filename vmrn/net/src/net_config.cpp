@@ -137,6 +137,8 @@ const std::map<std::string, Field>& fields() {
       {"roi_sampling", scalar(&NetConfig::roi_sampling)},
       {"relation_branch_channels", scalar(&NetConfig::relation_branch_channels)},
       {"relation_fc", scalar(&NetConfig::relation_fc)},
+      {"relation_masks", scalar(&NetConfig::relation_masks)},
+      {"relation_geometry", scalar(&NetConfig::relation_geometry)},
       {"mu", scalar(&NetConfig::mu)},
       {"lambda", scalar(&NetConfig::lambda)},
       {"relation_grad", scalar(&NetConfig::relation_grad)},
@@ -184,6 +186,10 @@ NetConfig config_from_text(std::string_view text) {
     }
   };
   NetConfig c = make_config(lines["name"].second, integer("num_classes"), integer("image_size"));
+  // Written by every config since the masks and the geometry exist; a text without them is
+  // older, and its head has neither.
+  if (!lines.count("relation_masks")) c.relation_masks = false;
+  if (!lines.count("relation_geometry")) c.relation_geometry = false;
   for (const auto& [key, field] : fields()) {
     const auto it = lines.find(key);
     if (it == lines.end()) continue;

@@ -81,6 +81,48 @@ at::Tensor union_boxes(const at::Tensor& boxes, const at::Tensor& pairs) {
                  1);
 }
 
+at::Tensor pair_masks(const at::Tensor& boxes, const at::Tensor& pairs, int roi_size) {
+  const at::Tensor u = union_boxes(boxes, pairs);  // [p, 4]
+  const std::int64_t p = u.size(0);
+  const at::Tensor k = at::arange(roi_size, boxes.options()).unsqueeze(0);  // [1, s]
+  // Coverage along one axis: bins [lo_k, hi_k] of the union's side against the box's [a, b].
+  const auto cover = [&](const at::Tensor& box, int lo, int hi) {
+    const at::Tensor u0 = u.select(1, lo).unsqueeze(1), u1 = u.select(1, hi).unsqueeze(1);
+    const at::Tensor width = (u1 - u0) / roi_size;          // [p, 1]
+    const at::Tensor b0 = u0 + k * width, b1 = b0 + width;  // [p, s]
+    const at::Tensor a = box.select(1, lo).unsqueeze(1), b = box.select(1, hi).unsqueeze(1);
+    const at::Tensor overlap = (at::min(b1, b) - at::max(b0, a)).clamp_min(0);
+    // A union of no width along the axis (two degenerate boxes) is covered by both boxes.
+    return at::where(width > 0, overlap / width.clamp_min(1e-12), at::ones_like(overlap));
+  };
+  std::vector<at::Tensor> channels;
+  for (int side = 0; side < 2; ++side) {
+    const at::Tensor box = boxes.index_select(0, pairs.select(1, side));
+    const at::Tensor x = cover(box, 0, 2), y = cover(box, 1, 3);  // [p, s] each
+    channels.push_back(y.unsqueeze(2) * x.unsqueeze(1));          // [p, s (y), s (x)]
+  }
+  return at::stack(channels, 1).clamp(0, 1).view({p, 2, roi_size, roi_size});
+}
+
+at::Tensor pair_geometry(const at::Tensor& boxes, const at::Tensor& pairs) {
+  const at::Tensor s = boxes.index_select(0, pairs.select(1, 0));
+  const at::Tensor o = boxes.index_select(0, pairs.select(1, 1));
+  const auto area = [](const at::Tensor& b) {
+    return ((b.select(1, 2) - b.select(1, 0)).clamp_min(0) *
+            (b.select(1, 3) - b.select(1, 1)).clamp_min(0))
+        .clamp_min(1e-6);
+  };
+  const at::Tensor as = area(s), ao = area(o);
+  const at::Tensor lo = at::max(s.narrow(1, 0, 2), o.narrow(1, 0, 2));
+  const at::Tensor hi = at::min(s.narrow(1, 2, 2), o.narrow(1, 2, 2));
+  const at::Tensor side = (hi - lo).clamp_min(0);
+  const at::Tensor inter = side.select(1, 0) * side.select(1, 1);
+  return at::cat(
+      {s, o, s - o, at::log(as / ao).clamp(-4, 4).unsqueeze(1), (inter / as).unsqueeze(1),
+       (inter / ao).unsqueeze(1), (inter / (as + ao - inter)).unsqueeze(1)},
+      1);
+}
+
 at::Tensor relation_targets(const at::Tensor& relations, const at::Tensor& pairs) {
   const std::int64_t n = relations.size(0);
   const at::Tensor p = pairs.to(at::kLong);
@@ -120,6 +162,11 @@ PairFeatures op2l(const at::Tensor& features, const std::vector<at::Tensor>& box
   const auto empty = at::zeros({0}, long_options);
   out.subject = subject.empty() ? empty : at::cat(subject);
   out.object = object.empty() ? empty : at::cat(object);
+  // One call for the pairs of all images: rows of the batch's boxes.
+  const at::Tensor batch_boxes = all.narrow(0, 0, offset).narrow(1, 1, 4);
+  const at::Tensor batch_pairs = at::stack({out.subject, out.object}, 1);
+  out.union_masks = pair_masks(batch_boxes, batch_pairs, roi_size);
+  out.geometry = pair_geometry(batch_boxes, batch_pairs);
   out.image = image.empty() ? empty : at::cat(image);
   return out;
 }
@@ -156,12 +203,18 @@ torch::nn::Sequential branch(int in, int out, bool norm) {
 }  // namespace
 
 RelationHeadImpl::RelationHeadImpl(int in_channels, int branch_channels, int fc, int roi_size,
-                                   bool norm) {
+                                   bool norm, bool masks, bool geometry)
+    : masks_(masks), geometry_(geometry) {
   namespace nn = torch::nn;
   subject_ = register_module("subject", branch(in_channels, branch_channels, norm));
   object_ = register_module("object", branch(in_channels, branch_channels, norm));
-  union_ = register_module("union", branch(in_channels, branch_channels, norm));
-  const std::int64_t flat = std::int64_t{3} * branch_channels * roi_size * roi_size;
+  union_ = register_module("union", branch(in_channels + (masks ? 2 : 0), branch_channels, norm));
+  if (geometry)
+    geometry_net_ = register_module(
+        "geometry",
+        nn::Sequential(nn::Linear(kPairGeometry, kGeometryUnits), nn::ReLU(nn::ReLUOptions(true))));
+  const std::int64_t flat =
+      std::int64_t{3} * branch_channels * roi_size * roi_size + (geometry ? kGeometryUnits : 0);
   fc_ = register_module(
       "fc", nn::Sequential(nn::Linear(flat, fc), nn::ReLU(nn::ReLUOptions(true)),
                            nn::Linear(fc, fc), nn::ReLU(nn::ReLUOptions(true)), nn::Linear(fc, 3)));
@@ -171,8 +224,11 @@ at::Tensor RelationHeadImpl::forward(const PairFeatures& pairs) {
   if (pairs.pairs() == 0) return at::zeros({0, 3}, pairs.box_features.options());
   const at::Tensor s = subject_->forward(pairs.box_features).index_select(0, pairs.subject);
   const at::Tensor o = object_->forward(pairs.box_features).index_select(0, pairs.object);
-  const at::Tensor u = union_->forward(pairs.union_features);
-  return fc_->forward(at::cat({s, o, u}, 1).flatten(1));
+  const at::Tensor u = union_->forward(
+      masks_ ? at::cat({pairs.union_features, pairs.union_masks}, 1) : pairs.union_features);
+  at::Tensor joint = at::cat({s, o, u}, 1).flatten(1);
+  if (geometry_) joint = at::cat({joint, geometry_net_->forward(pairs.geometry)}, 1);
+  return fc_->forward(joint);
 }
 
 }  // namespace vmrn

@@ -175,6 +175,9 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
     const auto steps = option("lr_steps");
     const auto gamma = option("gamma");
     if (steps && *steps != "none" && gamma) text += ", x " + *gamma + " at iterations " + *steps;
+    const auto fractions = option("lr_decay_at");
+    if (fractions && *fractions != "none" && gamma)
+      text += ", x " + *gamma + " at fractions " + *fractions + " of the run";
     if (log && !log->losses.empty()) text += "; last " + format("%g", log->losses.back().lr);
     rows.emplace_back("learning rate", text);
   }
@@ -185,6 +188,9 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
   }
   add_option("rel_data", "rel_data");
   add_option("relation_grad", "relation_grad");
+  add_option("relation head: spatial masks", "masks");
+  add_option("relation head: pair geometry", "geometry");
+  add_option("relation head: rate x", "relation_lr_scale");
   if (log && !log->losses.empty()) {
     const FinalLosses f = final_losses(*log);
     const auto loss = [](std::optional<double> v) { return v ? format("%.4g", *v) : "n/a"; };

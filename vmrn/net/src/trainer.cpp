@@ -4,6 +4,7 @@
 #include <chrono>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -37,9 +38,13 @@ json options_json(const TrainOptions& o) {
           {"momentum", o.momentum},
           {"weight_decay", o.weight_decay},
           {"lr_steps", o.lr_steps},
+          {"lr_decay_at", o.lr_decay_at},
           {"gamma", o.gamma},
+          {"relation_lr_scale", o.relation_lr_scale},
           {"warmup", o.warmup},
           {"relation_grad", o.relation_grad},
+          {"masks", o.masks},
+          {"geometry", o.geometry},
           {"rel_data", o.rel_data},
           {"checkpoint_every", o.checkpoint_every}};
 }
@@ -57,7 +62,14 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   o.momentum = j.at("momentum").get<double>();
   o.weight_decay = j.at("weight_decay").get<double>();
   o.lr_steps = j.at("lr_steps").get<std::vector<std::int64_t>>();
+  // Runs from before these options had none: no fractions, a head without masks or geometry.
+  o.lr_decay_at = j.contains("lr_decay_at") ? j.at("lr_decay_at").get<std::vector<double>>()
+                                            : std::vector<double>{};
+  o.masks = j.contains("masks") && j.at("masks").get<bool>();
+  o.geometry = j.contains("geometry") && j.at("geometry").get<bool>();
   o.gamma = j.at("gamma").get<double>();
+  o.relation_lr_scale =
+      j.contains("relation_lr_scale") ? j.at("relation_lr_scale").get<double>() : 1.0;
   o.warmup = j.at("warmup").get<std::int64_t>();
   o.relation_grad = j.at("relation_grad").get<bool>();
   o.rel_data = j.at("rel_data").get<std::string>();
@@ -65,10 +77,13 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   return o;
 }
 
-double learning_rate(const TrainOptions& o, std::int64_t iteration) {
+// The rate at `iteration`, with `fraction` of the run done (lr_decay_at).
+double learning_rate(const TrainOptions& o, std::int64_t iteration, double fraction) {
   double lr = o.lr;
   for (std::int64_t step : o.lr_steps)
     if (iteration >= step) lr *= o.gamma;
+  for (double at : o.lr_decay_at)
+    if (fraction >= at) lr *= o.gamma;
   return lr;
 }
 
@@ -90,6 +105,13 @@ void truncate_log(const std::filesystem::path& path, std::int64_t iteration) {
 }
 
 // The JSON line of val.jsonl.
+// A fraction as written on the command line (0.7, not 0.69999999999999996).
+std::string fraction_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 json validation_json(const ValidationResult& v) {
   const auto optional = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
   return {{"iteration", v.iteration},   {"epoch", v.epoch},
@@ -121,6 +143,14 @@ TrainSummary train(const TrainOptions& given) {
       throw std::runtime_error(out.string() +
                                ": holds a run already (use --resume, or another folder)");
     if (o.batch_size == 0) throw std::invalid_argument("train: batch size 0");
+    for (double at : o.lr_decay_at)
+      if (!(at > 0 && at < 1))
+        throw std::invalid_argument("train: --lr-decay-at fractions are in (0, 1), not " +
+                                    fraction_text(at));
+    if (!(o.relation_lr_scale > 0))
+      throw std::invalid_argument("train: --relation-lr must be positive");
+    if (!o.lr_decay_at.empty() && !o.lr_steps.empty())
+      throw std::invalid_argument("train: --lr-steps and --lr-decay-at do not go together");
     if (o.rel_data != "online" && o.rel_data != "offline" && o.rel_data != "both")
       throw std::invalid_argument("train: rel_data is online, offline or both, not '" + o.rel_data +
                                   "'");
@@ -141,6 +171,8 @@ TrainSummary train(const TrainOptions& given) {
   NetConfig config = make_config(o.config, static_cast<int>(loader.file().classes().size()),
                                  loader.file().image_size());
   config.relation_grad = o.relation_grad;
+  config.relation_masks = o.masks;
+  config.relation_geometry = o.geometry;
   config.online = o.rel_data != "offline";
   config.offline = o.rel_data != "online";
 
@@ -156,10 +188,29 @@ TrainSummary train(const TrainOptions& given) {
   Vmrn net(config);
   // Moved before the optimiser is made and the checkpoint loaded, so that both are on the device.
   net->to(device);
-  torch::optim::SGD optimiser(net->parameters(), torch::optim::SGDOptions(o.lr)
-                                                     .momentum(o.momentum)
-                                                     .nesterov(true)
-                                                     .weight_decay(o.weight_decay));
+  const auto sgd = torch::optim::SGDOptions(o.lr)
+                       .momentum(o.momentum)
+                       .nesterov(true)
+                       .weight_decay(o.weight_decay);
+  // One parameter group, or two when the relation head has its own rate (the rest first); the
+  // rate of group k is the schedule's times scales[k].
+  std::vector<torch::optim::OptimizerParamGroup> groups;
+  std::vector<double> scales;
+  if (o.relation_lr_scale == 1) {
+    groups.emplace_back(net->parameters());
+    scales = {1.0};
+  } else {
+    std::set<const void*> head;
+    for (const at::Tensor& p : net->relation_head()->parameters())
+      head.insert(p.unsafeGetTensorImpl());
+    std::vector<at::Tensor> rest, relation;
+    for (const at::Tensor& p : net->parameters())
+      (head.count(p.unsafeGetTensorImpl()) ? relation : rest).push_back(p);
+    groups.emplace_back(rest, std::make_unique<torch::optim::SGDOptions>(sgd));
+    groups.emplace_back(relation, std::make_unique<torch::optim::SGDOptions>(sgd));
+    scales = {1.0, o.relation_lr_scale};
+  }
+  torch::optim::SGD optimiser(std::move(groups), sgd);
   TrainState state;
   state.seed = o.seed;
   if (given.resume) {
@@ -208,9 +259,13 @@ TrainSummary train(const TrainOptions& given) {
   while ((o.iterations <= 0 || state.iteration < o.iterations) &&
          (o.minutes <= 0 || elapsed() < o.minutes * 60)) {
     const auto t0 = Clock::now();
-    const double lr = learning_rate(o, state.iteration);
-    for (auto& group : optimiser.param_groups())
-      static_cast<torch::optim::SGDOptions&>(group.options()).lr(lr);
+    const double done =
+        o.iterations > 0 ? static_cast<double>(state.iteration) / static_cast<double>(o.iterations)
+                         : (seconds_before + elapsed()) / (seconds_before + o.minutes * 60);
+    const double lr = learning_rate(o, state.iteration, done);
+    for (std::size_t k = 0; k < scales.size(); ++k)
+      static_cast<torch::optim::SGDOptions&>(optimiser.param_groups()[k].options())
+          .lr(lr * scales[k]);
     const Batch batch = to_device(loader.next(), device);
     optimiser.zero_grad();
     const VmrnLoss loss = net->loss(batch, state.iteration >= o.warmup);

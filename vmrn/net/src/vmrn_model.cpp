@@ -196,7 +196,8 @@ VmrnImpl::VmrnImpl(NetConfig config) : config_(std::move(config)) {
   }
   relation_ = register_module(
       "relation", RelationHead(channels[0], config_.relation_branch_channels, config_.relation_fc,
-                               config_.roi_size, config_.batch_norm));
+                               config_.roi_size, config_.batch_norm, config_.relation_masks,
+                               config_.relation_geometry));
   priors_ = register_buffer("priors", default_boxes(config_, backbone_->map_sizes()));
 }
 

@@ -51,6 +51,13 @@ struct NetConfig {
   int roi_sampling = 2;  // bilinear samples per bin and axis, averaged
   int relation_branch_channels = 128;
   int relation_fc = 2048;
+  // The union branch also takes the pair's two spatial masks (pair_masks, op2l.hpp). On in both
+  // configs; off (--no-masks) is the paper's head. A config text without the key (checkpoints
+  // from before the masks) reads as off.
+  bool relation_masks = true;
+  // The head also takes the pair's boxes as numbers (pair_geometry, op2l.hpp). On in both
+  // configs; off: --no-geometry. Missing from a config text (older checkpoints): off.
+  bool relation_geometry = true;
 
   // Training loss: mu * L_det + (1 - mu) * (lambda * L_online + (1 - lambda) * L_offline).
   double mu = 0.5, lambda = 0.5;

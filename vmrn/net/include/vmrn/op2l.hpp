@@ -22,6 +22,21 @@ at::Tensor all_ordered_pairs(std::int64_t n);
 // returns [p, 4].
 at::Tensor union_boxes(const at::Tensor& boxes, const at::Tensor& pairs);
 
+// Spatial masks of the pairs: for each pair, two s x s maps over its union box's bins (the bins
+// roi_align pools), channel 0 the subject's box and channel 1 the object's, each bin holding the
+// fraction of its area that the box covers (in [0, 1]; a union of no width or height is covered
+// by both). `boxes` [n, 4] corner form, `pairs` [p, 2]; returns [p, 2, s, s]. They tell the
+// relation head where each object lies in the union and how the two overlap, which the union's
+// features alone do not (they are the same for (i, j) and (j, i)).
+at::Tensor pair_masks(const at::Tensor& boxes, const at::Tensor& pairs, int roi_size);
+
+// The geometry of the pairs as numbers, [p, kPairGeometry]: the subject's box and the object's
+// (corner form, fractions of the image), their difference (subject minus object), the log of
+// the subject's area over the object's (areas at least 1e-6, the log clamped to [-4, 4]), and
+// the intersection over the subject's area, over the object's and over the union (IoU).
+constexpr int kPairGeometry = 16;
+at::Tensor pair_geometry(const at::Tensor& boxes, const at::Tensor& pairs);
+
 // Relation class targets of `pairs` [p, 2] from an n x n relation matrix (int, 1 parent, 2 child,
 // 3 none, as in the tensor file): [p] int64 in {0, 1, 2}.
 at::Tensor relation_targets(const at::Tensor& relations, const at::Tensor& pairs);
@@ -32,6 +47,8 @@ struct PairFeatures {
   // head runs its subject and object branches once per box, which equals running them per pair.
   at::Tensor box_features;
   at::Tensor union_features;  // [P, C, s, s], one per pair
+  at::Tensor union_masks;     // [P, 2, s, s] pair_masks, one per pair
+  at::Tensor geometry;        // [P, kPairGeometry] pair_geometry, one per pair
   at::Tensor subject;         // [P] int64 rows of box_features
   at::Tensor object;          // [P] int64 rows of box_features
   at::Tensor image;           // [P] int64 image of each pair

@@ -61,9 +61,19 @@ struct TrainOptions {
   double lr = 0.01, momentum = 0.9, weight_decay = 5e-4;
   std::vector<std::int64_t>
       lr_steps;  // at each of these iterations the rate is multiplied by gamma
+  // At each of these fractions of the run the rate is multiplied by gamma: a schedule that fits
+  // any bound. The fraction done is iteration / iterations under an iteration bound, and under a
+  // time bound the training seconds so far (earlier calls included) over those of earlier calls
+  // plus this call's minutes. Each in (0, 1); not with lr_steps.
+  std::vector<double> lr_decay_at;
   double gamma = 0.1;
+  // The relation head's learning rate is lr times this (the schedule applies to both): the head
+  // starts from random weights under a loss weighted (1 - mu), a quarter of the detector's.
+  double relation_lr_scale = 1;
   std::int64_t warmup = 0;        // detector-only iterations at the start
   bool relation_grad = true;      // false: --no-rel-grad
+  bool masks = true;              // the relation head's spatial masks (false: --no-masks)
+  bool geometry = true;           // the relation head's pair geometry (false: --no-geometry)
   std::string rel_data = "both";  // online, offline or both
   std::int64_t checkpoint_every = 500;
   std::function<void(const TrainProgress&)> progress;      // after every iteration
@@ -77,8 +87,9 @@ struct TrainSummary {
 };
 
 // Trains (or resumes) a run. Throws std::invalid_argument for options that make no sense (no
-// bound at all, a batch size of 0, an unknown config, rel_data or device, a validation file with
-// another class list than the training file's), std::runtime_error when `out`
+// bound at all, a batch size of 0, an unknown config, rel_data or device, lr_decay_at fractions
+// outside (0, 1) or given with lr_steps, a validation file with another class list than the
+// training file's), std::runtime_error when `out`
 // holds a run and `resume` is off, or `resume` is on and `out` has no checkpoint, and what
 // the tensor file reader and the checkpoint throw.
 TrainSummary train(const TrainOptions& options);
