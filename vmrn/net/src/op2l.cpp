@@ -82,8 +82,7 @@ at::Tensor union_boxes(const at::Tensor& boxes, const at::Tensor& pairs) {
 }
 
 at::Tensor pair_masks(const at::Tensor& boxes, const at::Tensor& pairs, int roi_size) {
-  const at::Tensor u = union_boxes(boxes, pairs);  // [p, 4]
-  const std::int64_t p = u.size(0);
+  const at::Tensor u = union_boxes(boxes, pairs);                           // [p, 4]
   const at::Tensor k = at::arange(roi_size, boxes.options()).unsqueeze(0);  // [1, s]
   // Coverage along one axis: bins [lo_k, hi_k] of the union's side against the box's [a, b].
   const auto cover = [&](const at::Tensor& box, int lo, int hi) {
@@ -101,7 +100,7 @@ at::Tensor pair_masks(const at::Tensor& boxes, const at::Tensor& pairs, int roi_
     const at::Tensor x = cover(box, 0, 2), y = cover(box, 1, 3);  // [p, s] each
     channels.push_back(y.unsqueeze(2) * x.unsqueeze(1));          // [p, s (y), s (x)]
   }
-  return at::stack(channels, 1).clamp(0, 1).view({p, 2, roi_size, roi_size});
+  return at::stack(channels, 1).clamp(0, 1);  // [p, 2, s, s]
 }
 
 at::Tensor pair_geometry(const at::Tensor& boxes, const at::Tensor& pairs) {

@@ -104,7 +104,6 @@ void truncate_log(const std::filesystem::path& path, std::int64_t iteration) {
   vmrd::write_file_atomic(path, kept);  // a crash here keeps the whole old log
 }
 
-// The JSON line of val.jsonl.
 // A fraction as written on the command line (0.7, not 0.69999999999999996).
 std::string fraction_text(double v) {
   std::ostringstream s;
@@ -112,6 +111,7 @@ std::string fraction_text(double v) {
   return s.str();
 }
 
+// The JSON line of val.jsonl.
 json validation_json(const ValidationResult& v) {
   const auto optional = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
   return {{"iteration", v.iteration},   {"epoch", v.epoch},
