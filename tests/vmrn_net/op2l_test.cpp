@@ -29,10 +29,14 @@ double bilinear(const at::Tensor& map, double y, double x) {
          ly * (1 - lx) * at(y1, x0) + ly * lx * at(y1, x1);
 }
 
-TEST(RoiAlign, MatchesADirectBilinearComputation) {
+// Both ways of computing it: the grid_sample path (when the features need a gradient) and the
+// direct one (CPU inference).
+class RoiAlignPaths : public ::testing::TestWithParam<bool> {};
+
+TEST_P(RoiAlignPaths, MatchesADirectBilinearComputation) {
   torch::manual_seed(7);
   const int out = 7, s = 2;
-  const at::Tensor features = torch::randn({2, 3, 9, 11});
+  const at::Tensor features = torch::randn({2, 3, 9, 11}).requires_grad_(GetParam());
   // (image, x0, y0, x1, y1): inside, a thin one, one reaching past the borders, a tiny one.
   const at::Tensor rois = torch::tensor({0.0f, 0.1f,  0.2f,  0.7f,  0.9f,   //
                                          1.0f, 0.3f,  0.05f, 0.35f, 0.95f,  //
@@ -60,6 +64,39 @@ TEST(RoiAlign, MatchesADirectBilinearComputation) {
           EXPECT_NEAR(got[r][c][i][j].item<double>(), sum / (s * s), 1e-5)
               << "roi " << r << " channel " << c << " bin " << i << "," << j;
         }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(RoiAlign, RoiAlignPaths, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "GridSample" : "Direct"; });
+
+// The two paths agree on many boxes over a batch, tiny, huge and outside ones included, at any
+// sampling; the direct one refuses a box naming no image of the batch as the other does.
+TEST(RoiAlign, TheDirectPathAgreesWithTheGridSamplePath) {
+  torch::manual_seed(11);
+  const at::Tensor features = torch::randn({3, 16, 13, 17});
+  const at::Tensor corners = torch::rand({60, 4}) * 1.4 - 0.2;
+  const at::Tensor rois = torch::cat({torch::randint(0, 3, {60, 1}).to(torch::kFloat),
+                                      at::min(corners.narrow(1, 0, 2), corners.narrow(1, 2, 2)),
+                                      at::max(corners.narrow(1, 0, 2), corners.narrow(1, 2, 2))},
+                                     1);
+  for (int sampling : {1, 2, 3}) {
+    SCOPED_TRACE(sampling);
+    const at::Tensor direct = roi_align(features, rois, 7, sampling);
+    const at::Tensor grid = roi_align(features.clone().requires_grad_(true), rois, 7, sampling);
+    ASSERT_EQ(direct.sizes(), grid.sizes());
+    EXPECT_FALSE(direct.requires_grad());
+    EXPECT_TRUE(grid.requires_grad());
+    EXPECT_LT((direct - grid.detach()).abs().max().item<double>(), 1e-5);
+  }
+  const at::Tensor stray = torch::tensor({3.0f, 0.1f, 0.1f, 0.5f, 0.5f}).view({1, 5});
+  for (bool grad : {false, true}) {
+    try {
+      roi_align(features.clone().requires_grad_(grad), stray, 7, 2);
+      ADD_FAILURE() << "a box of image 3 was accepted";
+    } catch (const std::out_of_range& e) {
+      EXPECT_STREQ(e.what(), "roi_align: box 0 names image 3 of a batch of 3");
+    }
   }
 }
 
@@ -242,6 +279,36 @@ TEST(Op2l, RelationHeadGivesOneRowPerPairAndGradientsToTheFeatures) {
   EXPECT_EQ(logits.sizes(), (std::vector<std::int64_t>{6, 3}));
   logits.sum().backward();
   EXPECT_GT(features.grad().abs().sum().item<double>(), 0.0);
+}
+
+// The head applies its first fully connected layer block by block (the subject and object
+// blocks once per box): the same logits as the layer on the concatenated pair features.
+TEST(Op2l, RelationHeadEqualsItsLayersOnTheConcatenatedFeatures) {
+  torch::manual_seed(9);
+  const at::Tensor features = torch::randn({2, 16, 10, 10});
+  const std::vector<at::Tensor> boxes{
+      torch::tensor({0.1f, 0.1f, 0.4f, 0.5f, 0.5f, 0.2f, 0.9f, 0.6f, 0.2f, 0.6f, 0.5f, 0.9f, 0.0f,
+                     0.0f, 1.0f, 1.0f})
+          .view({4, 4}),
+      torch::tensor({0.3f, 0.3f, 0.6f, 0.7f, 0.5f, 0.1f, 0.8f, 0.4f}).view({2, 4})};
+  const PairFeatures f = op2l(features, boxes, {all_ordered_pairs(4), all_ordered_pairs(2)});
+  for (bool geometry : {false, true}) {
+    SCOPED_TRACE(geometry);
+    RelationHead head(16, 8, 32, 7, true, true, geometry);
+    auto parts = head->named_children();
+    const auto run = [&](const char* name, const at::Tensor& x) {
+      return parts[name]->as<torch::nn::SequentialImpl>()->forward(x);
+    };
+    std::vector<at::Tensor> joint{
+        run("subject", f.box_features).index_select(0, f.subject).flatten(1),
+        run("object", f.box_features).index_select(0, f.object).flatten(1),
+        run("union", at::cat({f.union_features, f.union_masks}, 1)).flatten(1)};
+    if (geometry) joint.push_back(run("geometry", f.geometry));
+    const at::Tensor expected = run("fc", at::cat(joint, 1));
+    const at::Tensor got = head->forward(f);
+    ASSERT_EQ(got.sizes(), (std::vector<std::int64_t>{14, 3}));
+    EXPECT_TRUE(torch::allclose(got, expected, 1e-5, 1e-6)) << (got - expected).abs().max();
+  }
 }
 
 TEST(Op2l, BothDirectionsAreAveragedWithParentAndChildSwapped) {

@@ -1,9 +1,12 @@
 // ROI align, the Object Pairing Pooling Layer and the relation head: the relation side of VMRN,
 // in one translation unit (libtorch is slow to compile).
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include <ATen/Parallel.h>
 #include <torch/torch.h>
 
 #include "vmrn/op2l.hpp"
@@ -12,11 +15,95 @@
 
 namespace vmrn {
 
+namespace {
+
+// One axis of a box's bins: for bin k, its 2 * sampling bilinear taps (cell index and weight,
+// the weights of a bin summing to 1), as grid_sample places and weighs them (see roi_align.hpp).
+struct Taps {
+  std::vector<std::int64_t> index;  // [bins * 2 * sampling]
+  std::vector<float> weight;
+};
+
+Taps axis_taps(double lo, double hi, std::int64_t cells, int bins, int sampling) {
+  Taps t;
+  const std::int64_t side = std::int64_t{bins} * sampling;
+  const double last = static_cast<double>(cells - 1);
+  for (std::int64_t m = 0; m < side; ++m) {
+    const double at = lo + (static_cast<double>(m) + 0.5) / static_cast<double>(side) * (hi - lo);
+    const double cell = std::clamp(at * static_cast<double>(cells) - 0.5, 0.0, last);
+    const auto c0 = static_cast<std::int64_t>(std::floor(cell));
+    const double frac = cell - static_cast<double>(c0);
+    t.index.push_back(c0);
+    t.index.push_back(std::min(c0 + 1, cells - 1));
+    t.weight.push_back(static_cast<float>((1 - frac) / sampling));
+    t.weight.push_back(static_cast<float>(frac / sampling));
+  }
+  return t;
+}
+
+// y += w * x over n floats, in blocks of 8 that the compiler vectorises at -O2.
+void add_scaled(float* __restrict y, const float* __restrict x, float w, std::int64_t n) {
+  std::int64_t c = 0;
+  for (; c + 8 <= n; c += 8)
+    for (int k = 0; k < 8; ++k) y[c + k] += w * x[c + k];
+  for (; c < n; ++c) y[c] += w * x[c];
+}
+
+// The values of the grid_sample path computed directly, for CPU float maps when no gradient is
+// needed (inference): each bin sums its 4 * sampling^2 taps over the channels of a cell, which lie
+// side by side in a channels-last copy of the map.
+at::Tensor roi_align_direct(const at::Tensor& features, const at::Tensor& rois, int output_size,
+                            int sampling) {
+  const std::int64_t batch = features.size(0), channels = features.size(1);
+  const std::int64_t height = features.size(2), width = features.size(3), count = rois.size(0);
+  const at::Tensor map = features.detach().permute({0, 2, 3, 1}).contiguous();  // [B, H, W, C]
+  const at::Tensor boxes = rois.detach().to(at::kCPU, at::kDouble).contiguous();
+  const double* box = boxes.data_ptr<double>();
+  for (std::int64_t r = 0; r < count; ++r) {
+    const auto b = static_cast<std::int64_t>(box[r * 5]);
+    if (box[r * 5] < 0 || b >= batch)
+      throw std::out_of_range("roi_align: box " + std::to_string(r) + " names image " +
+                              std::to_string(b) + " of a batch of " + std::to_string(batch));
+  }
+  at::Tensor out = at::zeros({count, output_size, output_size, channels}, map.options());
+  const float* in = map.data_ptr<float>();
+  float* result = out.data_ptr<float>();
+  const std::int64_t taps = 2 * std::int64_t{sampling};
+  at::parallel_for(0, count, 1, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t r = begin; r < end; ++r) {
+      const double* row = box + r * 5;
+      const float* image = in + static_cast<std::int64_t>(row[0]) * height * width * channels;
+      const Taps x = axis_taps(row[1], row[3], width, output_size, sampling);
+      const Taps y = axis_taps(row[2], row[4], height, output_size, sampling);
+      for (int i = 0; i < output_size; ++i)
+        for (int j = 0; j < output_size; ++j) {
+          float* bin = result + ((r * output_size + i) * output_size + j) * channels;
+          for (std::int64_t a = i * taps; a < (i + 1) * taps; ++a)
+            for (std::int64_t e = j * taps; e < (j + 1) * taps; ++e) {
+              const float w =
+                  y.weight[static_cast<std::size_t>(a)] * x.weight[static_cast<std::size_t>(e)];
+              if (w == 0) continue;
+              const float* cell = image + (y.index[static_cast<std::size_t>(a)] * width +
+                                           x.index[static_cast<std::size_t>(e)]) *
+                                              channels;
+              add_scaled(bin, cell, w, channels);
+            }
+        }
+    }
+  });
+  return out.permute({0, 3, 1, 2}).contiguous();
+}
+
+}  // namespace
+
 at::Tensor roi_align(const at::Tensor& features, const at::Tensor& rois, int output_size,
                      int sampling) {
   const std::int64_t batch = features.size(0), channels = features.size(1);
   const std::int64_t count = rois.size(0);
   if (count == 0) return at::zeros({0, channels, output_size, output_size}, features.options());
+  if (features.is_cpu() && features.scalar_type() == at::kFloat &&
+      !(at::GradMode::is_enabled() && features.requires_grad()))
+    return roi_align_direct(features, rois, output_size, sampling);
   const std::int64_t side = std::int64_t{output_size} * sampling;  // samples per box and axis
 
   // Each box gets a slot among its image's boxes; the grid of image b holds its boxes' sample
@@ -219,15 +306,56 @@ RelationHeadImpl::RelationHeadImpl(int in_channels, int branch_channels, int fc,
                            nn::Linear(fc, fc), nn::ReLU(nn::ReLUOptions(true)), nn::Linear(fc, 3)));
 }
 
+std::pair<at::Tensor, at::Tensor> RelationHeadImpl::box_branches(const at::Tensor& boxes) {
+  // The two branches run as one: the first convolution's filters stacked, the second as two
+  // groups, each group normalisation over both with twice the groups (a group never spans the
+  // two) and their gains stacked. The same layers and weights, half the calls.
+  namespace nn = torch::nn;
+  const auto stacked = [](const at::Tensor& a, const at::Tensor& b) {
+    return a.defined() ? at::cat({a, b}) : at::Tensor();
+  };
+  at::Tensor x = boxes;
+  std::int64_t groups = 1;
+  for (std::size_t k = 0; k < subject_->size(); ++k) {
+    if (const auto* s = subject_->ptr(k)->as<nn::Conv2dImpl>()) {
+      const auto* o = object_->ptr(k)->as<nn::Conv2dImpl>();
+      // 3 x 3, padding 1, as branch() makes them.
+      x = at::conv2d(x, at::cat({s->weight, o->weight}), stacked(s->bias, o->bias), 1, 1, 1,
+                     groups);
+      groups = 2;
+    } else if (const auto* s = subject_->ptr(k)->as<nn::GroupNormImpl>()) {
+      const auto* o = object_->ptr(k)->as<nn::GroupNormImpl>();
+      x = at::group_norm(x, 2 * s->options.num_groups(), stacked(s->weight, o->weight),
+                         stacked(s->bias, o->bias), s->options.eps());
+    } else {
+      x = at::relu(x);
+    }
+  }
+  const std::int64_t c = x.size(1) / 2;
+  return {x.narrow(1, 0, c), x.narrow(1, c, c)};
+}
+
 at::Tensor RelationHeadImpl::forward(const PairFeatures& pairs) {
   if (pairs.pairs() == 0) return at::zeros({0, 3}, pairs.box_features.options());
-  const at::Tensor s = subject_->forward(pairs.box_features).index_select(0, pairs.subject);
-  const at::Tensor o = object_->forward(pairs.box_features).index_select(0, pairs.object);
-  const at::Tensor u = union_->forward(
-      masks_ ? at::cat({pairs.union_features, pairs.union_masks}, 1) : pairs.union_features);
-  at::Tensor joint = at::cat({s, o, u}, 1).flatten(1);
-  if (geometry_) joint = at::cat({joint, geometry_net_->forward(pairs.geometry)}, 1);
-  return fc_->forward(joint);
+  // The first fully connected layer acts on [subject, object, union, geometry] flattened, so it
+  // is the sum of its column blocks applied to each part: the subject and object blocks are
+  // applied once per box and then picked per pair, not once per pair (n against n (n - 1)).
+  const auto [subject, object] = box_branches(pairs.box_features);
+  const at::Tensor s = subject.flatten(1), o = object.flatten(1);  // [n, K]
+  const at::Tensor u = union_
+                           ->forward(masks_ ? at::cat({pairs.union_features, pairs.union_masks}, 1)
+                                            : pairs.union_features)
+                           .flatten(1);  // [P, K]
+  const std::int64_t k = s.size(1);
+  const auto first = fc_->ptr<torch::nn::LinearImpl>(0);
+  const at::Tensor& w = first->weight;  // [fc, 3 K (+ kGeometryUnits)]
+  at::Tensor x = at::linear(u, w.narrow(1, 2 * k, k), first->bias) +
+                 at::linear(s, w.narrow(1, 0, k)).index_select(0, pairs.subject) +
+                 at::linear(o, w.narrow(1, k, k)).index_select(0, pairs.object);
+  if (geometry_)
+    x = x + at::linear(geometry_net_->forward(pairs.geometry), w.narrow(1, 3 * k, kGeometryUnits));
+  for (auto layer = fc_->begin() + 1; layer != fc_->end(); ++layer) x = layer->forward(x);
+  return x;
 }
 
 }  // namespace vmrn

@@ -9,6 +9,8 @@
 // fully connected layers. With both off, the head is the paper's.
 #pragma once
 
+#include <utility>
+
 #include <torch/nn/module.h>
 #include <torch/nn/modules/container/sequential.h>
 #include <torch/nn/modules/linear.h>
@@ -26,6 +28,8 @@ class RelationHeadImpl : public torch::nn::Module {
   at::Tensor forward(const PairFeatures& pairs);
 
  private:
+  // The subject and the object branch on the boxes' features, [n, c, s, s] each.
+  std::pair<at::Tensor, at::Tensor> box_branches(const at::Tensor& boxes);
   bool masks_, geometry_;
   torch::nn::Sequential geometry_net_{nullptr};
   torch::nn::Sequential subject_{nullptr}, object_{nullptr}, union_{nullptr}, fc_{nullptr};
