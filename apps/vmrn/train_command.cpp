@@ -94,7 +94,12 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_flag("--resume", o->resume, "Continue the run in --out from its checkpoint");
   sub->add_option("--batch", o->batch_size, "Images per batch (default 8)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--lr", o->lr, "Learning rate (default 0.01)")->check(CLI::PositiveNumber);
+  sub->add_option("--optimizer", o->optimizer,
+                  "sgd (Nesterov momentum 0.9, weight decay 5e-4; the paper's, the default) or "
+                  "adam (AdamW, weight decay 0.01; trains compact faster, docs/results.md)")
+      ->check(CLI::IsMember({"sgd", "adam"}));
+  sub->add_option("--lr", o->lr, "Learning rate (default 0.01 with sgd, 0.001 with adam)")
+      ->check(CLI::PositiveNumber);
   auto* steps = sub->add_option("--lr-steps", o->lr_steps,
                                 "Iterations at which the rate is multiplied by 0.1")
                     ->delimiter(',');
@@ -132,6 +137,10 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
     options.geometry = !*no_geometry;
     if (sub->count("--lr-steps") == 0 && sub->count("--lr-decay-at") == 0)
       options.lr_decay_at = {0.7, 0.9};
+    if (options.optimizer == "adam") {
+      if (sub->count("--lr") == 0) options.lr = 0.001;
+      options.weight_decay = 0.01;
+    }
     return run_train(options, std::cout, std::cerr);
   };
   return sub;

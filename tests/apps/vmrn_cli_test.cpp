@@ -5,6 +5,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
@@ -60,6 +61,33 @@ TEST(VmrnCli, TrainWritesTheRunAndResumes) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(resumed.out.rfind("trained to iteration 3 in ", 0), 0u) << resumed.out;
   EXPECT_EQ(lines(dir / "run" / "metrics.jsonl"), 3u);
+}
+
+// --optimizer adam brings AdamW's rate and weight decay unless --lr is given; sgd is the default.
+TEST(VmrnCli, TrainOptimiserDefaults) {
+  testing::TempDir dir;
+  TensorExportOptions options;
+  options.size = 64;
+  export_tensors(testing::test_data_dir() / "sample", dir / "t.h5", options);
+  const auto run = [&](const std::string& name, const std::string& flags) {
+    const Result r = vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / name) +
+                          " --batch 2 --threads 1 --iters 1" + flags);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(vmrd::read_file(dir / name / "train.json"));
+  };
+  const nlohmann::json sgd = run("sgd", ""), adam = run("adam", " --optimizer adam"),
+                       fast = run("fast", " --optimizer adam --lr 0.003");
+  EXPECT_EQ(sgd.at("optimizer"), "sgd");
+  EXPECT_EQ(sgd.at("lr"), 0.01);
+  EXPECT_EQ(sgd.at("weight_decay"), 0.0005);
+  EXPECT_EQ(adam.at("optimizer"), "adam");
+  EXPECT_EQ(adam.at("lr"), 0.001);
+  EXPECT_EQ(adam.at("weight_decay"), 0.01);
+  EXPECT_EQ(fast.at("lr"), 0.003);
+  const Result r = vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / "no") +
+                        " --iters 1 --optimizer rmsprop");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--optimizer: rmsprop not in {sgd,adam}"), std::string::npos) << r.err;
 }
 
 TEST(VmrnCli, PredictWritesAPredictionsFileThatVmrdEvalReads) {

@@ -100,6 +100,8 @@ TEST(Report, WorkedExample) {
   EXPECT_TRUE(contains(md, "| images/s | 6.00 (mean over the 3 iterations logged) |\n")) << md;
   EXPECT_TRUE(contains(md, "| learning rate | 0.001, x 0.1 at iterations 3; last 0.0001 |\n"))
       << md;
+  EXPECT_TRUE(contains(md, "| optimiser | SGD (Nesterov) |\n")) << md;  // no "optimizer"
+  EXPECT_TRUE(contains(md, "| momentum (Nesterov) | 0.9 |\n")) << md;
   EXPECT_TRUE(contains(md, "| rel_data | offline |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation_grad | false |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation head: spatial masks | true |\n")) << md;
@@ -158,6 +160,18 @@ TEST(Report, ScheduleByFractionsOfTheRun) {
   const std::string md = vmrd::read_file(write_report(ex.options()).report);
   EXPECT_TRUE(contains(md, "| learning rate | 0.01, x 0.1 at fractions 0.7, 0.9 of the run |\n"))
       << md;
+}
+
+TEST(Report, AdamRun) {
+  Example ex;
+  write_text(ex.run / "train.json",
+             R"({"config": "compact", "optimizer": "adam", "lr": 0.001, "momentum": 0.9,
+ "weight_decay": 0.01, "lr_steps": [], "lr_decay_at": [0.7, 0.9], "gamma": 0.1})");
+  const std::string md = vmrd::read_file(write_report(ex.options()).report);
+  EXPECT_TRUE(contains(md, "| optimiser | AdamW (decoupled weight decay) |\n")) << md;
+  EXPECT_TRUE(contains(md, "| beta1 (beta2 0.999) | 0.9 |\n")) << md;
+  EXPECT_TRUE(contains(md, "| weight decay | 0.01 |\n")) << md;
+  EXPECT_FALSE(contains(md, "Nesterov")) << md;
 }
 
 TEST(Report, RunWithoutLogsAndImageMissing) {

@@ -268,6 +268,77 @@ TEST(Trainer, TheRelationHeadCanHaveItsOwnRate) {
   EXPECT_THROW(train(o), std::invalid_argument);
 }
 
+// AdamW's first step moves every weight with a gradient by the rate (m / sqrt(v) is the sign of
+// the gradient), whatever the gradient's size, and decays the weights apart from the gradient;
+// its moments go through the checkpoint.
+TEST(Trainer, AdamStepsByTheRateAndResumes) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o;
+  o.data = vmrd::testing::sample_tensors(dir);
+  o.iterations = 1;
+  o.batch_size = 4;
+  o.threads = 1;
+  o.seed = 3;
+  o.augment = false;
+  o.optimizer = "adam";
+  o.lr = 1e-3;
+  o.weight_decay = 0;
+  const auto run = [&](const std::string& name, double decay, std::int64_t iterations,
+                       bool resume = false) {
+    TrainOptions r = o;
+    r.out = dir / name;
+    r.weight_decay = decay;
+    r.iterations = iterations;
+    r.resume = resume;
+    train(r);
+    Vmrn net(read_checkpoint_config(r.out / "checkpoint.pt"));
+    load_weights(r.out / "checkpoint.pt", *net);
+    return net;
+  };
+  Vmrn plain = run("plain", 0, 1), decayed = run("decayed", 0.5, 1);
+  torch::manual_seed(o.seed);
+  Vmrn initial(read_checkpoint_config(dir / "plain" / "checkpoint.pt"));
+  const auto before = initial->named_parameters();
+  const auto after = plain->named_parameters(), after_decay = decayed->named_parameters();
+  ASSERT_EQ(before.size(), after.size());
+  // Weights without a gradient (units no pair activates) stay; the rest move by the rate, less
+  // only where the gradient is within a few orders of magnitude of eps (1e-8).
+  std::int64_t moved = 0, at_rate = 0;
+  for (const auto& p : after) {
+    SCOPED_TRACE(p.key());
+    const at::Tensor step = (p.value() - before[p.key()]).abs();
+    // At most the rate, give or take float32's spacing near the weight (1.2e-7 near 1).
+    EXPECT_LE(step.max().item<double>(), 1e-3 + 3e-7);
+    moved += step.gt(1e-7).sum().item<std::int64_t>();
+    at_rate += (step - 1e-3).abs().lt(1e-5).sum().item<std::int64_t>();
+    // Decoupled decay: the decayed run differs by lr * decay * w, the gradient step being the same.
+    EXPECT_TRUE(torch::allclose(after_decay[p.key()] - p.value(), -1e-3 * 0.5 * before[p.key()],
+                                1e-3, 3e-7));
+  }
+  EXPECT_GT(at_rate, moved * 95 / 100) << at_rate << " of " << moved;
+  EXPECT_GT(moved, 1000000);  // of 3.3 million
+  {
+    std::ifstream in(dir / "plain" / "train.json");
+    EXPECT_EQ(nlohmann::json::parse(in).at("optimizer"), "adam");
+  }
+  // Two steps in one call, or one and one more after a resume: the same weights.
+  Vmrn whole = run("whole", 0, 2);
+  run("split", 0, 1);
+  Vmrn split = run("split", 0, 2, true);
+  const auto w = whole->parameters(), s = split->parameters();
+  ASSERT_EQ(w.size(), s.size());
+  for (std::size_t k = 0; k < w.size(); ++k) EXPECT_TRUE(torch::equal(w[k], s[k])) << k;
+
+  o.out = dir / "refused";
+  o.optimizer = "rmsprop";
+  try {
+    train(o);
+    ADD_FAILURE() << "an unknown optimiser was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "train: the optimiser is sgd or adam, not 'rmsprop'");
+  }
+}
+
 TEST(Trainer, RefusesRunsWithoutBoundOrToResumeNothing) {
   vmrd::testing::TempDir dir;
   TrainOptions o;

@@ -181,7 +181,11 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
     if (log && !log->losses.empty()) text += "; last " + format("%g", log->losses.back().lr);
     rows.emplace_back("learning rate", text);
   }
-  add_option("momentum (Nesterov)", "momentum");
+  // Runs from before --optimizer used SGD.
+  const bool adam = option("optimizer") == std::optional<std::string>("adam");
+  if (options && options->contains("lr"))
+    rows.emplace_back("optimiser", adam ? "AdamW (decoupled weight decay)" : "SGD (Nesterov)");
+  add_option(adam ? "beta1 (beta2 0.999)" : "momentum (Nesterov)", "momentum");
   add_option("weight decay", "weight_decay");
   if (const auto warmup = option("warmup")) {
     rows.emplace_back("detector-only warm-up", *warmup + " iterations");

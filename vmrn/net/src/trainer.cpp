@@ -28,25 +28,16 @@ using Clock = std::chrono::steady_clock;
 
 // The options that define the run (not the stopping criteria, threads or callback).
 json options_json(const TrainOptions& o) {
-  return {{"data", o.data.string()},
-          {"val", o.val.string()},
-          {"config", o.config},
-          {"seed", o.seed},
-          {"batch_size", o.batch_size},
-          {"augment", o.augment},
-          {"lr", o.lr},
-          {"momentum", o.momentum},
-          {"weight_decay", o.weight_decay},
-          {"lr_steps", o.lr_steps},
-          {"lr_decay_at", o.lr_decay_at},
-          {"gamma", o.gamma},
-          {"relation_lr_scale", o.relation_lr_scale},
-          {"warmup", o.warmup},
-          {"relation_grad", o.relation_grad},
-          {"masks", o.masks},
-          {"geometry", o.geometry},
-          {"rel_data", o.rel_data},
-          {"checkpoint_every", o.checkpoint_every}};
+  return {{"data", o.data.string()},    {"val", o.val.string()},
+          {"config", o.config},         {"seed", o.seed},
+          {"batch_size", o.batch_size}, {"augment", o.augment},
+          {"optimizer", o.optimizer},   {"lr", o.lr},
+          {"momentum", o.momentum},     {"weight_decay", o.weight_decay},
+          {"lr_steps", o.lr_steps},     {"lr_decay_at", o.lr_decay_at},
+          {"gamma", o.gamma},           {"relation_lr_scale", o.relation_lr_scale},
+          {"warmup", o.warmup},         {"relation_grad", o.relation_grad},
+          {"masks", o.masks},           {"geometry", o.geometry},
+          {"rel_data", o.rel_data},     {"checkpoint_every", o.checkpoint_every}};
 }
 
 TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
@@ -58,6 +49,8 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   o.seed = j.at("seed").get<std::uint64_t>();
   o.batch_size = j.at("batch_size").get<std::size_t>();
   o.augment = j.at("augment").get<bool>();
+  // Runs from before --optimizer used SGD.
+  o.optimizer = j.contains("optimizer") ? j.at("optimizer").get<std::string>() : "sgd";
   o.lr = j.at("lr").get<double>();
   o.momentum = j.at("momentum").get<double>();
   o.weight_decay = j.at("weight_decay").get<double>();
@@ -147,6 +140,8 @@ TrainSummary train(const TrainOptions& given) {
       if (!(at > 0 && at < 1))
         throw std::invalid_argument("train: --lr-decay-at fractions are in (0, 1), not " +
                                     fraction_text(at));
+    if (o.optimizer != "sgd" && o.optimizer != "adam")
+      throw std::invalid_argument("train: the optimiser is sgd or adam, not '" + o.optimizer + "'");
     if (!(o.relation_lr_scale > 0))
       throw std::invalid_argument("train: --relation-lr must be positive");
     if (!o.lr_decay_at.empty() && !o.lr_steps.empty())
@@ -188,16 +183,25 @@ TrainSummary train(const TrainOptions& given) {
   Vmrn net(config);
   // Moved before the optimiser is made and the checkpoint loaded, so that both are on the device.
   net->to(device);
-  const auto sgd = torch::optim::SGDOptions(o.lr)
-                       .momentum(o.momentum)
-                       .nesterov(true)
-                       .weight_decay(o.weight_decay);
+  // The options of one parameter group: SGD with Nesterov momentum, or AdamW (decoupled weight
+  // decay; momentum is its beta1).
+  const auto group_options = [&]() -> std::unique_ptr<torch::optim::OptimizerOptions> {
+    if (o.optimizer == "adam")
+      return std::make_unique<torch::optim::AdamWOptions>(
+          torch::optim::AdamWOptions(o.lr)
+              .betas(std::make_tuple(o.momentum, 0.999))
+              .weight_decay(o.weight_decay));
+    return std::make_unique<torch::optim::SGDOptions>(torch::optim::SGDOptions(o.lr)
+                                                          .momentum(o.momentum)
+                                                          .nesterov(true)
+                                                          .weight_decay(o.weight_decay));
+  };
   // One parameter group, or two when the relation head has its own rate (the rest first); the
   // rate of group k is the schedule's times scales[k].
   std::vector<torch::optim::OptimizerParamGroup> groups;
   std::vector<double> scales;
   if (o.relation_lr_scale == 1) {
-    groups.emplace_back(net->parameters());
+    groups.emplace_back(net->parameters(), group_options());
     scales = {1.0};
   } else {
     std::set<const void*> head;
@@ -206,11 +210,18 @@ TrainSummary train(const TrainOptions& given) {
     std::vector<at::Tensor> rest, relation;
     for (const at::Tensor& p : net->parameters())
       (head.count(p.unsafeGetTensorImpl()) ? relation : rest).push_back(p);
-    groups.emplace_back(rest, std::make_unique<torch::optim::SGDOptions>(sgd));
-    groups.emplace_back(relation, std::make_unique<torch::optim::SGDOptions>(sgd));
+    groups.emplace_back(rest, group_options());
+    groups.emplace_back(relation, group_options());
     scales = {1.0, o.relation_lr_scale};
   }
-  torch::optim::SGD optimiser(std::move(groups), sgd);
+  std::unique_ptr<torch::optim::Optimizer> optimiser_owner;
+  if (o.optimizer == "adam")
+    optimiser_owner = std::make_unique<torch::optim::AdamW>(
+        std::move(groups), static_cast<torch::optim::AdamWOptions&>(*group_options()));
+  else
+    optimiser_owner = std::make_unique<torch::optim::SGD>(
+        std::move(groups), static_cast<torch::optim::SGDOptions&>(*group_options()));
+  torch::optim::Optimizer& optimiser = *optimiser_owner;
   TrainState state;
   state.seed = o.seed;
   if (given.resume) {
@@ -264,8 +275,7 @@ TrainSummary train(const TrainOptions& given) {
                          : (seconds_before + elapsed()) / (seconds_before + o.minutes * 60);
     const double lr = learning_rate(o, state.iteration, done);
     for (std::size_t k = 0; k < scales.size(); ++k)
-      static_cast<torch::optim::SGDOptions&>(optimiser.param_groups()[k].options())
-          .lr(lr * scales[k]);
+      optimiser.param_groups()[k].options().set_lr(lr * scales[k]);
     const Batch batch = to_device(loader.next(), device);
     optimiser.zero_grad();
     const VmrnLoss loss = net->loss(batch, state.iteration >= o.warmup);

@@ -1,5 +1,5 @@
-// The training loop behind `vmrn train`: SGD with Nesterov momentum and weight decay, a step
-// learning-rate schedule, a detector-only warm-up, checkpoints and exact resumption.
+// The training loop behind `vmrn train`: SGD with Nesterov momentum and weight decay (or AdamW), a
+// step learning-rate schedule, a detector-only warm-up, checkpoints and exact resumption.
 //
 // The run folder holds:
 // - train.json: the training options of the run (written when the run starts; a resumed run
@@ -58,6 +58,9 @@ struct TrainOptions {
   bool resume = false;  // continue the run in `out` from its checkpoint
   std::size_t batch_size = 8;
   bool augment = true;
+  // "sgd" (Nesterov momentum, L2 weight decay) or "adam" (AdamW: momentum is beta1, beta2 is
+  // 0.999, the weight decay is decoupled; rates near 0.001 and a decay near 0.01 suit it).
+  std::string optimizer = "sgd";
   double lr = 0.01, momentum = 0.9, weight_decay = 5e-4;
   std::vector<std::int64_t>
       lr_steps;  // at each of these iterations the rate is multiplied by gamma
@@ -87,11 +90,10 @@ struct TrainSummary {
 };
 
 // Trains (or resumes) a run. Throws std::invalid_argument for options that make no sense (no
-// bound at all, a batch size of 0, an unknown config, rel_data or device, lr_decay_at fractions
-// outside (0, 1) or given with lr_steps, a validation file with another class list than the
-// training file's), std::runtime_error when `out`
-// holds a run and `resume` is off, or `resume` is on and `out` has no checkpoint, and what
-// the tensor file reader and the checkpoint throw.
+// bound at all, a batch size of 0, an unknown config, optimiser, rel_data or device, lr_decay_at
+// fractions outside (0, 1) or given with lr_steps, a validation file with another class list than
+// the training file's), std::runtime_error when `out` holds a run and `resume` is off, or `resume`
+// is on and `out` has no checkpoint, and what the tensor file reader and the checkpoint throw.
 TrainSummary train(const TrainOptions& options);
 
 }  // namespace vmrn
