@@ -89,6 +89,9 @@ TEST(RoiAlign, TheDirectPathAgreesWithTheGridSamplePath) {
     EXPECT_TRUE(grid.requires_grad());
     EXPECT_LT((direct - grid.detach()).abs().max().item<double>(), 1e-5);
   }
+  // A box with NaN corners (a diverged network's) reads inside the map.
+  const at::Tensor nan = torch::tensor({1.0f, NAN, 0.1f, 0.5f, NAN}).view({1, 5});
+  EXPECT_TRUE(torch::isfinite(roi_align(features, nan, 7, 2)).all().item<bool>());
   const at::Tensor stray = torch::tensor({3.0f, 0.1f, 0.1f, 0.5f, 0.5f}).view({1, 5});
   for (bool grad : {false, true}) {
     try {

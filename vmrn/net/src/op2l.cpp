@@ -2,6 +2,7 @@
 // in one translation unit (libtorch is slow to compile).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,7 +31,10 @@ Taps axis_taps(double lo, double hi, std::int64_t cells, int bins, int sampling)
   const double last = static_cast<double>(cells - 1);
   for (std::int64_t m = 0; m < side; ++m) {
     const double at = lo + (static_cast<double>(m) + 0.5) / static_cast<double>(side) * (hi - lo);
-    const double cell = std::clamp(at * static_cast<double>(cells) - 0.5, 0.0, last);
+    // Clamped as the border padding clamps; a NaN coordinate (a diverged network's box) reads
+    // the first cell rather than outside the map.
+    double cell = at * static_cast<double>(cells) - 0.5;
+    cell = cell > 0 ? std::min(cell, last) : 0.0;
     const auto c0 = static_cast<std::int64_t>(std::floor(cell));
     const double frac = cell - static_cast<double>(c0);
     t.index.push_back(c0);
@@ -60,10 +64,12 @@ at::Tensor roi_align_direct(const at::Tensor& features, const at::Tensor& rois, 
   const at::Tensor boxes = rois.detach().to(at::kCPU, at::kDouble).contiguous();
   const double* box = boxes.data_ptr<double>();
   for (std::int64_t r = 0; r < count; ++r) {
-    const auto b = static_cast<std::int64_t>(box[r * 5]);
-    if (box[r * 5] < 0 || b >= batch)
-      throw std::out_of_range("roi_align: box " + std::to_string(r) + " names image " +
-                              std::to_string(b) + " of a batch of " + std::to_string(batch));
+    if (!(box[r * 5] >= 0 && box[r * 5] < static_cast<double>(batch))) {
+      char image[32];
+      std::snprintf(image, sizeof image, "%g", box[r * 5]);
+      throw std::out_of_range("roi_align: box " + std::to_string(r) + " names image " + image +
+                              " of a batch of " + std::to_string(batch));
+    }
   }
   at::Tensor out = at::zeros({count, output_size, output_size, channels}, map.options());
   const float* in = map.data_ptr<float>();
