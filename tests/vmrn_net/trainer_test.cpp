@@ -212,10 +212,9 @@ TEST(Trainer, DecaysTheRateAtFractionsOfTheRun) {
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
-// --relation-lr: the relation head moves `scale` times as far in the first step (the same
-// gradient: same seed, same batch), the rest of the network exactly as far.
-TEST(Trainer, TheRelationHeadCanHaveItsOwnRate) {
-  vmrd::testing::TempDir dir;
+// One step on 4 images of the sample tensors in `dir`, without augmentation: the same batch and
+// initial weights in every run of a test.
+TrainOptions one_step(const vmrd::testing::TempDir& dir) {
   TrainOptions o;
   o.data = vmrd::testing::sample_tensors(dir);
   o.iterations = 1;
@@ -223,6 +222,14 @@ TEST(Trainer, TheRelationHeadCanHaveItsOwnRate) {
   o.threads = 1;
   o.seed = 3;
   o.augment = false;
+  return o;
+}
+
+// --relation-lr: the relation head moves `scale` times as far in the first step (the same
+// gradient: same seed, same batch), the rest of the network exactly as far.
+TEST(Trainer, TheRelationHeadCanHaveItsOwnRate) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o = one_step(dir);
   o.weight_decay = 0;  // so that the step is the gradient's alone
   const auto deltas = [&](double scale, const std::string& name) {
     TrainOptions run = o;
@@ -265,7 +272,12 @@ TEST(Trainer, TheRelationHeadCanHaveItsOwnRate) {
 
   o.out = dir / "refused";
   o.relation_lr_scale = 0;
-  EXPECT_THROW(train(o), std::invalid_argument);
+  try {
+    train(o);
+    ADD_FAILURE() << "a rate scale of 0 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "train: --relation-lr must be positive");
+  }
 }
 
 // AdamW's first step moves every weight with a gradient by the rate (m / sqrt(v) is the sign of
@@ -273,13 +285,7 @@ TEST(Trainer, TheRelationHeadCanHaveItsOwnRate) {
 // its moments go through the checkpoint.
 TEST(Trainer, AdamStepsByTheRateAndResumes) {
   vmrd::testing::TempDir dir;
-  TrainOptions o;
-  o.data = vmrd::testing::sample_tensors(dir);
-  o.iterations = 1;
-  o.batch_size = 4;
-  o.threads = 1;
-  o.seed = 3;
-  o.augment = false;
+  TrainOptions o = one_step(dir);
   o.optimizer = "adam";
   o.lr = 1e-3;
   o.weight_decay = 0;
