@@ -2,6 +2,10 @@
 // the averaging of the two directions of a pair.
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -149,11 +153,18 @@ TEST(Op2l, UnionBoxesAndTargets) {
   EXPECT_TRUE(torch::equal(t, torch::tensor({0, 2, 1, 2, 2, 2}, torch::kLong)));
 }
 
-TEST(Op2l, PairMasksHoldTheCoverageOfEachBin) {
+// The masks and the geometry have two paths: straight from the numbers (CPU, no gradient) and
+// tensor expressions (a gradient asked for, or another device). Each test runs on both.
+class PairPaths : public ::testing::TestWithParam<bool> {};
+
+TEST_P(PairPaths, PairMasksHoldTheCoverageOfEachBin) {
   // Two boxes side by side in a union of 1 x 1, bins of 0.5: box 0 covers 0.6 of the left bins
   // along x (0.3 of 0.5) and all along y; box 1 0.6 of the left bins and all of the right ones.
-  const at::Tensor boxes = torch::tensor({0.0, 0.0, 0.3, 1.0, 0.2, 0.0, 1.0, 1.0}).view({2, 4});
+  const at::Tensor boxes = torch::tensor({0.0, 0.0, 0.3, 1.0, 0.2, 0.0, 1.0, 1.0})
+                               .view({2, 4})
+                               .requires_grad_(GetParam());
   const at::Tensor m = pair_masks(boxes, all_ordered_pairs(2), 2);
+  EXPECT_EQ(m.requires_grad(), GetParam());
   ASSERT_EQ(m.sizes(), (std::vector<std::int64_t>{2, 2, 2, 2}));
   const at::Tensor first = torch::tensor({0.6, 0.0, 0.6, 0.0}).view({2, 2});
   const at::Tensor second = torch::tensor({0.6, 1.0, 0.6, 1.0}).view({2, 2});
@@ -162,15 +173,20 @@ TEST(Op2l, PairMasksHoldTheCoverageOfEachBin) {
   EXPECT_TRUE(torch::allclose(m[1][0], second));  // pair (1, 0): channels swapped
   EXPECT_TRUE(torch::allclose(m[1][1], first));
   // A degenerate union (two equal points) is covered by both.
-  const at::Tensor point = torch::tensor({0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5}).view({2, 4});
+  const at::Tensor point = torch::tensor({0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5})
+                               .view({2, 4})
+                               .requires_grad_(GetParam());
   EXPECT_TRUE(torch::equal(pair_masks(point, all_ordered_pairs(2), 3),
                            torch::ones({2, 2, 3, 3}, torch::kDouble)));
 }
 
-TEST(Op2l, PairGeometryDescribesTheTwoBoxes) {
+TEST_P(PairPaths, PairGeometryDescribesTheTwoBoxes) {
   // Box 0 of area 0.06, box 1 of area 0.02; they meet in [0.3, 0.4] x [0.2, 0.3] (area 0.01).
-  const at::Tensor boxes = torch::tensor({0.1, 0.1, 0.4, 0.3, 0.3, 0.2, 0.5, 0.3}).view({2, 4});
+  const at::Tensor boxes = torch::tensor({0.1, 0.1, 0.4, 0.3, 0.3, 0.2, 0.5, 0.3})
+                               .view({2, 4})
+                               .requires_grad_(GetParam());
   const at::Tensor g = pair_geometry(boxes, all_ordered_pairs(2));
+  EXPECT_EQ(g.requires_grad(), GetParam());
   ASSERT_EQ(g.sizes(), (std::vector<std::int64_t>{2, kPairGeometry}));
   const double a0 = 0.3 * 0.2, a1 = 0.2 * 0.1, inter = 0.1 * 0.1;
   const at::Tensor expected =
@@ -180,7 +196,9 @@ TEST(Op2l, PairGeometryDescribesTheTwoBoxes) {
   EXPECT_NEAR(g[1][12].item<double>(), std::log(a1 / a0), 1e-6);  // (1, 0): the other way
   EXPECT_NEAR(g[1][13].item<double>(), inter / a1, 1e-6);
   // A box of no area: its area counts as 1e-6 and the log ratio stops at 4.
-  const at::Tensor flat = torch::tensor({0.2, 0.2, 0.2, 0.6, 0.0, 0.0, 1.0, 1.0}).view({2, 4});
+  const at::Tensor flat = torch::tensor({0.2, 0.2, 0.2, 0.6, 0.0, 0.0, 1.0, 1.0})
+                              .view({2, 4})
+                              .requires_grad_(GetParam());
   const at::Tensor h = pair_geometry(flat, all_ordered_pairs(2));
   EXPECT_DOUBLE_EQ(h[0][12].item<double>(), -4.0);
   EXPECT_DOUBLE_EQ(h[1][12].item<double>(), 4.0);
@@ -188,12 +206,13 @@ TEST(Op2l, PairGeometryDescribesTheTwoBoxes) {
 }
 
 // Against a direct count: the share of a fine grid of points in each bin that lies in the box.
-TEST(Op2l, PairMasksMatchADirectCount) {
+TEST_P(PairPaths, PairMasksMatchADirectCount) {
   torch::manual_seed(8);
   const int n = 5, s = 7, fine = 60;  // 60 x 60 points per bin
   const at::Tensor corners = torch::rand({n, 2, 2}, torch::kDouble);
   const at::Tensor boxes =
-      torch::cat({std::get<0>(corners.min(1)), std::get<0>(corners.max(1))}, 1);  // [n, 4]
+      torch::cat({std::get<0>(corners.min(1)), std::get<0>(corners.max(1))}, 1)  // [n, 4]
+          .requires_grad_(GetParam());
   const at::Tensor pairs = all_ordered_pairs(n);
   const at::Tensor m = pair_masks(boxes, pairs, s);
   const at::Tensor u = union_boxes(boxes, pairs);
@@ -216,6 +235,42 @@ TEST(Op2l, PairMasksMatchADirectCount) {
           EXPECT_NEAR(m[q][side][by][bx].item<double>(), inside / double(fine * fine), 2.0 / fine)
               << "pair " << q << " side " << side << " bin " << by << "," << bx;
         }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Op2l, PairPaths, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Tensor" : "Direct"; });
+
+TEST(Op2l, TheDirectPairPathsAgreeWithTheTensorPaths) {
+  torch::manual_seed(12);
+  const int n = 7;
+  const at::Tensor corners = torch::rand({n, 2, 2}) * 1.4 - 0.2;  // some past the image
+  at::Tensor boxes = torch::cat({std::get<0>(corners.min(1)), std::get<0>(corners.max(1))}, 1);
+  boxes[3] = torch::tensor({0.4f, 0.4f, 0.4f, 0.4f});  // a point
+  boxes[4] = torch::tensor({0.1f, 0.5f, 0.9f, 0.5f});  // a line
+  boxes[5] = boxes[6].clone();                         // the same box twice
+  const at::Tensor pairs = all_ordered_pairs(n);
+  const at::Tensor with_grad = boxes.clone().requires_grad_(true);
+  const at::Tensor masks = pair_masks(boxes, pairs, 7), geometry = pair_geometry(boxes, pairs);
+  EXPECT_FALSE(masks.requires_grad());
+  EXPECT_EQ(masks.scalar_type(), at::kFloat);
+  EXPECT_LT((masks - pair_masks(with_grad, pairs, 7)).abs().max().item<float>(), 1e-6);
+  EXPECT_LT((geometry - pair_geometry(with_grad, pairs)).abs().max().item<float>(), 1e-5);
+  // No pairs: empty results of the right shapes.
+  const at::Tensor none = torch::zeros({0, 2}, torch::kLong);
+  EXPECT_EQ(pair_masks(boxes, none, 7).sizes(), (std::vector<std::int64_t>{0, 2, 7, 7}));
+  EXPECT_EQ(pair_geometry(boxes, none).sizes(), (std::vector<std::int64_t>{0, kPairGeometry}));
+  // A pair naming a box that is not there is refused, not read.
+  const at::Tensor stray = torch::tensor({0, 1, 2, 9}, torch::kLong).view({2, 2});
+  for (const auto& [what, call] : std::vector<std::pair<std::string, std::function<void()>>>{
+           {"pair_masks", [&] { pair_masks(boxes, stray, 7); }},
+           {"pair_geometry", [&] { pair_geometry(boxes, stray); }}}) {
+    try {
+      call();
+      ADD_FAILURE() << what << " took a stray index";
+    } catch (const std::out_of_range& e) {
+      EXPECT_EQ(std::string(e.what()), what + ": pair 1 names box 9 of 7");
     }
   }
 }

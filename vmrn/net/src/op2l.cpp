@@ -174,7 +174,104 @@ at::Tensor union_boxes(const at::Tensor& boxes, const at::Tensor& pairs) {
                  1);
 }
 
+namespace {
+
+// pair_masks and pair_geometry straight from the numbers, on the CPU when no gradient is asked
+// for: a few hundred flops per pair, which the tensor expressions (kept for the gradient and
+// other devices) spend as dozens of small operations.
+bool direct_pair_path(const at::Tensor& boxes) {
+  return boxes.is_cpu() &&
+         (boxes.scalar_type() == at::kFloat || boxes.scalar_type() == at::kDouble) &&
+         !(at::GradMode::is_enabled() && boxes.requires_grad());
+}
+
+// The pairs as int64 on the CPU, each index checked against the n boxes.
+at::Tensor checked_pairs(const char* what, const at::Tensor& pairs, std::int64_t n) {
+  const at::Tensor p = pairs.to(at::kCPU, at::kLong).contiguous();
+  const auto* index = p.data_ptr<std::int64_t>();
+  for (std::int64_t k = 0; k < p.numel(); ++k)
+    if (index[k] < 0 || index[k] >= n)
+      throw std::out_of_range(std::string(what) + ": pair " + std::to_string(k / 2) +
+                              " names box " + std::to_string(index[k]) + " of " +
+                              std::to_string(n));
+  return p;
+}
+
+// Coverage along one axis of the bins of the union's side [u0, u1] by the box's [a, b].
+template <typename T>
+void axis_cover(T u0, T u1, T a, T b, int bins, T* out) {
+  const T width = (u1 - u0) / static_cast<T>(bins);
+  for (int k = 0; k < bins; ++k) {
+    const T b0 = u0 + static_cast<T>(k) * width, b1 = b0 + width;
+    const T overlap = std::max(std::min(b1, b) - std::max(b0, a), T(0));
+    out[k] = width > 0 ? overlap / std::max(width, T(1e-12)) : T(1);
+  }
+}
+
+template <typename T>
+at::Tensor pair_masks_direct(const at::Tensor& boxes, const at::Tensor& pairs, int s) {
+  const at::Tensor b = boxes.contiguous();
+  const at::Tensor p = checked_pairs("pair_masks", pairs, b.size(0));
+  const std::int64_t count = p.size(0);
+  at::Tensor out = at::empty({count, 2, s, s}, b.options());
+  const T* box = b.data_ptr<T>();
+  const auto* index = p.data_ptr<std::int64_t>();
+  T* o = out.data_ptr<T>();
+  std::vector<T> cx(static_cast<std::size_t>(s)), cy(static_cast<std::size_t>(s));
+  for (std::int64_t q = 0; q < count; ++q) {
+    const T* first = box + 4 * index[2 * q];
+    const T* second = box + 4 * index[2 * q + 1];
+    const T u[4] = {std::min(first[0], second[0]), std::min(first[1], second[1]),
+                    std::max(first[2], second[2]), std::max(first[3], second[3])};
+    for (const T* v : {first, second}) {
+      axis_cover(u[0], u[2], v[0], v[2], s, cx.data());
+      axis_cover(u[1], u[3], v[1], v[3], s, cy.data());
+      for (int y = 0; y < s; ++y)
+        for (int x = 0; x < s; ++x)
+          *o++ = std::clamp(cy[static_cast<std::size_t>(y)] * cx[static_cast<std::size_t>(x)], T(0),
+                            T(1));
+    }
+  }
+  return out;
+}
+
+template <typename T>
+at::Tensor pair_geometry_direct(const at::Tensor& boxes, const at::Tensor& pairs) {
+  const at::Tensor b = boxes.contiguous();
+  const at::Tensor p = checked_pairs("pair_geometry", pairs, b.size(0));
+  const std::int64_t count = p.size(0);
+  at::Tensor out = at::empty({count, kPairGeometry}, b.options());
+  const T* box = b.data_ptr<T>();
+  const auto* index = p.data_ptr<std::int64_t>();
+  T* g = out.data_ptr<T>();
+  const auto area = [](const T* v) {
+    return std::max(std::max(v[2] - v[0], T(0)) * std::max(v[3] - v[1], T(0)), T(1e-6));
+  };
+  for (std::int64_t q = 0; q < count; ++q, g += kPairGeometry) {
+    const T* s = box + 4 * index[2 * q];
+    const T* o = box + 4 * index[2 * q + 1];
+    for (int k = 0; k < 4; ++k) {
+      g[k] = s[k];
+      g[4 + k] = o[k];
+      g[8 + k] = s[k] - o[k];
+    }
+    const T as = area(s), ao = area(o);
+    const T inter = std::max(std::min(s[2], o[2]) - std::max(s[0], o[0]), T(0)) *
+                    std::max(std::min(s[3], o[3]) - std::max(s[1], o[1]), T(0));
+    g[12] = std::clamp(std::log(as / ao), T(-4), T(4));
+    g[13] = inter / as;
+    g[14] = inter / ao;
+    g[15] = inter / (as + ao - inter);
+  }
+  return out;
+}
+
+}  // namespace
+
 at::Tensor pair_masks(const at::Tensor& boxes, const at::Tensor& pairs, int roi_size) {
+  if (direct_pair_path(boxes))
+    return boxes.scalar_type() == at::kFloat ? pair_masks_direct<float>(boxes, pairs, roi_size)
+                                             : pair_masks_direct<double>(boxes, pairs, roi_size);
   const at::Tensor u = union_boxes(boxes, pairs);                           // [p, 4]
   const at::Tensor k = at::arange(roi_size, boxes.options()).unsqueeze(0);  // [1, s]
   // Coverage along one axis: bins [lo_k, hi_k] of the union's side against the box's [a, b].
@@ -197,6 +294,9 @@ at::Tensor pair_masks(const at::Tensor& boxes, const at::Tensor& pairs, int roi_
 }
 
 at::Tensor pair_geometry(const at::Tensor& boxes, const at::Tensor& pairs) {
+  if (direct_pair_path(boxes))
+    return boxes.scalar_type() == at::kFloat ? pair_geometry_direct<float>(boxes, pairs)
+                                             : pair_geometry_direct<double>(boxes, pairs);
   const at::Tensor s = boxes.index_select(0, pairs.select(1, 0));
   const at::Tensor o = boxes.index_select(0, pairs.select(1, 1));
   const auto area = [](const at::Tensor& b) {
