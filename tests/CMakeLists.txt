@@ -159,6 +159,12 @@ if(VMRD_BUILD_TESTS)
                      ${CMAKE_CURRENT_SOURCE_DIR}/data/sample)
   endif()
 
+  # scripts/relation_confusion.py: Rel. as the golden fixture's, and a hand-made case's tables.
+  add_test(NAME python_relation_confusion
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_relation_confusion.py
+                   ${PROJECT_SOURCE_DIR}/scripts/relation_confusion.py
+                   ${CMAKE_CURRENT_SOURCE_DIR}/../../shared/fixtures/eval-golden)
+
   # find_package(vmrd) works for a consumer: install into a temporary prefix and build a tiny
   # project against it.
   add_test(NAME install_consumer
