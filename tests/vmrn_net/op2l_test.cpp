@@ -261,6 +261,19 @@ TEST(Op2l, TheDirectPairPathsAgreeWithTheTensorPaths) {
   const at::Tensor none = torch::zeros({0, 2}, torch::kLong);
   EXPECT_EQ(pair_masks(boxes, none, 7).sizes(), (std::vector<std::int64_t>{0, 2, 7, 7}));
   EXPECT_EQ(pair_geometry(boxes, none).sizes(), (std::vector<std::int64_t>{0, kPairGeometry}));
+  // Boxes or pairs of another shape are refused.
+  EXPECT_THROW(
+      {
+        try {
+          pair_masks(boxes.narrow(1, 0, 3), pairs, 7);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_EQ(std::string(e.what()),
+                    "pair_masks: boxes [n, 4] and pairs [p, 2] are needed, not [7, 3] and [42, 2]");
+          throw;
+        }
+      },
+      std::invalid_argument);
+  EXPECT_THROW(pair_geometry(boxes, pairs.view({-1})), std::invalid_argument);
   // A pair naming a box that is not there is refused, not read.
   const at::Tensor stray = torch::tensor({0, 1, 2, 9}, torch::kLong).view({2, 2});
   for (const auto& [what, call] : std::vector<std::pair<std::string, std::function<void()>>>{

@@ -185,8 +185,13 @@ bool direct_pair_path(const at::Tensor& boxes) {
          !(at::GradMode::is_enabled() && boxes.requires_grad());
 }
 
-// The pairs as int64 on the CPU, each index checked against the n boxes.
-at::Tensor checked_pairs(const char* what, const at::Tensor& pairs, std::int64_t n) {
+// The pairs as int64 on the CPU, [p, 2] against boxes [n, 4], each index checked.
+at::Tensor checked_pairs(const char* what, const at::Tensor& boxes, const at::Tensor& pairs) {
+  if (boxes.dim() != 2 || boxes.size(1) != 4 || pairs.dim() != 2 || pairs.size(1) != 2)
+    throw std::invalid_argument(std::string(what) +
+                                ": boxes [n, 4] and pairs [p, 2] are needed, not " +
+                                c10::str(boxes.sizes()) + " and " + c10::str(pairs.sizes()));
+  const std::int64_t n = boxes.size(0);
   const at::Tensor p = pairs.to(at::kCPU, at::kLong).contiguous();
   const auto* index = p.data_ptr<std::int64_t>();
   for (std::int64_t k = 0; k < p.numel(); ++k)
@@ -211,7 +216,7 @@ void axis_cover(T u0, T u1, T a, T b, int bins, T* out) {
 template <typename T>
 at::Tensor pair_masks_direct(const at::Tensor& boxes, const at::Tensor& pairs, int s) {
   const at::Tensor b = boxes.contiguous();
-  const at::Tensor p = checked_pairs("pair_masks", pairs, b.size(0));
+  const at::Tensor p = checked_pairs("pair_masks", b, pairs);
   const std::int64_t count = p.size(0);
   at::Tensor out = at::empty({count, 2, s, s}, b.options());
   const T* box = b.data_ptr<T>();
@@ -238,7 +243,7 @@ at::Tensor pair_masks_direct(const at::Tensor& boxes, const at::Tensor& pairs, i
 template <typename T>
 at::Tensor pair_geometry_direct(const at::Tensor& boxes, const at::Tensor& pairs) {
   const at::Tensor b = boxes.contiguous();
-  const at::Tensor p = checked_pairs("pair_geometry", pairs, b.size(0));
+  const at::Tensor p = checked_pairs("pair_geometry", b, pairs);
   const std::int64_t count = p.size(0);
   at::Tensor out = at::empty({count, kPairGeometry}, b.options());
   const T* box = b.data_ptr<T>();
