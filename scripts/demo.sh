@@ -5,21 +5,23 @@
 # metrics table, the training curves and test images drawn with their predictions) in the run
 # folder. About 10 minutes on 2 cores after the build (8 of them training).
 #
-#   scripts/demo.sh [--minutes M] [--images N] [--out DIR]
+#   scripts/demo.sh [--minutes M] [--images N] [--optimizer sgd|adam] [--out DIR]
 #
-# Defaults: 8 minutes of training, 1500 images (1350 trainval, 150 test; another 100, of another
-# seed, for the validation after every epoch), everything in build/main-job (replaced).
+# Defaults: 8 minutes of training with AdamW, 1500 images (1350 trainval, 150 test; another 100, of
+# another seed, for the validation after every epoch), everything in build/main-job (replaced).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 minutes=8
 images=1500
+optimizer=adam
 out=build/main-job
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --minutes) minutes="$2"; shift 2 ;;
     --images) images="$2"; shift 2 ;;
+    --optimizer) optimizer="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    *) echo "usage: $0 [--minutes M] [--images N] [--out DIR]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--minutes M] [--images N] [--optimizer sgd|adam] [--out DIR]" >&2; exit 2 ;;
   esac
 done
 start=$(date +%s)
@@ -47,9 +49,9 @@ step "vmrd stats $data"
 step "vmrd export-tensors (trainval and validation, 300x300)"
 "$vmrd" export-tensors "$data" --split trainval -o "$out/train.h5"
 "$vmrd" export-tensors "$val" -o "$out/val.h5"
-step "vmrn train --config compact --minutes $minutes (validation after every epoch)"
+step "vmrn train --config compact --minutes $minutes --optimizer $optimizer (validation after every epoch)"
 "$vmrn" train --data "$out/train.h5" --val "$out/val.h5" --out "$run" --config compact \
-  --minutes "$minutes" --seed 1
+  --minutes "$minutes" --optimizer "$optimizer" --seed 1
 step "vmrn predict on the test split"
 "$vmrn" predict --model "$run" --data "$data" --split test -o "$run/predictions.json"
 step "vmrd eval $data --split test (the published metrics)"
