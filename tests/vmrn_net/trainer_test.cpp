@@ -36,6 +36,18 @@ std::vector<at::Tensor> checkpoint_parameters(const std::filesystem::path& path)
   return net->parameters();
 }
 
+// What train() says when it refuses `bad` (run in dir / "refused"): its invalid_argument's
+// message, or "no error".
+std::string refusal(TrainOptions bad, const vmrd::testing::TempDir& dir) {
+  bad.out = dir / "refused";
+  try {
+    train(bad);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(Trainer, ResumedRunEndsExactlyWhereTheUninterruptedOneEnds) {
   vmrd::testing::TempDir dir;
   vmrd::testing::sample_tensors(dir);
@@ -195,20 +207,11 @@ TEST(Trainer, DecaysTheRateAtFractionsOfTheRun) {
   EXPECT_DOUBLE_EQ(timed.front()["lr"].get<double>(), 0.01);
   EXPECT_DOUBLE_EQ(timed.back()["lr"].get<double>(), 0.001);
 
-  const auto message = [&](TrainOptions bad) {
-    bad.out = dir / "refused";
-    try {
-      train(bad);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   o.lr_decay_at = {0.7, 1.5};
-  EXPECT_EQ(message(o), "train: --lr-decay-at fractions are in (0, 1), not 1.5");
+  EXPECT_EQ(refusal(o, dir), "train: --lr-decay-at fractions are in (0, 1), not 1.5");
   o.lr_decay_at = {0.7};
   o.lr_steps = {100};
-  EXPECT_EQ(message(o), "train: --lr-steps and --lr-decay-at do not go together");
+  EXPECT_EQ(refusal(o, dir), "train: --lr-steps and --lr-decay-at do not go together");
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
@@ -270,14 +273,8 @@ TEST(Trainer, TheRelationHeadCanHaveItsOwnRate) {
   more.resume = true;
   EXPECT_EQ(train(more).iterations, 2);
 
-  o.out = dir / "refused";
   o.relation_lr_scale = 0;
-  try {
-    train(o);
-    ADD_FAILURE() << "a rate scale of 0 was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "train: --relation-lr must be positive");
-  }
+  EXPECT_EQ(refusal(o, dir), "train: --relation-lr must be positive");
 }
 
 // AdamW's first step moves every weight with a gradient by the rate (m / sqrt(v) is the sign of
@@ -335,14 +332,8 @@ TEST(Trainer, AdamStepsByTheRateAndResumes) {
   ASSERT_EQ(w.size(), s.size());
   for (std::size_t k = 0; k < w.size(); ++k) EXPECT_TRUE(torch::equal(w[k], s[k])) << k;
 
-  o.out = dir / "refused";
   o.optimizer = "rmsprop";
-  try {
-    train(o);
-    ADD_FAILURE() << "an unknown optimiser was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "train: the optimiser is sgd or adam, not 'rmsprop'");
-  }
+  EXPECT_EQ(refusal(o, dir), "train: the optimiser is sgd or adam, not 'rmsprop'");
 }
 
 TEST(Trainer, RefusesRunsWithoutBoundOrToResumeNothing) {

@@ -183,19 +183,19 @@ TrainSummary train(const TrainOptions& given) {
   Vmrn net(config);
   // Moved before the optimiser is made and the checkpoint loaded, so that both are on the device.
   net->to(device);
-  // The options of one parameter group: SGD with Nesterov momentum, or AdamW (decoupled weight
-  // decay; momentum is its beta1).
-  const auto group_options = [&]() -> std::unique_ptr<torch::optim::OptimizerOptions> {
-    if (o.optimizer == "adam")
-      return std::make_unique<torch::optim::AdamWOptions>(
-          torch::optim::AdamWOptions(o.lr)
-              .betas(std::make_tuple(o.momentum, 0.999))
-              .weight_decay(o.weight_decay));
-    return std::make_unique<torch::optim::SGDOptions>(torch::optim::SGDOptions(o.lr)
-                                                          .momentum(o.momentum)
-                                                          .nesterov(true)
-                                                          .weight_decay(o.weight_decay));
-  };
+  // The options of every parameter group: SGD with Nesterov momentum, or AdamW (decoupled
+  // weight decay; momentum is its beta1).
+  const auto sgd = torch::optim::SGDOptions(o.lr)
+                       .momentum(o.momentum)
+                       .nesterov(true)
+                       .weight_decay(o.weight_decay);
+  const auto adamw = torch::optim::AdamWOptions(o.lr)
+                         .betas(std::make_tuple(o.momentum, 0.999))
+                         .weight_decay(o.weight_decay);
+  const bool adam = o.optimizer == "adam";
+  const torch::optim::OptimizerOptions& chosen =
+      adam ? static_cast<const torch::optim::OptimizerOptions&>(adamw) : sgd;
+  const auto group_options = [&] { return chosen.clone(); };
   // One parameter group, or two when the relation head has its own rate (the rest first); the
   // rate of group k is the schedule's times scales[k].
   std::vector<torch::optim::OptimizerParamGroup> groups;
@@ -215,12 +215,10 @@ TrainSummary train(const TrainOptions& given) {
     scales = {1.0, o.relation_lr_scale};
   }
   std::unique_ptr<torch::optim::Optimizer> optimiser_owner;
-  if (o.optimizer == "adam")
-    optimiser_owner = std::make_unique<torch::optim::AdamW>(
-        std::move(groups), static_cast<torch::optim::AdamWOptions&>(*group_options()));
+  if (adam)
+    optimiser_owner = std::make_unique<torch::optim::AdamW>(std::move(groups), adamw);
   else
-    optimiser_owner = std::make_unique<torch::optim::SGD>(
-        std::move(groups), static_cast<torch::optim::SGDOptions&>(*group_options()));
+    optimiser_owner = std::make_unique<torch::optim::SGD>(std::move(groups), sgd);
   torch::optim::Optimizer& optimiser = *optimiser_owner;
   TrainState state;
   state.seed = o.seed;
