@@ -164,6 +164,17 @@ if(VMRD_BUILD_TESTS)
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_relation_confusion.py
                    ${PROJECT_SOURCE_DIR}/scripts/relation_confusion.py
                    ${CMAKE_CURRENT_SOURCE_DIR}/../../shared/fixtures/eval-golden)
+  # scripts/detection_errors.py: Obj. Rec., Obj. Prec. and Img. as the golden fixture's and (with
+  # the apps) as vmrd eval's on a hand-made split where every kind of error is counted.
+  set(detection_errors_vmrd "")
+  if(VMRD_BUILD_APPS)
+    set(detection_errors_vmrd $<TARGET_FILE:vmrd>)
+  endif()
+  add_test(NAME python_detection_errors
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_detection_errors.py
+                   ${PROJECT_SOURCE_DIR}/scripts/detection_errors.py
+                   ${CMAKE_CURRENT_SOURCE_DIR}/../../shared/fixtures/eval-golden
+                   ${detection_errors_vmrd})
 
   # find_package(vmrd) works for a consumer: install into a temporary prefix and build a tiny
   # project against it.
