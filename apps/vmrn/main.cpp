@@ -7,9 +7,12 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "vmrn/device.hpp"
 
 int main(int argc, char** argv) {
   using namespace vmrn::app;
+  // Before libtorch allocates anything: freed tensors stay in the process (device.hpp).
+  vmrn::keep_freed_memory();
   CLI::App app{"vmrn: train and run the Visual Manipulation Relationship Network", "vmrn"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "vmrn 0.1.0");

@@ -5,7 +5,12 @@
 #include <torch/cuda.h>
 #include <torch/torch.h>
 
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
 #include <string>
+
+#include <sys/resource.h>
 
 namespace vmrn {
 namespace {
@@ -57,6 +62,43 @@ TEST(Device, BatchMovesWhole) {
   EXPECT_TRUE(torch::equal(moved.images.cpu(), b.images));
   EXPECT_EQ(moved.ids, b.ids);
   EXPECT_EQ(moved.indices, b.indices);
+}
+
+// Page faults of 10 rounds of three 12 MiB blocks allocated, written and freed: with glibc's
+// moving thresholds the freed 36 MiB at the top of the heap go back to the system every round
+// and come back a page fault per page; kept, only the first round faults.
+long faults_of_rounds() {
+  rusage before{}, after{};
+  getrusage(RUSAGE_SELF, &before);
+  for (int round = 0; round < 10; ++round) {
+    void* blocks[3];
+    for (void*& b : blocks) {
+      b = std::malloc(12 << 20);
+      std::memset(b, round + 1, 12 << 20);
+    }
+    for (int k = 2; k >= 0; --k) std::free(blocks[k]);
+  }
+  getrusage(RUSAGE_SELF, &after);
+  return after.ru_minflt - before.ru_minflt;
+}
+
+TEST(Device, FreedMemoryIsKept) {
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+  if (std::getenv("MALLOC_MMAP_THRESHOLD_") || std::getenv("MALLOC_TRIM_THRESHOLD_")) {
+    EXPECT_FALSE(keep_freed_memory());  // the environment rules
+    return;
+  }
+  const long before = faults_of_rounds();  // glibc's defaults (ctest runs each test alone)
+  ASSERT_TRUE(keep_freed_memory());
+  faults_of_rounds();  // the first round after the change takes the blocks from the system
+  const long after = faults_of_rounds();
+  const long pages = 3 * (12 << 20) / 4096;
+  std::cout << "page faults of 10 rounds: " << before << " with glibc's thresholds, " << after
+            << " kept (" << pages << " pages a round)\n";
+  EXPECT_LT(after, pages / 10);
+#else
+  EXPECT_FALSE(keep_freed_memory());
+#endif
 }
 
 }  // namespace

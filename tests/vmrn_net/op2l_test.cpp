@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include <ATen/Parallel.h>
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -33,22 +34,36 @@ double bilinear(const at::Tensor& map, double y, double x) {
          ly * (1 - lx) * at(y1, x0) + ly * lx * at(y1, x1);
 }
 
-// Both ways of computing it: the grid_sample path (when the features need a gradient) and the
-// direct one (CPU inference).
-class RoiAlignPaths : public ::testing::TestWithParam<bool> {};
+// The ways of computing it: directly on the CPU, without and with a gradient to the features
+// (an autograd function), and from grid_sample (roi_align_sampled, the path of other devices).
+enum class RoiPath { kDirect, kDirectWithGradient, kGridSample };
+
+at::Tensor roi_align_by(RoiPath path, const at::Tensor& features, const at::Tensor& rois,
+                        int output_size, int sampling) {
+  if (path == RoiPath::kGridSample)
+    return roi_align_sampled(
+        features.requires_grad() ? features : features.clone().requires_grad_(), rois, output_size,
+        sampling);
+  return roi_align(path == RoiPath::kDirect ? features.detach() : features, rois, output_size,
+                   sampling);
+}
+
+class RoiAlignPaths : public ::testing::TestWithParam<RoiPath> {};
 
 TEST_P(RoiAlignPaths, MatchesADirectBilinearComputation) {
   torch::manual_seed(7);
   const int out = 7, s = 2;
-  const at::Tensor features = torch::randn({2, 3, 9, 11}).requires_grad_(GetParam());
+  const at::Tensor features =
+      torch::randn({2, 3, 9, 11}).requires_grad_(GetParam() != RoiPath::kDirect);
   // (image, x0, y0, x1, y1): inside, a thin one, one reaching past the borders, a tiny one.
   const at::Tensor rois = torch::tensor({0.0f, 0.1f,  0.2f,  0.7f,  0.9f,   //
                                          1.0f, 0.3f,  0.05f, 0.35f, 0.95f,  //
                                          1.0f, -0.1f, 0.6f,  1.05f, 1.2f,   //
                                          0.0f, 0.5f,  0.5f,  0.52f, 0.51f})
                               .view({4, 5});
-  const at::Tensor got = roi_align(features, rois, out, s);
+  const at::Tensor got = roi_align_by(GetParam(), features, rois, out, s);
   ASSERT_EQ(got.sizes(), (std::vector<std::int64_t>{4, 3, out, out}));
+  EXPECT_EQ(got.requires_grad(), GetParam() != RoiPath::kDirect);
   const double h = 9, w = 11;
   for (std::int64_t r = 0; r < rois.size(0); ++r) {
     const auto b = rois[r][0].item<std::int64_t>();
@@ -71,11 +86,19 @@ TEST_P(RoiAlignPaths, MatchesADirectBilinearComputation) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(RoiAlign, RoiAlignPaths, ::testing::Values(false, true),
-                         [](const auto& info) { return info.param ? "GridSample" : "Direct"; });
+INSTANTIATE_TEST_SUITE_P(RoiAlign, RoiAlignPaths,
+                         ::testing::Values(RoiPath::kDirect, RoiPath::kDirectWithGradient,
+                                           RoiPath::kGridSample),
+                         [](const auto& info) {
+                           return info.param == RoiPath::kDirect ? "Direct"
+                                  : info.param == RoiPath::kDirectWithGradient
+                                      ? "DirectWithGradient"
+                                      : "GridSample";
+                         });
 
-// The two paths agree on many boxes over a batch, tiny, huge and outside ones included, at any
-// sampling; the direct one refuses a box naming no image of the batch as the other does.
+// The paths agree on many boxes over a batch, tiny, huge and outside ones included, at any
+// sampling, in their values and in the gradients they send back to the map; each refuses a box
+// naming no image of the batch.
 TEST(RoiAlign, TheDirectPathAgreesWithTheGridSamplePath) {
   torch::manual_seed(11);
   const at::Tensor features = torch::randn({3, 16, 13, 17});
@@ -84,22 +107,37 @@ TEST(RoiAlign, TheDirectPathAgreesWithTheGridSamplePath) {
                                       at::min(corners.narrow(1, 0, 2), corners.narrow(1, 2, 2)),
                                       at::max(corners.narrow(1, 0, 2), corners.narrow(1, 2, 2))},
                                      1);
+  const at::Tensor weights = torch::randn({60, 16, 7, 7});
   for (int sampling : {1, 2, 3}) {
     SCOPED_TRACE(sampling);
     const at::Tensor direct = roi_align(features, rois, 7, sampling);
-    const at::Tensor grid = roi_align(features.clone().requires_grad_(true), rois, 7, sampling);
+    const at::Tensor a = features.clone().requires_grad_(true);
+    const at::Tensor b = features.clone().requires_grad_(true);
+    const at::Tensor with_gradient = roi_align(a, rois, 7, sampling);
+    const at::Tensor grid = roi_align_sampled(b, rois, 7, sampling);
     ASSERT_EQ(direct.sizes(), grid.sizes());
     EXPECT_FALSE(direct.requires_grad());
+    EXPECT_TRUE(with_gradient.requires_grad());
     EXPECT_TRUE(grid.requires_grad());
     EXPECT_LT((direct - grid.detach()).abs().max().item<double>(), 1e-5);
+    EXPECT_TRUE(torch::equal(direct, with_gradient.detach()));
+    (with_gradient * weights).sum().backward();
+    (grid * weights).sum().backward();
+    EXPECT_GT(b.grad().abs().max().item<double>(), 1.0);
+    EXPECT_LT((a.grad() - b.grad()).abs().max().item<double>(), 1e-4);
   }
-  // A box with NaN corners (a diverged network's) reads inside the map.
+  // A box with NaN corners (a diverged network's) reads inside the map, and its gradient lands
+  // there too.
   const at::Tensor nan = torch::tensor({1.0f, NAN, 0.1f, 0.5f, NAN}).view({1, 5});
   EXPECT_TRUE(torch::isfinite(roi_align(features, nan, 7, 2)).all().item<bool>());
+  const at::Tensor f = features.clone().requires_grad_(true);
+  roi_align(f, nan, 7, 2).sum().backward();
+  EXPECT_TRUE(torch::isfinite(f.grad()).all().item<bool>());
+  EXPECT_NEAR(f.grad()[1].sum().item<double>(), 16 * 49, 1e-3);
   const at::Tensor stray = torch::tensor({3.0f, 0.1f, 0.1f, 0.5f, 0.5f}).view({1, 5});
-  for (bool grad : {false, true}) {
+  for (RoiPath path : {RoiPath::kDirect, RoiPath::kDirectWithGradient, RoiPath::kGridSample}) {
     try {
-      roi_align(features.clone().requires_grad_(grad), stray, 7, 2);
+      roi_align_by(path, features.clone().requires_grad_(path != RoiPath::kDirect), stray, 7, 2);
       ADD_FAILURE() << "a box of image 3 was accepted";
     } catch (const std::out_of_range& e) {
       EXPECT_STREQ(e.what(), "roi_align: box 0 names image 3 of a batch of 3");
@@ -107,12 +145,36 @@ TEST(RoiAlign, TheDirectPathAgreesWithTheGridSamplePath) {
   }
 }
 
-TEST(RoiAlign, GradientsReachTheFeatures) {
+// The backward pass of the direct path gives the same gradient whatever the number of threads
+// (each image's boxes are added by one thread, in order).
+TEST(RoiAlign, TheDirectGradientDoesNotDependOnTheThreads) {
+  torch::manual_seed(5);
+  const at::Tensor features = torch::randn({4, 8, 12, 12});
+  const at::Tensor rois = torch::cat({torch::randint(0, 4, {40, 1}).to(torch::kFloat),
+                                      torch::rand({40, 2}) * 0.5, torch::rand({40, 2}) * 0.5 + 0.5},
+                                     1);
+  const at::Tensor weights = torch::randn({40, 8, 7, 7});
+  const int threads = at::get_num_threads();
+  std::vector<at::Tensor> grads;
+  for (int t : {1, 2, 3}) {
+    at::set_num_threads(t);
+    const at::Tensor f = features.clone().requires_grad_(true);
+    (roi_align(f, rois, 7, 2) * weights).sum().backward();
+    grads.push_back(f.grad());
+  }
+  at::set_num_threads(threads);
+  EXPECT_TRUE(torch::equal(grads[0], grads[1]));
+  EXPECT_TRUE(torch::equal(grads[0], grads[2]));
+}
+
+class RoiAlignGradients : public ::testing::TestWithParam<RoiPath> {};
+
+TEST_P(RoiAlignGradients, ReachTheFeatures) {
   torch::manual_seed(2);
   const at::Tensor features = torch::randn({2, 4, 10, 10}, torch::requires_grad());
   const at::Tensor rois =
       torch::tensor({1.0f, 0.0f, 0.0f, 0.3f, 0.3f, 1.0f, 0.5f, 0.5f, 0.9f, 0.8f}).view({2, 5});
-  roi_align(features, rois, 7, 2).sum().backward();
+  roi_align_by(GetParam(), features, rois, 7, 2).sum().backward();
   const at::Tensor g = features.grad();
   ASSERT_TRUE(g.defined());
   // Each output is a weighted mean of cells (weights summing to 1): the gradient of the sum
@@ -123,6 +185,13 @@ TEST(RoiAlign, GradientsReachTheFeatures) {
   EXPECT_EQ(g[1][0][9][0].item<double>(), 0.0);
   EXPECT_GT(g[1][0][0][0].item<double>(), 0.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(RoiAlign, RoiAlignGradients,
+                         ::testing::Values(RoiPath::kDirectWithGradient, RoiPath::kGridSample),
+                         [](const auto& info) {
+                           return info.param == RoiPath::kGridSample ? "GridSample"
+                                                                     : "DirectWithGradient";
+                         });
 
 TEST(Op2l, AllOrderedPairsInSubjectMajorOrder) {
   const at::Tensor p = all_ordered_pairs(3);

@@ -1,8 +1,12 @@
 #include "vmrn/device.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 #include <thread>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <torch/cuda.h>
 #include <torch/torch.h>
@@ -45,6 +49,15 @@ Batch to_device(const Batch& batch, const c10::Device& device) {
   out.ids = batch.ids;
   out.indices = batch.indices;
   return out;
+}
+
+bool keep_freed_memory() {
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+  if (std::getenv("MALLOC_MMAP_THRESHOLD_") || std::getenv("MALLOC_TRIM_THRESHOLD_")) return false;
+  return mallopt(M_MMAP_THRESHOLD, 32 << 20) == 1 && mallopt(M_TRIM_THRESHOLD, 256 << 20) == 1;
+#else
+  return false;
+#endif
 }
 
 void set_threads(int threads) {

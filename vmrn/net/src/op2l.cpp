@@ -53,17 +53,11 @@ void add_scaled(float* __restrict y, const float* __restrict x, float w, std::in
   for (; c < n; ++c) y[c] += w * x[c];
 }
 
-// The values of the grid_sample path computed directly, for CPU float maps when no gradient is
-// needed (inference): each bin sums its 4 * sampling^2 taps over the channels of a cell, which lie
-// side by side in a channels-last copy of the map.
-at::Tensor roi_align_direct(const at::Tensor& features, const at::Tensor& rois, int output_size,
-                            int sampling) {
-  const std::int64_t batch = features.size(0), channels = features.size(1);
-  const std::int64_t height = features.size(2), width = features.size(3), count = rois.size(0);
-  const at::Tensor map = features.detach().permute({0, 2, 3, 1}).contiguous();  // [B, H, W, C]
+// The boxes as doubles on the CPU, each checked to name an image of the batch.
+at::Tensor checked_boxes(const at::Tensor& rois, std::int64_t batch) {
   const at::Tensor boxes = rois.detach().to(at::kCPU, at::kDouble).contiguous();
   const double* box = boxes.data_ptr<double>();
-  for (std::int64_t r = 0; r < count; ++r) {
+  for (std::int64_t r = 0; r < boxes.size(0); ++r) {
     if (!(box[r * 5] >= 0 && box[r * 5] < static_cast<double>(batch))) {
       char image[32];
       std::snprintf(image, sizeof image, "%g", box[r * 5]);
@@ -71,6 +65,19 @@ at::Tensor roi_align_direct(const at::Tensor& features, const at::Tensor& rois, 
                               " of a batch of " + std::to_string(batch));
     }
   }
+  return boxes;
+}
+
+// The values of the grid_sample path computed directly, for CPU float maps: each bin sums its
+// 4 * sampling^2 taps over the channels of a cell, which lie side by side in a channels-last copy
+// of the map.
+at::Tensor roi_align_direct(const at::Tensor& features, const at::Tensor& rois, int output_size,
+                            int sampling) {
+  const std::int64_t batch = features.size(0), channels = features.size(1);
+  const std::int64_t height = features.size(2), width = features.size(3), count = rois.size(0);
+  const at::Tensor map = features.detach().permute({0, 2, 3, 1}).contiguous();  // [B, H, W, C]
+  const at::Tensor boxes = checked_boxes(rois, batch);
+  const double* box = boxes.data_ptr<double>();
   at::Tensor out = at::zeros({count, output_size, output_size, channels}, map.options());
   const float* in = map.data_ptr<float>();
   float* result = out.data_ptr<float>();
@@ -100,16 +107,94 @@ at::Tensor roi_align_direct(const at::Tensor& features, const at::Tensor& rois, 
   return out.permute({0, 3, 1, 2}).contiguous();
 }
 
+// The gradient of roi_align_direct with respect to the map ([B, C, H, W] as `sizes`): each bin's
+// gradient goes back to the cells of its taps with the taps' weights, the adjoint of the
+// forward sums. The boxes of one image are done in their order by one thread, so the result
+// does not depend on the number of threads.
+at::Tensor roi_align_direct_backward(const at::Tensor& grad, const at::Tensor& rois,
+                                     at::IntArrayRef sizes, int output_size, int sampling) {
+  const std::int64_t batch = sizes[0], channels = sizes[1], height = sizes[2], width = sizes[3];
+  at::Tensor map = at::zeros({batch, height, width, channels}, grad.options());  // [B, H, W, C]
+  const at::Tensor bins = grad.permute({0, 2, 3, 1}).contiguous();               // [R, s, s, C]
+  const at::Tensor boxes = checked_boxes(rois, batch);
+  const double* box = boxes.data_ptr<double>();
+  std::vector<std::vector<std::int64_t>> of_image(static_cast<std::size_t>(batch));
+  for (std::int64_t r = 0; r < boxes.size(0); ++r)
+    of_image[static_cast<std::size_t>(box[r * 5])].push_back(r);
+  const float* in = bins.data_ptr<float>();
+  float* result = map.data_ptr<float>();
+  const std::int64_t taps = 2 * std::int64_t{sampling};
+  at::parallel_for(0, batch, 1, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t b = begin; b < end; ++b) {
+      float* image = result + b * height * width * channels;
+      for (std::int64_t r : of_image[static_cast<std::size_t>(b)]) {
+        const double* row = box + r * 5;
+        const Taps x = axis_taps(row[1], row[3], width, output_size, sampling);
+        const Taps y = axis_taps(row[2], row[4], height, output_size, sampling);
+        for (int i = 0; i < output_size; ++i)
+          for (int j = 0; j < output_size; ++j) {
+            const float* bin = in + ((r * output_size + i) * output_size + j) * channels;
+            for (std::int64_t a = i * taps; a < (i + 1) * taps; ++a)
+              for (std::int64_t e = j * taps; e < (j + 1) * taps; ++e) {
+                const float w =
+                    y.weight[static_cast<std::size_t>(a)] * x.weight[static_cast<std::size_t>(e)];
+                if (w == 0) continue;
+                float* cell = image + (y.index[static_cast<std::size_t>(a)] * width +
+                                       x.index[static_cast<std::size_t>(e)]) *
+                                          channels;
+                add_scaled(cell, bin, w, channels);
+              }
+          }
+      }
+    }
+  });
+  return map.permute({0, 3, 1, 2}).contiguous();
+}
+
+// roi_align_direct as an autograd function: the gradient reaches the map (not the boxes) through
+// roi_align_direct_backward, in place of grid_sample's much slower backward pass on the CPU.
+class RoiAlignDirect : public torch::autograd::Function<RoiAlignDirect> {
+ public:
+  static at::Tensor forward(torch::autograd::AutogradContext* context, const at::Tensor& features,
+                            const at::Tensor& rois, std::int64_t output_size,
+                            std::int64_t sampling) {
+    context->save_for_backward({rois.detach()});
+    context->saved_data["sizes"] = features.sizes().vec();
+    context->saved_data["output_size"] = output_size;
+    context->saved_data["sampling"] = sampling;
+    return roi_align_direct(features, rois, static_cast<int>(output_size),
+                            static_cast<int>(sampling));
+  }
+
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* context,
+                                                 torch::autograd::variable_list grads) {
+    const at::Tensor rois = context->get_saved_variables()[0];
+    const std::vector<std::int64_t> sizes = context->saved_data["sizes"].toIntVector();
+    at::Tensor features;
+    if (grads[0].defined())
+      features = roi_align_direct_backward(
+          grads[0], rois, sizes, static_cast<int>(context->saved_data["output_size"].toInt()),
+          static_cast<int>(context->saved_data["sampling"].toInt()));
+    return {features, at::Tensor(), at::Tensor(), at::Tensor()};
+  }
+};
+
 }  // namespace
 
 at::Tensor roi_align(const at::Tensor& features, const at::Tensor& rois, int output_size,
                      int sampling) {
+  if (rois.size(0) == 0 || !features.is_cpu() || features.scalar_type() != at::kFloat)
+    return roi_align_sampled(features, rois, output_size, sampling);
+  if (at::GradMode::is_enabled() && features.requires_grad())
+    return RoiAlignDirect::apply(features, rois, output_size, sampling);
+  return roi_align_direct(features, rois, output_size, sampling);
+}
+
+at::Tensor roi_align_sampled(const at::Tensor& features, const at::Tensor& rois, int output_size,
+                             int sampling) {
   const std::int64_t batch = features.size(0), channels = features.size(1);
   const std::int64_t count = rois.size(0);
   if (count == 0) return at::zeros({0, channels, output_size, output_size}, features.options());
-  if (features.is_cpu() && features.scalar_type() == at::kFloat &&
-      !(at::GradMode::is_enabled() && features.requires_grad()))
-    return roi_align_direct(features, rois, output_size, sampling);
   const std::int64_t side = std::int64_t{output_size} * sampling;  // samples per box and axis
 
   // Each box gets a slot among its image's boxes; the grid of image b holds its boxes' sample

@@ -26,4 +26,14 @@ Batch to_device(const Batch& batch, const c10::Device& device);
 // Sets libtorch's intra-op threads: `threads`, or every core when it is 0 or less.
 void set_threads(int threads);
 
+// Keeps freed memory in the process. glibc hands large freed blocks back to the system above
+// thresholds that move as the program runs, and every block taken back costs a page fault per
+// 4 KiB page; libtorch's many large short-lived tensors made that a fifth to a third of a
+// training step here, more in some processes than in others (docs/results.md). This fixes the
+// mmap threshold at 32 MiB (the largest glibc allows) and the trim threshold at 256 MiB, unless
+// MALLOC_MMAP_THRESHOLD_ or MALLOC_TRIM_THRESHOLD_ is set in the environment, which then rules.
+// Returns whether the thresholds were set: false without glibc (or under a sanitizer's
+// allocator) or when the environment names them. Call it once, first thing.
+bool keep_freed_memory();
+
 }  // namespace vmrn

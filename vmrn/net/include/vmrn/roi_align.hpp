@@ -1,4 +1,5 @@
-// ROI align built from differentiable libtorch ops (grid_sample), since libtorch has none.
+// ROI align, which libtorch lacks: computed directly on the CPU, or from differentiable libtorch
+// ops (grid_sample) anywhere.
 //
 // Coordinates: a feature map of H x W cells covers the whole image, so a normalised image point
 // (x, y) in [0, 1] lies at feature coordinates (x * W - 0.5, y * H - 0.5) in cell-centre units
@@ -16,9 +17,16 @@
 namespace vmrn {
 
 // `features` [B, C, H, W]; `rois` [R, 5] rows (image index in 0..B-1, x0, y0, x1, y1) with the
-// corners normalised. Returns [R, C, output_size, output_size]. One grid_sample call for the
-// whole batch: each image's boxes are laid out side by side, padded to the image with most.
+// corners normalised. Returns [R, C, output_size, output_size]. On the CPU in float, the bins are
+// summed straight from the map and, when the features need a gradient, it goes back to the map
+// by the adjoint sums (an autograd function); elsewhere roi_align_sampled computes them. Throws
+// std::out_of_range for a box naming no image of the batch.
 at::Tensor roi_align(const at::Tensor& features, const at::Tensor& rois, int output_size = 7,
                      int sampling = 2);
+
+// The same from differentiable libtorch ops, for any device and type: one grid_sample call for
+// the whole batch, each image's boxes laid out side by side, padded to the image with most.
+at::Tensor roi_align_sampled(const at::Tensor& features, const at::Tensor& rois,
+                             int output_size = 7, int sampling = 2);
 
 }  // namespace vmrn
