@@ -422,10 +422,11 @@ TEST(Op2l, RelationHeadGivesOneRowPerPairAndGradientsToTheFeatures) {
 }
 
 // The head applies its first fully connected layer block by block (the subject and object
-// blocks once per box): the same logits as the layer on the concatenated pair features.
+// blocks once per box): the same logits as the layer on the concatenated pair features, and the
+// same gradients to every parameter and to the features.
 TEST(Op2l, RelationHeadEqualsItsLayersOnTheConcatenatedFeatures) {
   torch::manual_seed(9);
-  const at::Tensor features = torch::randn({2, 16, 10, 10});
+  const at::Tensor features = torch::randn({2, 16, 10, 10}, torch::requires_grad());
   const std::vector<at::Tensor> boxes{
       torch::tensor({0.1f, 0.1f, 0.4f, 0.5f, 0.5f, 0.2f, 0.9f, 0.6f, 0.2f, 0.6f, 0.5f, 0.9f, 0.0f,
                      0.0f, 1.0f, 1.0f})
@@ -448,6 +449,23 @@ TEST(Op2l, RelationHeadEqualsItsLayersOnTheConcatenatedFeatures) {
     const at::Tensor got = head->forward(f);
     ASSERT_EQ(got.sizes(), (std::vector<std::int64_t>{14, 3}));
     EXPECT_TRUE(torch::allclose(got, expected, 1e-5, 1e-6)) << (got - expected).abs().max();
+    // Gradients of a weighted sum of the logits, one way and then the other.
+    const at::Tensor weights = torch::randn({14, 3});
+    const auto gradients = [&](const at::Tensor& logits) {
+      head->zero_grad();
+      if (features.grad().defined()) features.mutable_grad().zero_();
+      (logits * weights).sum().backward({}, /*retain_graph=*/true);
+      std::vector<at::Tensor> g{features.grad().clone()};
+      for (const at::Tensor& p : head->parameters()) g.push_back(p.grad().clone());
+      return g;
+    };
+    const std::vector<at::Tensor> want = gradients(expected), have = gradients(got);
+    ASSERT_EQ(want.size(), have.size());
+    for (std::size_t k = 0; k < want.size(); ++k) {
+      EXPECT_GT(want[k].abs().max().item<double>(), 0.0) << "tensor " << k;
+      EXPECT_TRUE(torch::allclose(have[k], want[k], 1e-4, 1e-5))
+          << "tensor " << k << ": " << (have[k] - want[k]).abs().max();
+    }
   }
 }
 

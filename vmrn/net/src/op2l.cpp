@@ -482,6 +482,61 @@ torch::nn::Sequential branch(int in, int out, bool norm) {
   return s;
 }
 
+// The relation head's first fully connected layer on [subject, object, union, geometry] of each
+// pair, applied block by block: the union and geometry blocks per pair, the subject and object
+// blocks once per box, their rows picked per pair. As an autograd function, so that the weight's
+// gradient is made in one matrix, block by block, instead of one zero-padded full-size matrix per
+// block (slicing the weight costs four of them and their sum, a tenth of a training step's
+// backward pass).
+class FirstLayer : public torch::autograd::Function<FirstLayer> {
+ public:
+  // u [P, K], s and o [n, K], g [P, G] (G may be 0), subject and object [P] box rows, weight
+  // [F, 3 K + G], bias [F]. Returns [P, F].
+  static at::Tensor forward(torch::autograd::AutogradContext* context, const at::Tensor& u,
+                            const at::Tensor& s, const at::Tensor& o, const at::Tensor& g,
+                            const at::Tensor& subject, const at::Tensor& object,
+                            const at::Tensor& weight, const at::Tensor& bias) {
+    context->save_for_backward({u, s, o, g, subject, object, weight});
+    const std::int64_t k = s.size(1), geometry = g.size(1);
+    at::Tensor x = at::addmm(bias, u, weight.narrow(1, 2 * k, k).t());
+    x.add_(at::mm(s, weight.narrow(1, 0, k).t()).index_select(0, subject));
+    x.add_(at::mm(o, weight.narrow(1, k, k).t()).index_select(0, object));
+    if (geometry > 0) x.addmm_(g, weight.narrow(1, 3 * k, geometry).t());
+    return x;
+  }
+
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* context,
+                                                 torch::autograd::variable_list grads) {
+    const auto saved = context->get_saved_variables();
+    const at::Tensor &u = saved[0], &s = saved[1], &o = saved[2], &g = saved[3];
+    const at::Tensor &subject = saved[4], &object = saved[5], &weight = saved[6];
+    const at::Tensor gx = grads[0].contiguous();
+    const std::int64_t k = s.size(1), geometry = g.size(1), units = weight.size(0);
+    // Each box's gradient: the sum over the pairs it is the subject (object) of.
+    const at::Tensor gs = at::zeros({s.size(0), units}, gx.options()).index_add_(0, subject, gx);
+    const at::Tensor go = at::zeros({o.size(0), units}, gx.options()).index_add_(0, object, gx);
+    at::Tensor gw = at::empty_like(weight);
+    gw.narrow(1, 0, k).copy_(at::mm(gs.t(), s));
+    gw.narrow(1, k, k).copy_(at::mm(go.t(), o));
+    gw.narrow(1, 2 * k, k).copy_(at::mm(gx.t(), u));
+    at::Tensor gg;
+    if (geometry > 0) {
+      gw.narrow(1, 3 * k, geometry).copy_(at::mm(gx.t(), g));
+      gg = at::mm(gx, weight.narrow(1, 3 * k, geometry));
+    } else {
+      gg = at::zeros_like(g);
+    }
+    return {at::mm(gx, weight.narrow(1, 2 * k, k)),
+            at::mm(gs, weight.narrow(1, 0, k)),
+            at::mm(go, weight.narrow(1, k, k)),
+            gg,
+            at::Tensor(),
+            at::Tensor(),
+            gw,
+            gx.sum(0)};
+  }
+};
+
 }  // namespace
 
 RelationHeadImpl::RelationHeadImpl(int in_channels, int branch_channels, int fc, int roi_size,
@@ -542,14 +597,11 @@ at::Tensor RelationHeadImpl::forward(const PairFeatures& pairs) {
                            ->forward(masks_ ? at::cat({pairs.union_features, pairs.union_masks}, 1)
                                             : pairs.union_features)
                            .flatten(1);  // [P, K]
-  const std::int64_t k = s.size(1);
   const auto first = fc_->ptr<torch::nn::LinearImpl>(0);
-  const at::Tensor& w = first->weight;  // [fc, 3 K (+ kGeometryUnits)]
-  at::Tensor x = at::linear(u, w.narrow(1, 2 * k, k), first->bias) +
-                 at::linear(s, w.narrow(1, 0, k)).index_select(0, pairs.subject) +
-                 at::linear(o, w.narrow(1, k, k)).index_select(0, pairs.object);
-  if (geometry_)
-    x = x + at::linear(geometry_net_->forward(pairs.geometry), w.narrow(1, 3 * k, kGeometryUnits));
+  const at::Tensor g =
+      geometry_ ? geometry_net_->forward(pairs.geometry) : at::zeros({u.size(0), 0}, u.options());
+  at::Tensor x = FirstLayer::apply(u, s.contiguous(), o.contiguous(), g, pairs.subject,
+                                   pairs.object, first->weight, first->bias);
   for (auto layer = fc_->begin() + 1; layer != fc_->end(); ++layer) x = layer->forward(x);
   return x;
 }
