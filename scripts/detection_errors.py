@@ -26,7 +26,9 @@ Needs the standard library only. Example (docs/evaluation.md):
 import json
 import os
 import sys
-import xml.etree.ElementTree as ET
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import relation_confusion  # noqa: E402 (the same annotation reader and truth rule)
 
 LABELS = ("parent", "child", "none")
 VMRD_CLASSES = (
@@ -57,17 +59,9 @@ def classes_of(root):
 
 
 def objects_of(path):
-    root = ET.parse(path).getroot()
-    objects = []
-    for o in root.findall("object"):
-        box = o.find("bndbox")
-        objects.append({
-            "name": name_of(o.find("name").text),
-            "index": int(o.find("index").text),
-            "box": [float(box.find(k).text) for k in ("xmin", "ymin", "xmax", "ymax")],
-            "father": {int(n.text) for n in o.findall("father/num")},
-            "children": {int(n.text) for n in o.findall("children/num")},
-        })
+    objects = relation_confusion.objects_of(path)
+    for o in objects:
+        o["name"] = name_of(o["name"])
     return objects
 
 
@@ -77,14 +71,6 @@ def iou(a, b):
     inter = iw * ih
     union = (a[2] - a[0] + 1) * (a[3] - a[1] + 1) + (b[2] - b[0] + 1) * (b[3] - b[1] + 1) - inter
     return inter / union
-
-
-def truth(a, b):
-    if b["index"] in a["children"]:
-        return 0
-    if b["index"] in a["father"]:
-        return 1
-    return 2
 
 
 def vector(entry, where):
@@ -197,8 +183,8 @@ def analyse(root, ids, predictions, threshold):
                 for y in range(x + 1, len(kept)):
                     a, b = kept[x], kept[y]
                     if a in match and b in match:
-                        right = label_of(labels, a, b) == truth(objects[match[a]],
-                                                                 objects[match[b]])
+                        truth = relation_confusion.truth(objects[match[a]], objects[match[b]])
+                        right = label_of(labels, a, b) == truth
                         if right:
                             tp += 1
                         else:

@@ -26,6 +26,7 @@ def objects_of(path):
     for o in root.findall("object"):
         box = o.find("bndbox")
         objects.append({
+            "name": o.find("name").text or "",
             "index": int(o.find("index").text),
             "box": [float(box.find(k).text) for k in ("xmin", "ymin", "xmax", "ymax")],
             "father": {int(n.text) for n in o.findall("father/num")},
