@@ -1,14 +1,17 @@
-// Device names: auto, cpu, cuda and cuda:N, refused with a reason; batches moved whole.
+// Device names: auto, cpu, cuda and cuda:N, refused with a reason; batches moved whole; freed
+// memory kept; OpenBLAS kept on one thread beside libtorch's.
 #include "vmrn/device.hpp"
 
 #include <gtest/gtest.h>
 #include <torch/cuda.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <thread>
 
 #include <sys/resource.h>
 
@@ -99,6 +102,22 @@ TEST(Device, FreedMemoryIsKept) {
 #else
   EXPECT_FALSE(keep_freed_memory());
 #endif
+}
+
+TEST(Device, SetThreadsKeepsOpenBlasOnOneThread) {
+  const int before = blas_threads();
+  if (before == 0) GTEST_SKIP() << "the BLAS loaded is not OpenBLAS (scripts/packages.txt has it)";
+  set_threads(2);
+  EXPECT_EQ(torch::get_num_threads(), 2);
+  if (std::getenv("OPENBLAS_NUM_THREADS")) {
+    EXPECT_EQ(blas_threads(), before);  // the environment rules
+  } else {
+    EXPECT_EQ(blas_threads(), 1);
+  }
+  set_threads(0);  // every core for libtorch, still one for OpenBLAS
+  EXPECT_EQ(torch::get_num_threads(),
+            static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  EXPECT_EQ(blas_threads(), std::getenv("OPENBLAS_NUM_THREADS") ? before : 1);
 }
 
 }  // namespace

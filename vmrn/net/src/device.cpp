@@ -7,6 +7,9 @@
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
+#if defined(__unix__)
+#include <dlfcn.h>
+#endif
 
 #include <torch/cuda.h>
 #include <torch/torch.h>
@@ -60,9 +63,32 @@ bool keep_freed_memory() {
 #endif
 }
 
+namespace {
+
+// An OpenBLAS function by name, or nullptr when the BLAS loaded is another one (the reference
+// BLAS has none of them): looked up at run time, so that any BLAS links.
+template <typename F>
+F* openblas_function(const char* name) {
+#if defined(__unix__)
+  return reinterpret_cast<F*>(dlsym(RTLD_DEFAULT, name));
+#else
+  (void)name;
+  return nullptr;
+#endif
+}
+
+}  // namespace
+
 void set_threads(int threads) {
   torch::set_num_threads(
       threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  if (std::getenv("OPENBLAS_NUM_THREADS")) return;
+  if (auto* set = openblas_function<void(int)>("openblas_set_num_threads")) set(1);
+}
+
+int blas_threads() {
+  auto* get = openblas_function<int()>("openblas_get_num_threads");
+  return get ? get() : 0;
 }
 
 }  // namespace vmrn

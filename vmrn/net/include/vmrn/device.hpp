@@ -23,8 +23,17 @@ const char* device_help();
 // The batch with every tensor on `device` (the same tensors when they are there already).
 Batch to_device(const Batch& batch, const c10::Device& device);
 
-// Sets libtorch's intra-op threads: `threads`, or every core when it is 0 or less.
+// Sets libtorch's intra-op threads: `threads`, or every core when it is 0 or less, and keeps
+// OpenBLAS on the calling thread (blas_threads below).
 void set_threads(int threads);
+
+// OpenBLAS (Debian's libopenblas0-pthread, which libtorch calls for its matrix products) runs
+// its own threads beside libtorch's OpenMP threads, and they wait spinning after every call: on
+// 2 cores they took the cores from libtorch, and a training step of `compact` cost a quarter
+// more (docs/results.md). set_threads therefore gives OpenBLAS one thread (libtorch's threads do
+// the parallel work), unless OPENBLAS_NUM_THREADS is set in the environment, which then rules.
+// blas_threads() is OpenBLAS's thread count now, or 0 when the BLAS in use is not OpenBLAS.
+int blas_threads();
 
 // Keeps freed memory in the process. glibc hands large freed blocks back to the system above
 // thresholds that move as the program runs, and every block taken back costs a page fault per
