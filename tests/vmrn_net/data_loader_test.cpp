@@ -1,5 +1,6 @@
 // The data loader over the bundled sample's training tensors: tensors equal the file's values,
-// augmentation leaves relations and classes alone, and seek() replays batches exactly.
+// augmentation leaves relations and classes alone, seek() replays batches exactly, and prefetching
+// changes nothing the caller sees.
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -94,6 +95,57 @@ TEST(DataLoader, SeekReplaysTheSameBatches) {
   for (std::size_t i = 0; i < want.size(); ++i)
     EXPECT_TRUE(torch::equal(replay.boxes[i], want.boxes[i]));
   EXPECT_NE(first.epoch_order(0), first.epoch_order(1));
+}
+
+void expect_same_batch(const Batch& got, const Batch& want) {
+  EXPECT_EQ(got.ids, want.ids);
+  EXPECT_EQ(got.indices, want.indices);
+  EXPECT_TRUE(torch::equal(got.images, want.images));
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_TRUE(torch::equal(got.boxes[i], want.boxes[i]));
+    EXPECT_TRUE(torch::equal(got.classes[i], want.classes[i]));
+    EXPECT_TRUE(torch::equal(got.relations[i], want.relations[i]));
+  }
+}
+
+TEST(DataLoader, PrefetchingGivesTheSameBatchesEpochsAndPositions) {
+  vmrd::testing::TempDir dir;
+  const auto path = vmrd::testing::sample_tensors(dir);
+  DataLoaderOptions options;
+  options.batch_size = 2;
+  options.augment = true;
+  options.seed = 8;
+  DataLoader plain(path, options);
+  options.prefetch = true;
+  DataLoader ahead(path, options);
+  ASSERT_GE(plain.batches_per_epoch(), 2u);
+  // Across two epoch ends: the positions are those of the batches given, not of the one loading.
+  const std::size_t steps = 2 * plain.batches_per_epoch() + 1;
+  for (std::size_t k = 0; k < steps; ++k) {
+    const Batch want = plain.next();
+    const Batch got = ahead.next();
+    SCOPED_TRACE("batch " + std::to_string(k));
+    expect_same_batch(got, want);
+    EXPECT_EQ(ahead.epoch(), plain.epoch());
+    EXPECT_EQ(ahead.position(), plain.position());
+  }
+  EXPECT_EQ(ahead.epoch(), 2u);
+  EXPECT_EQ(ahead.position(), 1u);
+  // A seek drops the batch loading meanwhile; the end of an epoch replays as after a checkpoint.
+  for (const auto& [epoch, position] : std::vector<std::pair<std::size_t, std::size_t>>{
+           {1, 1}, {0, plain.batches_per_epoch()}, {0, 0}}) {
+    plain.seek(epoch, position);
+    ahead.seek(epoch, position);
+    EXPECT_EQ(ahead.epoch(), epoch);
+    EXPECT_EQ(ahead.position(), position);
+    for (int k = 0; k < 2; ++k) {
+      SCOPED_TRACE("after seek(" + std::to_string(epoch) + ", " + std::to_string(position) + ")");
+      expect_same_batch(ahead.next(), plain.next());
+      EXPECT_EQ(ahead.epoch(), plain.epoch());
+      EXPECT_EQ(ahead.position(), plain.position());
+    }
+  }
 }
 
 }  // namespace

@@ -73,16 +73,45 @@ std::vector<std::size_t> DataLoader::epoch_order(std::size_t epoch) const {
   return order;
 }
 
+DataLoader::~DataLoader() {
+  wait_pending();
+}
+
+void DataLoader::wait_pending() {
+  if (!pending_.valid()) return;
+  pending_.wait();
+  pending_ = {};  // its batch, or its exception, is dropped
+}
+
 void DataLoader::seek(std::size_t epoch, std::size_t position) {
-  epoch_ = epoch;
-  position_ = position;
+  wait_pending();
+  epoch_ = cursor_epoch_ = epoch;
+  position_ = cursor_position_ = position;
   order_ = epoch_order(epoch);
 }
 
 Batch DataLoader::next() {
   if (size() == 0) throw std::runtime_error("DataLoader: the tensor file has no images");
-  if (position_ >= batches_per_epoch()) seek(epoch_ + 1, 0);
-  const std::size_t first = position_ * options_.batch_size;
+  Batch batch;
+  if (pending_.valid()) {
+    std::future<Batch> ready = std::move(pending_);
+    batch = ready.get();  // rethrows what the thread threw
+  } else {
+    batch = load();
+  }
+  epoch_ = cursor_epoch_;
+  position_ = cursor_position_;
+  if (options_.prefetch) pending_ = std::async(std::launch::async, [this] { return load(); });
+  return batch;
+}
+
+Batch DataLoader::load() {
+  if (cursor_position_ >= batches_per_epoch()) {
+    ++cursor_epoch_;
+    cursor_position_ = 0;
+    order_ = epoch_order(cursor_epoch_);
+  }
+  const std::size_t first = cursor_position_ * options_.batch_size;
   const std::size_t last = std::min(first + options_.batch_size, size());
   std::vector<vmrd::TensorSample> samples;
   std::vector<std::size_t> indices;
@@ -90,7 +119,7 @@ Batch DataLoader::next() {
     const std::size_t index = order_[k];
     vmrd::TensorSample s = file_.sample(index);
     if (options_.augment) {
-      std::mt19937_64 rng((options_.seed * 1000003 + epoch_) * 1000033 + index);
+      std::mt19937_64 rng((options_.seed * 1000003 + cursor_epoch_) * 1000033 + index);
       NormalisedBoxes b = s.boxes;
       cv::Mat image = s.image.clone();
       augment(image, b, options_.augmentation, rng);
@@ -100,7 +129,7 @@ Batch DataLoader::next() {
     indices.push_back(index);
     samples.push_back(std::move(s));
   }
-  ++position_;
+  ++cursor_position_;
   Batch batch = make_batch(samples);
   batch.indices = indices;
   return batch;

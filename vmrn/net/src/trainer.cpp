@@ -162,6 +162,10 @@ TrainSummary train(const TrainOptions& given) {
   data.batch_size = o.batch_size;
   data.augment = o.augment;
   data.seed = o.seed;
+  // On a GPU the CPU waits while the step runs, and reading and augmenting the next batch in a
+  // thread overlaps it. On the CPU the thread takes the cores from the step: 5-10% slower on 2
+  // cores (docs/results.md).
+  data.prefetch = device.is_cuda();
   DataLoader loader(o.data, data);
   NetConfig config = make_config(o.config, static_cast<int>(loader.file().classes().size()),
                                  loader.file().image_size());
