@@ -16,21 +16,12 @@ import subprocess
 import sys
 import tempfile
 
-ANNOTATION = """<annotation><size><width>100</width><height>100</height><depth>3</depth></size>
-{objects}</annotation>"""
-OBJECT = """<object><name>{name}</name><difficult>0</difficult><bndbox><xmin>{box[0]}</xmin>
-<ymin>{box[1]}</ymin><xmax>{box[2]}</xmax><ymax>{box[3]}</ymax></bndbox><index>{index}</index>
-<father>{father}</father><children>{children}</children></object>"""
+from script_checks import ANNOTATION, check, check_documented_output, obj
 
 
 def run(script, *args, check=True):
     return subprocess.run([sys.executable, script, *args], check=check, capture_output=True,
                           text=True)
-
-
-def check(condition, message):
-    if not condition:
-        sys.exit("FAILED: " + message)
 
 
 def counts(out):
@@ -40,12 +31,6 @@ def counts(out):
         check(m is not None, f"no {name} line in:\n{out}")
         found[name] = (int(m[1]), int(m[2]))
     return found
-
-
-def obj(name, box, index, father=(), children=()):
-    return OBJECT.format(name=name, box=box, index=index,
-                         father="".join(f"<num>{n}</num>" for n in father),
-                         children="".join(f"<num>{n}</num>" for n in children))
 
 
 def det(label, score, box):
@@ -180,20 +165,8 @@ def main():
               "detection_errors.py: b: detection of class 'spoon', not in the class list\n",
               f"an unknown class gave status {refused.returncode}, stderr:\n{refused.stderr}")
 
-    # docs/evaluation.md shows its output on the worked example, run from the source folder.
-    source = os.path.dirname(os.path.dirname(os.path.abspath(script)))
-    command = ("scripts/detection_errors.py tests/data/eval-example test "
-               "tests/data/eval-example/predictions.json")
-    with open(os.path.join(source, "docs", "evaluation.md"), encoding="utf-8") as f:
-        page = f.read()
-    marker = "<!-- output of: " + command + " -->\n```\n"
-    check(marker in page, "docs/evaluation.md has no block for: " + command)
-    begin = page.index(marker) + len(marker)
-    shown = page[begin:page.index("```\n", begin)]
-    printed = subprocess.run([sys.executable] + command.split(), cwd=source, check=True,
-                             capture_output=True, text=True).stdout
-    check(printed == shown, "docs/evaluation.md shows:\n" + shown + "but the script prints:\n" +
-          printed)
+    # docs/evaluation.md shows its output on the worked example.
+    check_documented_output(script)
     print("detection_errors: golden, hand-made and documented cases agree")
 
 

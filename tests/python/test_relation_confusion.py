@@ -13,22 +13,13 @@ import subprocess
 import sys
 import tempfile
 
-ANNOTATION = """<annotation><size><width>100</width><height>100</height><depth>3</depth></size>
-{objects}</annotation>"""
-OBJECT = """<object><name>{name}</name><difficult>0</difficult><bndbox><xmin>{box[0]}</xmin>
-<ymin>{box[1]}</ymin><xmax>{box[2]}</xmax><ymax>{box[3]}</ymax></bndbox><index>{index}</index>
-<father>{father}</father><children>{children}</children></object>"""
+from script_checks import ANNOTATION, check, check_documented_output, obj
 
 
 def run(script, root, split, predictions):
     out = subprocess.run([sys.executable, script, root, split, predictions], check=True,
                          capture_output=True, text=True).stdout
     return out
-
-
-def check(condition, message):
-    if not condition:
-        sys.exit("FAILED: " + message)
 
 
 def main():
@@ -50,11 +41,9 @@ def main():
     with tempfile.TemporaryDirectory() as root:
         os.makedirs(os.path.join(root, "Annotations"))
         objects = [
-            OBJECT.format(name="box", box=[0, 0, 10, 10], index=1, father="",
-                          children="<num>2</num>"),
-            OBJECT.format(name="cup", box=[5, 5, 20, 20], index=2, father="<num>1</num>",
-                          children=""),
-            OBJECT.format(name="pen", box=[30, 30, 40, 40], index=3, father="", children=""),
+            obj("box", [0, 0, 10, 10], 1, children=[2]),
+            obj("cup", [5, 5, 20, 20], 2, father=[1]),
+            obj("pen", [30, 30, 40, 40], 3),
         ]
         with open(os.path.join(root, "Annotations", "a.xml"), "w", encoding="utf-8") as f:
             f.write(ANNOTATION.format(objects="\n".join(objects)))
@@ -87,20 +76,8 @@ Rel.: 3 right of 4 pairs (75.00%)
 """
     check(out == want, "the hand-made image gave:\n" + out + "instead of:\n" + want)
 
-    # docs/evaluation.md shows its output on the worked example, run from the source folder.
-    source = os.path.dirname(os.path.dirname(os.path.abspath(script)))
-    command = ("scripts/relation_confusion.py tests/data/eval-example test "
-               "tests/data/eval-example/predictions.json")
-    with open(os.path.join(source, "docs", "evaluation.md"), encoding="utf-8") as f:
-        page = f.read()
-    marker = "<!-- output of: " + command + " -->\n```\n"
-    check(marker in page, "docs/evaluation.md has no block for: " + command)
-    begin = page.index(marker) + len(marker)
-    shown = page[begin:page.index("```\n", begin)]
-    printed = subprocess.run([sys.executable] + command.split(), cwd=source, check=True,
-                             capture_output=True, text=True).stdout
-    check(printed == shown, "docs/evaluation.md shows:\n" + shown + "but the script prints:\n" +
-          printed)
+    # docs/evaluation.md shows its output on the worked example.
+    check_documented_output(script)
     print("relation_confusion: golden, hand-made and documented cases agree")
 
 
