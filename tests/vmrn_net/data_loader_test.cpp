@@ -76,25 +76,13 @@ TEST(DataLoader, AugmentationKeepsRelationsClassesAndObjects) {
   EXPECT_GT(moved, 0);
 }
 
-TEST(DataLoader, SeekReplaysTheSameBatches) {
-  vmrd::testing::TempDir dir;
-  const auto path = vmrd::testing::sample_tensors(dir);
-  DataLoaderOptions options;
-  options.batch_size = 2;
-  options.augment = true;
-  options.seed = 8;
-  DataLoader first(path, options);
-  std::vector<Batch> seen;
-  for (int k = 0; k < 6; ++k) seen.push_back(first.next());  // crosses into epoch 1
-  DataLoader again(path, options);
-  again.seek(1, 1);
-  const Batch replay = again.next();
-  const Batch& want = seen[static_cast<std::size_t>(first.batches_per_epoch()) + 1];
-  EXPECT_EQ(replay.ids, want.ids);
-  EXPECT_TRUE(torch::equal(replay.images, want.images));
-  for (std::size_t i = 0; i < want.size(); ++i)
-    EXPECT_TRUE(torch::equal(replay.boxes[i], want.boxes[i]));
-  EXPECT_NE(first.epoch_order(0), first.epoch_order(1));
+// Augmented batches of 2 from seed 8: what the seek and prefetch tests replay.
+DataLoaderOptions augmented_pairs() {
+  DataLoaderOptions o;
+  o.batch_size = 2;
+  o.augment = true;
+  o.seed = 8;
+  return o;
 }
 
 void expect_same_batch(const Batch& got, const Batch& want) {
@@ -109,13 +97,24 @@ void expect_same_batch(const Batch& got, const Batch& want) {
   }
 }
 
+TEST(DataLoader, SeekReplaysTheSameBatches) {
+  vmrd::testing::TempDir dir;
+  const auto path = vmrd::testing::sample_tensors(dir);
+  DataLoaderOptions options = augmented_pairs();
+  DataLoader first(path, options);
+  std::vector<Batch> seen;
+  for (int k = 0; k < 6; ++k) seen.push_back(first.next());  // crosses into epoch 1
+  DataLoader again(path, options);
+  again.seek(1, 1);
+  const Batch replay = again.next();
+  expect_same_batch(replay, seen[static_cast<std::size_t>(first.batches_per_epoch()) + 1]);
+  EXPECT_NE(first.epoch_order(0), first.epoch_order(1));
+}
+
 TEST(DataLoader, PrefetchingGivesTheSameBatchesEpochsAndPositions) {
   vmrd::testing::TempDir dir;
   const auto path = vmrd::testing::sample_tensors(dir);
-  DataLoaderOptions options;
-  options.batch_size = 2;
-  options.augment = true;
-  options.seed = 8;
+  DataLoaderOptions options = augmented_pairs();
   DataLoader plain(path, options);
   options.prefetch = true;
   DataLoader ahead(path, options);
