@@ -71,6 +71,7 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   auto no_rel_grad = std::make_shared<bool>(false);
   auto no_masks = std::make_shared<bool>(false);
   auto no_geometry = std::make_shared<bool>(false);
+  auto no_top_down = std::make_shared<bool>(false);
   CLI::App* sub = app.add_subcommand("train", "Train (or resume) VMRN on training tensors");
   sub->add_option("--data", o->data, "Training tensors (vmrd export-tensors)")
       ->required()
@@ -123,18 +124,21 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
                 "The paper's relation head: no spatial masks of the pair in the union branch");
   sub->add_flag("--no-geometry", *no_geometry,
                 "No pair geometry (the two boxes as numbers) in the relation head");
+  sub->add_flag("--no-top-down", *no_top_down,
+                "compact without the top-down path into the shared map (vgg16 has none)");
   sub->add_option("--rel-data", o->rel_data, "Relation data: online, offline or both (default)")
       ->check(CLI::IsMember({"online", "offline", "both"}));
   sub->callback([sub] {
     if (sub->count("--iters") == 0 && sub->count("--minutes") == 0)
       throw CLI::ValidationError("--iters or --minutes is required");
   });
-  run = [o, no_augment, no_rel_grad, no_masks, no_geometry, sub] {
+  run = [o, no_augment, no_rel_grad, no_masks, no_geometry, no_top_down, sub] {
     TrainOptions options = *o;
     options.augment = !*no_augment;
     options.relation_grad = !*no_rel_grad;
     options.masks = !*no_masks;
     options.geometry = !*no_geometry;
+    options.top_down = !*no_top_down;
     if (sub->count("--lr-steps") == 0 && sub->count("--lr-decay-at") == 0)
       options.lr_decay_at = {0.7, 0.9};
     if (options.optimizer == "adam") {

@@ -41,11 +41,11 @@ TEST(Checkpoint, ConfigTextRefusesUnknownKeysAndBadValues) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(good + "colour blue\n"), "config line 30: unknown key 'colour'");
-  EXPECT_EQ(message(good + "mu half\n"), "config line 30: bad value for 'mu': half");
-  EXPECT_EQ(message(good + "online 2\n"), "config line 30: bad value for 'online': 2");
+  EXPECT_EQ(message(good + "colour blue\n"), "config line 31: unknown key 'colour'");
+  EXPECT_EQ(message(good + "mu half\n"), "config line 31: bad value for 'mu': half");
+  EXPECT_EQ(message(good + "online 2\n"), "config line 31: bad value for 'online': 2");
   EXPECT_EQ(message(good + "min_sizes 0.1 x\n"),
-            "config line 30: bad value for 'min_sizes': 0.1 x");
+            "config line 31: bad value for 'min_sizes': 0.1 x");
   EXPECT_EQ(message("name compact\nimage_size 300\n"), "config: no 'num_classes' line");
 }
 
@@ -66,6 +66,20 @@ TEST(Checkpoint, ConfigTextWithoutMasksOrGeometryIsThePapersHead) {
     old.relation_geometry = false;
     EXPECT_EQ(config_from_text(text), old);
   }
+}
+
+// compact has a top-down path and vgg16 none; a config text from before it (no top_down line)
+// reads as none, so that older compact checkpoints still load.
+TEST(Checkpoint, ConfigTextWithoutTopDownHasNone) {
+  NetConfig c = make_config("compact", 3);
+  std::string text = to_text(c);
+  const std::string line = "top_down 1\n";
+  ASSERT_NE(text.find("\n" + line), std::string::npos) << text;
+  EXPECT_TRUE(config_from_text(text).top_down);
+  text.erase(text.find(line), line.size());
+  c.top_down = false;
+  EXPECT_EQ(config_from_text(text), c);
+  EXPECT_NE(to_text(make_config("vgg16", 3)).find("\ntop_down 0\n"), std::string::npos);
 }
 
 struct Steps {

@@ -194,6 +194,7 @@ TEST(Trainer, DecaysTheRateAtFractionsOfTheRun) {
     const nlohmann::json options = nlohmann::json::parse(in);
     EXPECT_EQ(options.at("lr_decay_at"), nlohmann::json::parse("[0.5, 0.75]"));
     EXPECT_EQ(options.at("masks"), true);
+    EXPECT_EQ(options.at("top_down"), true);
   }
 
   // Under a time bound (6 s): the first iterations start before half of it, the last after.
@@ -230,6 +231,44 @@ TrainOptions one_step(const vmrd::testing::TempDir& dir) {
 
 // --relation-lr: the relation head moves `scale` times as far in the first step (the same
 // gradient: same seed, same batch), the rest of the network exactly as far.
+// --no-top-down: the checkpoint's config has no top-down path, and a resume keeps it so, as it
+// does for a run folder from before the option (no "top_down" in train.json).
+TEST(Trainer, NoTopDownRunsAndResumesWithoutThePath) {
+  vmrd::testing::TempDir dir;
+  vmrd::testing::sample_tensors(dir);
+  TrainOptions o;
+  o.data = dir / "t.h5";
+  o.iterations = 1;
+  o.batch_size = 2;
+  o.threads = 1;
+  for (const bool top_down : {true, false}) {
+    SCOPED_TRACE(top_down ? "top-down" : "--no-top-down");
+    o.out = dir / (top_down ? "on" : "off");
+    o.top_down = top_down;
+    o.iterations = 1;
+    o.resume = false;
+    train(o);
+    EXPECT_EQ(read_checkpoint_config(o.out / "checkpoint.pt").top_down, top_down);
+    o.iterations = 2;
+    o.resume = true;
+    o.top_down = true;  // ignored: a resumed run keeps its own options
+    EXPECT_EQ(train(o).iterations, 2);
+    EXPECT_EQ(read_checkpoint_config(o.out / "checkpoint.pt").top_down, top_down);
+  }
+  // An older run folder: train.json without "top_down", a checkpoint without the path.
+  nlohmann::json options;
+  {
+    std::ifstream in(dir / "off" / "train.json");
+    options = nlohmann::json::parse(in);
+  }
+  options.erase("top_down");
+  std::ofstream(dir / "off" / "train.json") << options.dump();
+  o.out = dir / "off";
+  o.iterations = 3;
+  EXPECT_EQ(train(o).iterations, 3);
+  EXPECT_FALSE(read_checkpoint_config(o.out / "checkpoint.pt").top_down);
+}
+
 TEST(Trainer, TheRelationHeadCanHaveItsOwnRate) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -59,6 +60,59 @@ TEST(Vmrn, OutputsOneRowPerDefaultBox) {
   EXPECT_EQ(s[0].sizes(), (std::vector<std::int64_t>{3, 3}));
   EXPECT_EQ(s[1].size(0), 0);
   EXPECT_TRUE(torch::allclose(s[0].sum(1), torch::ones({3})));
+}
+
+// compact's top-down path: the shared map is the stride-8 layers' output plus the 1x1-convolved
+// second map, upsampled (nearest); the other maps are those of the same weights without it.
+// At 100 pixels the maps are 13 and 7 cells, so the upsampling is not a plain doubling.
+TEST(Vmrn, TopDownPathAddsTheUpsampledSecondMapToTheShared) {
+  NetConfig config = make_config("compact", 3, 100);
+  ASSERT_TRUE(config.top_down);
+  EXPECT_FALSE(make_config("vgg16", 3).top_down);
+  torch::manual_seed(2);
+  Vmrn on(config);
+  config.top_down = false;
+  Vmrn off(config);
+  std::vector<std::string> extra;
+  {
+    torch::NoGradGuard no_grad;
+    const auto theirs = off->named_parameters();
+    for (const auto& p : on->named_parameters()) {
+      if (theirs.contains(p.key()))
+        theirs[p.key()].copy_(p.value());
+      else
+        extra.push_back(p.key());
+    }
+  }
+  EXPECT_EQ(extra, (std::vector<std::string>{"backbone.lateral.weight", "backbone.lateral.bias"}));
+  on->eval();
+  off->eval();
+  torch::NoGradGuard no_grad;
+  const at::Tensor images = torch::randn({2, 3, 100, 100});
+  const std::vector<at::Tensor> with = on->features(images), without = off->features(images);
+  ASSERT_EQ(with.size(), 6u);
+  for (std::size_t k = 1; k < with.size(); ++k) EXPECT_TRUE(torch::equal(with[k], without[k])) << k;
+  ASSERT_EQ(with[0].sizes(), (std::vector<std::int64_t>{2, 64, 13, 13}));
+  ASSERT_EQ(with[1].sizes(), (std::vector<std::int64_t>{2, 128, 7, 7}));
+  // Directly: each cell (i, j) of the shared map takes cell (7 i / 13, 7 j / 13), rounded down.
+  const auto named = on->named_parameters();
+  const at::Tensor w = named["backbone.lateral.weight"].view({64, 128});
+  const at::Tensor bias = named["backbone.lateral.bias"];
+  const auto second = without[1].accessor<float, 4>();
+  const auto base = without[0].accessor<float, 4>(), got = with[0].accessor<float, 4>();
+  const auto wa = w.accessor<float, 2>();
+  const auto ba = bias.accessor<float, 1>();
+  double worst = 0;
+  for (int b = 0; b < 2; ++b)
+    for (int c = 0; c < 64; ++c)
+      for (int i = 0; i < 13; ++i)
+        for (int j = 0; j < 13; ++j) {
+          double v = base[b][c][i][j] + ba[c];
+          for (int d = 0; d < 128; ++d)
+            v += double{wa[c][d]} * second[b][d][i * 7 / 13][j * 7 / 13];
+          worst = std::max(worst, std::abs(v - got[b][c][i][j]));
+        }
+  EXPECT_LT(worst, 1e-4);
 }
 
 TEST(Vmrn, Vgg16TrainsAndPredictsOnTheCpu) {

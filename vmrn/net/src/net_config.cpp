@@ -28,6 +28,7 @@ NetConfig make_config(std::string_view name, int num_classes, int image_size) {
     if (image_size < 16) throw std::invalid_argument("compact needs images of at least 16 pixels");
     c.relation_branch_channels = 32;
     c.relation_fc = 256;
+    c.top_down = true;
   } else {
     throw std::invalid_argument("unknown network config '" + std::string(name) +
                                 "' (compact or vgg16)");
@@ -122,6 +123,7 @@ Field ratios() {
 const std::map<std::string, Field>& fields() {
   static const std::map<std::string, Field> f{
       {"batch_norm", scalar(&NetConfig::batch_norm)},
+      {"top_down", scalar(&NetConfig::top_down)},
       {"min_sizes", list(&NetConfig::min_sizes)},
       {"max_sizes", list(&NetConfig::max_sizes)},
       {"aspect_ratios", ratios()},
@@ -190,6 +192,7 @@ NetConfig config_from_text(std::string_view text) {
   // older, and its head has neither.
   if (!lines.count("relation_masks")) c.relation_masks = false;
   if (!lines.count("relation_geometry")) c.relation_geometry = false;
+  if (!lines.count("top_down")) c.top_down = false;
   for (const auto& [key, field] : fields()) {
     const auto it = lines.find(key);
     if (it == lines.end()) continue;

@@ -28,16 +28,27 @@ using Clock = std::chrono::steady_clock;
 
 // The options that define the run (not the stopping criteria, threads or callback).
 json options_json(const TrainOptions& o) {
-  return {{"data", o.data.string()},    {"val", o.val.string()},
-          {"config", o.config},         {"seed", o.seed},
-          {"batch_size", o.batch_size}, {"augment", o.augment},
-          {"optimizer", o.optimizer},   {"lr", o.lr},
-          {"momentum", o.momentum},     {"weight_decay", o.weight_decay},
-          {"lr_steps", o.lr_steps},     {"lr_decay_at", o.lr_decay_at},
-          {"gamma", o.gamma},           {"relation_lr_scale", o.relation_lr_scale},
-          {"warmup", o.warmup},         {"relation_grad", o.relation_grad},
-          {"masks", o.masks},           {"geometry", o.geometry},
-          {"rel_data", o.rel_data},     {"checkpoint_every", o.checkpoint_every}};
+  return {{"data", o.data.string()},
+          {"val", o.val.string()},
+          {"config", o.config},
+          {"seed", o.seed},
+          {"batch_size", o.batch_size},
+          {"augment", o.augment},
+          {"optimizer", o.optimizer},
+          {"lr", o.lr},
+          {"momentum", o.momentum},
+          {"weight_decay", o.weight_decay},
+          {"lr_steps", o.lr_steps},
+          {"lr_decay_at", o.lr_decay_at},
+          {"gamma", o.gamma},
+          {"relation_lr_scale", o.relation_lr_scale},
+          {"warmup", o.warmup},
+          {"relation_grad", o.relation_grad},
+          {"masks", o.masks},
+          {"geometry", o.geometry},
+          {"top_down", o.top_down},
+          {"rel_data", o.rel_data},
+          {"checkpoint_every", o.checkpoint_every}};
 }
 
 TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
@@ -55,11 +66,13 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   o.momentum = j.at("momentum").get<double>();
   o.weight_decay = j.at("weight_decay").get<double>();
   o.lr_steps = j.at("lr_steps").get<std::vector<std::int64_t>>();
-  // Runs from before these options had none: no fractions, a head without masks or geometry.
+  // Runs from before these options had none: no fractions, a head without masks or geometry,
+  // no top-down path.
   o.lr_decay_at = j.contains("lr_decay_at") ? j.at("lr_decay_at").get<std::vector<double>>()
                                             : std::vector<double>{};
   o.masks = j.contains("masks") && j.at("masks").get<bool>();
   o.geometry = j.contains("geometry") && j.at("geometry").get<bool>();
+  o.top_down = j.contains("top_down") && j.at("top_down").get<bool>();
   o.gamma = j.at("gamma").get<double>();
   o.relation_lr_scale =
       j.contains("relation_lr_scale") ? j.at("relation_lr_scale").get<double>() : 1.0;
@@ -172,6 +185,7 @@ TrainSummary train(const TrainOptions& given) {
   config.relation_grad = o.relation_grad;
   config.relation_masks = o.masks;
   config.relation_geometry = o.geometry;
+  config.top_down = config.top_down && o.top_down;
   config.online = o.rel_data != "offline";
   config.offline = o.rel_data != "online";
 

@@ -119,6 +119,9 @@ BackboneImpl::BackboneImpl(const NetConfig& config) {
   check_sizes(sizes_, config);
   for (std::size_t k = 0; k < stages.size(); ++k)
     stages_.push_back(register_module("stage" + std::to_string(k), stages[k]));
+  if (config.top_down)
+    lateral_ =
+        register_module("lateral", nn::Conv2d(nn::Conv2dOptions(channels_[1], channels_[0], 1)));
 }
 
 std::vector<at::Tensor> BackboneImpl::forward(const at::Tensor& images) {
@@ -128,6 +131,9 @@ std::vector<at::Tensor> BackboneImpl::forward(const at::Tensor& images) {
     x = stage->forward(x);
     maps.push_back(x);
   }
+  if (lateral_)
+    maps[0] = maps[0] + at::upsample_nearest2d(lateral_->forward(maps[1]),
+                                               {maps[0].size(2), maps[0].size(3)});
   return maps;
 }
 

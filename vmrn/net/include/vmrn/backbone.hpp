@@ -6,6 +6,7 @@
 
 #include <torch/nn/module.h>
 #include <torch/nn/modules/container/sequential.h>
+#include <torch/nn/modules/conv.h>
 
 #include "vmrn/net_config.hpp"
 
@@ -15,7 +16,9 @@ class BackboneImpl : public torch::nn::Module {
  public:
   explicit BackboneImpl(const NetConfig& config);
   // `images` [B, 3, S, S] -> six source maps [B, channels()[k], map_sizes()[k], map_sizes()[k]];
-  // maps[0] is the shared stride-8 map that OP2L pools from.
+  // maps[0] is the shared stride-8 map that OP2L pools from; with config.top_down it is the
+  // last stride-8 layer's output plus the 1x1-convolved maps[1] upsampled to its size
+  // (nearest), while maps[1] and the rest are computed from that layer's output alone.
   std::vector<at::Tensor> forward(const at::Tensor& images);
   const std::vector<int>& channels() const { return channels_; }
   // Cells per side of each source map at config.image_size, computed from the layers'
@@ -25,6 +28,7 @@ class BackboneImpl : public torch::nn::Module {
  private:
   std::vector<torch::nn::Sequential> stages_;
   std::vector<int> channels_, sizes_;
+  torch::nn::Conv2d lateral_{nullptr};  // the top-down path's 1x1 convolution, when on
 };
 TORCH_MODULE(Backbone);
 

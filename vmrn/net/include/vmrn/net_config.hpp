@@ -12,7 +12,8 @@
 //   then five 3x3 extra layers of 128 channels (stride 2, or stride 1 without padding where the
 //   map is 3 cells wide), so at 300 x 300 the source maps are also 38, 19, 10, 5, 3, 1. Relation
 //   branches of 32 channels and two fully connected layers of 256: at 2 CPU cores the paper's
-//   2048 would cost more than the rest of the network.
+//   2048 would cost more than the rest of the network. A top-down path (top_down) adds the
+//   19 x 19 map, through a 1x1 convolution and nearest upsampling, to the shared map.
 // No pretrained weights exist here, so both train from scratch and normalise (with batch_norm
 // on): batch normalisation after every convolution up to the shared map (and vgg16's conv5 to
 // conv7), group normalisation (32 groups) in the SSD extra layers, whose maps are too small for
@@ -31,6 +32,12 @@ struct NetConfig {
   int num_classes = 0;     // object classes (the tensor file's class list); background excluded
   int image_size = 300;    // square input, pixels
   bool batch_norm = true;  // the normalisation layers above; off: none (convolutions get biases)
+  // The shared map, before its heads and OP2L, plus the second source map through a 1x1
+  // convolution (to the shared map's channels) and nearest upsampling: the context of the
+  // larger cells for the small objects and the objects that overlap. On in compact (off:
+  // --no-top-down); off in vgg16, as in the paper. Missing from a config text (older
+  // checkpoints): off.
+  bool top_down = false;
 
   // SSD default boxes, one entry per source map. Sizes are fractions of the image side (SSD300:
   // 30, 60, 111, 162, 213, 264 and 315 pixels of 300).

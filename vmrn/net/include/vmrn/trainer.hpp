@@ -73,10 +73,11 @@ struct TrainOptions {
   // The relation head's learning rate is lr times this (the schedule applies to both): the head
   // starts from random weights under a loss weighted (1 - mu), a quarter of the detector's.
   double relation_lr_scale = 1;
-  std::int64_t warmup = 0;        // detector-only iterations at the start
-  bool relation_grad = true;      // false: --no-rel-grad
-  bool masks = true;              // the relation head's spatial masks (false: --no-masks)
-  bool geometry = true;           // the relation head's pair geometry (false: --no-geometry)
+  std::int64_t warmup = 0;    // detector-only iterations at the start
+  bool relation_grad = true;  // false: --no-rel-grad
+  bool masks = true;          // the relation head's spatial masks (false: --no-masks)
+  bool geometry = true;       // the relation head's pair geometry (false: --no-geometry)
+  bool top_down = true;       // the config's top-down path, where it has one (false: --no-top-down)
   std::string rel_data = "both";  // online, offline or both
   std::int64_t checkpoint_every = 500;
   std::function<void(const TrainProgress&)> progress;      // after every iteration
