@@ -13,7 +13,9 @@ of its class with the largest IoU above 0.5, falling back to the next). Then it 
 - every ground-truth object: found, or lost to a detection that matched another object, found
   only below the threshold (a detection of its class with IoU > 0.5 but a lower score), taken as
   another class (a kept detection of another class covers it), or missed (no detection of its
-  class covers it at any score);
+  class covers it at any score); and how many are found by size (the square root of the box's
+  share of the image: under 0.15, 0.15 to 0.25, 0.25 and over) and by the largest share of the
+  box that another object's box covers (at most 20%, 20% to 50%, over 50%);
 - every ground-truth pair (the n(n-1)/2 of Obj. Rec.): right, label wrong, or lost because an
   object was not found; every false pair (Obj. Prec.): label wrong, or holding a false
   detection.
@@ -26,6 +28,7 @@ Needs the standard library only. Example (docs/evaluation.md):
 import json
 import os
 import sys
+import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import relation_confusion  # noqa: E402 (the same annotation reader and truth rule)
@@ -40,6 +43,8 @@ DETECTION_KINDS = ("matched an object", "duplicate", "wrong class", "mislocalise
                    "background")
 OBJECT_KINDS = ("found", "lost to another object's detection", "found only below the threshold",
                 "taken as another class", "missed")
+SIZE_BANDS = ("under 0.15", "0.15 to 0.25", "0.25 and over", "image size unknown")
+COVER_BANDS = ("at most 20%", "20% to 50%", "over 50%")
 
 
 def fail(message):
@@ -63,6 +68,39 @@ def objects_of(path):
     for o in objects:
         o["name"] = name_of(o["name"])
     return objects
+
+
+def image_area(path):
+    """Width times height of the annotation's <size>, or None without one."""
+    size = ET.parse(path).getroot().find("size")
+    try:
+        area = int(size.find("width").text) * int(size.find("height").text)
+    except (AttributeError, TypeError, ValueError):
+        return None
+    return area if area > 0 else None
+
+
+def area(b):
+    return (b[2] - b[0] + 1) * (b[3] - b[1] + 1)
+
+
+def intersection(a, b):
+    return (max(min(a[2], b[2]) - max(a[0], b[0]) + 1, 0) *
+            max(min(a[3], b[3]) - max(a[1], b[1]) + 1, 0))
+
+
+def size_band(box, image):
+    if image is None:
+        return SIZE_BANDS[3]
+    side = (area(box) / image) ** 0.5
+    return SIZE_BANDS[0] if side < 0.15 else SIZE_BANDS[1] if side < 0.25 else SIZE_BANDS[2]
+
+
+def cover_band(j, objects):
+    box = objects[j]["box"]
+    cover = max([intersection(box, g["box"]) / area(box) for k, g in enumerate(objects) if k != j],
+                default=0)
+    return COVER_BANDS[0] if cover <= 0.2 else COVER_BANDS[1] if cover <= 0.5 else COVER_BANDS[2]
 
 
 def iou(a, b):
@@ -120,9 +158,14 @@ def analyse(root, ids, predictions, threshold):
         "pairs": {"right": 0, "label wrong": 0, "an object not found": 0},
         "false pairs": {"label wrong": 0, "holding a false detection": 0},
         "images": 0, "images right": 0, "images detected right": 0,
+        # band -> [found, objects]
+        "by size": {band: [0, 0] for band in SIZE_BANDS},
+        "by cover": {band: [0, 0] for band in COVER_BANDS},
     }
     for image_id in ids:
-        objects = objects_of(os.path.join(root, "Annotations", image_id + ".xml"))
+        annotation = os.path.join(root, "Annotations", image_id + ".xml")
+        objects = objects_of(annotation)
+        image_pixels = image_area(annotation)
         image = by_id.get(image_id, {})
         detections = image.get("detections", [])
         for d in detections:
@@ -173,6 +216,10 @@ def analyse(root, ids, predictions, threshold):
             else:
                 kind = "missed"
             counts["objects"][kind] += 1
+            for table, band in (("by size", size_band(g["box"], image_pixels)),
+                                ("by cover", cover_band(j, objects))):
+                counts[table][band][0] += kind == "found"
+                counts[table][band][1] += 1
         # Pairs (metrics.md, steps 4 and 5).
         n = len(objects)
         ngt = n * (n - 1) // 2
@@ -241,6 +288,17 @@ def main():
         print(f"{title}: {total}")
         for kind, v in table.items():
             print(f"  {kind:<36} {v:>6} {percent(v, total):>6}")
+        if group == "objects":
+            for table, title in (
+                    ("by size", "objects found, by size (the square root of the box's share "
+                                "of the image)"),
+                    ("by cover", "objects found, by the largest share of the box that another "
+                                 "object's box covers")):
+                print(title + ":")
+                for band, (found, total) in c[table].items():
+                    if band == SIZE_BANDS[3] and total == 0:
+                        continue
+                    print(f"  {band:<36} {found:>6} of {total:>6} {percent(found, total):>6}")
     tp = c["pairs"]["right"]
     ngt = sum(c["pairs"].values())
     fp = sum(c["false pairs"].values())

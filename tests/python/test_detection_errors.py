@@ -44,7 +44,9 @@ def det(label, score, box):
 # mislocalised) and a box on nothing (background). Of the 21 pairs of the kept detections, 3
 # join two matched ones: (box, cup) "child" read backwards is parent, right; (box, pen 3) child,
 # wrong (none); (cup, pen 3) no entry, none, right. Image b: two objects, both found, their
-# pair (none) right.
+# pair (none) right. By size (100 x 100 images): the boxes of 40, 30 and 50 pixels are 0.25
+# and over, the others (18 to 21 pixels) 0.15 to 0.25; pens 3 and 7 cover 81% and 100% of each
+# other, no other box more than 20% of another.
 IMAGE_A = [
     obj("box", [0, 0, 39, 39], 1, children=[2]),
     obj("cup", [30, 30, 59, 59], 2, father=[1]),
@@ -78,6 +80,14 @@ ground-truth objects: 9
   found only below the threshold            1  11.1%
   taken as another class                    1  11.1%
   missed                                    1  11.1%
+objects found, by size (the square root of the box's share of the image):
+  under 0.15                                0 of      0      -
+  0.15 to 0.25                              2 of      6  33.3%
+  0.25 and over                             3 of      3 100.0%
+objects found, by the largest share of the box that another object's box covers:
+  at most 20%                               4 of      7  57.1%
+  20% to 50%                                0 of      0      -
+  over 50%                                  1 of      2  50.0%
 ground-truth pairs (Obj. Rec.): 22
   right                                     3  13.6%
   label wrong                               1   4.5%
