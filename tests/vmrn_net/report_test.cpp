@@ -40,8 +40,8 @@ struct Example {
                R"({"data": "/somewhere/train.h5", "config": "compact", "seed": 7, "batch_size": 8,
  "augment": true, "lr": 0.001, "momentum": 0.9, "weight_decay": 0.0005, "lr_steps": [3],
  "lr_decay_at": [], "gamma": 0.1, "warmup": 1, "relation_grad": false, "rel_data": "offline",
- "masks": true, "geometry": false, "relation_lr_scale": 10, "checkpoint_every": 2,
- "device": "cpu"})");
+ "masks": true, "geometry": false, "top_down": true, "relation_lr_scale": 10,
+ "checkpoint_every": 2, "device": "cpu"})");
     write_text(run / "metrics.jsonl",
                "{\"iteration\": 1, \"lr\": 0.001, \"loss\": 11, \"detection\": 22, \"loc\": 2, "
                "\"conf\": 20, \"online\": 0, \"offline\": 0, \"online_pairs\": 0, "
@@ -104,6 +104,7 @@ TEST(Report, WorkedExample) {
   EXPECT_TRUE(contains(md, "| momentum (Nesterov) | 0.9 |\n")) << md;
   EXPECT_TRUE(contains(md, "| rel_data | offline |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation_grad | false |\n")) << md;
+  EXPECT_TRUE(contains(md, "| top-down path | true |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation head: spatial masks | true |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation head: pair geometry | false |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation head: rate x | 10 |\n")) << md;
