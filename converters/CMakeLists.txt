@@ -49,3 +49,9 @@ target_link_libraries(vmrd_converters
   PRIVATE opencv_imgproc opencv_imgcodecs urdfdom::urdfdom_model pugixml::pugixml
           nlohmann_json::nlohmann_json ${HDF5_CXX_LIBRARIES})
 target_include_directories(vmrd_converters SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+# Installed as the package's "converters" component (find_package(vmrd COMPONENTS converters)),
+# in its own export set: it needs vmrd::core and vmrn::metrics, which are in the other two.
+install(TARGETS vmrd_converters EXPORT vmrdConvertersTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/vmrd DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

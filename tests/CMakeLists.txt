@@ -177,14 +177,24 @@ if(VMRD_BUILD_TESTS)
                    ${detection_errors_vmrd})
 
   # find_package(vmrd) works for a consumer: install into a temporary prefix and build a tiny
-  # project against it.
+  # project against it; with libtorch, another one against the "net" component.
   add_test(NAME install_consumer
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DBINARY_DIR=${PROJECT_BINARY_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                   -DCONSUMER=consumer
                    -DDATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/sample
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
+  if(VMRD_WITH_TORCH)
+    add_test(NAME install_consumer_net
+             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                     -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer_net
+                     -DCONSUMER=consumer_net
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
+    set_tests_properties(install_consumer_net PROPERTIES TIMEOUT 300)
+  endif()
 endif()
 
 if(VMRD_BUILD_BENCHMARKS)

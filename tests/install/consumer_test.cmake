@@ -1,6 +1,7 @@
-# Installs the project into a temporary prefix, then configures, builds and runs the consumer
+# Installs the project into a temporary prefix, then configures, builds and runs a consumer
 # project against it. Invoked by ctest (tests/CMakeLists.txt) with SOURCE_DIR, BINARY_DIR,
-# WORK_DIR and DATA_DIR.
+# WORK_DIR, CONSUMER (consumer: vmrd::core and vmrn::metrics, run on DATA_DIR; consumer_net: the
+# "net" component) and, for the first, DATA_DIR.
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 
@@ -12,12 +13,23 @@ function(run)
   set(last_output "${out}" PARENT_SCOPE)
 endfunction()
 
+if(CONSUMER STREQUAL "consumer")
+  set(arguments ${DATA_DIR})
+  set(expected "8 images, 33 objects, 56 ground-truth pairs\n")
+elseif(CONSUMER STREQUAL "consumer_net")
+  set(arguments)
+  # 8, 4, 2, 1, 1 and 1 cells with 4, 6, 6, 6, 4 and 4 boxes each.
+  set(expected "compact at 64 pixels: 390 default boxes, shared map [1, 64, 8, 8], detections ok\n")
+else()
+  message(FATAL_ERROR "unknown consumer '${CONSUMER}'")
+endif()
+
 run(${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${prefix} --component Unspecified)
-run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/consumer -B ${WORK_DIR}/build
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/${CONSUMER} -B ${WORK_DIR}/build
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
-run(${WORK_DIR}/build/consumer ${DATA_DIR})
-if(NOT last_output STREQUAL "8 images, 33 objects, 56 ground-truth pairs\n")
-  message(FATAL_ERROR "unexpected output from the consumer: '${last_output}'")
+run(${WORK_DIR}/build/${CONSUMER} ${arguments})
+if(NOT last_output STREQUAL expected)
+  message(FATAL_ERROR "unexpected output from ${CONSUMER}: '${last_output}'")
 endif()
-message(STATUS "consumer built against the installed package: ${last_output}")
+message(STATUS "${CONSUMER} built against the installed package: ${last_output}")

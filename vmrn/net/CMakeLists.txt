@@ -27,6 +27,12 @@ add_library(vmrn::net ALIAS vmrn_net)
 set_target_properties(vmrn_net PROPERTIES EXPORT_NAME net POSITION_INDEPENDENT_CODE ON)
 vmrd_target_defaults(vmrn_net)
 target_include_directories(vmrn_net PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vmrn_net PUBLIC vmrd::converters vmrn::metrics opencv_core ${TORCH_LIBRARIES}
                                PRIVATE opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
+# Installed as the package's "net" component (find_package(vmrd COMPONENTS net)).
+install(TARGETS vmrn_net EXPORT vmrnNetTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/vmrn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
