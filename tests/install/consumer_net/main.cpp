@@ -17,7 +17,7 @@ int main() {
   std::cout << "compact at 64 pixels: " << net->priors().size(0) << " default boxes, shared map "
             << out.shared().sizes() << ", "
             << (detections.size() == 1 && detections[0].scores.size(0) <= 100 ? "detections ok"
-                                                                               : "detections wrong")
+                                                                              : "detections wrong")
             << "\n";
   return 0;
 }
