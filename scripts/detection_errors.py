@@ -104,11 +104,8 @@ def cover_band(j, objects):
 
 
 def iou(a, b):
-    iw = max(min(a[2], b[2]) - max(a[0], b[0]) + 1, 0)
-    ih = max(min(a[3], b[3]) - max(a[1], b[1]) + 1, 0)
-    inter = iw * ih
-    union = (a[2] - a[0] + 1) * (a[3] - a[1] + 1) + (b[2] - b[0] + 1) * (b[3] - b[1] + 1) - inter
-    return inter / union
+    inter = intersection(a, b)
+    return inter / (area(a) + area(b) - inter)
 
 
 def vector(entry, where):

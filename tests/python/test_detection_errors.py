@@ -166,6 +166,13 @@ def main():
         check("  matched an object                         0" in out and
               "  mislocalised                              1" in out and
               "  missed                                    1" in out, "IoU 0.5 gave:\n" + out)
+        # An annotation without <size>: its objects go to a band of their own.
+        with open(os.path.join(root, "Annotations", "c.xml"), "w", encoding="utf-8") as f:
+            f.write("<annotation>" + obj("box", [0, 0, 9, 9], 1) + "</annotation>")
+        out = run(script, root, "half", half).stdout
+        check("  image size unknown                        0 of      1   0.0%\n" in out and
+              "  under 0.15                                0 of      0      -\n" in out,
+              "no <size> gave:\n" + out)
         # A class outside the list is refused, naming the image and the class.
         PREDICTIONS["images"][1]["detections"][0]["label"] = "spoon"
         with open(path, "w", encoding="utf-8") as f:
