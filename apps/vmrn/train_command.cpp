@@ -126,6 +126,14 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
                 "No pair geometry (the two boxes as numbers) in the relation head");
   sub->add_flag("--no-top-down", *no_top_down,
                 "compact without the top-down path into the shared map (vgg16 has none)");
+  sub->add_option("--match-iou", o->match_iou,
+                  "IoU with a ground truth from which a default box is positive (default 0.5, as "
+                  "in SSD)")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--negative-iou", o->negative_iou,
+                  "Default boxes whose IoU is in [this, --match-iou) are not mined as negatives "
+                  "(default: --match-iou, none)")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--rel-data", o->rel_data, "Relation data: online, offline or both (default)")
       ->check(CLI::IsMember({"online", "offline", "both"}));
   sub->callback([sub] {

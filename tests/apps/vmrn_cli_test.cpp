@@ -190,6 +190,31 @@ TEST(VmrnCli, TrainWithValidationThenReportAndBench) {
   EXPECT_EQ(device.err, "device 'tpu': use auto, cpu, cuda or cuda:N\n");
 }
 
+// --match-iou and --negative-iou reach train.json; values outside their ranges exit with 2.
+TEST(VmrnCli, TrainMatchingThresholds) {
+  testing::TempDir dir;
+  TensorExportOptions options;
+  options.size = 64;
+  export_tensors(testing::test_data_dir() / "sample", dir / "t.h5", options);
+  const auto run = [&](const std::string& name, const std::string& flags) {
+    return vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / name) +
+                " --batch 2 --threads 1 --iters 1" + flags);
+  };
+  const Result zone = run("zone", " --match-iou 0.45 --negative-iou 0.3");
+  ASSERT_EQ(zone.exit_code, 0) << zone.err;
+  const nlohmann::json j = nlohmann::json::parse(vmrd::read_file(dir / "zone" / "train.json"));
+  EXPECT_EQ(j.at("match_iou"), 0.45);
+  EXPECT_EQ(j.at("negative_iou"), 0.3);
+  Result r = run("above", " --negative-iou 0.6");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "train: --negative-iou is in [0, 0.5] (--match-iou), not 0.6\n");
+  r = run("range", " --match-iou 1.5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--match-iou"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "above"));
+  EXPECT_FALSE(fs::exists(dir / "range"));
+}
+
 TEST(VmrnCli, UsageErrorsExitWithTwo) {
   testing::TempDir dir;
   testing::write_text(dir / "t.h5", "not hdf5\n");

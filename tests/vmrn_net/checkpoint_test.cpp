@@ -41,11 +41,11 @@ TEST(Checkpoint, ConfigTextRefusesUnknownKeysAndBadValues) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(good + "colour blue\n"), "config line 31: unknown key 'colour'");
-  EXPECT_EQ(message(good + "mu half\n"), "config line 31: bad value for 'mu': half");
-  EXPECT_EQ(message(good + "online 2\n"), "config line 31: bad value for 'online': 2");
+  EXPECT_EQ(message(good + "colour blue\n"), "config line 32: unknown key 'colour'");
+  EXPECT_EQ(message(good + "mu half\n"), "config line 32: bad value for 'mu': half");
+  EXPECT_EQ(message(good + "online 2\n"), "config line 32: bad value for 'online': 2");
   EXPECT_EQ(message(good + "min_sizes 0.1 x\n"),
-            "config line 31: bad value for 'min_sizes': 0.1 x");
+            "config line 32: bad value for 'min_sizes': 0.1 x");
   EXPECT_EQ(message("name compact\nimage_size 300\n"), "config: no 'num_classes' line");
 }
 
@@ -80,6 +80,24 @@ TEST(Checkpoint, ConfigTextWithoutTopDownHasNone) {
   c.top_down = false;
   EXPECT_EQ(config_from_text(text), c);
   EXPECT_NE(to_text(make_config("vgg16", 3)).find("\ntop_down 0\n"), std::string::npos);
+}
+
+// The matching thresholds are in the text; one from before negative_iou has no neutral zone:
+// negatives start at its match_iou.
+TEST(Checkpoint, ConfigTextWithoutNegativeIouHasNoNeutralZone) {
+  NetConfig c = make_config("vgg16", 3);
+  EXPECT_EQ(c.match_iou, 0.5);
+  EXPECT_EQ(c.negative_iou, 0.5);
+  c.match_iou = 0.6;
+  c.negative_iou = 0.35;
+  std::string text = to_text(c);
+  ASSERT_NE(text.find("\nmatch_iou 0.59999999999999998\n"), std::string::npos) << text;
+  ASSERT_NE(text.find("\nnegative_iou 0.34999999999999998\n"), std::string::npos) << text;
+  EXPECT_EQ(config_from_text(text), c);
+  const std::string line = "negative_iou 0.34999999999999998\n";
+  text.erase(text.find(line), line.size());
+  c.negative_iou = 0.6;
+  EXPECT_EQ(config_from_text(text), c);
 }
 
 struct Steps {

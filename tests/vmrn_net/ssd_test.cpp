@@ -134,6 +134,55 @@ TEST(Matching, ThresholdAndForcedBestDefaultBox) {
   EXPECT_EQ(none.labels.sum().item<std::int64_t>(), 0);
 }
 
+// negative_threshold below the threshold makes the default boxes in between neutral: neither
+// positive nor negatives. One ground truth and four default boxes of IoU 1, 0.6, 5/11 and 0.
+TEST(Matching, DefaultBoxesBetweenTheNegativeThresholdAndTheThresholdAreNeutral) {
+  const at::Tensor gt = torch::tensor({0.0f, 0.0f, 0.4f, 0.4f}).view({1, 4});
+  const at::Tensor priors =
+      to_center(torch::tensor({0.0f, 0.0f, 0.4f, 0.4f, 0.1f, 0.0f, 0.5f, 0.4f, 0.15f, 0.0f, 0.55f,
+                               0.4f, 0.6f, 0.6f, 0.9f, 0.9f})
+                    .view({4, 4}));
+  const at::Tensor classes = torch::tensor({2}, torch::kLong);
+  const at::Tensor iou = box_iou(gt, to_corners(priors))[0];
+  EXPECT_NEAR(iou[1].item<float>(), 0.6f, 1e-6);
+  EXPECT_NEAR(iou[2].item<float>(), 5.0f / 11, 1e-6);
+  const auto labels = [](const MatchResult& m) {
+    return std::vector<std::int64_t>(m.labels.data_ptr<std::int64_t>(),
+                                     m.labels.data_ptr<std::int64_t>() + m.labels.numel());
+  };
+  const auto neutral = [](const MatchResult& m) {
+    const at::Tensor n = m.neutral.to(torch::kLong);
+    return std::vector<std::int64_t>(n.data_ptr<std::int64_t>(),
+                                     n.data_ptr<std::int64_t>() + n.numel());
+  };
+  // SSD: no neutral zone (the threshold left as it is, or given equal).
+  for (const MatchResult& m : {match_default_boxes(gt, classes, priors, 0.5),
+                               match_default_boxes(gt, classes, priors, 0.5, 0.1, 0.2, 0.5)}) {
+    EXPECT_EQ(labels(m), (std::vector<std::int64_t>{3, 3, 0, 0}));
+    EXPECT_EQ(neutral(m), (std::vector<std::int64_t>{0, 0, 0, 0}));
+  }
+  // Negatives below 0.4: the box of IoU 5/11 is neutral, and stays background for its label.
+  const MatchResult zone = match_default_boxes(gt, classes, priors, 0.5, 0.1, 0.2, 0.4);
+  EXPECT_EQ(labels(zone), (std::vector<std::int64_t>{3, 3, 0, 0}));
+  EXPECT_EQ(neutral(zone), (std::vector<std::int64_t>{0, 0, 1, 0}));
+  EXPECT_EQ(zone.gt[2].item<std::int64_t>(), -1);
+  EXPECT_EQ(zone.loc[2].abs().sum().item<float>(), 0.0f);
+  // Matching from 0.4 instead makes it positive.
+  const MatchResult lower = match_default_boxes(gt, classes, priors, 0.4);
+  EXPECT_EQ(labels(lower), (std::vector<std::int64_t>{3, 3, 3, 0}));
+  EXPECT_EQ(neutral(lower), (std::vector<std::int64_t>{0, 0, 0, 0}));
+  // A forced match (the ground truth's best box, whatever its IoU) is never neutral.
+  const MatchResult forced =
+      match_default_boxes(gt, classes, priors.narrow(0, 2, 2), 0.5, 0.1, 0.2, 0.0);
+  EXPECT_EQ(labels(forced), (std::vector<std::int64_t>{3, 0}));
+  EXPECT_EQ(neutral(forced), (std::vector<std::int64_t>{0, 1}));  // IoU 0 >= 0
+  // No ground truth: nothing is neutral.
+  EXPECT_FALSE(match_default_boxes(torch::zeros({0, 4}), torch::zeros({0}, torch::kLong), priors,
+                                   0.5, 0.1, 0.2, 0.0)
+                   .neutral.any()
+                   .item<bool>());
+}
+
 TEST(MultiboxLoss, HardNegativesAreThreeTimesThePositivesAndTheHardest) {
   torch::manual_seed(1);
   const at::Tensor loss = torch::rand({2, 40});
@@ -154,13 +203,37 @@ TEST(MultiboxLoss, HardNegativesAreThreeTimesThePositivesAndTheHardest) {
   EXPECT_EQ(hard_negative_mask(torch::rand({1, 5}), crowded, 3).sum().item<std::int64_t>(), 1);
 }
 
+// Neutral default boxes are never mined, however large their loss, and do not count as
+// candidates.
+TEST(MultiboxLoss, HardNegativeMiningSkipsTheNeutralBoxes) {
+  const at::Tensor loss = torch::tensor({{0.1f, 0.9f, 0.8f, 0.7f, 0.2f, 0.3f, 0.4f, 0.6f}});
+  at::Tensor positive = torch::zeros({1, 8}, torch::kBool);
+  positive[0][0] = true;
+  at::Tensor neutral = torch::zeros({1, 8}, torch::kBool);
+  neutral[0][1] = true;
+  neutral[0][3] = true;
+  const auto kept = [](const at::Tensor& mask) {
+    std::vector<std::int64_t> k;
+    for (std::int64_t i = 0; i < mask.size(1); ++i)
+      if (mask[0][i].item<bool>()) k.push_back(i);
+    return k;
+  };
+  // Without the neutral boxes the three hardest are 1, 2 and 3; with them out, 2, 7 and 6.
+  EXPECT_EQ(kept(hard_negative_mask(loss, positive, 3)), (std::vector<std::int64_t>{1, 2, 3}));
+  EXPECT_EQ(kept(hard_negative_mask(loss, positive, 3, neutral)),
+            (std::vector<std::int64_t>{2, 6, 7}));
+  // Ratio 10 asks for 10; there are 5 candidates (8 less 1 positive and 2 neutral).
+  EXPECT_EQ(kept(hard_negative_mask(loss, positive, 10, neutral)),
+            (std::vector<std::int64_t>{2, 4, 5, 6, 7}));
+}
+
 TEST(MultiboxLoss, PerfectPredictionsCostAlmostNothingAndMiningKeepsTheRatio) {
   const NetConfig config = make_config("compact", 3, 300);
   const at::Tensor priors = default_boxes(config, {38, 19, 10, 5, 3, 1});
   const std::vector<at::Tensor> gt{
       torch::tensor({0.1f, 0.1f, 0.4f, 0.5f, 0.5f, 0.2f, 0.9f, 0.7f}).view({2, 4})};
   const std::vector<at::Tensor> cls{torch::tensor({0, 2}, torch::kLong)};
-  const MatchResult m = match_default_boxes(gt[0], cls[0], priors);
+  const MatchResult m = match_default_boxes(gt[0], cls[0], priors, config.match_iou);
   const at::Tensor conf = torch::one_hot(m.labels, 4).to(torch::kFloat) * 40;  // confident
   const MultiboxLoss perfect =
       multibox_loss(m.loc.unsqueeze(0), conf.unsqueeze(0), gt, cls, priors, config);
@@ -174,6 +247,26 @@ TEST(MultiboxLoss, PerfectPredictionsCostAlmostNothingAndMiningKeepsTheRatio) {
                     cls, priors, config);
   EXPECT_NEAR(flat.conf.item<float>(), 4 * std::log(4.0), 1e-4);
   EXPECT_GT(flat.loc.item<float>(), 0.0f);
+
+  // The neutral zone: logits that call every default box of IoU 0.3-0.5 "class 1" make those
+  // the hardest negatives. Mined (no zone), they raise the loss; neutral, they are left out and
+  // the loss is the uniform one again.
+  NetConfig zone = config;
+  zone.negative_iou = 0.3;
+  const MatchResult z =
+      match_default_boxes(gt[0], cls[0], priors, zone.match_iou, zone.variance_center,
+                          zone.variance_size, zone.negative_iou);
+  ASSERT_GT(z.neutral.sum().item<std::int64_t>(), 0);
+  at::Tensor wrong = torch::zeros({1, priors.size(0), 4});
+  wrong[0].select(1, 1).masked_fill_(z.neutral, 10.0);
+  const MultiboxLoss mined =
+      multibox_loss(torch::zeros({1, priors.size(0), 4}), wrong, gt, cls, priors, config);
+  const MultiboxLoss skipped =
+      multibox_loss(torch::zeros({1, priors.size(0), 4}), wrong, gt, cls, priors, zone);
+  EXPECT_EQ(skipped.positives, flat.positives);
+  EXPECT_EQ(skipped.negatives, 3 * skipped.positives);
+  EXPECT_NEAR(skipped.conf.item<float>(), 4 * std::log(4.0), 1e-4);
+  EXPECT_GT(mined.conf.item<float>(), skipped.conf.item<float>() + 1);
 }
 
 TEST(Detection, NmsKeepsTheBestOfOverlappingBoxes) {

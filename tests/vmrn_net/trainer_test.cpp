@@ -229,8 +229,6 @@ TrainOptions one_step(const vmrd::testing::TempDir& dir) {
   return o;
 }
 
-// --relation-lr: the relation head moves `scale` times as far in the first step (the same
-// gradient: same seed, same batch), the rest of the network exactly as far.
 // --no-top-down: the checkpoint's config has no top-down path, and a resume keeps it so, as it
 // does for a run folder from before the option (no "top_down" in train.json).
 TEST(Trainer, NoTopDownRunsAndResumesWithoutThePath) {
@@ -269,6 +267,77 @@ TEST(Trainer, NoTopDownRunsAndResumesWithoutThePath) {
   EXPECT_FALSE(read_checkpoint_config(o.out / "checkpoint.pt").top_down);
 }
 
+// --match-iou and --negative-iou: train.json holds the values used (the config's when not
+// given), the checkpoint's config has them, a resume keeps them, and a run folder from before
+// the options (no keys in train.json) matches as SSD does. Values outside their ranges are
+// refused before anything is written.
+TEST(Trainer, MatchingThresholdsAreKeptInTheRunAndChecked) {
+  vmrd::testing::TempDir dir;
+  vmrd::testing::sample_tensors(dir);
+  TrainOptions o;
+  o.data = dir / "t.h5";
+  o.iterations = 1;
+  o.batch_size = 2;
+  o.threads = 1;
+  const auto stored = [](const std::filesystem::path& run) {
+    std::ifstream in(run / "train.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const NetConfig c = read_checkpoint_config(run / "checkpoint.pt");
+    return std::vector<double>{j.at("match_iou").get<double>(), j.at("negative_iou").get<double>(),
+                               c.match_iou, c.negative_iou};
+  };
+  o.out = dir / "default";
+  train(o);
+  EXPECT_EQ(stored(o.out), (std::vector<double>{0.5, 0.5, 0.5, 0.5}));
+
+  o.out = dir / "lower";  // --match-iou alone: no neutral zone
+  o.match_iou = 0.4;
+  train(o);
+  EXPECT_EQ(stored(o.out), (std::vector<double>{0.4, 0.4, 0.4, 0.4}));
+
+  o.out = dir / "zone";
+  o.match_iou = 0.5;
+  o.negative_iou = 0.4;
+  train(o);
+  EXPECT_EQ(stored(o.out), (std::vector<double>{0.5, 0.4, 0.5, 0.4}));
+  TrainOptions resumed = o;
+  resumed.iterations = 2;
+  resumed.resume = true;
+  resumed.match_iou.reset();  // ignored: a resumed run keeps its own options
+  resumed.negative_iou = 0.1;
+  EXPECT_EQ(train(resumed).iterations, 2);
+  EXPECT_EQ(stored(o.out), (std::vector<double>{0.5, 0.4, 0.5, 0.4}));
+
+  // An older run folder: no keys in train.json.
+  nlohmann::json options;
+  {
+    std::ifstream in(dir / "default" / "train.json");
+    options = nlohmann::json::parse(in);
+  }
+  options.erase("match_iou");
+  options.erase("negative_iou");
+  std::ofstream(dir / "default" / "train.json") << options.dump();
+  resumed.out = dir / "default";
+  EXPECT_EQ(train(resumed).iterations, 2);
+  const NetConfig old = read_checkpoint_config(dir / "default" / "checkpoint.pt");
+  EXPECT_EQ(old.match_iou, 0.5);
+  EXPECT_EQ(old.negative_iou, 0.5);
+
+  o.negative_iou.reset();
+  o.match_iou = 0.0;
+  EXPECT_EQ(refusal(o, dir), "train: --match-iou is in (0, 1], not 0");
+  o.match_iou = 1.5;
+  EXPECT_EQ(refusal(o, dir), "train: --match-iou is in (0, 1], not 1.5");
+  o.match_iou = 0.5;
+  o.negative_iou = 0.6;
+  EXPECT_EQ(refusal(o, dir), "train: --negative-iou is in [0, 0.5] (--match-iou), not 0.6");
+  o.negative_iou = -0.1;
+  EXPECT_EQ(refusal(o, dir), "train: --negative-iou is in [0, 0.5] (--match-iou), not -0.1");
+  EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
+}
+
+// --relation-lr: the relation head moves `scale` times as far in the first step (the same
+// gradient: same seed, same batch), the rest of the network exactly as far.
 TEST(Trainer, TheRelationHeadCanHaveItsOwnRate) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);

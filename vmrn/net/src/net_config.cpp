@@ -130,6 +130,7 @@ const std::map<std::string, Field>& fields() {
       {"variance_center", scalar(&NetConfig::variance_center)},
       {"variance_size", scalar(&NetConfig::variance_size)},
       {"match_iou", scalar(&NetConfig::match_iou)},
+      {"negative_iou", scalar(&NetConfig::negative_iou)},
       {"negatives_per_positive", scalar(&NetConfig::negatives_per_positive)},
       {"score_threshold", scalar(&NetConfig::score_threshold)},
       {"nms_iou", scalar(&NetConfig::nms_iou)},
@@ -203,6 +204,8 @@ NetConfig config_from_text(std::string_view text) {
       throw std::invalid_argument("config line " + std::to_string(it->second.first) +
                                   ": bad value for '" + key + "': " + it->second.second);
   }
+  // Older texts have no neutral zone: negatives start where the positives end.
+  if (!lines.count("negative_iou")) c.negative_iou = c.match_iou;
   return c;
 }
 

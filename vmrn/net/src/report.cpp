@@ -193,6 +193,8 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
   add_option("rel_data", "rel_data");
   add_option("relation_grad", "relation_grad");
   add_option("top-down path", "top_down");
+  add_option("default boxes: positive from IoU", "match_iou");
+  add_option("default boxes: negatives below IoU", "negative_iou");
   add_option("relation head: spatial masks", "masks");
   add_option("relation head: pair geometry", "geometry");
   add_option("relation head: rate x", "relation_lr_scale");

@@ -99,7 +99,8 @@ at::Tensor decode_boxes(const at::Tensor& loc, const at::Tensor& priors, double 
 }
 
 MatchResult match_default_boxes(const at::Tensor& gt_boxes, const at::Tensor& gt_classes,
-                                const at::Tensor& priors, double threshold, double v0, double v1) {
+                                const at::Tensor& priors, double threshold, double v0, double v1,
+                                std::optional<double> negative_threshold) {
   const std::int64_t p = priors.size(0);
   const auto long_options = priors.options().dtype(at::kLong);
   MatchResult r;
@@ -107,6 +108,7 @@ MatchResult match_default_boxes(const at::Tensor& gt_boxes, const at::Tensor& gt
     r.loc = at::zeros({p, 4}, priors.options());
     r.labels = at::zeros({p}, long_options);
     r.gt = at::full({p}, -1, long_options);
+    r.neutral = at::zeros({p}, priors.options().dtype(at::kBool));
     return r;
   }
   const at::Tensor overlaps = box_iou(gt_boxes, to_corners(priors));  // [n, P]
@@ -125,19 +127,23 @@ MatchResult match_default_boxes(const at::Tensor& gt_boxes, const at::Tensor& gt
       at::where(positive, gt_classes.index_select(0, best_gt) + 1, at::zeros({p}, long_options));
   r.loc = encode_boxes(matched, priors, v0, v1) * positive.unsqueeze(1).to(priors.scalar_type());
   r.gt = at::where(positive, best_gt, at::full({p}, -1, long_options));
+  r.neutral = positive.logical_not() & (best_overlap >= negative_threshold.value_or(threshold));
   return r;
 }
 
 // ---- multibox loss ----
 
-at::Tensor hard_negative_mask(const at::Tensor& conf_loss, const at::Tensor& positive, int ratio) {
+at::Tensor hard_negative_mask(const at::Tensor& conf_loss, const at::Tensor& positive, int ratio,
+                              const at::Tensor& neutral) {
+  const at::Tensor excluded = neutral.defined() ? positive | neutral : positive;
   const at::Tensor loss =
-      conf_loss.detach().masked_fill(positive, -std::numeric_limits<double>::infinity());
+      conf_loss.detach().masked_fill(excluded, -std::numeric_limits<double>::infinity());
   // Stable descending sort: among equal losses the earlier default box ranks first.
   const at::Tensor order = std::get<1>(at::sort(loss, /*stable=*/true, 1, /*descending=*/true));
   const at::Tensor rank = order.argsort(std::int64_t{1}, false);
   const at::Tensor num_pos = positive.sum(1, /*keepdim=*/true);
-  const at::Tensor num_neg = at::min(num_pos * ratio, positive.size(1) - num_pos);
+  const at::Tensor candidates = positive.size(1) - excluded.sum(1, /*keepdim=*/true);
+  const at::Tensor num_neg = at::min(num_pos * ratio, candidates);
   return rank < num_neg;
 }
 
@@ -146,15 +152,18 @@ MultiboxLoss multibox_loss(const at::Tensor& loc, const at::Tensor& conf,
                            const std::vector<at::Tensor>& gt_classes, const at::Tensor& priors,
                            const NetConfig& config) {
   const std::int64_t batch = loc.size(0), classes = conf.size(2);
-  std::vector<at::Tensor> loc_targets, label_targets;
+  std::vector<at::Tensor> loc_targets, label_targets, neutral_targets;
   for (std::int64_t b = 0; b < batch; ++b) {
-    MatchResult m = match_default_boxes(gt_boxes[b], gt_classes[b], priors, config.match_iou,
-                                        config.variance_center, config.variance_size);
+    MatchResult m =
+        match_default_boxes(gt_boxes[b], gt_classes[b], priors, config.match_iou,
+                            config.variance_center, config.variance_size, config.negative_iou);
     loc_targets.push_back(m.loc);
     label_targets.push_back(m.labels);
+    neutral_targets.push_back(m.neutral);
   }
   const at::Tensor loc_t = at::stack(loc_targets);     // [B, P, 4]
   const at::Tensor labels = at::stack(label_targets);  // [B, P]
+  const bool any_neutral = config.negative_iou < config.match_iou;
   const at::Tensor positive = labels > 0;
   MultiboxLoss out;
   out.positives = positive.sum().item<std::int64_t>();
@@ -173,7 +182,9 @@ MultiboxLoss multibox_loss(const at::Tensor& loc, const at::Tensor& conf,
     at::NoGradGuard no_grad;
     per_box = -at::log_softmax(conf.detach(), 2).gather(2, labels.unsqueeze(2)).squeeze(2);
   }
-  const at::Tensor negative = hard_negative_mask(per_box, positive, config.negatives_per_positive);
+  const at::Tensor negative =
+      hard_negative_mask(per_box, positive, config.negatives_per_positive,
+                         any_neutral ? at::stack(neutral_targets) : at::Tensor());
   out.negatives = negative.sum().item<std::int64_t>();
   const at::Tensor selected = (positive | negative).reshape({-1}).nonzero().squeeze(1);
   out.conf = at::cross_entropy_loss(conf.reshape({-1, classes}).index_select(0, selected),

@@ -47,6 +47,8 @@ json options_json(const TrainOptions& o) {
           {"masks", o.masks},
           {"geometry", o.geometry},
           {"top_down", o.top_down},
+          {"match_iou", o.match_iou.value_or(0.5)},
+          {"negative_iou", o.negative_iou.value_or(0.5)},
           {"rel_data", o.rel_data},
           {"checkpoint_every", o.checkpoint_every}};
 }
@@ -73,6 +75,9 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   o.masks = j.contains("masks") && j.at("masks").get<bool>();
   o.geometry = j.contains("geometry") && j.at("geometry").get<bool>();
   o.top_down = j.contains("top_down") && j.at("top_down").get<bool>();
+  // Runs from before the matching options matched as SSD does.
+  o.match_iou = j.contains("match_iou") ? j.at("match_iou").get<double>() : 0.5;
+  o.negative_iou = j.contains("negative_iou") ? j.at("negative_iou").get<double>() : 0.5;
   o.gamma = j.at("gamma").get<double>();
   o.relation_lr_scale =
       j.contains("relation_lr_scale") ? j.at("relation_lr_scale").get<double>() : 1.0;
@@ -162,6 +167,15 @@ TrainSummary train(const TrainOptions& given) {
     if (o.rel_data != "online" && o.rel_data != "offline" && o.rel_data != "both")
       throw std::invalid_argument("train: rel_data is online, offline or both, not '" + o.rel_data +
                                   "'");
+    // Resolved here, so that train.json holds the values and a resume keeps them.
+    if (!o.match_iou) o.match_iou = make_config(o.config, 1).match_iou;
+    if (!o.negative_iou) o.negative_iou = o.match_iou;
+    if (!(*o.match_iou > 0 && *o.match_iou <= 1))
+      throw std::invalid_argument("train: --match-iou is in (0, 1], not " +
+                                  fraction_text(*o.match_iou));
+    if (!(*o.negative_iou >= 0 && *o.negative_iou <= *o.match_iou))
+      throw std::invalid_argument("train: --negative-iou is in [0, " + fraction_text(*o.match_iou) +
+                                  "] (--match-iou), not " + fraction_text(*o.negative_iou));
     // Absolute, so that --resume works from any working directory.
     o.data = std::filesystem::absolute(o.data);
     if (!o.val.empty()) o.val = std::filesystem::absolute(o.val);
@@ -186,6 +200,8 @@ TrainSummary train(const TrainOptions& given) {
   config.relation_masks = o.masks;
   config.relation_geometry = o.geometry;
   config.top_down = config.top_down && o.top_down;
+  config.match_iou = o.match_iou.value_or(config.match_iou);
+  config.negative_iou = o.negative_iou.value_or(config.match_iou);
   config.online = o.rel_data != "offline";
   config.offline = o.rel_data != "online";
 

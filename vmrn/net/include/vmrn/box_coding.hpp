@@ -6,6 +6,8 @@
 //   t_cx = (g_cx - p_cx) / (v0 * p_w), t_cy likewise, t_w = log(g_w / p_w) / v1, t_h likewise.
 #pragma once
 
+#include <optional>
+
 #include <ATen/core/Tensor.h>
 
 namespace vmrn {
@@ -26,18 +28,22 @@ at::Tensor decode_boxes(const at::Tensor& loc, const at::Tensor& priors, double 
                         double v1 = 0.2);
 
 struct MatchResult {
-  at::Tensor loc;     // [P, 4] encoded offsets to the matched ground truth (0 for background)
-  at::Tensor labels;  // [P] int64: 0 background, else the ground truth's class + 1
-  at::Tensor gt;      // [P] int64: the ground truth matched (its row), -1 for background
+  at::Tensor loc;      // [P, 4] encoded offsets to the matched ground truth (0 for background)
+  at::Tensor labels;   // [P] int64: 0 background, else the ground truth's class + 1
+  at::Tensor gt;       // [P] int64: the ground truth matched (its row), -1 for background
+  at::Tensor neutral;  // [P] bool: labelled background but not a negative (the neutral zone)
 };
 
 // SSD matching: every default box takes the ground truth of largest IoU and is positive when
 // that IoU >= threshold; then each ground truth takes its own best default box whatever the
 // IoU (later ground truths win a default box that two of them prefer). `gt_boxes` [n, 4] corner
 // form, `gt_classes` [n] int64 class ids in 0..C-1, `priors` [P, 4] centre form. With n = 0
-// every default box is background.
+// every default box is background. A default box that is not positive and whose largest IoU is
+// at least `negative_threshold` (<= threshold) is neutral; negative_threshold == threshold (the
+// default when left out): none is.
 MatchResult match_default_boxes(const at::Tensor& gt_boxes, const at::Tensor& gt_classes,
                                 const at::Tensor& priors, double threshold = 0.5, double v0 = 0.1,
-                                double v1 = 0.2);
+                                double v1 = 0.2,
+                                std::optional<double> negative_threshold = std::nullopt);
 
 }  // namespace vmrn

@@ -1,6 +1,7 @@
 // The SSD multibox loss: smooth L1 (beta 1) on the offsets of positive default boxes plus cross
 // entropy on positives and hard negatives, both summed and divided by the number of positives
-// in the batch (at least 1).
+// in the batch (at least 1). Matching at config.match_iou, negatives mined below
+// config.negative_iou.
 #pragma once
 
 #include <cstdint>
@@ -13,10 +14,12 @@
 namespace vmrn {
 
 // Hard negative mining. `conf_loss` [B, P] is each default box's background cross entropy,
-// `positive` [B, P] bool. Per image, the negatives of largest loss are kept, as many as
-// min(ratio * positives, negatives) of that image (ties: the earlier default box). Returns
-// [B, P] bool, true for kept negatives only.
-at::Tensor hard_negative_mask(const at::Tensor& conf_loss, const at::Tensor& positive, int ratio);
+// `positive` [B, P] bool, `neutral` [B, P] bool (or undefined: none) the default boxes that are
+// neither. Per image, the candidates (neither positive nor neutral) of largest loss are kept, as
+// many as min(ratio * positives, candidates) of that image (ties: the earlier default box).
+// Returns [B, P] bool, true for kept negatives only.
+at::Tensor hard_negative_mask(const at::Tensor& conf_loss, const at::Tensor& positive, int ratio,
+                              const at::Tensor& neutral = {});
 
 struct MultiboxLoss {
   at::Tensor loc;   // scalar

@@ -45,7 +45,13 @@ struct NetConfig {
   std::vector<double> max_sizes{0.2, 0.37, 0.54, 0.71, 0.88, 1.05};
   std::vector<std::vector<int>> aspect_ratios{{2}, {2, 3}, {2, 3}, {2, 3}, {2}, {2}};
   double variance_center = 0.1, variance_size = 0.2;
-  double match_iou = 0.5;  // a default box is positive from this IoU with a ground truth
+  // A default box is positive from match_iou with a ground truth (SSD's 0.5 in both configs).
+  // Below negative_iou it is a background candidate for the hard negative mining; in
+  // [negative_iou, match_iou) it is neither (a neutral zone, as RetinaNet's 0.4-0.5).
+  // negative_iou == match_iou: none, as in SSD and both configs. A config text without
+  // negative_iou (older checkpoints) has none.
+  double match_iou = 0.5;
+  double negative_iou = 0.5;
   int negatives_per_positive = 3;
 
   // Inference: per class, scores >= score_threshold, the top_k_per_class best, greedy NMS at
