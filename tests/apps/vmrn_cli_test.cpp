@@ -37,11 +37,16 @@ std::size_t lines(const fs::path& path) {
   return n;
 }
 
-TEST(VmrnCli, TrainWritesTheRunAndResumes) {
-  testing::TempDir dir;
+// The bundled sample's tensors at 64 pixels, in dir / "t.h5".
+void small_tensors(const testing::TempDir& dir) {
   TensorExportOptions options;
   options.size = 64;
   export_tensors(testing::test_data_dir() / "sample", dir / "t.h5", options);
+}
+
+TEST(VmrnCli, TrainWritesTheRunAndResumes) {
+  testing::TempDir dir;
+  small_tensors(dir);
   const std::string common =
       "train --data " + q(dir / "t.h5") + " --out " + q(dir / "run") + " --batch 2 --threads 1";
   const Result first = vmrn(common + " --iters 2 --seed 3");
@@ -66,9 +71,7 @@ TEST(VmrnCli, TrainWritesTheRunAndResumes) {
 // --optimizer adam brings AdamW's rate and weight decay unless --lr is given; sgd is the default.
 TEST(VmrnCli, TrainOptimiserDefaults) {
   testing::TempDir dir;
-  TensorExportOptions options;
-  options.size = 64;
-  export_tensors(testing::test_data_dir() / "sample", dir / "t.h5", options);
+  small_tensors(dir);
   const auto run = [&](const std::string& name, const std::string& flags) {
     const Result r = vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / name) +
                           " --batch 2 --threads 1 --iters 1" + flags);
@@ -92,10 +95,8 @@ TEST(VmrnCli, TrainOptimiserDefaults) {
 
 TEST(VmrnCli, PredictWritesAPredictionsFileThatVmrdEvalReads) {
   testing::TempDir dir;
-  TensorExportOptions options;
-  options.size = 64;
+  small_tensors(dir);
   const fs::path sample = testing::test_data_dir() / "sample";
-  export_tensors(sample, dir / "t.h5", options);
   const Result trained = vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / "run") +
                               " --batch 2 --threads 1 --iters 1");
   ASSERT_EQ(trained.exit_code, 0) << trained.err;
@@ -131,10 +132,8 @@ TEST(VmrnCli, PredictWritesAPredictionsFileThatVmrdEvalReads) {
 // The main job's chain on the bundled sample: train with validation, predict, report, bench.
 TEST(VmrnCli, TrainWithValidationThenReportAndBench) {
   testing::TempDir dir;
-  TensorExportOptions options;
-  options.size = 64;
+  small_tensors(dir);
   const fs::path sample = testing::test_data_dir() / "sample";
-  export_tensors(sample, dir / "t.h5", options);
   const fs::path run = dir / "run";
   const Result trained = vmrn("train --data " + q(dir / "t.h5") + " --val " + q(dir / "t.h5") +
                               " --out " + q(run) + " --batch 4 --threads 1 --iters 4");
@@ -193,9 +192,7 @@ TEST(VmrnCli, TrainWithValidationThenReportAndBench) {
 // --match-iou and --negative-iou reach train.json; values outside their ranges exit with 2.
 TEST(VmrnCli, TrainMatchingThresholds) {
   testing::TempDir dir;
-  TensorExportOptions options;
-  options.size = 64;
-  export_tensors(testing::test_data_dir() / "sample", dir / "t.h5", options);
+  small_tensors(dir);
   const auto run = [&](const std::string& name, const std::string& flags) {
     return vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / name) +
                 " --batch 2 --threads 1 --iters 1" + flags);

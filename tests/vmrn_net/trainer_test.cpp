@@ -233,12 +233,7 @@ TrainOptions one_step(const vmrd::testing::TempDir& dir) {
 // does for a run folder from before the option (no "top_down" in train.json).
 TEST(Trainer, NoTopDownRunsAndResumesWithoutThePath) {
   vmrd::testing::TempDir dir;
-  vmrd::testing::sample_tensors(dir);
-  TrainOptions o;
-  o.data = dir / "t.h5";
-  o.iterations = 1;
-  o.batch_size = 2;
-  o.threads = 1;
+  TrainOptions o = one_step(dir);
   for (const bool top_down : {true, false}) {
     SCOPED_TRACE(top_down ? "top-down" : "--no-top-down");
     o.out = dir / (top_down ? "on" : "off");
@@ -273,12 +268,7 @@ TEST(Trainer, NoTopDownRunsAndResumesWithoutThePath) {
 // refused before anything is written.
 TEST(Trainer, MatchingThresholdsAreKeptInTheRunAndChecked) {
   vmrd::testing::TempDir dir;
-  vmrd::testing::sample_tensors(dir);
-  TrainOptions o;
-  o.data = dir / "t.h5";
-  o.iterations = 1;
-  o.batch_size = 2;
-  o.threads = 1;
+  TrainOptions o = one_step(dir);
   const auto stored = [](const std::filesystem::path& run) {
     std::ifstream in(run / "train.json");
     const nlohmann::json j = nlohmann::json::parse(in);
