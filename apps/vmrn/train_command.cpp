@@ -126,6 +126,16 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
                 "No pair geometry (the two boxes as numbers) in the relation head");
   sub->add_flag("--no-top-down", *no_top_down,
                 "compact without the top-down path into the shared map (vgg16 has none)");
+  sub->add_option("--stride4-convs", o->stride4_convs,
+                  "compact: 3x3 convolutions of 32 channels at stride 4 after the downsampling one "
+                  "(default " +
+                      std::to_string(make_config("compact", 1).stride4_convs) + ")")
+      ->check(CLI::Range(0, 16));
+  sub->add_option("--stride8-convs", o->stride8_convs,
+                  "compact: 3x3 convolutions of 64 channels at stride 8 after the downsampling "
+                  "one, the last giving the shared map (default " +
+                      std::to_string(make_config("compact", 1).stride8_convs) + ")")
+      ->check(CLI::Range(0, 16));
   sub->add_option("--match-iou", o->match_iou,
                   "IoU with a ground truth from which a default box is positive (default 0.5, as "
                   "in SSD)")

@@ -212,6 +212,28 @@ TEST(VmrnCli, TrainMatchingThresholds) {
   EXPECT_FALSE(fs::exists(dir / "range"));
 }
 
+TEST(VmrnCli, TrainBackboneDepth) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  const auto run = [&](const std::string& name, const std::string& flags) {
+    return vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / name) +
+                " --batch 2 --threads 1 --iters 1" + flags);
+  };
+  const Result deeper = run("deeper", " --stride4-convs 0 --stride8-convs 2");
+  ASSERT_EQ(deeper.exit_code, 0) << deeper.err;
+  const nlohmann::json j = nlohmann::json::parse(vmrd::read_file(dir / "deeper" / "train.json"));
+  EXPECT_EQ(j.at("stride4_convs"), 0);
+  EXPECT_EQ(j.at("stride8_convs"), 2);
+  Result r = run("vgg", " --config vgg16 --stride8-convs 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "train: --stride8-convs is for compact (vgg16 has its own layers)\n");
+  r = run("range", " --stride4-convs 17");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--stride4-convs"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "vgg"));
+  EXPECT_FALSE(fs::exists(dir / "range"));
+}
+
 TEST(VmrnCli, UsageErrorsExitWithTwo) {
   testing::TempDir dir;
   testing::write_text(dir / "t.h5", "not hdf5\n");

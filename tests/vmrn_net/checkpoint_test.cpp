@@ -41,11 +41,11 @@ TEST(Checkpoint, ConfigTextRefusesUnknownKeysAndBadValues) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(good + "colour blue\n"), "config line 32: unknown key 'colour'");
-  EXPECT_EQ(message(good + "mu half\n"), "config line 32: bad value for 'mu': half");
-  EXPECT_EQ(message(good + "online 2\n"), "config line 32: bad value for 'online': 2");
+  EXPECT_EQ(message(good + "colour blue\n"), "config line 34: unknown key 'colour'");
+  EXPECT_EQ(message(good + "mu half\n"), "config line 34: bad value for 'mu': half");
+  EXPECT_EQ(message(good + "online 2\n"), "config line 34: bad value for 'online': 2");
   EXPECT_EQ(message(good + "min_sizes 0.1 x\n"),
-            "config line 32: bad value for 'min_sizes': 0.1 x");
+            "config line 34: bad value for 'min_sizes': 0.1 x");
   EXPECT_EQ(message("name compact\nimage_size 300\n"), "config: no 'num_classes' line");
 }
 
@@ -80,6 +80,30 @@ TEST(Checkpoint, ConfigTextWithoutTopDownHasNone) {
   c.top_down = false;
   EXPECT_EQ(config_from_text(text), c);
   EXPECT_NE(to_text(make_config("vgg16", 3)).find("\ntop_down 0\n"), std::string::npos);
+}
+
+// compact's backbone depth is in the text; one from before it had one convolution after each
+// downsampling one. vgg16 has its own layers: 0 and 0, with or without the lines.
+TEST(Checkpoint, ConfigTextWithoutTheBackboneDepthIsTheEarlierCompact) {
+  NetConfig c = make_config("compact", 3);
+  c.stride4_convs = 2;
+  c.stride8_convs = 5;
+  std::string text = to_text(c);
+  EXPECT_EQ(config_from_text(text), c);
+  for (const std::string line : {"stride4_convs 2\n", "stride8_convs 5\n"}) {
+    ASSERT_NE(text.find("\n" + line), std::string::npos) << text;
+    text.erase(text.find(line), line.size());
+  }
+  c.stride4_convs = 1;
+  c.stride8_convs = 1;
+  EXPECT_EQ(config_from_text(text), c);
+  const NetConfig vgg = make_config("vgg16", 3);
+  EXPECT_EQ(vgg.stride4_convs, 0);
+  EXPECT_EQ(vgg.stride8_convs, 0);
+  text = to_text(vgg);
+  EXPECT_NE(text.find("\nstride8_convs 0\n"), std::string::npos) << text;
+  text.erase(text.find("stride8_convs 0\n"), std::string("stride8_convs 0\n").size());
+  EXPECT_EQ(config_from_text(text), vgg);
 }
 
 // The matching thresholds are in the text; one from before negative_iou has no neutral zone:

@@ -326,6 +326,68 @@ TEST(Trainer, MatchingThresholdsAreKeptInTheRunAndChecked) {
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
+// --stride4-convs and --stride8-convs: train.json holds the values used (compact's when not
+// given), the checkpoint's config has them, a resume keeps them, and a compact run folder from
+// before the options (no keys in train.json) resumes with the earlier backbone, 1 and 1.
+TEST(Trainer, BackboneDepthIsKeptInTheRunAndChecked) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o = one_step(dir);
+  const auto stored = [](const std::filesystem::path& run) {
+    std::ifstream in(run / "train.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const NetConfig c = read_checkpoint_config(run / "checkpoint.pt");
+    return std::vector<int>{j.at("stride4_convs").get<int>(), j.at("stride8_convs").get<int>(),
+                            c.stride4_convs, c.stride8_convs};
+  };
+  const NetConfig compact = make_config("compact", 1);
+  o.out = dir / "default";
+  train(o);
+  EXPECT_EQ(stored(o.out), (std::vector<int>{compact.stride4_convs, compact.stride8_convs,
+                                             compact.stride4_convs, compact.stride8_convs}));
+
+  o.out = dir / "deeper";
+  o.stride4_convs = 2;
+  o.stride8_convs = 4;
+  train(o);
+  EXPECT_EQ(stored(o.out), (std::vector<int>{2, 4, 2, 4}));
+  TrainOptions resumed = o;
+  resumed.iterations = 2;
+  resumed.resume = true;
+  resumed.stride4_convs.reset();  // ignored: a resumed run keeps its own options
+  resumed.stride8_convs = 0;
+  EXPECT_EQ(train(resumed).iterations, 2);
+  EXPECT_EQ(stored(o.out), (std::vector<int>{2, 4, 2, 4}));
+
+  // An older compact run folder: the earlier backbone, no keys in train.json.
+  o.out = dir / "old";
+  o.stride4_convs = 1;
+  o.stride8_convs = 1;
+  train(o);
+  nlohmann::json options;
+  {
+    std::ifstream in(o.out / "train.json");
+    options = nlohmann::json::parse(in);
+  }
+  options.erase("stride4_convs");
+  options.erase("stride8_convs");
+  std::ofstream(o.out / "train.json") << options.dump();
+  resumed.out = o.out;
+  EXPECT_EQ(train(resumed).iterations, 2);
+  const NetConfig old = read_checkpoint_config(o.out / "checkpoint.pt");
+  EXPECT_EQ(old.stride4_convs, 1);
+  EXPECT_EQ(old.stride8_convs, 1);
+
+  o.stride4_convs = 17;
+  EXPECT_EQ(refusal(o, dir), "train: --stride4-convs is in [0, 16], not 17");
+  o.stride4_convs.reset();
+  o.stride8_convs = -1;
+  EXPECT_EQ(refusal(o, dir), "train: --stride8-convs is in [0, 16], not -1");
+  o.config = "vgg16";
+  o.stride8_convs = 3;
+  EXPECT_EQ(refusal(o, dir), "train: --stride8-convs is for compact (vgg16 has its own layers)");
+  EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
+}
+
 // --relation-lr: the relation head moves `scale` times as far in the first step (the same
 // gradient: same seed, same batch), the rest of the network exactly as far.
 TEST(Trainer, TheRelationHeadCanHaveItsOwnRate) {

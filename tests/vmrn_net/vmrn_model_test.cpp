@@ -115,6 +115,57 @@ TEST(Vmrn, TopDownPathAddsTheUpsampledSecondMapToTheShared) {
   EXPECT_LT(worst, 1e-4);
 }
 
+// compact's backbone depth (stride4_convs, stride8_convs): the layers and what a cell of the
+// shared map sees. With every weight positive and a positive image, no ReLU is ever 0, so the
+// input pixels whose gradient reaches a cell are exactly its receptive field: 39 pixels wide
+// for the earlier compact (one convolution after each downsampling one), 16 more for each
+// convolution at stride 8, 8 more for each at stride 4.
+TEST(Vmrn, CompactBackboneDepthSetsTheLayersAndTheReceptiveField) {
+  const auto receptive_field = [](int stride4, int stride8) {
+    NetConfig config = make_config("compact", 3, 128);
+    config.top_down = false;
+    config.stride4_convs = stride4;
+    config.stride8_convs = stride8;
+    Vmrn net(config);
+    net->eval();
+    int convs = 0;
+    {
+      torch::NoGradGuard no_grad;
+      for (const auto& p : net->named_parameters())
+        if (p.key().rfind("backbone.stage0.", 0) == 0 && p.value().dim() == 4) {
+          ++convs;
+          p.value().uniform_(0.01, 0.02);
+        }
+    }
+    EXPECT_EQ(convs, 3 + stride4 + stride8);
+    const at::Tensor image = torch::full({1, 3, 128, 128}, 0.5).requires_grad_(true);
+    const at::Tensor shared = net->features(image)[0];
+    EXPECT_EQ(shared.sizes(), (std::vector<std::int64_t>{1, 64, 16, 16}));
+    shared.select(2, 8).select(2, 8).sum().backward();
+    const at::Tensor columns = image.grad().abs().sum({0, 1, 2}) > 0;
+    return columns.sum().item<int>();
+  };
+  EXPECT_EQ(receptive_field(1, 1), 39);
+  EXPECT_EQ(receptive_field(0, 3), 63);
+  EXPECT_EQ(receptive_field(1, 3), 71);
+  EXPECT_EQ(receptive_field(0, 0), 15);
+  const auto refusal = [](const char* name, int stride4, int stride8) {
+    NetConfig config = make_config(name, 3);
+    config.stride4_convs = stride4;
+    config.stride8_convs = stride8;
+    try {
+      Vmrn net(config);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(refusal("compact", -1, 1), "compact: stride4_convs is 0 or more, not -1");
+  EXPECT_EQ(refusal("compact", 1, -2), "compact: stride8_convs is 0 or more, not -2");
+  EXPECT_EQ(refusal("vgg16", 0, 1),
+            "vgg16 has VGG-16's layers: stride4_convs and stride8_convs are compact's (0 here)");
+}
+
 TEST(Vmrn, Vgg16TrainsAndPredictsOnTheCpu) {
   at::set_num_threads(2);
   torch::manual_seed(3);

@@ -9,6 +9,13 @@
 
 namespace vmrn {
 
+namespace {
+
+// compact's backbone (NetConfig::stride4_convs, stride8_convs).
+constexpr int kCompactStride4Convs = 0, kCompactStride8Convs = 3;
+
+}  // namespace
+
 std::vector<std::string> config_names() {
   return {"compact", "vgg16"};
 }
@@ -29,6 +36,8 @@ NetConfig make_config(std::string_view name, int num_classes, int image_size) {
     c.relation_branch_channels = 32;
     c.relation_fc = 256;
     c.top_down = true;
+    c.stride4_convs = kCompactStride4Convs;
+    c.stride8_convs = kCompactStride8Convs;
   } else {
     throw std::invalid_argument("unknown network config '" + std::string(name) +
                                 "' (compact or vgg16)");
@@ -124,6 +133,8 @@ const std::map<std::string, Field>& fields() {
   static const std::map<std::string, Field> f{
       {"batch_norm", scalar(&NetConfig::batch_norm)},
       {"top_down", scalar(&NetConfig::top_down)},
+      {"stride4_convs", scalar(&NetConfig::stride4_convs)},
+      {"stride8_convs", scalar(&NetConfig::stride8_convs)},
       {"min_sizes", list(&NetConfig::min_sizes)},
       {"max_sizes", list(&NetConfig::max_sizes)},
       {"aspect_ratios", ratios()},
@@ -194,6 +205,9 @@ NetConfig config_from_text(std::string_view text) {
   if (!lines.count("relation_masks")) c.relation_masks = false;
   if (!lines.count("relation_geometry")) c.relation_geometry = false;
   if (!lines.count("top_down")) c.top_down = false;
+  // compact's backbone before these keys: one convolution after each downsampling one.
+  if (c.name == "compact" && !lines.count("stride4_convs")) c.stride4_convs = 1;
+  if (c.name == "compact" && !lines.count("stride8_convs")) c.stride8_convs = 1;
   for (const auto& [key, field] : fields()) {
     const auto it = lines.find(key);
     if (it == lines.end()) continue;

@@ -193,6 +193,10 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
   add_option("rel_data", "rel_data");
   add_option("relation_grad", "relation_grad");
   add_option("top-down path", "top_down");
+  if (option("config") == std::optional<std::string>("compact")) {
+    add_option("backbone: convolutions after the stride-4 one", "stride4_convs");
+    add_option("backbone: convolutions after the stride-8 one", "stride8_convs");
+  }
   add_option("default boxes: positive from IoU", "match_iou");
   add_option("default boxes: negatives below IoU", "negative_iou");
   add_option("relation head: spatial masks", "masks");

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include <torch/torch.h>
 #include <nlohmann/json.hpp>
@@ -47,6 +48,8 @@ json options_json(const TrainOptions& o) {
           {"masks", o.masks},
           {"geometry", o.geometry},
           {"top_down", o.top_down},
+          {"stride4_convs", o.stride4_convs.value_or(0)},
+          {"stride8_convs", o.stride8_convs.value_or(0)},
           {"match_iou", o.match_iou.value_or(0.5)},
           {"negative_iou", o.negative_iou.value_or(0.5)},
           {"rel_data", o.rel_data},
@@ -78,6 +81,11 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   // Runs from before the matching options matched as SSD does.
   o.match_iou = j.contains("match_iou") ? j.at("match_iou").get<double>() : 0.5;
   o.negative_iou = j.contains("negative_iou") ? j.at("negative_iou").get<double>() : 0.5;
+  // Runs from before the backbone options: compact had one convolution after each downsampling
+  // one, vgg16 its own layers.
+  const int legacy_convs = o.config == "compact" ? 1 : 0;
+  o.stride4_convs = j.contains("stride4_convs") ? j.at("stride4_convs").get<int>() : legacy_convs;
+  o.stride8_convs = j.contains("stride8_convs") ? j.at("stride8_convs").get<int>() : legacy_convs;
   o.gamma = j.at("gamma").get<double>();
   o.relation_lr_scale =
       j.contains("relation_lr_scale") ? j.at("relation_lr_scale").get<double>() : 1.0;
@@ -168,7 +176,8 @@ TrainSummary train(const TrainOptions& given) {
       throw std::invalid_argument("train: rel_data is online, offline or both, not '" + o.rel_data +
                                   "'");
     // Resolved here, so that train.json holds the values and a resume keeps them.
-    if (!o.match_iou) o.match_iou = make_config(o.config, 1).match_iou;
+    const NetConfig defaults = make_config(o.config, 1);
+    if (!o.match_iou) o.match_iou = defaults.match_iou;
     if (!o.negative_iou) o.negative_iou = o.match_iou;
     if (!(*o.match_iou > 0 && *o.match_iou <= 1))
       throw std::invalid_argument("train: --match-iou is in (0, 1], not " +
@@ -176,6 +185,17 @@ TrainSummary train(const TrainOptions& given) {
     if (!(*o.negative_iou >= 0 && *o.negative_iou <= *o.match_iou))
       throw std::invalid_argument("train: --negative-iou is in [0, " + fraction_text(*o.match_iou) +
                                   "] (--match-iou), not " + fraction_text(*o.negative_iou));
+    for (auto [flag, value, fallback] :
+         {std::tuple{"--stride4-convs", &o.stride4_convs, defaults.stride4_convs},
+          {"--stride8-convs", &o.stride8_convs, defaults.stride8_convs}}) {
+      if (*value && o.config != "compact")
+        throw std::invalid_argument(std::string("train: ") + flag + " is for compact (" + o.config +
+                                    " has its own layers)");
+      if (!*value) *value = fallback;
+      if (**value < 0 || **value > 16)
+        throw std::invalid_argument(std::string("train: ") + flag + " is in [0, 16], not " +
+                                    std::to_string(**value));
+    }
     // Absolute, so that --resume works from any working directory.
     o.data = std::filesystem::absolute(o.data);
     if (!o.val.empty()) o.val = std::filesystem::absolute(o.val);
@@ -200,6 +220,8 @@ TrainSummary train(const TrainOptions& given) {
   config.relation_masks = o.masks;
   config.relation_geometry = o.geometry;
   config.top_down = config.top_down && o.top_down;
+  config.stride4_convs = o.stride4_convs.value_or(config.stride4_convs);
+  config.stride8_convs = o.stride8_convs.value_or(config.stride8_convs);
   config.match_iou = o.match_iou.value_or(config.match_iou);
   config.negative_iou = o.negative_iou.value_or(config.match_iou);
   config.online = o.rel_data != "offline";

@@ -79,6 +79,9 @@ BackboneImpl::BackboneImpl(const NetConfig& config) {
     stages.push_back(b.take());
   };
   if (config.name == "vgg16") {
+    if (config.stride4_convs != 0 || config.stride8_convs != 0)
+      throw std::invalid_argument(
+          "vgg16 has VGG-16's layers: stride4_convs and stride8_convs are compact's (0 here)");
     for (int c : {64, 64}) b.conv(c, 3);
     b.pool(2, 2);
     for (int c : {128, 128}) b.conv(c, 3);
@@ -99,11 +102,16 @@ BackboneImpl::BackboneImpl(const NetConfig& config) {
     b.conv(128, 1), b.conv(256, 3, 1, 0), finish();  // conv10
     b.conv(128, 1), b.conv(256, 3, 1, 0), finish();  // conv11
   } else if (config.name == "compact") {
+    for (const auto& [key, value] : {std::pair{"stride4_convs", config.stride4_convs},
+                                     {"stride8_convs", config.stride8_convs}})
+      if (value < 0)
+        throw std::invalid_argument(std::string("compact: ") + key + " is 0 or more, not " +
+                                    std::to_string(value));
     b.conv(16, 3, 2);
     b.conv(32, 3, 2);
-    b.conv(32, 3);
+    for (int k = 0; k < config.stride4_convs; ++k) b.conv(32, 3);
     b.conv(64, 3, 2);
-    b.conv(64, 3);
+    for (int k = 0; k < config.stride8_convs; ++k) b.conv(64, 3);
     finish();  // stride 8, the shared map
     b.group_norm = true;
     for (int k = 0; k < 5; ++k) {
