@@ -41,9 +41,9 @@ struct NetConfig {
   // checkpoints): off.
   bool top_down = false;
   // compact's backbone: the 3x3 convolutions after the downsampling one at stride 4 (32
-  // channels) and at stride 8 (64 channels; the last gives the shared map). Missing from a
-  // config text (checkpoints from before them): 1 and 1. vgg16 has VGG-16's layers: 0 and 0,
-  // and the backbone refuses others.
+  // channels) and at stride 8 (64 channels; the last gives the shared map): 0 and 3. Missing
+  // from a compact config text (checkpoints from before them): 1 and 1, the earlier compact.
+  // vgg16 has VGG-16's layers: 0 and 0, and the backbone refuses others.
   int stride4_convs = 0, stride8_convs = 0;
 
   // SSD default boxes, one entry per source map. Sizes are fractions of the image side (SSD300:
