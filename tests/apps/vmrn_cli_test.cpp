@@ -44,6 +44,13 @@ void small_tensors(const testing::TempDir& dir) {
   export_tensors(testing::test_data_dir() / "sample", dir / "t.h5", options);
 }
 
+// One training step on small_tensors(dir) into dir / name, with `flags` added.
+Result train_one_step(const testing::TempDir& dir, const std::string& name,
+                      const std::string& flags) {
+  return vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / name) +
+              " --batch 2 --threads 1 --iters 1" + flags);
+}
+
 TEST(VmrnCli, TrainWritesTheRunAndResumes) {
   testing::TempDir dir;
   small_tensors(dir);
@@ -73,8 +80,7 @@ TEST(VmrnCli, TrainOptimiserDefaults) {
   testing::TempDir dir;
   small_tensors(dir);
   const auto run = [&](const std::string& name, const std::string& flags) {
-    const Result r = vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / name) +
-                          " --batch 2 --threads 1 --iters 1" + flags);
+    const Result r = train_one_step(dir, name, flags);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return nlohmann::json::parse(vmrd::read_file(dir / name / "train.json"));
   };
@@ -194,8 +200,7 @@ TEST(VmrnCli, TrainMatchingThresholds) {
   testing::TempDir dir;
   small_tensors(dir);
   const auto run = [&](const std::string& name, const std::string& flags) {
-    return vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / name) +
-                " --batch 2 --threads 1 --iters 1" + flags);
+    return train_one_step(dir, name, flags);
   };
   const Result zone = run("zone", " --match-iou 0.45 --negative-iou 0.3");
   ASSERT_EQ(zone.exit_code, 0) << zone.err;
@@ -216,8 +221,7 @@ TEST(VmrnCli, TrainBackboneDepth) {
   testing::TempDir dir;
   small_tensors(dir);
   const auto run = [&](const std::string& name, const std::string& flags) {
-    return vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / name) +
-                " --batch 2 --threads 1 --iters 1" + flags);
+    return train_one_step(dir, name, flags);
   };
   const Result deeper = run("deeper", " --stride4-convs 0 --stride8-convs 2");
   ASSERT_EQ(deeper.exit_code, 0) << deeper.err;

@@ -229,6 +229,17 @@ TrainOptions one_step(const vmrd::testing::TempDir& dir) {
   return o;
 }
 
+// Makes `run` look like a run folder from before some options: its train.json without `keys`.
+void forget_options(const std::filesystem::path& run, const std::vector<std::string>& keys) {
+  nlohmann::json options;
+  {
+    std::ifstream in(run / "train.json");
+    options = nlohmann::json::parse(in);
+  }
+  for (const std::string& key : keys) ASSERT_EQ(options.erase(key), 1u) << key;
+  std::ofstream(run / "train.json") << options.dump();
+}
+
 // --no-top-down: the checkpoint's config has no top-down path, and a resume keeps it so, as it
 // does for a run folder from before the option (no "top_down" in train.json).
 TEST(Trainer, NoTopDownRunsAndResumesWithoutThePath) {
@@ -249,13 +260,7 @@ TEST(Trainer, NoTopDownRunsAndResumesWithoutThePath) {
     EXPECT_EQ(read_checkpoint_config(o.out / "checkpoint.pt").top_down, top_down);
   }
   // An older run folder: train.json without "top_down", a checkpoint without the path.
-  nlohmann::json options;
-  {
-    std::ifstream in(dir / "off" / "train.json");
-    options = nlohmann::json::parse(in);
-  }
-  options.erase("top_down");
-  std::ofstream(dir / "off" / "train.json") << options.dump();
+  forget_options(dir / "off", {"top_down"});
   o.out = dir / "off";
   o.iterations = 3;
   EXPECT_EQ(train(o).iterations, 3);
@@ -299,14 +304,7 @@ TEST(Trainer, MatchingThresholdsAreKeptInTheRunAndChecked) {
   EXPECT_EQ(stored(o.out), (std::vector<double>{0.5, 0.4, 0.5, 0.4}));
 
   // An older run folder: no keys in train.json.
-  nlohmann::json options;
-  {
-    std::ifstream in(dir / "default" / "train.json");
-    options = nlohmann::json::parse(in);
-  }
-  options.erase("match_iou");
-  options.erase("negative_iou");
-  std::ofstream(dir / "default" / "train.json") << options.dump();
+  forget_options(dir / "default", {"match_iou", "negative_iou"});
   resumed.out = dir / "default";
   EXPECT_EQ(train(resumed).iterations, 2);
   const NetConfig old = read_checkpoint_config(dir / "default" / "checkpoint.pt");
@@ -363,14 +361,7 @@ TEST(Trainer, BackboneDepthIsKeptInTheRunAndChecked) {
   o.stride4_convs = 1;
   o.stride8_convs = 1;
   train(o);
-  nlohmann::json options;
-  {
-    std::ifstream in(o.out / "train.json");
-    options = nlohmann::json::parse(in);
-  }
-  options.erase("stride4_convs");
-  options.erase("stride8_convs");
-  std::ofstream(o.out / "train.json") << options.dump();
+  forget_options(o.out, {"stride4_convs", "stride8_convs"});
   resumed.out = o.out;
   EXPECT_EQ(train(resumed).iterations, 2);
   const NetConfig old = read_checkpoint_config(o.out / "checkpoint.pt");
