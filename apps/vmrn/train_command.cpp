@@ -136,6 +136,12 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
                   "one, the last giving the shared map (default " +
                       std::to_string(make_config("compact", 1).stride8_convs) + ")")
       ->check(CLI::Range(0, 16));
+  sub->add_option("--stride16-convs", o->stride16_convs,
+                  "compact: 3x3 convolutions of 128 channels at stride 16 after the downsampling "
+                  "one, the last giving the second source map and the top-down path's input "
+                  "(default " +
+                      std::to_string(make_config("compact", 1).stride16_convs) + ")")
+      ->check(CLI::Range(0, 16));
   sub->add_option("--match-iou", o->match_iou,
                   "IoU with a ground truth from which a default box is positive (default 0.5, as "
                   "in SSD)")

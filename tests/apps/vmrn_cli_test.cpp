@@ -223,19 +223,24 @@ TEST(VmrnCli, TrainBackboneDepth) {
   const auto run = [&](const std::string& name, const std::string& flags) {
     return train_one_step(dir, name, flags);
   };
-  const Result deeper = run("deeper", " --stride4-convs 0 --stride8-convs 2");
+  const Result deeper = run("deeper", " --stride4-convs 0 --stride8-convs 2 --stride16-convs 1");
   ASSERT_EQ(deeper.exit_code, 0) << deeper.err;
   const nlohmann::json j = nlohmann::json::parse(vmrd::read_file(dir / "deeper" / "train.json"));
   EXPECT_EQ(j.at("stride4_convs"), 0);
   EXPECT_EQ(j.at("stride8_convs"), 2);
+  EXPECT_EQ(j.at("stride16_convs"), 1);
   Result r = run("vgg", " --config vgg16 --stride8-convs 2");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "train: --stride8-convs is for compact (vgg16 has its own layers)\n");
   r = run("range", " --stride4-convs 17");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--stride4-convs"), std::string::npos) << r.err;
+  r = run("range16", " --stride16-convs 17");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--stride16-convs"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "vgg"));
   EXPECT_FALSE(fs::exists(dir / "range"));
+  EXPECT_FALSE(fs::exists(dir / "range16"));
 }
 
 TEST(VmrnCli, UsageErrorsExitWithTwo) {

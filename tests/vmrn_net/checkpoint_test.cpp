@@ -41,11 +41,11 @@ TEST(Checkpoint, ConfigTextRefusesUnknownKeysAndBadValues) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(good + "colour blue\n"), "config line 34: unknown key 'colour'");
-  EXPECT_EQ(message(good + "mu half\n"), "config line 34: bad value for 'mu': half");
-  EXPECT_EQ(message(good + "online 2\n"), "config line 34: bad value for 'online': 2");
+  EXPECT_EQ(message(good + "colour blue\n"), "config line 35: unknown key 'colour'");
+  EXPECT_EQ(message(good + "mu half\n"), "config line 35: bad value for 'mu': half");
+  EXPECT_EQ(message(good + "online 2\n"), "config line 35: bad value for 'online': 2");
   EXPECT_EQ(message(good + "min_sizes 0.1 x\n"),
-            "config line 34: bad value for 'min_sizes': 0.1 x");
+            "config line 35: bad value for 'min_sizes': 0.1 x");
   EXPECT_EQ(message("name compact\nimage_size 300\n"), "config: no 'num_classes' line");
 }
 
@@ -83,27 +83,37 @@ TEST(Checkpoint, ConfigTextWithoutTopDownHasNone) {
 }
 
 // compact's backbone depth is in the text; one from before it had one convolution after each
-// downsampling one. vgg16 has its own layers: 0 and 0, with or without the lines.
+// downsampling one up to the shared map and none after the stride-16 one, and one from before
+// stride16_convs alone (the last version's checkpoints) none there either. vgg16 has its own
+// layers: 0, 0 and 0, with or without the lines.
 TEST(Checkpoint, ConfigTextWithoutTheBackboneDepthIsTheEarlierCompact) {
+  const auto without = [](std::string text, const std::vector<std::string>& lines) {
+    for (const std::string& line : lines) {
+      EXPECT_NE(text.find("\n" + line), std::string::npos) << line << " in\n" << text;
+      if (text.find(line) != std::string::npos) text.erase(text.find(line), line.size());
+    }
+    return text;
+  };
   NetConfig c = make_config("compact", 3);
+  EXPECT_EQ(c.stride16_convs, 2);
   c.stride4_convs = 2;
   c.stride8_convs = 5;
-  std::string text = to_text(c);
+  c.stride16_convs = 4;
+  const std::string text = to_text(c);
   EXPECT_EQ(config_from_text(text), c);
-  for (const std::string line : {"stride4_convs 2\n", "stride8_convs 5\n"}) {
-    ASSERT_NE(text.find("\n" + line), std::string::npos) << text;
-    text.erase(text.find(line), line.size());
-  }
+  c.stride16_convs = 0;
+  EXPECT_EQ(config_from_text(without(text, {"stride16_convs 4\n"})), c);
   c.stride4_convs = 1;
   c.stride8_convs = 1;
-  EXPECT_EQ(config_from_text(text), c);
+  EXPECT_EQ(config_from_text(
+                without(text, {"stride4_convs 2\n", "stride8_convs 5\n", "stride16_convs 4\n"})),
+            c);
   const NetConfig vgg = make_config("vgg16", 3);
   EXPECT_EQ(vgg.stride4_convs, 0);
   EXPECT_EQ(vgg.stride8_convs, 0);
-  text = to_text(vgg);
-  EXPECT_NE(text.find("\nstride8_convs 0\n"), std::string::npos) << text;
-  text.erase(text.find("stride8_convs 0\n"), std::string("stride8_convs 0\n").size());
-  EXPECT_EQ(config_from_text(text), vgg);
+  EXPECT_EQ(vgg.stride16_convs, 0);
+  EXPECT_EQ(config_from_text(without(to_text(vgg), {"stride8_convs 0\n", "stride16_convs 0\n"})),
+            vgg);
 }
 
 // The matching thresholds are in the text; one from before negative_iou has no neutral zone:

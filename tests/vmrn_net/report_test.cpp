@@ -41,7 +41,7 @@ struct Example {
  "augment": true, "lr": 0.001, "momentum": 0.9, "weight_decay": 0.0005, "lr_steps": [3],
  "lr_decay_at": [], "gamma": 0.1, "warmup": 1, "relation_grad": false, "rel_data": "offline",
  "masks": true, "geometry": false, "top_down": true, "match_iou": 0.5, "negative_iou": 0.4,
- "stride4_convs": 0, "stride8_convs": 3, "relation_lr_scale": 10,
+ "stride4_convs": 0, "stride8_convs": 3, "stride16_convs": 2, "relation_lr_scale": 10,
  "checkpoint_every": 2, "device": "cpu"})");
     write_text(run / "metrics.jsonl",
                "{\"iteration\": 1, \"lr\": 0.001, \"loss\": 11, \"detection\": 22, \"loc\": 2, "
@@ -108,6 +108,7 @@ TEST(Report, WorkedExample) {
   EXPECT_TRUE(contains(md, "| top-down path | true |\n")) << md;
   EXPECT_TRUE(contains(md, "| backbone: convolutions after the stride-4 one | 0 |\n")) << md;
   EXPECT_TRUE(contains(md, "| backbone: convolutions after the stride-8 one | 3 |\n")) << md;
+  EXPECT_TRUE(contains(md, "| backbone: convolutions after the stride-16 one | 2 |\n")) << md;
   EXPECT_TRUE(contains(md, "| default boxes: positive from IoU | 0.5 |\n")) << md;
   EXPECT_TRUE(contains(md, "| default boxes: negatives below IoU | 0.4 |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation head: spatial masks | true |\n")) << md;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -324,9 +325,10 @@ TEST(Trainer, MatchingThresholdsAreKeptInTheRunAndChecked) {
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
-// --stride4-convs and --stride8-convs: train.json holds the values used (compact's when not
-// given), the checkpoint's config has them, a resume keeps them, and a compact run folder from
-// before the options (no keys in train.json) resumes with the earlier backbone, 1 and 1.
+// --stride4-convs, --stride8-convs and --stride16-convs: train.json holds the values used
+// (compact's when not given), the checkpoint's config has them, a resume keeps them, and a
+// compact run folder from before the options (no keys in train.json) resumes with the earlier
+// backbone, 1, 1 and 0; one from before --stride16-convs alone with 0 there.
 TEST(Trainer, BackboneDepthIsKeptInTheRunAndChecked) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);
@@ -334,48 +336,71 @@ TEST(Trainer, BackboneDepthIsKeptInTheRunAndChecked) {
     std::ifstream in(run / "train.json");
     const nlohmann::json j = nlohmann::json::parse(in);
     const NetConfig c = read_checkpoint_config(run / "checkpoint.pt");
-    return std::vector<int>{j.at("stride4_convs").get<int>(), j.at("stride8_convs").get<int>(),
-                            c.stride4_convs, c.stride8_convs};
+    return std::vector<int>{j.at("stride4_convs").get<int>(),
+                            j.at("stride8_convs").get<int>(),
+                            j.at("stride16_convs").get<int>(),
+                            c.stride4_convs,
+                            c.stride8_convs,
+                            c.stride16_convs};
   };
   const NetConfig compact = make_config("compact", 1);
   o.out = dir / "default";
   train(o);
   EXPECT_EQ(stored(o.out), (std::vector<int>{compact.stride4_convs, compact.stride8_convs,
-                                             compact.stride4_convs, compact.stride8_convs}));
+                                             compact.stride16_convs, compact.stride4_convs,
+                                             compact.stride8_convs, compact.stride16_convs}));
 
   o.out = dir / "deeper";
   o.stride4_convs = 2;
   o.stride8_convs = 4;
+  o.stride16_convs = 3;
   train(o);
-  EXPECT_EQ(stored(o.out), (std::vector<int>{2, 4, 2, 4}));
+  EXPECT_EQ(stored(o.out), (std::vector<int>{2, 4, 3, 2, 4, 3}));
   TrainOptions resumed = o;
   resumed.iterations = 2;
   resumed.resume = true;
   resumed.stride4_convs.reset();  // ignored: a resumed run keeps its own options
   resumed.stride8_convs = 0;
+  resumed.stride16_convs = 1;
   EXPECT_EQ(train(resumed).iterations, 2);
-  EXPECT_EQ(stored(o.out), (std::vector<int>{2, 4, 2, 4}));
+  EXPECT_EQ(stored(o.out), (std::vector<int>{2, 4, 3, 2, 4, 3}));
 
-  // An older compact run folder: the earlier backbone, no keys in train.json.
-  o.out = dir / "old";
-  o.stride4_convs = 1;
-  o.stride8_convs = 1;
-  train(o);
-  forget_options(o.out, {"stride4_convs", "stride8_convs"});
-  resumed.out = o.out;
-  EXPECT_EQ(train(resumed).iterations, 2);
-  const NetConfig old = read_checkpoint_config(o.out / "checkpoint.pt");
-  EXPECT_EQ(old.stride4_convs, 1);
-  EXPECT_EQ(old.stride8_convs, 1);
+  // Older compact run folders: the earlier backbone, no keys in train.json; and the last
+  // version's, without stride16_convs alone.
+  for (const auto& [name, keys, expected] :
+       {std::tuple{"old",
+                   std::vector<std::string>{"stride4_convs", "stride8_convs", "stride16_convs"},
+                   std::vector<int>{1, 1, 0}},
+        {"last", std::vector<std::string>{"stride16_convs"}, std::vector<int>{0, 3, 0}}}) {
+    o.out = dir / name;
+    o.stride4_convs = expected[0];
+    o.stride8_convs = expected[1];
+    o.stride16_convs = expected[2];
+    train(o);
+    forget_options(o.out, keys);
+    resumed.out = o.out;
+    EXPECT_EQ(train(resumed).iterations, 2);
+    const NetConfig old = read_checkpoint_config(o.out / "checkpoint.pt");
+    EXPECT_EQ((std::vector<int>{old.stride4_convs, old.stride8_convs, old.stride16_convs}),
+              expected)
+        << name;
+  }
 
   o.stride4_convs = 17;
   EXPECT_EQ(refusal(o, dir), "train: --stride4-convs is in [0, 16], not 17");
   o.stride4_convs.reset();
   o.stride8_convs = -1;
   EXPECT_EQ(refusal(o, dir), "train: --stride8-convs is in [0, 16], not -1");
+  o.stride8_convs.reset();
+  o.stride16_convs = 17;
+  EXPECT_EQ(refusal(o, dir), "train: --stride16-convs is in [0, 16], not 17");
+  o.stride16_convs.reset();
   o.config = "vgg16";
   o.stride8_convs = 3;
   EXPECT_EQ(refusal(o, dir), "train: --stride8-convs is for compact (vgg16 has its own layers)");
+  o.stride8_convs.reset();
+  o.stride16_convs = 0;
+  EXPECT_EQ(refusal(o, dir), "train: --stride16-convs is for compact (vgg16 has its own layers)");
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 

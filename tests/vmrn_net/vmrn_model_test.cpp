@@ -115,11 +115,12 @@ TEST(Vmrn, TopDownPathAddsTheUpsampledSecondMapToTheShared) {
   EXPECT_LT(worst, 1e-4);
 }
 
-// compact's backbone depth (stride4_convs, stride8_convs): the layers and what a cell of the
-// shared map sees. With every weight positive and a positive image, no ReLU is ever 0, so the
-// input pixels whose gradient reaches a cell are exactly its receptive field: 39 pixels wide
-// for the earlier compact (one convolution after each downsampling one), 16 more for each
-// convolution at stride 8, 8 more for each at stride 4.
+// compact's backbone depth (stride4_convs, stride8_convs, stride16_convs): the layers and what
+// a cell of the shared map sees. With every weight positive and a positive image, no ReLU is ever
+// 0, so the input pixels whose gradient reaches a cell are exactly its receptive field: 39 pixels
+// wide for the earlier compact (one convolution after each downsampling one), 16 more for each
+// convolution at stride 8, 8 more for each at stride 4. (After the shared map, group
+// normalisation reaches every pixel, so stride16_convs is checked by its layers and sizes.)
 TEST(Vmrn, CompactBackboneDepthSetsTheLayersAndTheReceptiveField) {
   const auto receptive_field = [](int stride4, int stride8) {
     NetConfig config = make_config("compact", 3, 128);
@@ -149,10 +150,26 @@ TEST(Vmrn, CompactBackboneDepthSetsTheLayersAndTheReceptiveField) {
   EXPECT_EQ(receptive_field(0, 3), 63);
   EXPECT_EQ(receptive_field(1, 3), 71);
   EXPECT_EQ(receptive_field(0, 0), 15);
-  const auto refusal = [](const char* name, int stride4, int stride8) {
+  // After the stride-16 downsampling convolution: the source maps keep their sizes.
+  for (const int stride16 : {0, 2, 5}) {
+    NetConfig config = make_config("compact", 3, 128);
+    config.top_down = false;
+    config.stride16_convs = stride16;
+    Vmrn net(config);
+    int convs = 0;
+    for (const auto& p : net->named_parameters())
+      if (p.key().rfind("backbone.stage1.", 0) == 0 && p.value().dim() == 4) ++convs;
+    EXPECT_EQ(convs, 1 + stride16);
+    torch::NoGradGuard no_grad;
+    const std::vector<at::Tensor> maps = net->features(torch::zeros({1, 3, 128, 128}));
+    EXPECT_EQ(maps[0].sizes(), (std::vector<std::int64_t>{1, 64, 16, 16}));
+    EXPECT_EQ(maps[1].sizes(), (std::vector<std::int64_t>{1, 128, 8, 8}));
+  }
+  const auto refusal = [](const char* name, int stride4, int stride8, int stride16 = 0) {
     NetConfig config = make_config(name, 3);
     config.stride4_convs = stride4;
     config.stride8_convs = stride8;
+    config.stride16_convs = stride16;
     try {
       Vmrn net(config);
     } catch (const std::invalid_argument& e) {
@@ -162,8 +179,12 @@ TEST(Vmrn, CompactBackboneDepthSetsTheLayersAndTheReceptiveField) {
   };
   EXPECT_EQ(refusal("compact", -1, 1), "compact: stride4_convs is 0 or more, not -1");
   EXPECT_EQ(refusal("compact", 1, -2), "compact: stride8_convs is 0 or more, not -2");
-  EXPECT_EQ(refusal("vgg16", 0, 1),
-            "vgg16 has VGG-16's layers: stride4_convs and stride8_convs are compact's (0 here)");
+  EXPECT_EQ(refusal("compact", 0, 3, -1), "compact: stride16_convs is 0 or more, not -1");
+  const std::string vgg16 =
+      "vgg16 has VGG-16's layers: stride4_convs, stride8_convs and stride16_convs are compact's "
+      "(0 here)";
+  EXPECT_EQ(refusal("vgg16", 0, 1), vgg16);
+  EXPECT_EQ(refusal("vgg16", 0, 0, 2), vgg16);
 }
 
 TEST(Vmrn, Vgg16TrainsAndPredictsOnTheCpu) {

@@ -11,8 +11,8 @@ namespace vmrn {
 
 namespace {
 
-// compact's backbone (NetConfig::stride4_convs, stride8_convs).
-constexpr int kCompactStride4Convs = 0, kCompactStride8Convs = 3;
+// compact's backbone (NetConfig::stride4_convs, stride8_convs, stride16_convs).
+constexpr int kCompactStride4Convs = 0, kCompactStride8Convs = 3, kCompactStride16Convs = 2;
 
 }  // namespace
 
@@ -38,6 +38,7 @@ NetConfig make_config(std::string_view name, int num_classes, int image_size) {
     c.top_down = true;
     c.stride4_convs = kCompactStride4Convs;
     c.stride8_convs = kCompactStride8Convs;
+    c.stride16_convs = kCompactStride16Convs;
   } else {
     throw std::invalid_argument("unknown network config '" + std::string(name) +
                                 "' (compact or vgg16)");
@@ -135,6 +136,7 @@ const std::map<std::string, Field>& fields() {
       {"top_down", scalar(&NetConfig::top_down)},
       {"stride4_convs", scalar(&NetConfig::stride4_convs)},
       {"stride8_convs", scalar(&NetConfig::stride8_convs)},
+      {"stride16_convs", scalar(&NetConfig::stride16_convs)},
       {"min_sizes", list(&NetConfig::min_sizes)},
       {"max_sizes", list(&NetConfig::max_sizes)},
       {"aspect_ratios", ratios()},
@@ -208,6 +210,8 @@ NetConfig config_from_text(std::string_view text) {
   // compact's backbone before these keys: one convolution after each downsampling one.
   if (c.name == "compact" && !lines.count("stride4_convs")) c.stride4_convs = 1;
   if (c.name == "compact" && !lines.count("stride8_convs")) c.stride8_convs = 1;
+  // ... and none after the stride-16 one.
+  if (!lines.count("stride16_convs")) c.stride16_convs = 0;
   for (const auto& [key, field] : fields()) {
     const auto it = lines.find(key);
     if (it == lines.end()) continue;

@@ -196,6 +196,7 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
   if (option("config") == std::optional<std::string>("compact")) {
     add_option("backbone: convolutions after the stride-4 one", "stride4_convs");
     add_option("backbone: convolutions after the stride-8 one", "stride8_convs");
+    add_option("backbone: convolutions after the stride-16 one", "stride16_convs");
   }
   add_option("default boxes: positive from IoU", "match_iou");
   add_option("default boxes: negatives below IoU", "negative_iou");

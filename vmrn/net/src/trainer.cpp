@@ -50,6 +50,7 @@ json options_json(const TrainOptions& o) {
           {"top_down", o.top_down},
           {"stride4_convs", o.stride4_convs.value_or(0)},
           {"stride8_convs", o.stride8_convs.value_or(0)},
+          {"stride16_convs", o.stride16_convs.value_or(0)},
           {"match_iou", o.match_iou.value_or(0.5)},
           {"negative_iou", o.negative_iou.value_or(0.5)},
           {"rel_data", o.rel_data},
@@ -86,6 +87,8 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   const int legacy_convs = o.config == "compact" ? 1 : 0;
   o.stride4_convs = j.contains("stride4_convs") ? j.at("stride4_convs").get<int>() : legacy_convs;
   o.stride8_convs = j.contains("stride8_convs") ? j.at("stride8_convs").get<int>() : legacy_convs;
+  // ... and none after the stride-16 one, as vgg16.
+  o.stride16_convs = j.contains("stride16_convs") ? j.at("stride16_convs").get<int>() : 0;
   o.gamma = j.at("gamma").get<double>();
   o.relation_lr_scale =
       j.contains("relation_lr_scale") ? j.at("relation_lr_scale").get<double>() : 1.0;
@@ -187,7 +190,8 @@ TrainSummary train(const TrainOptions& given) {
                                   "] (--match-iou), not " + fraction_text(*o.negative_iou));
     for (auto [flag, value, fallback] :
          {std::tuple{"--stride4-convs", &o.stride4_convs, defaults.stride4_convs},
-          {"--stride8-convs", &o.stride8_convs, defaults.stride8_convs}}) {
+          {"--stride8-convs", &o.stride8_convs, defaults.stride8_convs},
+          {"--stride16-convs", &o.stride16_convs, defaults.stride16_convs}}) {
       if (*value && o.config != "compact")
         throw std::invalid_argument(std::string("train: ") + flag + " is for compact (" + o.config +
                                     " has its own layers)");
@@ -222,6 +226,7 @@ TrainSummary train(const TrainOptions& given) {
   config.top_down = config.top_down && o.top_down;
   config.stride4_convs = o.stride4_convs.value_or(config.stride4_convs);
   config.stride8_convs = o.stride8_convs.value_or(config.stride8_convs);
+  config.stride16_convs = o.stride16_convs.value_or(config.stride16_convs);
   config.match_iou = o.match_iou.value_or(config.match_iou);
   config.negative_iou = o.negative_iou.value_or(config.match_iou);
   config.online = o.rel_data != "offline";

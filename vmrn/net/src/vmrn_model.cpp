@@ -79,9 +79,10 @@ BackboneImpl::BackboneImpl(const NetConfig& config) {
     stages.push_back(b.take());
   };
   if (config.name == "vgg16") {
-    if (config.stride4_convs != 0 || config.stride8_convs != 0)
+    if (config.stride4_convs != 0 || config.stride8_convs != 0 || config.stride16_convs != 0)
       throw std::invalid_argument(
-          "vgg16 has VGG-16's layers: stride4_convs and stride8_convs are compact's (0 here)");
+          "vgg16 has VGG-16's layers: stride4_convs, stride8_convs and stride16_convs are "
+          "compact's (0 here)");
     for (int c : {64, 64}) b.conv(c, 3);
     b.pool(2, 2);
     for (int c : {128, 128}) b.conv(c, 3);
@@ -103,7 +104,8 @@ BackboneImpl::BackboneImpl(const NetConfig& config) {
     b.conv(128, 1), b.conv(256, 3, 1, 0), finish();  // conv11
   } else if (config.name == "compact") {
     for (const auto& [key, value] : {std::pair{"stride4_convs", config.stride4_convs},
-                                     {"stride8_convs", config.stride8_convs}})
+                                     {"stride8_convs", config.stride8_convs},
+                                     {"stride16_convs", config.stride16_convs}})
       if (value < 0)
         throw std::invalid_argument(std::string("compact: ") + key + " is 0 or more, not " +
                                     std::to_string(value));
@@ -119,6 +121,8 @@ BackboneImpl::BackboneImpl(const NetConfig& config) {
         b.conv(128, 3, 1, 0);  // 3 -> 1, as SSD300's last layers
       else
         b.conv(128, 3, 2, 1);
+      if (k == 0)  // stride 16: the second source map, and the top-down path's input
+        for (int j = 0; j < config.stride16_convs; ++j) b.conv(128, 3);
       finish();
     }
   } else {

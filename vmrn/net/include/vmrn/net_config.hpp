@@ -11,11 +11,12 @@
 // - "compact": 3x3 convolutions to the stride-8 shared map: 16 channels at stride 2, 32 at
 //   stride 4 (the downsampling one, then stride4_convs more: 0), 64 at stride 8 (the
 //   downsampling one, then stride8_convs more: 3), then five 3x3 extra layers of 128 channels
-//   (stride 2, or stride 1 without padding where the map is 3 cells wide), so at 300 x 300 the
-//   source maps are also 38, 19, 10, 5, 3, 1. Relation branches of 32 channels and two fully
-//   connected layers of 256: at 2 CPU cores the paper's 2048 would cost more than the rest of the
-//   network. A top-down path (top_down) adds the 19 x 19 map, through a 1x1 convolution and nearest
-//   upsampling, to the shared map.
+//   (stride 2, or stride 1 without padding where the map is 3 cells wide; the first, at stride
+//   16, followed by stride16_convs more: 2), so at 300 x 300 the source maps are also 38, 19,
+//   10, 5, 3, 1. Relation branches of 32 channels and two fully connected layers of 256: at 2
+//   CPU cores the paper's 2048 would cost more than the rest of the network. A top-down path
+//   (top_down) adds the 19 x 19 map, through a 1x1 convolution and nearest upsampling, to the
+//   shared map.
 // No pretrained weights exist here, so both train from scratch and normalise (with batch_norm
 // on): batch normalisation after every convolution up to the shared map (and vgg16's conv5 to
 // conv7), group normalisation (32 groups) in the SSD extra layers, whose maps are too small for
@@ -45,6 +46,10 @@ struct NetConfig {
   // from a compact config text (checkpoints from before them): 1 and 1, the earlier compact.
   // vgg16 has VGG-16's layers: 0 and 0, and the backbone refuses others.
   int stride4_convs = 0, stride8_convs = 0;
+  // compact's 3x3 convolutions of 128 channels after the stride-16 downsampling one (the last
+  // gives the second source map, and the top-down path's input): 2. Missing from a config text
+  // (checkpoints from before it): 0. vgg16: 0, and the backbone refuses others.
+  int stride16_convs = 0;
 
   // SSD default boxes, one entry per source map. Sizes are fractions of the image side (SSD300:
   // 30, 60, 111, 162, 213, 264 and 315 pixels of 300).

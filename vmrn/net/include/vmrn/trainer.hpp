@@ -78,10 +78,10 @@ struct TrainOptions {
   bool masks = true;          // the relation head's spatial masks (false: --no-masks)
   bool geometry = true;       // the relation head's pair geometry (false: --no-geometry)
   bool top_down = true;       // the config's top-down path, where it has one (false: --no-top-down)
-  // compact's backbone (NetConfig::stride4_convs, stride8_convs), each in [0, 16]; vgg16 takes
-  // neither. Unset: the config's. train.json holds the values used; compact runs from before
-  // these options had 1 and 1.
-  std::optional<int> stride4_convs, stride8_convs;
+  // compact's backbone (NetConfig::stride4_convs, stride8_convs, stride16_convs), each in
+  // [0, 16]; vgg16 takes none. Unset: the config's. train.json holds the values used; compact
+  // runs from before these options had 1, 1 and 0 (and runs from before stride16_convs, 0).
+  std::optional<int> stride4_convs, stride8_convs, stride16_convs;
   // Default boxes are positive from match_iou and mined as negatives below negative_iou
   // (NetConfig). Unset: the config's match_iou, and negative_iou = match_iou (no neutral zone).
   // train.json holds the values used; runs from before these options used 0.5 and 0.5.
@@ -101,8 +101,8 @@ struct TrainSummary {
 // Trains (or resumes) a run. Throws std::invalid_argument for options that make no sense (no
 // bound at all, a batch size of 0, an unknown config, optimiser, rel_data or device, lr_decay_at
 // fractions outside (0, 1) or given with lr_steps, a match_iou outside (0, 1] or a negative_iou
-// outside [0, match_iou], stride4_convs or stride8_convs outside [0, 16] or given to vgg16, a
-// validation file with another class list than the training file's),
+// outside [0, match_iou], stride4_convs, stride8_convs or stride16_convs outside [0, 16] or given
+// to vgg16, a validation file with another class list than the training file's),
 // std::runtime_error when `out` holds a run and `resume` is off, or `resume` is on and `out` has no
 // checkpoint, and what the tensor file reader and the checkpoint throw.
 TrainSummary train(const TrainOptions& options);
