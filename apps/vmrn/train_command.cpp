@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 
 #include "commands.hpp"
 #include "vmrn/device.hpp"
@@ -126,22 +127,20 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
                 "No pair geometry (the two boxes as numbers) in the relation head");
   sub->add_flag("--no-top-down", *no_top_down,
                 "compact without the top-down path into the shared map (vgg16 has none)");
-  sub->add_option("--stride4-convs", o->stride4_convs,
-                  "compact: 3x3 convolutions of 32 channels at stride 4 after the downsampling one "
-                  "(default " +
-                      std::to_string(make_config("compact", 1).stride4_convs) + ")")
-      ->check(CLI::Range(0, 16));
-  sub->add_option("--stride8-convs", o->stride8_convs,
-                  "compact: 3x3 convolutions of 64 channels at stride 8 after the downsampling "
-                  "one, the last giving the shared map (default " +
-                      std::to_string(make_config("compact", 1).stride8_convs) + ")")
-      ->check(CLI::Range(0, 16));
-  sub->add_option("--stride16-convs", o->stride16_convs,
-                  "compact: 3x3 convolutions of 128 channels at stride 16 after the downsampling "
-                  "one, the last giving the second source map and the top-down path's input "
-                  "(default " +
-                      std::to_string(make_config("compact", 1).stride16_convs) + ")")
-      ->check(CLI::Range(0, 16));
+  // compact's backbone depth; the help gives the config's defaults.
+  const NetConfig compact = make_config("compact", 1);
+  for (const auto& [flag, value, fallback, what] :
+       {std::tuple{"--stride4-convs", &o->stride4_convs, compact.stride4_convs,
+                   "32 channels at stride 4 after the downsampling one"},
+        {"--stride8-convs", &o->stride8_convs, compact.stride8_convs,
+         "64 channels at stride 8 after the downsampling one, the last giving the shared map"},
+        {"--stride16-convs", &o->stride16_convs, compact.stride16_convs,
+         "128 channels at stride 16 after the downsampling one, the last giving the second "
+         "source map and the top-down path's input"}})
+    sub->add_option(flag, *value,
+                    std::string("compact: 3x3 convolutions of ") + what + " (default " +
+                        std::to_string(fallback) + ")")
+        ->check(CLI::Range(0, 16));
   sub->add_option("--match-iou", o->match_iou,
                   "IoU with a ground truth from which a default box is positive (default 0.5, as "
                   "in SSD)")

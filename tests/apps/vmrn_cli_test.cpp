@@ -51,6 +51,23 @@ Result train_one_step(const testing::TempDir& dir, const std::string& name,
               " --batch 2 --threads 1 --iters 1" + flags);
 }
 
+// The train.json of a one-step run that has to succeed.
+nlohmann::json trained_options(const testing::TempDir& dir, const std::string& name,
+                               const std::string& flags) {
+  const Result r = train_one_step(dir, name, flags);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(vmrd::read_file(dir / name / "train.json"));
+}
+
+// What a one-step run that has to be refused (exit 2, no run folder) prints on stderr.
+std::string refused(const testing::TempDir& dir, const std::string& name,
+                    const std::string& flags) {
+  const Result r = train_one_step(dir, name, flags);
+  EXPECT_EQ(r.exit_code, 2) << flags;
+  EXPECT_FALSE(fs::exists(dir / name)) << flags;
+  return r.err;
+}
+
 TEST(VmrnCli, TrainWritesTheRunAndResumes) {
   testing::TempDir dir;
   small_tensors(dir);
@@ -79,13 +96,9 @@ TEST(VmrnCli, TrainWritesTheRunAndResumes) {
 TEST(VmrnCli, TrainOptimiserDefaults) {
   testing::TempDir dir;
   small_tensors(dir);
-  const auto run = [&](const std::string& name, const std::string& flags) {
-    const Result r = train_one_step(dir, name, flags);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    return nlohmann::json::parse(vmrd::read_file(dir / name / "train.json"));
-  };
-  const nlohmann::json sgd = run("sgd", ""), adam = run("adam", " --optimizer adam"),
-                       fast = run("fast", " --optimizer adam --lr 0.003");
+  const nlohmann::json sgd = trained_options(dir, "sgd", ""),
+                       adam = trained_options(dir, "adam", " --optimizer adam"),
+                       fast = trained_options(dir, "fast", " --optimizer adam --lr 0.003");
   EXPECT_EQ(sgd.at("optimizer"), "sgd");
   EXPECT_EQ(sgd.at("lr"), 0.01);
   EXPECT_EQ(sgd.at("weight_decay"), 0.0005);
@@ -199,48 +212,29 @@ TEST(VmrnCli, TrainWithValidationThenReportAndBench) {
 TEST(VmrnCli, TrainMatchingThresholds) {
   testing::TempDir dir;
   small_tensors(dir);
-  const auto run = [&](const std::string& name, const std::string& flags) {
-    return train_one_step(dir, name, flags);
-  };
-  const Result zone = run("zone", " --match-iou 0.45 --negative-iou 0.3");
-  ASSERT_EQ(zone.exit_code, 0) << zone.err;
-  const nlohmann::json j = nlohmann::json::parse(vmrd::read_file(dir / "zone" / "train.json"));
+  const nlohmann::json j = trained_options(dir, "zone", " --match-iou 0.45 --negative-iou 0.3");
   EXPECT_EQ(j.at("match_iou"), 0.45);
   EXPECT_EQ(j.at("negative_iou"), 0.3);
-  Result r = run("above", " --negative-iou 0.6");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "train: --negative-iou is in [0, 0.5] (--match-iou), not 0.6\n");
-  r = run("range", " --match-iou 1.5");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--match-iou"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir / "above"));
-  EXPECT_FALSE(fs::exists(dir / "range"));
+  EXPECT_EQ(refused(dir, "above", " --negative-iou 0.6"),
+            "train: --negative-iou is in [0, 0.5] (--match-iou), not 0.6\n");
+  const std::string range = refused(dir, "range", " --match-iou 1.5");
+  EXPECT_NE(range.find("--match-iou"), std::string::npos) << range;
 }
 
 TEST(VmrnCli, TrainBackboneDepth) {
   testing::TempDir dir;
   small_tensors(dir);
-  const auto run = [&](const std::string& name, const std::string& flags) {
-    return train_one_step(dir, name, flags);
-  };
-  const Result deeper = run("deeper", " --stride4-convs 0 --stride8-convs 2 --stride16-convs 1");
-  ASSERT_EQ(deeper.exit_code, 0) << deeper.err;
-  const nlohmann::json j = nlohmann::json::parse(vmrd::read_file(dir / "deeper" / "train.json"));
+  const nlohmann::json j =
+      trained_options(dir, "deeper", " --stride4-convs 0 --stride8-convs 2 --stride16-convs 1");
   EXPECT_EQ(j.at("stride4_convs"), 0);
   EXPECT_EQ(j.at("stride8_convs"), 2);
   EXPECT_EQ(j.at("stride16_convs"), 1);
-  Result r = run("vgg", " --config vgg16 --stride8-convs 2");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "train: --stride8-convs is for compact (vgg16 has its own layers)\n");
-  r = run("range", " --stride4-convs 17");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--stride4-convs"), std::string::npos) << r.err;
-  r = run("range16", " --stride16-convs 17");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--stride16-convs"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir / "vgg"));
-  EXPECT_FALSE(fs::exists(dir / "range"));
-  EXPECT_FALSE(fs::exists(dir / "range16"));
+  EXPECT_EQ(refused(dir, "vgg", " --config vgg16 --stride8-convs 2"),
+            "train: --stride8-convs is for compact (vgg16 has its own layers)\n");
+  for (const std::string flag : {"--stride4-convs", "--stride8-convs", "--stride16-convs"}) {
+    const std::string err = refused(dir, "range", " " + flag + " 17");
+    EXPECT_NE(err.find(flag), std::string::npos) << err;
+  }
 }
 
 TEST(VmrnCli, UsageErrorsExitWithTwo) {

@@ -30,6 +30,12 @@ std::vector<nlohmann::json> read_log(const std::filesystem::path& path) {
   return lines;
 }
 
+// A run folder's options, as train() wrote them.
+nlohmann::json train_json(const std::filesystem::path& run) {
+  std::ifstream in(run / "train.json");
+  return nlohmann::json::parse(in);
+}
+
 std::vector<at::Tensor> checkpoint_parameters(const std::filesystem::path& path) {
   Vmrn net(read_checkpoint_config(path));
   torch::optim::SGD opt(net->parameters(), torch::optim::SGDOptions(0.1).momentum(0.9));
@@ -68,12 +74,8 @@ TEST(Trainer, ResumedRunEndsExactlyWhereTheUninterruptedOneEnds) {
   EXPECT_EQ(train(o).iterations, 4);
   EXPECT_EQ(seen, (std::vector<std::int64_t>{1, 2, 3, 4}));
   EXPECT_TRUE(std::filesystem::exists(o.out / "train.json"));
-  {
-    // The data path is stored absolute, so that --resume works from any working directory.
-    std::ifstream in(o.out / "train.json");
-    const nlohmann::json options = nlohmann::json::parse(in);
-    EXPECT_TRUE(std::filesystem::path(options.at("data").get<std::string>()).is_absolute());
-  }
+  // The data path is stored absolute, so that --resume works from any working directory.
+  EXPECT_TRUE(std::filesystem::path(train_json(o.out).at("data").get<std::string>()).is_absolute());
   EXPECT_THROW(train(o), std::runtime_error);  // the folder holds a run
 
   TrainOptions first = o;
@@ -149,11 +151,7 @@ TEST(Trainer, ValidatesEveryEpochAndAtTheEnd) {
   EXPECT_EQ(lines[2]["images"], 8);
   const cv::Mat curves = cv::imread((o.out / "curves.png").string());
   EXPECT_FALSE(curves.empty());
-  {
-    std::ifstream in(o.out / "train.json");
-    const nlohmann::json options = nlohmann::json::parse(in);
-    EXPECT_TRUE(std::filesystem::path(options.at("val").get<std::string>()).is_absolute());
-  }
+  EXPECT_TRUE(std::filesystem::path(train_json(o.out).at("val").get<std::string>()).is_absolute());
 
   // A line past the checkpoint (iteration 5) is dropped on resume; the resumed call validates at
   // the end of the third epoch (6) only.
@@ -191,8 +189,7 @@ TEST(Trainer, DecaysTheRateAtFractionsOfTheRun) {
   EXPECT_DOUBLE_EQ(lines[2]["lr"].get<double>(), 0.01 * 0.1);
   EXPECT_DOUBLE_EQ(lines[3]["lr"].get<double>(), 0.01 * 0.1 * 0.1);
   {
-    std::ifstream in(o.out / "train.json");
-    const nlohmann::json options = nlohmann::json::parse(in);
+    const nlohmann::json options = train_json(o.out);
     EXPECT_EQ(options.at("lr_decay_at"), nlohmann::json::parse("[0.5, 0.75]"));
     EXPECT_EQ(options.at("masks"), true);
     EXPECT_EQ(options.at("top_down"), true);
@@ -232,11 +229,7 @@ TrainOptions one_step(const vmrd::testing::TempDir& dir) {
 
 // Makes `run` look like a run folder from before some options: its train.json without `keys`.
 void forget_options(const std::filesystem::path& run, const std::vector<std::string>& keys) {
-  nlohmann::json options;
-  {
-    std::ifstream in(run / "train.json");
-    options = nlohmann::json::parse(in);
-  }
+  nlohmann::json options = train_json(run);
   for (const std::string& key : keys) ASSERT_EQ(options.erase(key), 1u) << key;
   std::ofstream(run / "train.json") << options.dump();
 }
@@ -276,8 +269,7 @@ TEST(Trainer, MatchingThresholdsAreKeptInTheRunAndChecked) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);
   const auto stored = [](const std::filesystem::path& run) {
-    std::ifstream in(run / "train.json");
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = train_json(run);
     const NetConfig c = read_checkpoint_config(run / "checkpoint.pt");
     return std::vector<double>{j.at("match_iou").get<double>(), j.at("negative_iou").get<double>(),
                                c.match_iou, c.negative_iou};
@@ -333,8 +325,7 @@ TEST(Trainer, BackboneDepthIsKeptInTheRunAndChecked) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);
   const auto stored = [](const std::filesystem::path& run) {
-    std::ifstream in(run / "train.json");
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = train_json(run);
     const NetConfig c = read_checkpoint_config(run / "checkpoint.pt");
     return std::vector<int>{j.at("stride4_convs").get<int>(),
                             j.at("stride8_convs").get<int>(),
@@ -438,10 +429,7 @@ TEST(Trainer, TheRelationHeadCanHaveItsOwnRate) {
     }
   }
   EXPECT_GT(head, 1e-4);  // so that a head moving 1 or 100 times as far would fail
-  {
-    std::ifstream in(dir / "ten" / "train.json");
-    EXPECT_EQ(nlohmann::json::parse(in).at("relation_lr_scale"), 10.0);
-  }
+  EXPECT_EQ(train_json(dir / "ten").at("relation_lr_scale"), 10.0);
   // The two parameter groups go through the checkpoint: the run resumes.
   TrainOptions more = o;
   more.out = dir / "ten";
@@ -496,10 +484,7 @@ TEST(Trainer, AdamStepsByTheRateAndResumes) {
   }
   EXPECT_GT(at_rate, moved * 95 / 100) << at_rate << " of " << moved;
   EXPECT_GT(moved, 1000000);  // of 3.3 million
-  {
-    std::ifstream in(dir / "plain" / "train.json");
-    EXPECT_EQ(nlohmann::json::parse(in).at("optimizer"), "adam");
-  }
+  EXPECT_EQ(train_json(dir / "plain").at("optimizer"), "adam");
   // Two steps in one call, or one and one more after a resume: the same weights.
   Vmrn whole = run("whole", 0, 2);
   run("split", 0, 1);
