@@ -73,6 +73,7 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   auto no_masks = std::make_shared<bool>(false);
   auto no_geometry = std::make_shared<bool>(false);
   auto no_top_down = std::make_shared<bool>(false);
+  auto stem = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand("train", "Train (or resume) VMRN on training tensors");
   sub->add_option("--data", o->data, "Training tensors (vmrd export-tensors)")
       ->required()
@@ -133,7 +134,8 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
        {std::tuple{"--stride4-convs", &o->stride4_convs, compact.stride4_convs,
                    "32 channels at stride 4 after the downsampling one"},
         {"--stride8-convs", &o->stride8_convs, compact.stride8_convs,
-         "64 channels at stride 8 after the downsampling one, the last giving the shared map"},
+         "--stride8-channels channels at stride 8 after the downsampling one, the last giving "
+         "the shared map"},
         {"--stride16-convs", &o->stride16_convs, compact.stride16_convs,
          "128 channels at stride 16 after the downsampling one, the last giving the second "
          "source map and the top-down path's input"}})
@@ -141,6 +143,16 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
                     std::string("compact: 3x3 convolutions of ") + what + " (default " +
                         std::to_string(fallback) + ")")
         ->check(CLI::Range(0, 16));
+  sub->add_option(
+         "--stem", *stem,
+         std::string("compact: patch (one 4x4 convolution of stride 4 to 32 channels) or "
+                     "convs (3x3 convolutions of stride 2 to 16, then 32 channels) (default ") +
+             (compact.patch_stem ? "patch" : "convs") + ")")
+      ->check(CLI::IsMember({"patch", "convs"}));
+  sub->add_option("--stride8-channels", o->stride8_channels,
+                  "compact: channels at stride 8, and so of the shared map (default " +
+                      std::to_string(compact.stride8_channels) + ")")
+      ->check(CLI::Range(1, 512));
   sub->add_option("--match-iou", o->match_iou,
                   "IoU with a ground truth from which a default box is positive (default 0.5, as "
                   "in SSD)")
@@ -155,8 +167,9 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
     if (sub->count("--iters") == 0 && sub->count("--minutes") == 0)
       throw CLI::ValidationError("--iters or --minutes is required");
   });
-  run = [o, no_augment, no_rel_grad, no_masks, no_geometry, no_top_down, sub] {
+  run = [o, no_augment, no_rel_grad, no_masks, no_geometry, no_top_down, stem, sub] {
     TrainOptions options = *o;
+    if (sub->count("--stem") > 0) options.patch_stem = *stem == "patch";
     options.augment = !*no_augment;
     options.relation_grad = !*no_rel_grad;
     options.masks = !*no_masks;

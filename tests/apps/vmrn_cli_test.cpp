@@ -237,6 +237,26 @@ TEST(VmrnCli, TrainBackboneDepth) {
   }
 }
 
+TEST(VmrnCli, TrainStemAndStride8Channels) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  nlohmann::json j = trained_options(dir, "default", "");
+  EXPECT_EQ(j.at("patch_stem"), false);
+  EXPECT_EQ(j.at("stride8_channels"), 64);
+  j = trained_options(dir, "wider", " --stem patch --stride8-channels 96");
+  EXPECT_EQ(j.at("patch_stem"), true);
+  EXPECT_EQ(j.at("stride8_channels"), 96);
+  EXPECT_EQ(trained_options(dir, "convs", " --stem convs").at("patch_stem"), false);
+  EXPECT_EQ(refused(dir, "vgg", " --config vgg16 --stem convs"),
+            "train: --stem is for compact (vgg16 has its own layers)\n");
+  EXPECT_EQ(refused(dir, "vgg", " --config vgg16 --stride8-channels 64"),
+            "train: --stride8-channels is for compact (vgg16 has its own layers)\n");
+  std::string err = refused(dir, "range", " --stride8-channels 0");
+  EXPECT_NE(err.find("--stride8-channels"), std::string::npos) << err;
+  err = refused(dir, "stem", " --stem pixels");
+  EXPECT_NE(err.find("--stem"), std::string::npos) << err;
+}
+
 TEST(VmrnCli, UsageErrorsExitWithTwo) {
   testing::TempDir dir;
   testing::write_text(dir / "t.h5", "not hdf5\n");

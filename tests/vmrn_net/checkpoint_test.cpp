@@ -41,11 +41,11 @@ TEST(Checkpoint, ConfigTextRefusesUnknownKeysAndBadValues) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(good + "colour blue\n"), "config line 35: unknown key 'colour'");
-  EXPECT_EQ(message(good + "mu half\n"), "config line 35: bad value for 'mu': half");
-  EXPECT_EQ(message(good + "online 2\n"), "config line 35: bad value for 'online': 2");
+  EXPECT_EQ(message(good + "colour blue\n"), "config line 37: unknown key 'colour'");
+  EXPECT_EQ(message(good + "mu half\n"), "config line 37: bad value for 'mu': half");
+  EXPECT_EQ(message(good + "online 2\n"), "config line 37: bad value for 'online': 2");
   EXPECT_EQ(message(good + "min_sizes 0.1 x\n"),
-            "config line 35: bad value for 'min_sizes': 0.1 x");
+            "config line 37: bad value for 'min_sizes': 0.1 x");
   EXPECT_EQ(message("name compact\nimage_size 300\n"), "config: no 'num_classes' line");
 }
 
@@ -82,11 +82,12 @@ TEST(Checkpoint, ConfigTextWithoutTopDownHasNone) {
   EXPECT_NE(to_text(make_config("vgg16", 3)).find("\ntop_down 0\n"), std::string::npos);
 }
 
-// compact's backbone depth is in the text; one from before it had one convolution after each
-// downsampling one up to the shared map and none after the stride-16 one, and one from before
-// stride16_convs alone (the last version's checkpoints) none there either. vgg16 has its own
-// layers: 0, 0 and 0, with or without the lines.
-TEST(Checkpoint, ConfigTextWithoutTheBackboneDepthIsTheEarlierCompact) {
+// compact's backbone is in the text. One from before the stem and stride-8 width options (the
+// last version's checkpoints) has the stem of 3x3 convolutions and 64 channels at stride 8; one
+// from before stride16_convs also none after the stride-16 one; one from before the depth
+// options also one convolution after each downsampling one up to the shared map. vgg16 has its
+// own layers: off and 0, with or without the lines.
+TEST(Checkpoint, ConfigTextWithoutTheBackboneOptionsIsTheEarlierCompact) {
   const auto without = [](std::string text, const std::vector<std::string>& lines) {
     for (const std::string& line : lines) {
       EXPECT_NE(text.find("\n" + line), std::string::npos) << line << " in\n" << text;
@@ -96,23 +97,34 @@ TEST(Checkpoint, ConfigTextWithoutTheBackboneDepthIsTheEarlierCompact) {
   };
   NetConfig c = make_config("compact", 3);
   EXPECT_EQ(c.stride16_convs, 2);
+  EXPECT_FALSE(c.patch_stem);
+  EXPECT_EQ(c.stride8_channels, 64);
+  c.patch_stem = true;
   c.stride4_convs = 2;
   c.stride8_convs = 5;
   c.stride16_convs = 4;
+  c.stride8_channels = 80;
   const std::string text = to_text(c);
   EXPECT_EQ(config_from_text(text), c);
+  std::vector<std::string> removed{"patch_stem 1\n", "stride8_channels 80\n"};
+  c.patch_stem = false;
+  c.stride8_channels = 64;
+  EXPECT_EQ(config_from_text(without(text, removed)), c);
+  removed.push_back("stride16_convs 4\n");
   c.stride16_convs = 0;
-  EXPECT_EQ(config_from_text(without(text, {"stride16_convs 4\n"})), c);
+  EXPECT_EQ(config_from_text(without(text, removed)), c);
+  removed.insert(removed.end(), {"stride4_convs 2\n", "stride8_convs 5\n"});
   c.stride4_convs = 1;
   c.stride8_convs = 1;
-  EXPECT_EQ(config_from_text(
-                without(text, {"stride4_convs 2\n", "stride8_convs 5\n", "stride16_convs 4\n"})),
-            c);
+  EXPECT_EQ(config_from_text(without(text, removed)), c);
   const NetConfig vgg = make_config("vgg16", 3);
   EXPECT_EQ(vgg.stride4_convs, 0);
   EXPECT_EQ(vgg.stride8_convs, 0);
   EXPECT_EQ(vgg.stride16_convs, 0);
-  EXPECT_EQ(config_from_text(without(to_text(vgg), {"stride8_convs 0\n", "stride16_convs 0\n"})),
+  EXPECT_FALSE(vgg.patch_stem);
+  EXPECT_EQ(vgg.stride8_channels, 0);
+  EXPECT_EQ(config_from_text(without(to_text(vgg), {"stride8_convs 0\n", "stride16_convs 0\n",
+                                                    "patch_stem 0\n", "stride8_channels 0\n"})),
             vgg);
 }
 

@@ -41,7 +41,8 @@ struct Example {
  "augment": true, "lr": 0.001, "momentum": 0.9, "weight_decay": 0.0005, "lr_steps": [3],
  "lr_decay_at": [], "gamma": 0.1, "warmup": 1, "relation_grad": false, "rel_data": "offline",
  "masks": true, "geometry": false, "top_down": true, "match_iou": 0.5, "negative_iou": 0.4,
- "stride4_convs": 0, "stride8_convs": 3, "stride16_convs": 2, "relation_lr_scale": 10,
+ "stride4_convs": 0, "stride8_convs": 3, "stride16_convs": 2, "patch_stem": true,
+ "stride8_channels": 96, "relation_lr_scale": 10,
  "checkpoint_every": 2, "device": "cpu"})");
     write_text(run / "metrics.jsonl",
                "{\"iteration\": 1, \"lr\": 0.001, \"loss\": 11, \"detection\": 22, \"loc\": 2, "
@@ -106,6 +107,8 @@ TEST(Report, WorkedExample) {
   EXPECT_TRUE(contains(md, "| rel_data | offline |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation_grad | false |\n")) << md;
   EXPECT_TRUE(contains(md, "| top-down path | true |\n")) << md;
+  EXPECT_TRUE(contains(md, "| backbone: stem | one 4x4 convolution of stride 4 |\n")) << md;
+  EXPECT_TRUE(contains(md, "| backbone: channels at stride 8 | 96 |\n")) << md;
   EXPECT_TRUE(contains(md, "| backbone: convolutions after the stride-4 one | 0 |\n")) << md;
   EXPECT_TRUE(contains(md, "| backbone: convolutions after the stride-8 one | 3 |\n")) << md;
   EXPECT_TRUE(contains(md, "| backbone: convolutions after the stride-16 one | 2 |\n")) << md;
@@ -167,6 +170,20 @@ TEST(Report, ScheduleByFractionsOfTheRun) {
   const std::string md = vmrd::read_file(write_report(ex.options()).report);
   EXPECT_TRUE(contains(md, "| learning rate | 0.01, x 0.1 at fractions 0.7, 0.9 of the run |\n"))
       << md;
+}
+
+// A compact run from before --stem and --stride8-channels had the stem of 3x3 convolutions and 64
+// channels at stride 8; vgg16 has neither row.
+TEST(Report, BackboneOfAnOlderCompactRun) {
+  Example ex;
+  write_text(ex.run / "train.json", R"({"config": "compact", "stride8_convs": 1})");
+  std::string md = vmrd::read_file(write_report(ex.options()).report);
+  EXPECT_TRUE(contains(md, "| backbone: stem | 3x3 convolutions of stride 2 |\n")) << md;
+  EXPECT_TRUE(contains(md, "| backbone: channels at stride 8 | 64 |\n")) << md;
+  EXPECT_TRUE(contains(md, "| backbone: convolutions after the stride-8 one | 1 |\n")) << md;
+  write_text(ex.run / "train.json", R"({"config": "vgg16", "patch_stem": false})");
+  md = vmrd::read_file(write_report(ex.options()).report);
+  EXPECT_FALSE(contains(md, "backbone:")) << md;
 }
 
 TEST(Report, AdamRun) {

@@ -317,64 +317,82 @@ TEST(Trainer, MatchingThresholdsAreKeptInTheRunAndChecked) {
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
-// --stride4-convs, --stride8-convs and --stride16-convs: train.json holds the values used
-// (compact's when not given), the checkpoint's config has them, a resume keeps them, and a
-// compact run folder from before the options (no keys in train.json) resumes with the earlier
-// backbone, 1, 1 and 0; one from before --stride16-convs alone with 0 there.
-TEST(Trainer, BackboneDepthIsKeptInTheRunAndChecked) {
+// The backbone options (--stride4-convs, --stride8-convs, --stride16-convs, --stem and
+// --stride8-channels): train.json holds the values used (compact's when not given), the
+// checkpoint's config has them, and a resume keeps them. Older compact run folders resume with
+// their own backbone: one from before every option (no keys in train.json) with 1, 1 and 0
+// convolutions, the stem of 3x3 convolutions and 64 channels at stride 8; one from before
+// --stride16-convs with 0 there; the last version's with that stem and 64 channels.
+TEST(Trainer, BackboneOptionsAreKeptInTheRunAndChecked) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);
-  const auto stored = [](const std::filesystem::path& run) {
-    const nlohmann::json j = train_json(run);
+  // stride4_convs, stride8_convs, stride16_convs, patch_stem, stride8_channels.
+  const auto set = [](TrainOptions& t, const std::vector<int>& v) {
+    t.stride4_convs = v[0];
+    t.stride8_convs = v[1];
+    t.stride16_convs = v[2];
+    t.patch_stem = v[3] == 1;
+    t.stride8_channels = v[4];
+  };
+  const auto in_checkpoint = [](const std::filesystem::path& run) {
     const NetConfig c = read_checkpoint_config(run / "checkpoint.pt");
-    return std::vector<int>{j.at("stride4_convs").get<int>(),
-                            j.at("stride8_convs").get<int>(),
-                            j.at("stride16_convs").get<int>(),
-                            c.stride4_convs,
-                            c.stride8_convs,
-                            c.stride16_convs};
+    return std::vector<int>{c.stride4_convs, c.stride8_convs, c.stride16_convs,
+                            c.patch_stem ? 1 : 0, c.stride8_channels};
+  };
+  // ... and the same in train.json.
+  const auto stored = [&](const std::filesystem::path& run) {
+    const nlohmann::json j = train_json(run);
+    const std::vector<int> in_config = in_checkpoint(run);
+    EXPECT_EQ(
+        (std::vector<int>{j.at("stride4_convs").get<int>(), j.at("stride8_convs").get<int>(),
+                          j.at("stride16_convs").get<int>(), j.at("patch_stem").get<bool>() ? 1 : 0,
+                          j.at("stride8_channels").get<int>()}),
+        in_config)
+        << run;
+    return in_config;
   };
   const NetConfig compact = make_config("compact", 1);
   o.out = dir / "default";
   train(o);
-  EXPECT_EQ(stored(o.out), (std::vector<int>{compact.stride4_convs, compact.stride8_convs,
-                                             compact.stride16_convs, compact.stride4_convs,
-                                             compact.stride8_convs, compact.stride16_convs}));
+  EXPECT_EQ(stored(o.out),
+            (std::vector<int>{compact.stride4_convs, compact.stride8_convs, compact.stride16_convs,
+                              compact.patch_stem ? 1 : 0, compact.stride8_channels}));
+  EXPECT_EQ(stored(o.out), (std::vector<int>{0, 3, 2, 0, 64}));
 
   o.out = dir / "deeper";
-  o.stride4_convs = 2;
-  o.stride8_convs = 4;
-  o.stride16_convs = 3;
+  set(o, {2, 4, 3, 1, 40});
   train(o);
-  EXPECT_EQ(stored(o.out), (std::vector<int>{2, 4, 3, 2, 4, 3}));
+  EXPECT_EQ(stored(o.out), (std::vector<int>{2, 4, 3, 1, 40}));
   TrainOptions resumed = o;
   resumed.iterations = 2;
   resumed.resume = true;
-  resumed.stride4_convs.reset();  // ignored: a resumed run keeps its own options
+  // Ignored: a resumed run keeps its own options.
+  resumed.stride4_convs.reset();
   resumed.stride8_convs = 0;
   resumed.stride16_convs = 1;
+  resumed.patch_stem = false;
+  resumed.stride8_channels = 64;
   EXPECT_EQ(train(resumed).iterations, 2);
-  EXPECT_EQ(stored(o.out), (std::vector<int>{2, 4, 3, 2, 4, 3}));
+  EXPECT_EQ(stored(o.out), (std::vector<int>{2, 4, 3, 1, 40}));
 
-  // Older compact run folders: the earlier backbone, no keys in train.json; and the last
-  // version's, without stride16_convs alone.
+  // Older compact run folders, trained with their backbone and their keys then taken out of
+  // train.json.
+  const std::vector<std::string> last_keys{"patch_stem", "stride8_channels"};
+  std::vector<std::string> before16 = last_keys;
+  before16.push_back("stride16_convs");
+  std::vector<std::string> old = before16;
+  old.insert(old.end(), {"stride4_convs", "stride8_convs"});
   for (const auto& [name, keys, expected] :
-       {std::tuple{"old",
-                   std::vector<std::string>{"stride4_convs", "stride8_convs", "stride16_convs"},
-                   std::vector<int>{1, 1, 0}},
-        {"last", std::vector<std::string>{"stride16_convs"}, std::vector<int>{0, 3, 0}}}) {
+       {std::tuple{"old", old, std::vector<int>{1, 1, 0, 0, 64}},
+        {"before16", before16, std::vector<int>{0, 3, 0, 0, 64}},
+        {"last", last_keys, std::vector<int>{0, 3, 2, 0, 64}}}) {
     o.out = dir / name;
-    o.stride4_convs = expected[0];
-    o.stride8_convs = expected[1];
-    o.stride16_convs = expected[2];
+    set(o, expected);
     train(o);
     forget_options(o.out, keys);
     resumed.out = o.out;
-    EXPECT_EQ(train(resumed).iterations, 2);
-    const NetConfig old = read_checkpoint_config(o.out / "checkpoint.pt");
-    EXPECT_EQ((std::vector<int>{old.stride4_convs, old.stride8_convs, old.stride16_convs}),
-              expected)
-        << name;
+    EXPECT_EQ(train(resumed).iterations, 2) << name;
+    EXPECT_EQ(in_checkpoint(o.out), expected) << name;
   }
 
   o.stride4_convs = 17;
@@ -386,12 +404,24 @@ TEST(Trainer, BackboneDepthIsKeptInTheRunAndChecked) {
   o.stride16_convs = 17;
   EXPECT_EQ(refusal(o, dir), "train: --stride16-convs is in [0, 16], not 17");
   o.stride16_convs.reset();
+  o.stride8_channels = 0;
+  EXPECT_EQ(refusal(o, dir), "train: --stride8-channels is in [1, 512], not 0");
+  o.stride8_channels = 513;
+  EXPECT_EQ(refusal(o, dir), "train: --stride8-channels is in [1, 512], not 513");
+  o.stride8_channels.reset();
+  o.patch_stem.reset();
   o.config = "vgg16";
   o.stride8_convs = 3;
   EXPECT_EQ(refusal(o, dir), "train: --stride8-convs is for compact (vgg16 has its own layers)");
   o.stride8_convs.reset();
   o.stride16_convs = 0;
   EXPECT_EQ(refusal(o, dir), "train: --stride16-convs is for compact (vgg16 has its own layers)");
+  o.stride16_convs.reset();
+  o.patch_stem = false;
+  EXPECT_EQ(refusal(o, dir), "train: --stem is for compact (vgg16 has its own layers)");
+  o.patch_stem.reset();
+  o.stride8_channels = 64;
+  EXPECT_EQ(refusal(o, dir), "train: --stride8-channels is for compact (vgg16 has its own layers)");
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 

@@ -2,6 +2,7 @@
 // with --no-rel-grad), online relation data, and overfitting 8 synthetic images.
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -115,41 +116,52 @@ TEST(Vmrn, TopDownPathAddsTheUpsampledSecondMapToTheShared) {
   EXPECT_LT(worst, 1e-4);
 }
 
-// compact's backbone depth (stride4_convs, stride8_convs, stride16_convs): the layers and what
-// a cell of the shared map sees. With every weight positive and a positive image, no ReLU is ever
-// 0, so the input pixels whose gradient reaches a cell are exactly its receptive field: 39 pixels
-// wide for the earlier compact (one convolution after each downsampling one), 16 more for each
-// convolution at stride 8, 8 more for each at stride 4. (After the shared map, group
-// normalisation reaches every pixel, so stride16_convs is checked by its layers and sizes.)
-TEST(Vmrn, CompactBackboneDepthSetsTheLayersAndTheReceptiveField) {
-  const auto receptive_field = [](int stride4, int stride8) {
+// compact's backbone (patch_stem, stride4_convs, stride8_channels, stride8_convs,
+// stride16_convs): the layers and what a cell of the shared map sees. With every weight positive
+// and a positive image, no ReLU is ever 0, so the input pixels whose gradient reaches a cell are
+// exactly its receptive field. With the stem of two 3x3 convolutions it is 39 pixels wide for the
+// earlier compact (one convolution after each downsampling one), 16 more for each convolution at
+// stride 8, 8 more for each at stride 4; the patch stem (4 pixels where the two give 7) takes 3
+// off. (After the shared map, group normalisation reaches every pixel, so stride16_convs is
+// checked by its layers and sizes.)
+TEST(Vmrn, CompactBackboneSetsTheLayersAndTheReceptiveField) {
+  const auto receptive_field = [](bool patch, int stride4, int stride8, int channels = 64) {
     NetConfig config = make_config("compact", 3, 128);
     config.top_down = false;
+    config.patch_stem = patch;
     config.stride4_convs = stride4;
     config.stride8_convs = stride8;
+    config.stride8_channels = channels;
     Vmrn net(config);
     net->eval();
-    int convs = 0;
+    std::vector<std::vector<std::int64_t>> convs;
     {
       torch::NoGradGuard no_grad;
       for (const auto& p : net->named_parameters())
         if (p.key().rfind("backbone.stage0.", 0) == 0 && p.value().dim() == 4) {
-          ++convs;
+          convs.push_back(p.value().sizes().vec());
           p.value().uniform_(0.01, 0.02);
         }
     }
-    EXPECT_EQ(convs, 3 + stride4 + stride8);
+    EXPECT_EQ(static_cast<int>(convs.size()), (patch ? 2 : 3) + stride4 + stride8);
+    EXPECT_EQ(convs.front(), (patch ? std::vector<std::int64_t>{32, 3, 4, 4}
+                                    : std::vector<std::int64_t>{16, 3, 3, 3}));
+    EXPECT_EQ(convs.back(),
+              (std::vector<std::int64_t>{channels, stride8 == 0 ? 32 : channels, 3, 3}));
     const at::Tensor image = torch::full({1, 3, 128, 128}, 0.5).requires_grad_(true);
     const at::Tensor shared = net->features(image)[0];
-    EXPECT_EQ(shared.sizes(), (std::vector<std::int64_t>{1, 64, 16, 16}));
+    EXPECT_EQ(shared.sizes(), (std::vector<std::int64_t>{1, channels, 16, 16}));
     shared.select(2, 8).select(2, 8).sum().backward();
     const at::Tensor columns = image.grad().abs().sum({0, 1, 2}) > 0;
     return columns.sum().item<int>();
   };
-  EXPECT_EQ(receptive_field(1, 1), 39);
-  EXPECT_EQ(receptive_field(0, 3), 63);
-  EXPECT_EQ(receptive_field(1, 3), 71);
-  EXPECT_EQ(receptive_field(0, 0), 15);
+  EXPECT_EQ(receptive_field(false, 1, 1), 39);
+  EXPECT_EQ(receptive_field(false, 0, 3), 63);
+  EXPECT_EQ(receptive_field(false, 1, 3), 71);
+  EXPECT_EQ(receptive_field(false, 0, 0), 15);
+  EXPECT_EQ(receptive_field(true, 0, 3, 96), 60);
+  EXPECT_EQ(receptive_field(true, 1, 1, 40), 36);
+  EXPECT_EQ(receptive_field(true, 0, 0), 12);
   // After the stride-16 downsampling convolution: the source maps keep their sizes.
   for (const int stride16 : {0, 2, 5}) {
     NetConfig config = make_config("compact", 3, 128);
@@ -165,11 +177,9 @@ TEST(Vmrn, CompactBackboneDepthSetsTheLayersAndTheReceptiveField) {
     EXPECT_EQ(maps[0].sizes(), (std::vector<std::int64_t>{1, 64, 16, 16}));
     EXPECT_EQ(maps[1].sizes(), (std::vector<std::int64_t>{1, 128, 8, 8}));
   }
-  const auto refusal = [](const char* name, int stride4, int stride8, int stride16 = 0) {
+  const auto refusal = [](const char* name, const std::function<void(NetConfig&)>& set) {
     NetConfig config = make_config(name, 3);
-    config.stride4_convs = stride4;
-    config.stride8_convs = stride8;
-    config.stride16_convs = stride16;
+    set(config);
     try {
       Vmrn net(config);
     } catch (const std::invalid_argument& e) {
@@ -177,14 +187,21 @@ TEST(Vmrn, CompactBackboneDepthSetsTheLayersAndTheReceptiveField) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(refusal("compact", -1, 1), "compact: stride4_convs is 0 or more, not -1");
-  EXPECT_EQ(refusal("compact", 1, -2), "compact: stride8_convs is 0 or more, not -2");
-  EXPECT_EQ(refusal("compact", 0, 3, -1), "compact: stride16_convs is 0 or more, not -1");
+  EXPECT_EQ(refusal("compact", [](NetConfig& c) { c.stride4_convs = -1; }),
+            "compact: stride4_convs is 0 or more, not -1");
+  EXPECT_EQ(refusal("compact", [](NetConfig& c) { c.stride8_convs = -2; }),
+            "compact: stride8_convs is 0 or more, not -2");
+  EXPECT_EQ(refusal("compact", [](NetConfig& c) { c.stride16_convs = -1; }),
+            "compact: stride16_convs is 0 or more, not -1");
+  EXPECT_EQ(refusal("compact", [](NetConfig& c) { c.stride8_channels = 0; }),
+            "compact: stride8_channels is 1 or more, not 0");
   const std::string vgg16 =
-      "vgg16 has VGG-16's layers: stride4_convs, stride8_convs and stride16_convs are compact's "
-      "(0 here)";
-  EXPECT_EQ(refusal("vgg16", 0, 1), vgg16);
-  EXPECT_EQ(refusal("vgg16", 0, 0, 2), vgg16);
+      "vgg16 has VGG-16's layers: patch_stem, stride4_convs, stride8_convs, stride8_channels and "
+      "stride16_convs are compact's (off and 0 here)";
+  EXPECT_EQ(refusal("vgg16", [](NetConfig& c) { c.stride8_convs = 1; }), vgg16);
+  EXPECT_EQ(refusal("vgg16", [](NetConfig& c) { c.stride16_convs = 2; }), vgg16);
+  EXPECT_EQ(refusal("vgg16", [](NetConfig& c) { c.patch_stem = true; }), vgg16);
+  EXPECT_EQ(refusal("vgg16", [](NetConfig& c) { c.stride8_channels = 64; }), vgg16);
 }
 
 TEST(Vmrn, Vgg16TrainsAndPredictsOnTheCpu) {

@@ -11,8 +11,11 @@ namespace vmrn {
 
 namespace {
 
-// compact's backbone (NetConfig::stride4_convs, stride8_convs, stride16_convs).
+// compact's backbone (NetConfig::stride4_convs, stride8_convs, stride16_convs, patch_stem and
+// stride8_channels).
 constexpr int kCompactStride4Convs = 0, kCompactStride8Convs = 3, kCompactStride16Convs = 2;
+constexpr bool kCompactPatchStem = false;
+constexpr int kCompactStride8Channels = 64;
 
 }  // namespace
 
@@ -39,6 +42,8 @@ NetConfig make_config(std::string_view name, int num_classes, int image_size) {
     c.stride4_convs = kCompactStride4Convs;
     c.stride8_convs = kCompactStride8Convs;
     c.stride16_convs = kCompactStride16Convs;
+    c.patch_stem = kCompactPatchStem;
+    c.stride8_channels = kCompactStride8Channels;
   } else {
     throw std::invalid_argument("unknown network config '" + std::string(name) +
                                 "' (compact or vgg16)");
@@ -137,6 +142,8 @@ const std::map<std::string, Field>& fields() {
       {"stride4_convs", scalar(&NetConfig::stride4_convs)},
       {"stride8_convs", scalar(&NetConfig::stride8_convs)},
       {"stride16_convs", scalar(&NetConfig::stride16_convs)},
+      {"patch_stem", scalar(&NetConfig::patch_stem)},
+      {"stride8_channels", scalar(&NetConfig::stride8_channels)},
       {"min_sizes", list(&NetConfig::min_sizes)},
       {"max_sizes", list(&NetConfig::max_sizes)},
       {"aspect_ratios", ratios()},
@@ -212,6 +219,9 @@ NetConfig config_from_text(std::string_view text) {
   if (c.name == "compact" && !lines.count("stride8_convs")) c.stride8_convs = 1;
   // ... and none after the stride-16 one.
   if (!lines.count("stride16_convs")) c.stride16_convs = 0;
+  // ... and a stem of two 3x3 convolutions, 64 channels at stride 8.
+  if (!lines.count("patch_stem")) c.patch_stem = false;
+  if (c.name == "compact" && !lines.count("stride8_channels")) c.stride8_channels = 64;
   for (const auto& [key, field] : fields()) {
     const auto it = lines.find(key);
     if (it == lines.end()) continue;

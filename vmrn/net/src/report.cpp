@@ -194,6 +194,11 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
   add_option("relation_grad", "relation_grad");
   add_option("top-down path", "top_down");
   if (option("config") == std::optional<std::string>("compact")) {
+    // Runs from before --stem and --stride8-channels: 3x3 convolutions, 64 channels.
+    rows.emplace_back("backbone: stem", option("patch_stem") == std::optional<std::string>("true")
+                                            ? "one 4x4 convolution of stride 4"
+                                            : "3x3 convolutions of stride 2");
+    rows.emplace_back("backbone: channels at stride 8", option("stride8_channels").value_or("64"));
     add_option("backbone: convolutions after the stride-4 one", "stride4_convs");
     add_option("backbone: convolutions after the stride-8 one", "stride8_convs");
     add_option("backbone: convolutions after the stride-16 one", "stride16_convs");

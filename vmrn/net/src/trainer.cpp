@@ -51,6 +51,8 @@ json options_json(const TrainOptions& o) {
           {"stride4_convs", o.stride4_convs.value_or(0)},
           {"stride8_convs", o.stride8_convs.value_or(0)},
           {"stride16_convs", o.stride16_convs.value_or(0)},
+          {"patch_stem", o.patch_stem.value_or(false)},
+          {"stride8_channels", o.stride8_channels.value_or(0)},
           {"match_iou", o.match_iou.value_or(0.5)},
           {"negative_iou", o.negative_iou.value_or(0.5)},
           {"rel_data", o.rel_data},
@@ -89,6 +91,10 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   o.stride8_convs = j.contains("stride8_convs") ? j.at("stride8_convs").get<int>() : legacy_convs;
   // ... and none after the stride-16 one, as vgg16.
   o.stride16_convs = j.contains("stride16_convs") ? j.at("stride16_convs").get<int>() : 0;
+  // ... and a stem of 3x3 convolutions, 64 channels at stride 8 (vgg16: neither).
+  o.patch_stem = j.contains("patch_stem") && j.at("patch_stem").get<bool>();
+  o.stride8_channels = j.contains("stride8_channels") ? j.at("stride8_channels").get<int>()
+                                                      : (o.config == "compact" ? 64 : 0);
   o.gamma = j.at("gamma").get<double>();
   o.relation_lr_scale =
       j.contains("relation_lr_scale") ? j.at("relation_lr_scale").get<double>() : 1.0;
@@ -188,17 +194,29 @@ TrainSummary train(const TrainOptions& given) {
     if (!(*o.negative_iou >= 0 && *o.negative_iou <= *o.match_iou))
       throw std::invalid_argument("train: --negative-iou is in [0, " + fraction_text(*o.match_iou) +
                                   "] (--match-iou), not " + fraction_text(*o.negative_iou));
+    const auto compact_only = [&](bool set, const char* flag) {
+      if (set && o.config != "compact")
+        throw std::invalid_argument(std::string("train: ") + flag + " is for compact (" + o.config +
+                                    " has its own layers)");
+    };
     for (auto [flag, value, fallback] :
          {std::tuple{"--stride4-convs", &o.stride4_convs, defaults.stride4_convs},
           {"--stride8-convs", &o.stride8_convs, defaults.stride8_convs},
           {"--stride16-convs", &o.stride16_convs, defaults.stride16_convs}}) {
-      if (*value && o.config != "compact")
-        throw std::invalid_argument(std::string("train: ") + flag + " is for compact (" + o.config +
-                                    " has its own layers)");
+      compact_only(value->has_value(), flag);
       if (!*value) *value = fallback;
       if (**value < 0 || **value > 16)
         throw std::invalid_argument(std::string("train: ") + flag + " is in [0, 16], not " +
                                     std::to_string(**value));
+    }
+    compact_only(o.patch_stem.has_value(), "--stem");
+    if (!o.patch_stem) o.patch_stem = defaults.patch_stem;
+    compact_only(o.stride8_channels.has_value(), "--stride8-channels");
+    if (!o.stride8_channels) {
+      o.stride8_channels = defaults.stride8_channels;
+    } else if (*o.stride8_channels < 1 || *o.stride8_channels > 512) {
+      throw std::invalid_argument("train: --stride8-channels is in [1, 512], not " +
+                                  std::to_string(*o.stride8_channels));
     }
     // Absolute, so that --resume works from any working directory.
     o.data = std::filesystem::absolute(o.data);
@@ -227,6 +245,8 @@ TrainSummary train(const TrainOptions& given) {
   config.stride4_convs = o.stride4_convs.value_or(config.stride4_convs);
   config.stride8_convs = o.stride8_convs.value_or(config.stride8_convs);
   config.stride16_convs = o.stride16_convs.value_or(config.stride16_convs);
+  config.patch_stem = o.patch_stem.value_or(config.patch_stem);
+  config.stride8_channels = o.stride8_channels.value_or(config.stride8_channels);
   config.match_iou = o.match_iou.value_or(config.match_iou);
   config.negative_iou = o.negative_iou.value_or(config.match_iou);
   config.online = o.rel_data != "offline";

@@ -79,10 +79,11 @@ BackboneImpl::BackboneImpl(const NetConfig& config) {
     stages.push_back(b.take());
   };
   if (config.name == "vgg16") {
-    if (config.stride4_convs != 0 || config.stride8_convs != 0 || config.stride16_convs != 0)
+    if (config.stride4_convs != 0 || config.stride8_convs != 0 || config.stride16_convs != 0 ||
+        config.patch_stem || config.stride8_channels != 0)
       throw std::invalid_argument(
-          "vgg16 has VGG-16's layers: stride4_convs, stride8_convs and stride16_convs are "
-          "compact's (0 here)");
+          "vgg16 has VGG-16's layers: patch_stem, stride4_convs, stride8_convs, "
+          "stride8_channels and stride16_convs are compact's (off and 0 here)");
     for (int c : {64, 64}) b.conv(c, 3);
     b.pool(2, 2);
     for (int c : {128, 128}) b.conv(c, 3);
@@ -109,11 +110,18 @@ BackboneImpl::BackboneImpl(const NetConfig& config) {
       if (value < 0)
         throw std::invalid_argument(std::string("compact: ") + key + " is 0 or more, not " +
                                     std::to_string(value));
-    b.conv(16, 3, 2);
-    b.conv(32, 3, 2);
+    if (config.stride8_channels < 1)
+      throw std::invalid_argument("compact: stride8_channels is 1 or more, not " +
+                                  std::to_string(config.stride8_channels));
+    if (config.patch_stem) {
+      b.conv(32, 4, 4, 0);  // each cell from its own 4 x 4 patch
+    } else {
+      b.conv(16, 3, 2);
+      b.conv(32, 3, 2);
+    }
     for (int k = 0; k < config.stride4_convs; ++k) b.conv(32, 3);
-    b.conv(64, 3, 2);
-    for (int k = 0; k < config.stride8_convs; ++k) b.conv(64, 3);
+    b.conv(config.stride8_channels, 3, 2);
+    for (int k = 0; k < config.stride8_convs; ++k) b.conv(config.stride8_channels, 3);
     finish();  // stride 8, the shared map
     b.group_norm = true;
     for (int k = 0; k < 5; ++k) {

@@ -8,9 +8,11 @@
 //   1024), then the SSD300 extra layers conv8..conv11. At 300 x 300 the six source maps are
 //   38, 19, 10, 5, 3 and 1 cells wide: 8732 default boxes. Relation branches of 128 channels, two
 //   fully connected layers of 2048.
-// - "compact": 3x3 convolutions to the stride-8 shared map: 16 channels at stride 2, 32 at
-//   stride 4 (the downsampling one, then stride4_convs more: 0), 64 at stride 8 (the
-//   downsampling one, then stride8_convs more: 3), then five 3x3 extra layers of 128 channels
+// - "compact": convolutions to the stride-8 shared map: a stem to stride 4 and 32 channels (3x3
+//   convolutions of stride 2 to 16 and then 32 channels; or, patch_stem, one 4x4 convolution of
+//   stride 4), stride4_convs 3x3 convolutions of 32 channels (0), 64 channels at stride 8
+//   (stride8_channels: the 3x3 downsampling convolution, then stride8_convs more: 3), then five
+//   3x3 extra layers of 128 channels
 //   (stride 2, or stride 1 without padding where the map is 3 cells wide; the first, at stride
 //   16, followed by stride16_convs more: 2), so at 300 x 300 the source maps are also 38, 19,
 //   10, 5, 3, 1. Relation branches of 32 channels and two fully connected layers of 256: at 2
@@ -42,10 +44,20 @@ struct NetConfig {
   // checkpoints): off.
   bool top_down = false;
   // compact's backbone: the 3x3 convolutions after the downsampling one at stride 4 (32
-  // channels) and at stride 8 (64 channels; the last gives the shared map): 0 and 3. Missing
+  // channels) and at stride 8 (stride8_channels; the last gives the shared map): 0 and 3. Missing
   // from a compact config text (checkpoints from before them): 1 and 1, the earlier compact.
   // vgg16 has VGG-16's layers: 0 and 0, and the backbone refuses others.
   int stride4_convs = 0, stride8_convs = 0;
+  // compact's stem: one 4x4 convolution of stride 4 to 32 channels (a 75 x 75 map from 300
+  // pixels, each cell from its own 4 x 4 patch), instead of 3x3 convolutions of stride 2 to 16
+  // and then 32 channels (a 150 x 150 map between them): off (on: 6 to 20% less time a training
+  // step, which a wider stride-8 stage can take; docs/results.md). Missing from a config text
+  // (checkpoints from before it): off. vgg16: off, and the backbone refuses on.
+  bool patch_stem = false;
+  // compact's channels at stride 8: the downsampling convolution, the stride8_convs after it
+  // and so the shared map: 64. Missing from a compact config text (checkpoints from before it):
+  // 64. vgg16: 0 (conv4_3 has its 512), and the backbone refuses others.
+  int stride8_channels = 0;
   // compact's 3x3 convolutions of 128 channels after the stride-16 downsampling one (the last
   // gives the second source map, and the top-down path's input): 2. Missing from a config text
   // (checkpoints from before it): 0. vgg16: 0, and the backbone refuses others.

@@ -82,6 +82,12 @@ struct TrainOptions {
   // [0, 16]; vgg16 takes none. Unset: the config's. train.json holds the values used; compact
   // runs from before these options had 1, 1 and 0 (and runs from before stride16_convs, 0).
   std::optional<int> stride4_convs, stride8_convs, stride16_convs;
+  // compact's stem (NetConfig::patch_stem; --stem patch or convs) and its channels at stride 8
+  // (NetConfig::stride8_channels, in [1, 512]); vgg16 takes neither. Unset: the config's.
+  // train.json holds the values used; compact runs from before these options had the stem of
+  // 3x3 convolutions (false) and 64 channels.
+  std::optional<bool> patch_stem;
+  std::optional<int> stride8_channels;
   // Default boxes are positive from match_iou and mined as negatives below negative_iou
   // (NetConfig). Unset: the config's match_iou, and negative_iou = match_iou (no neutral zone).
   // train.json holds the values used; runs from before these options used 0.5 and 0.5.
@@ -102,7 +108,8 @@ struct TrainSummary {
 // bound at all, a batch size of 0, an unknown config, optimiser, rel_data or device, lr_decay_at
 // fractions outside (0, 1) or given with lr_steps, a match_iou outside (0, 1] or a negative_iou
 // outside [0, match_iou], stride4_convs, stride8_convs or stride16_convs outside [0, 16] or given
-// to vgg16, a validation file with another class list than the training file's),
+// to vgg16, patch_stem given to vgg16, stride8_channels outside [1, 512] or given to vgg16, a
+// validation file with another class list than the training file's),
 // std::runtime_error when `out` holds a run and `resume` is off, or `resume` is on and `out` has no
 // checkpoint, and what the tensor file reader and the checkpoint throw.
 TrainSummary train(const TrainOptions& options);
