@@ -14,6 +14,7 @@
 
 #include "sample_tensors.hpp"
 #include "support/temp_dir.hpp"
+#include "vmrd/file_io.hpp"
 #include "vmrd/tensors.hpp"
 #include "vmrn/checkpoint.hpp"
 #include "vmrn/trainer.hpp"
@@ -423,6 +424,42 @@ TEST(Trainer, BackboneOptionsAreKeptInTheRunAndChecked) {
   o.stride8_channels = 64;
   EXPECT_EQ(refusal(o, dir), "train: --stride8-channels is for compact (vgg16 has its own layers)");
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
+}
+
+// A train.json that does not parse, or holds a value of the wrong type, is refused on resume
+// with the file's path, and the run is left as it was.
+TEST(Trainer, BadTrainJsonIsRefusedWithItsPath) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o = one_step(dir);
+  o.out = dir / "run";
+  train(o);
+  const std::filesystem::path path = o.out / "train.json";
+  const auto resume_error = [&] {
+    TrainOptions resumed = o;
+    resumed.iterations = 2;
+    resumed.resume = true;
+    try {
+      train(resumed);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  nlohmann::json options = train_json(o.out);
+  options["patch_stem"] = "yes";
+  std::ofstream(path) << options.dump();
+  EXPECT_EQ(
+      resume_error(),
+      path.string() + ": [json.exception.type_error.302] type must be boolean, but is string");
+  std::ofstream(path) << "{\"data\": ";
+  EXPECT_EQ(resume_error().rfind(path.string() + ": [json.exception.parse_error.101]", 0), 0u)
+      << resume_error();
+  EXPECT_EQ(vmrd::read_file(path), "{\"data\": ");  // not rewritten
+  std::ifstream log(o.out / "metrics.jsonl");
+  std::string line;
+  int lines = 0;
+  while (std::getline(log, line)) ++lines;
+  EXPECT_EQ(lines, 1);  // no step taken
 }
 
 // --relation-lr: the relation head moves `scale` times as far in the first step (the same

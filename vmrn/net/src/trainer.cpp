@@ -165,7 +165,11 @@ TrainSummary train(const TrainOptions& given) {
       throw std::runtime_error(out.string() +
                                ": no run to resume (no checkpoint.pt or train.json)");
     std::ifstream in(options_path);
-    o = options_from_json(json::parse(in), given);
+    try {
+      o = options_from_json(json::parse(in), given);
+    } catch (const json::exception& e) {  // a torn or hand-edited file: say which
+      throw std::runtime_error(options_path.string() + ": " + e.what());
+    }
   } else {
     if (std::filesystem::exists(options_path) || std::filesystem::exists(checkpoint_path))
       throw std::runtime_error(out.string() +
