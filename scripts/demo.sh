@@ -49,9 +49,11 @@ step "vmrd stats $data"
 step "vmrd export-tensors (trainval and validation, 300x300)"
 "$vmrd" export-tensors "$data" --split trainval -o "$out/train.h5"
 "$vmrd" export-tensors "$val" -o "$out/val.h5"
-step "vmrn train --config compact --minutes $minutes --optimizer $optimizer (validation after every epoch)"
+# --no-rotate: the synthetic pictures, like VMRD's, come from a camera above the table with its up
+# in the image, so quarter turns only teach views the test images never show (docs/results.md).
+step "vmrn train --config compact --minutes $minutes --optimizer $optimizer --no-rotate (validation after every epoch)"
 "$vmrn" train --data "$out/train.h5" --val "$out/val.h5" --out "$run" --config compact \
-  --minutes "$minutes" --optimizer "$optimizer" --seed 1
+  --minutes "$minutes" --optimizer "$optimizer" --no-rotate --seed 1
 step "vmrn predict on the test split"
 "$vmrn" predict --model "$run" --data "$data" --split test -o "$run/predictions.json"
 step "vmrd eval $data --split test (the published metrics)"

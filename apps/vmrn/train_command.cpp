@@ -69,6 +69,7 @@ int run_train(TrainOptions options, std::ostream& out, std::ostream& err) {
 CLI::App* add_train_command(CLI::App& app, Runner& run) {
   auto o = std::make_shared<TrainOptions>();
   auto no_augment = std::make_shared<bool>(false);
+  auto no_rotate = std::make_shared<bool>(false);
   auto no_rel_grad = std::make_shared<bool>(false);
   auto no_masks = std::make_shared<bool>(false);
   auto no_geometry = std::make_shared<bool>(false);
@@ -119,7 +120,10 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_option("--checkpoint-every", o->checkpoint_every,
                   "Iterations between checkpoints (default 500)")
       ->check(CLI::PositiveNumber);
-  sub->add_flag("--no-augment", *no_augment, "Train on the images as they are");
+  auto* augment_off = sub->add_flag("--no-augment", *no_augment, "Train on the images as they are");
+  sub->add_flag("--no-rotate", *no_rotate,
+                "Augment without quarter turns (the images keep their up)")
+      ->excludes(augment_off);
   sub->add_flag("--no-rel-grad", *no_rel_grad,
                 "The relation loss does not reach the shared features");
   sub->add_flag("--no-masks", *no_masks,
@@ -167,10 +171,11 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
     if (sub->count("--iters") == 0 && sub->count("--minutes") == 0)
       throw CLI::ValidationError("--iters or --minutes is required");
   });
-  run = [o, no_augment, no_rel_grad, no_masks, no_geometry, no_top_down, stem, sub] {
+  run = [o, no_augment, no_rotate, no_rel_grad, no_masks, no_geometry, no_top_down, stem, sub] {
     TrainOptions options = *o;
     if (sub->count("--stem") > 0) options.patch_stem = *stem == "patch";
     options.augment = !*no_augment;
+    options.rotate = !*no_rotate;
     options.relation_grad = !*no_rel_grad;
     options.masks = !*no_masks;
     options.geometry = !*no_geometry;

@@ -257,6 +257,19 @@ TEST(VmrnCli, TrainStemAndStride8Channels) {
   EXPECT_NE(err.find("--stem"), std::string::npos) << err;
 }
 
+// --no-rotate reaches train.json (the images keep their up; quarter turns by default), and goes
+// with the augmentation, so not with --no-augment.
+TEST(VmrnCli, TrainNoRotate) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  EXPECT_EQ(trained_options(dir, "default", "").at("rotate"), true);
+  const nlohmann::json j = trained_options(dir, "upright", " --no-rotate");
+  EXPECT_EQ(j.at("rotate"), false);
+  EXPECT_EQ(j.at("augment"), true);
+  const std::string err = refused(dir, "both", " --no-augment --no-rotate");
+  EXPECT_EQ(err.rfind("vmrn train: --no-augment excludes --no-rotate\n", 0), 0u) << err;
+}
+
 TEST(VmrnCli, UsageErrorsExitWithTwo) {
   testing::TempDir dir;
   testing::write_text(dir / "t.h5", "not hdf5\n");

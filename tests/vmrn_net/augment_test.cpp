@@ -152,6 +152,40 @@ TEST(Augment, WholeChainsKeepTheBoxOnItsPixels) {
   EXPECT_GT(changed, 30);  // the chains do move the box
 }
 
+// Without quarter turns the chain keeps the image's up: a rectangle 15 pixels wide and 20 tall
+// stays so through expansion, crops and flips (none of them scales), where the turns make it 20
+// wide and 15 tall about half the time.
+TEST(Augment, WithoutRotationTheImageKeepsItsUp) {
+  AugmentOptions options;
+  options.photometric = false;
+  options.expand_chance = 0.7;
+  options.crop_chance = 0.7;
+  for (const bool rotate : {true, false}) {
+    SCOPED_TRACE(rotate ? "rotate" : "no rotation");
+    options.rotate = rotate;
+    int upright = 0, turned = 0;
+    for (std::uint64_t seed = 0; seed < 60; ++seed) {
+      SCOPED_TRACE(seed);
+      std::mt19937_64 rng(seed);
+      Scene s = red_rectangle(64, 48, 20, 10, 35, 30);
+      augment(s.image, s.boxes, options, rng);
+      cv::Mat channels[3];
+      cv::split(s.image, channels);
+      const cv::Rect red = cv::boundingRect(channels[0] > 128);
+      expect_box(red_box(s.image), s.boxes[0], 1e-5);
+      if (red.size() == cv::Size(15, 20)) ++upright;
+      if (red.size() == cv::Size(20, 15)) ++turned;
+    }
+    EXPECT_EQ(upright + turned, 60);
+    if (rotate) {
+      EXPECT_GT(turned, 15);  // one or three quarter turns: chance 1/2
+      EXPECT_GT(upright, 15);
+    } else {
+      EXPECT_EQ(turned, 0);
+    }
+  }
+}
+
 TEST(Augment, PhotometricDistortionChangesColoursNotGeometry) {
   std::mt19937_64 rng(5);
   cv::Mat image(20, 30, CV_8UC3);

@@ -38,7 +38,7 @@ struct Example {
   void write_logs() const {
     write_text(run / "train.json",
                R"({"data": "/somewhere/train.h5", "config": "compact", "seed": 7, "batch_size": 8,
- "augment": true, "lr": 0.001, "momentum": 0.9, "weight_decay": 0.0005, "lr_steps": [3],
+ "augment": true, "rotate": false, "lr": 0.001, "momentum": 0.9, "weight_decay": 0.0005, "lr_steps": [3],
  "lr_decay_at": [], "gamma": 0.1, "warmup": 1, "relation_grad": false, "rel_data": "offline",
  "masks": true, "geometry": false, "top_down": true, "match_iou": 0.5, "negative_iou": 0.4,
  "stride4_convs": 0, "stride8_convs": 3, "stride16_convs": 2, "patch_stem": true,
@@ -107,6 +107,8 @@ TEST(Report, WorkedExample) {
   EXPECT_TRUE(contains(md, "| rel_data | offline |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation_grad | false |\n")) << md;
   EXPECT_TRUE(contains(md, "| top-down path | true |\n")) << md;
+  EXPECT_TRUE(contains(md, "| augmentation | true |\n")) << md;
+  EXPECT_TRUE(contains(md, "| augmentation: quarter turns | false |\n")) << md;
   EXPECT_TRUE(contains(md, "| backbone: stem | one 4x4 convolution of stride 4 |\n")) << md;
   EXPECT_TRUE(contains(md, "| backbone: channels at stride 8 | 96 |\n")) << md;
   EXPECT_TRUE(contains(md, "| backbone: convolutions after the stride-4 one | 0 |\n")) << md;
@@ -184,6 +186,19 @@ TEST(Report, BackboneOfAnOlderCompactRun) {
   write_text(ex.run / "train.json", R"({"config": "vgg16", "patch_stem": false})");
   md = vmrd::read_file(write_report(ex.options()).report);
   EXPECT_FALSE(contains(md, "backbone:")) << md;
+}
+
+// A run from before --no-rotate turned its images; a run without augmentation turned none, so
+// it has no row for the turns.
+TEST(Report, QuarterTurnsOfAnOlderRun) {
+  Example ex;
+  write_text(ex.run / "train.json", R"({"config": "compact", "augment": true})");
+  std::string md = vmrd::read_file(write_report(ex.options()).report);
+  EXPECT_TRUE(contains(md, "| augmentation: quarter turns | true |\n")) << md;
+  write_text(ex.run / "train.json", R"({"config": "compact", "augment": false, "rotate": true})");
+  md = vmrd::read_file(write_report(ex.options()).report);
+  EXPECT_TRUE(contains(md, "| augmentation | false |\n")) << md;
+  EXPECT_FALSE(contains(md, "quarter turns")) << md;
 }
 
 TEST(Report, AdamRun) {

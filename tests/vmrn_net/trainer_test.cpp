@@ -428,6 +428,45 @@ TEST(Trainer, BackboneOptionsAreKeptInTheRunAndChecked) {
 
 // A train.json that does not parse, or holds a value of the wrong type, is refused on resume
 // with the file's path, and the run is left as it was.
+// --no-rotate: train.json holds "rotate", and the flag reaches the augmentation (the same seed
+// turned and upright gives other images, so other losses). A run stopped after one step and
+// resumed with the other value keeps its own and ends with the losses of the uninterrupted run;
+// so does a run folder from before the option (no "rotate"), which turned its images.
+TEST(Trainer, NoRotateIsKeptInTheRunAndResumes) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o = one_step(dir);
+  o.augment = true;
+  const auto losses = [](const std::filesystem::path& run) {
+    std::vector<double> v;
+    for (const nlohmann::json& line : read_log(run / "metrics.jsonl"))
+      v.push_back(line.at("loss").get<double>());
+    return v;
+  };
+  std::vector<double> whole[2];
+  for (const bool rotate : {true, false}) {
+    SCOPED_TRACE(rotate ? "turned" : "--no-rotate");
+    o.rotate = rotate;
+    o.iterations = 3;
+    o.resume = false;
+    o.out = dir / (rotate ? "turned" : "upright");
+    train(o);
+    EXPECT_EQ(train_json(o.out).at("rotate"), rotate);
+    whole[rotate] = losses(o.out);
+    ASSERT_EQ(whole[rotate].size(), 3u);
+
+    o.out = dir / (rotate ? "turned-older" : "upright-split");
+    o.iterations = 1;
+    train(o);
+    if (rotate) forget_options(o.out, {"rotate"});
+    o.rotate = !rotate;  // ignored: a resumed run keeps its own options
+    o.iterations = 3;
+    o.resume = true;
+    EXPECT_EQ(train(o).iterations, 3);
+    EXPECT_EQ(losses(o.out), whole[rotate]);
+  }
+  EXPECT_NE(whole[true], whole[false]);
+}
+
 TEST(Trainer, BadTrainJsonIsRefusedWithItsPath) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);

@@ -170,6 +170,9 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
   add_option("batch size", "batch_size");
   add_option("seed", "seed");
   add_option("augmentation", "augment");
+  // Runs from before --no-rotate turned their images; without augmentation nothing is turned.
+  if (option("augment") == std::optional<std::string>("true"))
+    rows.emplace_back("augmentation: quarter turns", option("rotate").value_or("true"));
   if (const auto lr = option("lr")) {
     std::string text = *lr;
     const auto steps = option("lr_steps");

@@ -35,6 +35,7 @@ json options_json(const TrainOptions& o) {
           {"seed", o.seed},
           {"batch_size", o.batch_size},
           {"augment", o.augment},
+          {"rotate", o.rotate},
           {"optimizer", o.optimizer},
           {"lr", o.lr},
           {"momentum", o.momentum},
@@ -68,6 +69,8 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   o.seed = j.at("seed").get<std::uint64_t>();
   o.batch_size = j.at("batch_size").get<std::size_t>();
   o.augment = j.at("augment").get<bool>();
+  // Runs from before --no-rotate turned their images.
+  o.rotate = !j.contains("rotate") || j.at("rotate").get<bool>();
   // Runs from before --optimizer used SGD.
   o.optimizer = j.contains("optimizer") ? j.at("optimizer").get<std::string>() : "sgd";
   o.lr = j.at("lr").get<double>();
@@ -234,6 +237,7 @@ TrainSummary train(const TrainOptions& given) {
   DataLoaderOptions data;
   data.batch_size = o.batch_size;
   data.augment = o.augment;
+  data.augmentation.rotate = o.rotate;
   data.seed = o.seed;
   // On a GPU the CPU waits while the step runs, and reading and augmenting the next batch in a
   // thread overlaps it. On the CPU the thread takes the cores from the step: 5-10% slower on 2

@@ -58,6 +58,9 @@ struct TrainOptions {
   bool resume = false;  // continue the run in `out` from its checkpoint
   std::size_t batch_size = 8;
   bool augment = true;
+  // Quarter turns in the augmentation (false: --no-rotate). Images of one camera have an up:
+  // faces, shading and what rests on what look different turned.
+  bool rotate = true;
   // "sgd" (Nesterov momentum, L2 weight decay) or "adam" (AdamW: momentum is beta1, beta2 is
   // 0.999, the weight decay is decoupled; rates near 0.001 and a decay near 0.01 suit it).
   std::string optimizer = "sgd";
