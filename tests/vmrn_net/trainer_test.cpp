@@ -426,8 +426,6 @@ TEST(Trainer, BackboneOptionsAreKeptInTheRunAndChecked) {
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
-// A train.json that does not parse, or holds a value of the wrong type, is refused on resume
-// with the file's path, and the run is left as it was.
 // --no-rotate: train.json holds "rotate", and the flag reaches the augmentation (the same seed
 // turned and upright gives other images, so other losses). A run stopped after one step and
 // resumed with the other value keeps its own and ends with the losses of the uninterrupted run;
@@ -467,6 +465,8 @@ TEST(Trainer, NoRotateIsKeptInTheRunAndResumes) {
   EXPECT_NE(whole[true], whole[false]);
 }
 
+// A train.json that does not parse, or holds a value of the wrong type, is refused on resume
+// with the file's path, and the run is left as it was.
 TEST(Trainer, BadTrainJsonIsRefusedWithItsPath) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);
