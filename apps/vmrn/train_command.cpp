@@ -124,6 +124,11 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_flag("--no-rotate", *no_rotate,
                 "Augment without quarter turns (the images keep their up)")
       ->excludes(augment_off);
+  sub->add_option("--max-expand", o->max_expand,
+                  "Zoom-out: half of the images go on a canvas up to this many times each side "
+                  "(1: none; default 2)")
+      ->check(CLI::Range(1.0, 4.0))
+      ->excludes(augment_off);
   sub->add_flag("--no-rel-grad", *no_rel_grad,
                 "The relation loss does not reach the shared features");
   sub->add_flag("--no-masks", *no_masks,

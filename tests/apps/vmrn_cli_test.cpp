@@ -270,6 +270,23 @@ TEST(VmrnCli, TrainNoRotate) {
   EXPECT_EQ(err.rfind("vmrn train: --no-augment excludes --no-rotate\n", 0), 0u) << err;
 }
 
+// --max-expand reaches train.json (2 by default; 1: no zoom-out), is in [1, 4], and goes with the
+// augmentation, so not with --no-augment.
+TEST(VmrnCli, TrainMaxExpand) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  EXPECT_EQ(trained_options(dir, "default", "").at("max_expand"), 2.0);
+  EXPECT_EQ(trained_options(dir, "none", " --max-expand 1").at("max_expand"), 1.0);
+  EXPECT_EQ(trained_options(dir, "more", " --max-expand 1.25").at("max_expand"), 1.25);
+  std::string err = refused(dir, "both", " --no-augment --max-expand 1");
+  EXPECT_EQ(err.rfind("vmrn train: --no-augment excludes --max-expand\n", 0), 0u) << err;
+  for (const std::string value : {"0.5", "4.5"}) {
+    err = refused(dir, "range", " --max-expand " + value);
+    EXPECT_EQ(err.rfind("vmrn train: --max-expand: Value " + value + " not in range", 0), 0u)
+        << err;
+  }
+}
+
 TEST(VmrnCli, UsageErrorsExitWithTwo) {
   testing::TempDir dir;
   testing::write_text(dir / "t.h5", "not hdf5\n");

@@ -1,5 +1,6 @@
 // Augmentation moves boxes exactly with the pixels: a red rectangle drawn at a known box is found
 // where the transformed box says, after each geometric step and after whole random chains.
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -183,6 +184,38 @@ TEST(Augment, WithoutRotationTheImageKeepsItsUp) {
     } else {
       EXPECT_EQ(turned, 0);
     }
+  }
+}
+
+// The zoom-out puts the image on a canvas at most max_expand times each side, the same ratio
+// for both, and spans that range; max_expand 1 never zooms out (the image keeps its size).
+TEST(Augment, ZoomOutStaysWithinMaxExpand) {
+  AugmentOptions options;
+  options.photometric = false;
+  options.crop_chance = 0;
+  options.flip = false;
+  options.rotate = false;
+  options.expand_chance = 1;
+  for (const double max_expand : {1.0, 1.5, 3.0}) {
+    SCOPED_TRACE(max_expand);
+    options.max_expand = max_expand;
+    double largest = 1;
+    for (std::uint64_t seed = 0; seed < 60; ++seed) {
+      SCOPED_TRACE(seed);
+      std::mt19937_64 rng(seed);
+      Scene s = red_rectangle(64, 48, 20, 10, 35, 30);
+      augment(s.image, s.boxes, options, rng);
+      expect_box(red_box(s.image), s.boxes[0], 1e-5);
+      const double ratio = s.image.cols / 64.0;
+      EXPECT_GE(ratio, 1);
+      EXPECT_LE(ratio, max_expand);
+      EXPECT_NEAR(s.image.rows / 48.0, ratio, 1 / 48.0);  // both sides, up to the rounding
+      largest = std::max(largest, ratio);
+    }
+    if (max_expand == 1)
+      EXPECT_EQ(largest, 1);
+    else
+      EXPECT_GT(largest, 1 + 0.8 * (max_expand - 1));
   }
 }
 

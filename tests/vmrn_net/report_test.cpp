@@ -38,7 +38,7 @@ struct Example {
   void write_logs() const {
     write_text(run / "train.json",
                R"({"data": "/somewhere/train.h5", "config": "compact", "seed": 7, "batch_size": 8,
- "augment": true, "rotate": false, "lr": 0.001, "momentum": 0.9, "weight_decay": 0.0005,
+ "augment": true, "rotate": false, "max_expand": 1.5, "lr": 0.001, "momentum": 0.9, "weight_decay": 0.0005,
  "lr_steps": [3],
  "lr_decay_at": [], "gamma": 0.1, "warmup": 1, "relation_grad": false, "rel_data": "offline",
  "masks": true, "geometry": false, "top_down": true, "match_iou": 0.5, "negative_iou": 0.4,
@@ -110,6 +110,8 @@ TEST(Report, WorkedExample) {
   EXPECT_TRUE(contains(md, "| top-down path | true |\n")) << md;
   EXPECT_TRUE(contains(md, "| augmentation | true |\n")) << md;
   EXPECT_TRUE(contains(md, "| augmentation: quarter turns | false |\n")) << md;
+  EXPECT_TRUE(contains(md, "| augmentation: zoom-out | up to 1.5x each side, half the images |\n"))
+      << md;
   EXPECT_TRUE(contains(md, "| backbone: stem | one 4x4 convolution of stride 4 |\n")) << md;
   EXPECT_TRUE(contains(md, "| backbone: channels at stride 8 | 96 |\n")) << md;
   EXPECT_TRUE(contains(md, "| backbone: convolutions after the stride-4 one | 0 |\n")) << md;
@@ -189,17 +191,24 @@ TEST(Report, BackboneOfAnOlderCompactRun) {
   EXPECT_FALSE(contains(md, "backbone:")) << md;
 }
 
-// A run from before --no-rotate turned its images; a run without augmentation turned none, so
-// it has no row for the turns.
-TEST(Report, QuarterTurnsOfAnOlderRun) {
+// A run from before --no-rotate turned its images, and one from before --max-expand zoomed out
+// up to twice each side; --max-expand 1 zooms out never; a run without augmentation did
+// neither, so it has no rows for them.
+TEST(Report, QuarterTurnsAndZoomOutOfAnOlderRun) {
   Example ex;
   write_text(ex.run / "train.json", R"({"config": "compact", "augment": true})");
   std::string md = vmrd::read_file(write_report(ex.options()).report);
   EXPECT_TRUE(contains(md, "| augmentation: quarter turns | true |\n")) << md;
+  EXPECT_TRUE(contains(md, "| augmentation: zoom-out | up to 2x each side, half the images |\n"))
+      << md;
+  write_text(ex.run / "train.json", R"({"config": "compact", "augment": true, "max_expand": 1})");
+  md = vmrd::read_file(write_report(ex.options()).report);
+  EXPECT_TRUE(contains(md, "| augmentation: zoom-out | none |\n")) << md;
   write_text(ex.run / "train.json", R"({"config": "compact", "augment": false, "rotate": true})");
   md = vmrd::read_file(write_report(ex.options()).report);
   EXPECT_TRUE(contains(md, "| augmentation | false |\n")) << md;
   EXPECT_FALSE(contains(md, "quarter turns")) << md;
+  EXPECT_FALSE(contains(md, "zoom-out")) << md;
 }
 
 TEST(Report, AdamRun) {

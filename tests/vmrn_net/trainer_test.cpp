@@ -1,7 +1,9 @@
 // The training loop: the run folder's files, the warm-up and schedule, and a run stopped and
 // resumed ending exactly where the uninterrupted run ends.
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -426,11 +428,15 @@ TEST(Trainer, BackboneOptionsAreKeptInTheRunAndChecked) {
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
-// --no-rotate: train.json holds "rotate", and the flag reaches the augmentation (the same seed
-// turned and upright gives other images, so other losses). A run stopped after one step and
-// resumed with the other value keeps its own and ends with the losses of the uninterrupted run;
-// so does a run folder from before the option (no "rotate"), which turned its images.
-TEST(Trainer, NoRotateIsKeptInTheRunAndResumes) {
+// An augmentation option with the value `set(o, true)` gives to runs from before it, and
+// another, `set(o, false)`: train.json holds each as `stored[older]`, and the option reaches the
+// augmentation (the same seed gives other images, so other losses). A run stopped after one step
+// and resumed with the other value keeps its own and ends with the losses of the uninterrupted
+// run; so does a run folder from before the option (`key` removed), which resumes with the older
+// value.
+void expect_augmentation_option_kept(const char* key,
+                                     const std::function<void(TrainOptions&, bool older)>& set,
+                                     const nlohmann::json (&stored)[2]) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);
   o.augment = true;
@@ -441,28 +447,54 @@ TEST(Trainer, NoRotateIsKeptInTheRunAndResumes) {
     return v;
   };
   std::vector<double> whole[2];
-  for (const bool rotate : {true, false}) {
-    SCOPED_TRACE(rotate ? "turned" : "--no-rotate");
-    o.rotate = rotate;
+  for (const bool older : {true, false}) {
+    SCOPED_TRACE(older ? "the older value" : "the other value");
+    set(o, older);
     o.iterations = 3;
     o.resume = false;
-    o.out = dir / (rotate ? "turned" : "upright");
+    o.out = dir / (older ? "older" : "other");
     train(o);
-    EXPECT_EQ(train_json(o.out).at("rotate"), rotate);
-    whole[rotate] = losses(o.out);
-    ASSERT_EQ(whole[rotate].size(), 3u);
+    EXPECT_EQ(train_json(o.out).at(key), stored[older]);
+    whole[older] = losses(o.out);
+    ASSERT_EQ(whole[older].size(), 3u);
 
-    o.out = dir / (rotate ? "turned-older" : "upright-split");
+    o.out = dir / (older ? "older-folder" : "other-split");
     o.iterations = 1;
     train(o);
-    if (rotate) forget_options(o.out, {"rotate"});
-    o.rotate = !rotate;  // ignored: a resumed run keeps its own options
+    if (older) forget_options(o.out, {key});
+    set(o, !older);  // ignored: a resumed run keeps its own options
     o.iterations = 3;
     o.resume = true;
     EXPECT_EQ(train(o).iterations, 3);
-    EXPECT_EQ(losses(o.out), whole[rotate]);
+    EXPECT_EQ(losses(o.out), whole[older]);
   }
   EXPECT_NE(whole[true], whole[false]);
+}
+
+// --no-rotate (runs from before it turned their images).
+TEST(Trainer, NoRotateIsKeptInTheRunAndResumes) {
+  expect_augmentation_option_kept("rotate", [](TrainOptions& o, bool older) { o.rotate = older; },
+                                  {false, true});
+}
+
+// --max-expand 1, no zoom-out (runs from before it zoomed out up to twice each side).
+TEST(Trainer, MaxExpandIsKeptInTheRunAndResumes) {
+  expect_augmentation_option_kept(
+      "max_expand", [](TrainOptions& o, bool older) { o.max_expand = older ? 2.0 : 1.0; },
+      {1.0, 2.0});
+}
+
+// --max-expand is in [1, 4], and is refused before anything is written.
+TEST(Trainer, MaxExpandOutOfRangeIsRefused) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o = one_step(dir);
+  o.max_expand = 0.5;
+  EXPECT_EQ(refusal(o, dir), "train: --max-expand is in [1, 4], not 0.5");
+  o.max_expand = 4.5;
+  EXPECT_EQ(refusal(o, dir), "train: --max-expand is in [1, 4], not 4.5");
+  o.max_expand = std::nan("");
+  EXPECT_EQ(refusal(o, dir), "train: --max-expand is in [1, 4], not nan");
+  EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
 // A train.json that does not parse, or holds a value of the wrong type, is refused on resume

@@ -171,8 +171,13 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
   add_option("seed", "seed");
   add_option("augmentation", "augment");
   // Runs from before --no-rotate turned their images; without augmentation nothing is turned.
-  if (option("augment") == std::optional<std::string>("true"))
+  // ... and zoomed out up to twice each side.
+  if (option("augment") == std::optional<std::string>("true")) {
     rows.emplace_back("augmentation: quarter turns", option("rotate").value_or("true"));
+    const std::string expand = option("max_expand").value_or("2");
+    rows.emplace_back("augmentation: zoom-out",
+                      expand == "1" ? "none" : "up to " + expand + "x each side, half the images");
+  }
   if (const auto lr = option("lr")) {
     std::string text = *lr;
     const auto steps = option("lr_steps");

@@ -36,6 +36,7 @@ json options_json(const TrainOptions& o) {
           {"batch_size", o.batch_size},
           {"augment", o.augment},
           {"rotate", o.rotate},
+          {"max_expand", o.max_expand},
           {"optimizer", o.optimizer},
           {"lr", o.lr},
           {"momentum", o.momentum},
@@ -71,6 +72,8 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   o.augment = j.at("augment").get<bool>();
   // Runs from before --no-rotate turned their images.
   o.rotate = !j.contains("rotate") || j.at("rotate").get<bool>();
+  // ... and zoomed out up to twice each side.
+  o.max_expand = j.contains("max_expand") ? j.at("max_expand").get<double>() : 2.0;
   // Runs from before --optimizer used SGD.
   o.optimizer = j.contains("optimizer") ? j.at("optimizer").get<std::string>() : "sgd";
   o.lr = j.at("lr").get<double>();
@@ -184,6 +187,9 @@ TrainSummary train(const TrainOptions& given) {
                                     fraction_text(at));
     if (o.optimizer != "sgd" && o.optimizer != "adam")
       throw std::invalid_argument("train: the optimiser is sgd or adam, not '" + o.optimizer + "'");
+    if (!(o.max_expand >= 1 && o.max_expand <= 4))
+      throw std::invalid_argument("train: --max-expand is in [1, 4], not " +
+                                  fraction_text(o.max_expand));
     if (!(o.relation_lr_scale > 0))
       throw std::invalid_argument("train: --relation-lr must be positive");
     if (!o.lr_decay_at.empty() && !o.lr_steps.empty())
@@ -238,6 +244,7 @@ TrainSummary train(const TrainOptions& given) {
   data.batch_size = o.batch_size;
   data.augment = o.augment;
   data.augmentation.rotate = o.rotate;
+  data.augmentation.max_expand = o.max_expand;
   data.seed = o.seed;
   // On a GPU the CPU waits while the step runs, and reading and augmenting the next batch in a
   // thread overlaps it. On the CPU the thread takes the cores from the step: 5-10% slower on 2

@@ -61,6 +61,9 @@ struct TrainOptions {
   // Quarter turns in the augmentation (false: --no-rotate). Images of one camera have an up:
   // faces, shading and what rests on what look different turned.
   bool rotate = true;
+  // The augmentation's zoom-out: half of the images are placed on a canvas up to max_expand
+  // times each side (1: never; --max-expand). In [1, 4].
+  double max_expand = 2.0;
   // "sgd" (Nesterov momentum, L2 weight decay) or "adam" (AdamW: momentum is beta1, beta2 is
   // 0.999, the weight decay is decoupled; rates near 0.001 and a decay near 0.01 suit it).
   std::string optimizer = "sgd";
