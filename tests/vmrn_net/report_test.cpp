@@ -38,8 +38,8 @@ struct Example {
   void write_logs() const {
     write_text(run / "train.json",
                R"({"data": "/somewhere/train.h5", "config": "compact", "seed": 7, "batch_size": 8,
- "augment": true, "rotate": false, "max_expand": 1.5, "lr": 0.001, "momentum": 0.9, "weight_decay": 0.0005,
- "lr_steps": [3],
+ "augment": true, "rotate": false, "lr": 0.001, "momentum": 0.9, "weight_decay": 0.0005,
+ "max_expand": 1.5, "lr_steps": [3],
  "lr_decay_at": [], "gamma": 0.1, "warmup": 1, "relation_grad": false, "rel_data": "offline",
  "masks": true, "geometry": false, "top_down": true, "match_iou": 0.5, "negative_iou": 0.4,
  "stride4_convs": 0, "stride8_convs": 3, "stride16_convs": 2, "patch_stem": true,

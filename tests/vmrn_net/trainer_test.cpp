@@ -497,8 +497,9 @@ TEST(Trainer, MaxExpandOutOfRangeIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
-// A train.json that does not parse, or holds a value of the wrong type, is refused on resume
-// with the file's path, and the run is left as it was.
+// A train.json that does not parse, holds a value of the wrong type or a max_expand the
+// augmentation cannot use, is refused on resume with the file's path, and the run is left as it
+// was.
 TEST(Trainer, BadTrainJsonIsRefusedWithItsPath) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);
@@ -517,6 +518,10 @@ TEST(Trainer, BadTrainJsonIsRefusedWithItsPath) {
     return std::string("no error");
   };
   nlohmann::json options = train_json(o.out);
+  options["max_expand"] = 0.5;
+  std::ofstream(path) << options.dump();
+  EXPECT_EQ(resume_error(), path.string() + ": max_expand is in [1, 4], not 0.5");
+  options["max_expand"] = 2;
   options["patch_stem"] = "yes";
   std::ofstream(path) << options.dump();
   EXPECT_EQ(

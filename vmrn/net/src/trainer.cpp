@@ -176,6 +176,9 @@ TrainSummary train(const TrainOptions& given) {
     } catch (const json::exception& e) {  // a torn or hand-edited file: say which
       throw std::runtime_error(options_path.string() + ": " + e.what());
     }
+    if (!(o.max_expand >= 1 && o.max_expand <= 4))  // hand-edited: the augmentation needs [1, 4]
+      throw std::runtime_error(options_path.string() + ": max_expand is in [1, 4], not " +
+                               fraction_text(o.max_expand));
   } else {
     if (std::filesystem::exists(options_path) || std::filesystem::exists(checkpoint_path))
       throw std::runtime_error(out.string() +
