@@ -86,7 +86,8 @@ if(VMRD_BUILD_TESTS)
                                   vmrn_net/op2l_test.cpp vmrn_net/predictor_test.cpp
                                   vmrn_net/report_test.cpp
                                   vmrn_net/ssd_test.cpp
-                                  vmrn_net/trainer_test.cpp vmrn_net/vmrn_model_test.cpp)
+                                  vmrn_net/trainer_test.cpp vmrn_net/vmrn_model_test.cpp
+                                  vmrn_net/weight_average_test.cpp)
     vmrd_target_defaults(vmrn_net_tests)
     find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
     find_package(Torch REQUIRED)  # its imported targets are local to the folder that finds it

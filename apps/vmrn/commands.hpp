@@ -27,6 +27,7 @@ struct PredictCommand {
   std::string split;
   std::filesystem::path output;
   double relation_threshold = 0.5;
+  std::string weights = "best";  // best, trained or averaged (vmrn::Weights)
   int threads = 0;
   std::string device = "auto";
 };

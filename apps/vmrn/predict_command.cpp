@@ -23,7 +23,10 @@ int run_predict(const PredictCommand& cmd, std::ostream& out, std::ostream& err)
     const c10::Device device = resolve_device(cmd.device);
     const std::filesystem::path checkpoint = cmd.model / "checkpoint.pt";
     Vmrn net(read_checkpoint_config(checkpoint));
-    load_weights(checkpoint, *net);
+    load_weights(checkpoint, *net,
+                 cmd.weights == "trained"    ? Weights::trained
+                 : cmd.weights == "averaged" ? Weights::averaged
+                                             : Weights::best);
     net->to(device);
     vmrd::TensorExportOptions options;
     options.split = cmd.split;
@@ -64,6 +67,11 @@ CLI::App* add_predict_command(CLI::App& app, Runner& run) {
   sub->add_option("--rel-threshold", cmd->relation_threshold,
                   "Relations among detections of at least this score (default 0.5)")
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--weights", cmd->weights,
+                  "best (the run's moving average of the weights when it kept one, vmrn train "
+                  "--ema; else the trained weights; the default), trained (the last step's) or "
+                  "averaged")
+      ->check(CLI::IsMember({"best", "trained", "averaged"}));
   sub->add_option("--threads", cmd->threads, "libtorch threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--device", cmd->device, device_help());

@@ -172,6 +172,10 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--rel-data", o->rel_data, "Relation data: online, offline or both (default)")
       ->check(CLI::IsMember({"online", "offline", "both"}));
+  sub->add_option("--ema", o->ema,
+                  "Keep a moving average of the weights with this decay (0.999: about the last "
+                  "1,000 steps), which validation and predict use (0: none; default 0)")
+      ->check(CLI::Range(0.0, 1.0));
   sub->callback([sub] {
     if (sub->count("--iters") == 0 && sub->count("--minutes") == 0)
       throw CLI::ValidationError("--iters or --minutes is required");

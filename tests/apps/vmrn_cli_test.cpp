@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -285,6 +286,51 @@ TEST(VmrnCli, TrainMaxExpand) {
     EXPECT_EQ(err.rfind("vmrn train: --max-expand: Value " + value + " not in range", 0), 0u)
         << err;
   }
+}
+
+TEST(VmrnCli, TrainEma) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  EXPECT_EQ(trained_options(dir, "default", "").at("ema"), 0.0);
+  EXPECT_EQ(trained_options(dir, "ema", " --ema 0.999").at("ema"), 0.999);
+  // 1 passes CLI11's range; train() refuses it (the average would never move).
+  EXPECT_EQ(refused(dir, "one", " --ema 1"), "train: --ema is in [0, 1), not 1\n");
+  const std::string err = refused(dir, "range", " --ema 1.5");
+  EXPECT_EQ(err.rfind("vmrn train: --ema: Value 1.5 not in range", 0), 0u) << err;
+}
+
+// predict --weights: the averaged weights by default when the run kept them, the trained ones on
+// request; a run without them has only the trained ones.
+TEST(VmrnCli, PredictWeights) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  const fs::path sample = testing::test_data_dir() / "sample";
+  ASSERT_EQ(train_one_step(dir, "ema", " --ema 0.5").exit_code, 0);
+  ASSERT_EQ(train_one_step(dir, "plain", "").exit_code, 0);
+  const auto predict = [&](const std::string& run, const std::string& flags,
+                           const std::string& name) {
+    return vmrn("predict --model " + q(dir / run) + " --data " + q(sample) + " -o " +
+                q(dir / name) + " --threads 1" + flags);
+  };
+  for (const auto& [run, flags, name] : {std::tuple{"ema", "", "best.json"},
+                                         {"ema", " --weights averaged", "averaged.json"},
+                                         {"ema", " --weights trained", "trained.json"},
+                                         {"plain", "", "plain.json"},
+                                         {"plain", " --weights trained", "plain-trained.json"}}) {
+    const Result r = predict(run, flags, name);
+    EXPECT_EQ(r.exit_code, 0) << flags << r.err;
+  }
+  EXPECT_EQ(read_file(dir / "best.json"), read_file(dir / "averaged.json"));
+  EXPECT_NE(read_file(dir / "best.json"), read_file(dir / "trained.json"));
+  EXPECT_EQ(read_file(dir / "plain.json"), read_file(dir / "plain-trained.json"));
+  // The trained weights are the same run's with or without the average.
+  EXPECT_EQ(read_file(dir / "trained.json"), read_file(dir / "plain.json"));
+  const Result r = predict("plain", " --weights averaged", "none.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir / "plain" / "checkpoint.pt").string() +
+                       ": the checkpoint holds no averaged weights (a run without --ema)\n");
+  EXPECT_FALSE(fs::exists(dir / "none.json"));
+  EXPECT_EQ(predict("plain", " --weights newest", "bad.json").exit_code, 2);
 }
 
 TEST(VmrnCli, UsageErrorsExitWithTwo) {

@@ -227,6 +227,58 @@ TEST(Checkpoint, ResumeTakesExactlyTheSameNextSteps) {
   EXPECT_TRUE(differs);
 }
 
+// The averaged weights (--ema) are kept beside the trained ones: load_checkpoint restores both,
+// load_weights picks them by Weights, and a checkpoint without them says so.
+TEST(Checkpoint, KeepsTheAveragedWeightsBesideTheTrainedOnes) {
+  vmrd::testing::TempDir dir;
+  const NetConfig config = make_config("compact", 3, 64);
+  torch::manual_seed(1);
+  Vmrn trained(config);
+  torch::manual_seed(2);
+  Vmrn averaged(config);
+  torch::optim::SGD opt(trained->parameters(), sgd());
+  save_checkpoint(dir / "with.pt", *trained, opt, {7, 0, 0, 1}, averaged.get());
+  save_checkpoint(dir / "without.pt", *trained, opt, {7, 0, 0, 1});
+  EXPECT_TRUE(has_averaged_weights(dir / "with.pt"));
+  EXPECT_FALSE(has_averaged_weights(dir / "without.pt"));
+  const auto same = [](VmrnImpl& a, VmrnImpl& b) {
+    const auto pa = a.parameters(), pb = b.parameters();
+    for (std::size_t k = 0; k < pa.size(); ++k)
+      if (!torch::equal(pa[k], pb[k])) return false;
+    return true;
+  };
+  ASSERT_FALSE(same(*trained, *averaged));
+  const auto loaded = [&](const char* file, Weights which) {
+    torch::manual_seed(3);
+    Vmrn net(config);
+    load_weights(dir / file, *net, which);
+    return net;
+  };
+  EXPECT_TRUE(same(*loaded("with.pt", Weights::best), *averaged));
+  EXPECT_TRUE(same(*loaded("with.pt", Weights::averaged), *averaged));
+  EXPECT_TRUE(same(*loaded("with.pt", Weights::trained), *trained));
+  EXPECT_TRUE(same(*loaded("without.pt", Weights::best), *trained));
+  try {
+    loaded("without.pt", Weights::averaged);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "without.pt").string() +
+                  ": the checkpoint holds no averaged weights (a run without --ema)");
+  }
+
+  torch::manual_seed(4);
+  Vmrn net(config), average(config);
+  torch::optim::SGD net_opt(net->parameters(), sgd());
+  EXPECT_EQ(load_checkpoint(dir / "with.pt", *net, net_opt, average.get()),
+            (TrainState{7, 0, 0, 1}));
+  EXPECT_TRUE(same(*net, *trained));
+  EXPECT_TRUE(same(*average, *averaged));
+  EXPECT_THROW(load_checkpoint(dir / "without.pt", *net, net_opt, average.get()),
+               std::runtime_error);
+  load_checkpoint(dir / "without.pt", *net, net_opt);  // a run without the average
+}
+
 TEST(Checkpoint, RefusesOtherFilesAndOtherConfigs) {
   vmrd::testing::TempDir dir;
   vmrd::testing::write_text(dir / "not.pt", "hello\n");

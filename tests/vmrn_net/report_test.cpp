@@ -39,7 +39,7 @@ struct Example {
     write_text(run / "train.json",
                R"({"data": "/somewhere/train.h5", "config": "compact", "seed": 7, "batch_size": 8,
  "augment": true, "rotate": false, "lr": 0.001, "momentum": 0.9, "weight_decay": 0.0005,
- "max_expand": 1.5, "lr_steps": [3],
+ "max_expand": 1.5, "ema": 0.999, "lr_steps": [3],
  "lr_decay_at": [], "gamma": 0.1, "warmup": 1, "relation_grad": false, "rel_data": "offline",
  "masks": true, "geometry": false, "top_down": true, "match_iou": 0.5, "negative_iou": 0.4,
  "stride4_convs": 0, "stride8_convs": 3, "stride16_convs": 2, "patch_stem": true,
@@ -105,6 +105,9 @@ TEST(Report, WorkedExample) {
       << md;
   EXPECT_TRUE(contains(md, "| optimiser | SGD (Nesterov) |\n")) << md;  // no "optimizer"
   EXPECT_TRUE(contains(md, "| momentum (Nesterov) | 0.9 |\n")) << md;
+  EXPECT_TRUE(
+      contains(md, "| weights: moving average | decay 0.999 (validation and predict use it) |\n"))
+      << md;
   EXPECT_TRUE(contains(md, "| rel_data | offline |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation_grad | false |\n")) << md;
   EXPECT_TRUE(contains(md, "| top-down path | true |\n")) << md;
@@ -221,6 +224,8 @@ TEST(Report, AdamRun) {
   EXPECT_TRUE(contains(md, "| beta1 (beta2 0.999) | 0.9 |\n")) << md;
   EXPECT_TRUE(contains(md, "| weight decay | 0.01 |\n")) << md;
   EXPECT_FALSE(contains(md, "Nesterov")) << md;
+  // A run from before --ema kept no average.
+  EXPECT_TRUE(contains(md, "| weights: moving average | none |\n")) << md;
 }
 
 TEST(Report, RunWithoutLogsAndImageMissing) {

@@ -20,6 +20,7 @@
 #include "vmrd/tensors.hpp"
 #include "vmrn/checkpoint.hpp"
 #include "vmrn/trainer.hpp"
+#include "vmrn/weight_average.hpp"
 
 namespace vmrn {
 namespace {
@@ -497,9 +498,118 @@ TEST(Trainer, MaxExpandOutOfRangeIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
-// A train.json that does not parse, holds a value of the wrong type or a max_expand the
-// augmentation cannot use, is refused on resume with the file's path, and the run is left as it
-// was.
+// The weights of `run`'s checkpoint: the trained ones or the averaged ones.
+std::vector<at::Tensor> weights_of(const std::filesystem::path& run, Weights which) {
+  Vmrn net(read_checkpoint_config(run / "checkpoint.pt"));
+  load_weights(run / "checkpoint.pt", *net, which);
+  return net->parameters();
+}
+
+std::vector<double> losses_of(const std::filesystem::path& run) {
+  std::vector<double> v;
+  for (const nlohmann::json& line : read_log(run / "metrics.jsonl"))
+    v.push_back(line.at("loss").get<double>());
+  return v;
+}
+
+// --ema: the run trains exactly as without it; the checkpoint keeps, beside the trained weights,
+// their average with the ramped decay, updated after every step from the initial weights; a
+// resumed run continues the average exactly, and a folder from before the option resumes without
+// one.
+TEST(Trainer, EmaAveragesTheWeightsOfEveryStepAndResumesExactly) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o = one_step(dir);
+  o.augment = true;
+  // The trained weights after 0, 1, 2 and 3 steps (the runs take the same steps).
+  std::vector<std::vector<at::Tensor>> steps;
+  {
+    o.out = dir / "plain1";
+    train(o);
+    const NetConfig config = read_checkpoint_config(o.out / "checkpoint.pt");
+    torch::manual_seed(o.seed);  // what train() draws the initial weights with
+    Vmrn initial(config);
+    steps.push_back(initial->parameters());
+    steps.push_back(weights_of(o.out, Weights::trained));
+  }
+  o.iterations = 2;
+  o.out = dir / "plain2";
+  train(o);
+  steps.push_back(weights_of(o.out, Weights::trained));
+  o.iterations = 3;
+  o.out = dir / "plain3";
+  train(o);
+  steps.push_back(weights_of(o.out, Weights::trained));
+  EXPECT_EQ(train_json(o.out).at("ema"), 0.0);
+  EXPECT_FALSE(has_averaged_weights(o.out / "checkpoint.pt"));
+
+  o.ema = 0.2;
+  o.out = dir / "ema";
+  train(o);
+  EXPECT_EQ(train_json(o.out).at("ema"), 0.2);
+  EXPECT_EQ(losses_of(o.out), losses_of(dir / "plain3"));  // the average does not train
+  const auto trained = weights_of(o.out, Weights::trained);
+  const auto averaged = weights_of(o.out, Weights::best);
+  ASSERT_EQ(trained.size(), steps[3].size());
+  // The average, step by step: decays min(0.2, 1/10), min(0.2, 2/11), min(0.2, 3/12).
+  std::vector<at::Tensor> want;
+  for (const at::Tensor& p : steps[0]) want.push_back(p.clone());
+  for (int step = 1; step <= 3; ++step) {
+    const double d = average_decay(0.2, step - 1);
+    for (std::size_t k = 0; k < want.size(); ++k) want[k].mul_(d).add_(steps[step][k], 1 - d);
+  }
+  bool moved = false;
+  for (std::size_t k = 0; k < trained.size(); ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_TRUE(torch::equal(trained[k], steps[3][k]));
+    EXPECT_TRUE(torch::allclose(averaged[k], want[k], 1e-5, 1e-7));
+    moved = moved || !torch::equal(averaged[k], trained[k]);
+  }
+  EXPECT_TRUE(moved);
+
+  // Stopped after one step and resumed (with another decay, ignored: the run keeps its own).
+  o.out = dir / "ema-split";
+  o.iterations = 1;
+  train(o);
+  o.ema = 0.9;
+  o.iterations = 3;
+  o.resume = true;
+  train(o);
+  EXPECT_EQ(losses_of(o.out), losses_of(dir / "ema"));
+  const auto resumed = weights_of(o.out, Weights::averaged);
+  for (std::size_t k = 0; k < resumed.size(); ++k)
+    EXPECT_TRUE(torch::equal(resumed[k], averaged[k])) << "parameter " << k;
+
+  // A folder from before --ema: resumed without an average, whatever the options say.
+  o.out = dir / "older";
+  o.ema = 0;
+  o.iterations = 1;
+  o.resume = false;
+  train(o);
+  forget_options(o.out, {"ema"});
+  o.ema = 0.5;
+  o.iterations = 3;
+  o.resume = true;
+  train(o);
+  EXPECT_FALSE(has_averaged_weights(o.out / "checkpoint.pt"));
+  EXPECT_EQ(losses_of(o.out), losses_of(dir / "plain3"));
+}
+
+// --ema is in [0, 1), and is refused before anything is written.
+TEST(Trainer, EmaOutOfRangeIsRefused) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o = one_step(dir);
+  o.ema = 1;
+  EXPECT_EQ(refusal(o, dir), "train: --ema is in [0, 1), not 1");
+  o.ema = -0.5;
+  EXPECT_EQ(refusal(o, dir), "train: --ema is in [0, 1), not -0.5");
+  o.ema = std::nan("");
+  EXPECT_EQ(refusal(o, dir), "train: --ema is in [0, 1), not nan");
+  EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
+}
+
+// A train.json that does not parse, holds a value of the wrong type, a max_expand the
+// augmentation cannot use or an ema outside [0, 1), is refused on resume with the file's path, and
+// the run is left as it was.
 TEST(Trainer, BadTrainJsonIsRefusedWithItsPath) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);
@@ -522,6 +632,10 @@ TEST(Trainer, BadTrainJsonIsRefusedWithItsPath) {
   std::ofstream(path) << options.dump();
   EXPECT_EQ(resume_error(), path.string() + ": max_expand is in [1, 4], not 0.5");
   options["max_expand"] = 2;
+  options["ema"] = 1;
+  std::ofstream(path) << options.dump();
+  EXPECT_EQ(resume_error(), path.string() + ": ema is in [0, 1), not 1");
+  options["ema"] = 0;
   options["patch_stem"] = "yes";
   std::ofstream(path) << options.dump();
   EXPECT_EQ(

@@ -1,7 +1,9 @@
 #include "vmrn/checkpoint.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <torch/torch.h>
 
@@ -36,8 +38,9 @@ std::int64_t read_int(torch::serialize::InputArchive& archive, const char* key) 
 }  // namespace
 
 void save_checkpoint(const std::filesystem::path& path, VmrnImpl& net,
-                     torch::optim::Optimizer& optimiser, const TrainState& state) {
-  torch::serialize::OutputArchive archive, weights, optimiser_state;
+                     torch::optim::Optimizer& optimiser, const TrainState& state,
+                     VmrnImpl* averaged) {
+  torch::serialize::OutputArchive archive, weights, optimiser_state, averaged_weights;
   archive.write("format", c10::IValue(std::string(kFormat)));
   archive.write("config", c10::IValue(to_text(net.config())));
   archive.write("iteration", c10::IValue(state.iteration));
@@ -48,6 +51,10 @@ void save_checkpoint(const std::filesystem::path& path, VmrnImpl& net,
   optimiser.save(optimiser_state);
   archive.write("model", weights);
   archive.write("optimiser", optimiser_state);
+  if (averaged != nullptr) {
+    averaged->save(averaged_weights);
+    archive.write("averaged", averaged_weights);
+  }
   std::filesystem::path temporary = path;
   temporary += ".tmp";
   try {
@@ -80,23 +87,49 @@ torch::serialize::InputArchive open_for(const std::filesystem::path& path, const
   return archive;
 }
 
+bool has_averaged(torch::serialize::InputArchive& archive) {
+  const std::vector<std::string> keys = archive.keys();
+  return std::find(keys.begin(), keys.end(), "averaged") != keys.end();
+}
+
+// Loads the averaged weights into `net`, or says that the run kept none.
+void load_averaged(torch::serialize::InputArchive& archive, const std::filesystem::path& path,
+                   VmrnImpl& net) {
+  if (!has_averaged(archive))
+    throw std::runtime_error(path.string() +
+                             ": the checkpoint holds no averaged weights (a run without --ema)");
+  torch::serialize::InputArchive weights;
+  archive.read("averaged", weights);
+  net.load(weights);
+}
+
 }  // namespace
 
-void load_weights(const std::filesystem::path& path, VmrnImpl& net) {
+bool has_averaged_weights(const std::filesystem::path& path) {
+  torch::serialize::InputArchive archive = open(path);
+  return has_averaged(archive);
+}
+
+void load_weights(const std::filesystem::path& path, VmrnImpl& net, Weights which) {
   torch::serialize::InputArchive archive = open_for(path, net);
+  if (which == Weights::averaged || (which == Weights::best && has_averaged(archive))) {
+    load_averaged(archive, path, net);
+    return;
+  }
   torch::serialize::InputArchive weights;
   archive.read("model", weights);
   net.load(weights);
 }
 
 TrainState load_checkpoint(const std::filesystem::path& path, VmrnImpl& net,
-                           torch::optim::Optimizer& optimiser) {
+                           torch::optim::Optimizer& optimiser, VmrnImpl* averaged) {
   torch::serialize::InputArchive archive = open_for(path, net);
   torch::serialize::InputArchive weights, optimiser_state;
   archive.read("model", weights);
   archive.read("optimiser", optimiser_state);
   net.load(weights);
   optimiser.load(optimiser_state);
+  if (averaged != nullptr) load_averaged(archive, path, *averaged);
   TrainState state;
   state.iteration = read_int(archive, "iteration");
   state.epoch = static_cast<std::uint64_t>(read_int(archive, "epoch"));

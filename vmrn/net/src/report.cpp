@@ -195,6 +195,12 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
     rows.emplace_back("optimiser", adam ? "AdamW (decoupled weight decay)" : "SGD (Nesterov)");
   add_option(adam ? "beta1 (beta2 0.999)" : "momentum (Nesterov)", "momentum");
   add_option("weight decay", "weight_decay");
+  // Runs from before --ema kept no average of the weights.
+  if (options && options->contains("lr")) {
+    const std::string ema = option("ema").value_or("0");
+    rows.emplace_back("weights: moving average",
+                      ema == "0" ? "none" : "decay " + ema + " (validation and predict use it)");
+  }
   if (const auto warmup = option("warmup")) {
     rows.emplace_back("detector-only warm-up", *warmup + " iterations");
   }

@@ -19,6 +19,7 @@
 #include "vmrn/device.hpp"
 #include "vmrn/predictor.hpp"
 #include "vmrn/vmrn_model.hpp"
+#include "vmrn/weight_average.hpp"
 
 namespace vmrn {
 
@@ -58,6 +59,7 @@ json options_json(const TrainOptions& o) {
           {"match_iou", o.match_iou.value_or(0.5)},
           {"negative_iou", o.negative_iou.value_or(0.5)},
           {"rel_data", o.rel_data},
+          {"ema", o.ema},
           {"checkpoint_every", o.checkpoint_every}};
 }
 
@@ -107,6 +109,8 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   o.warmup = j.at("warmup").get<std::int64_t>();
   o.relation_grad = j.at("relation_grad").get<bool>();
   o.rel_data = j.at("rel_data").get<std::string>();
+  // Runs from before --ema kept no average.
+  o.ema = j.contains("ema") ? j.at("ema").get<double>() : 0.0;
   o.checkpoint_every = j.at("checkpoint_every").get<std::int64_t>();
   return o;
 }
@@ -179,6 +183,9 @@ TrainSummary train(const TrainOptions& given) {
     if (!(o.max_expand >= 1 && o.max_expand <= 4))  // hand-edited: the augmentation needs [1, 4]
       throw std::runtime_error(options_path.string() + ": max_expand is in [1, 4], not " +
                                fraction_text(o.max_expand));
+    if (!(o.ema >= 0 && o.ema < 1))
+      throw std::runtime_error(options_path.string() + ": ema is in [0, 1), not " +
+                               fraction_text(o.ema));
   } else {
     if (std::filesystem::exists(options_path) || std::filesystem::exists(checkpoint_path))
       throw std::runtime_error(out.string() +
@@ -193,6 +200,8 @@ TrainSummary train(const TrainOptions& given) {
     if (!(o.max_expand >= 1 && o.max_expand <= 4))
       throw std::invalid_argument("train: --max-expand is in [1, 4], not " +
                                   fraction_text(o.max_expand));
+    if (!(o.ema >= 0 && o.ema < 1))
+      throw std::invalid_argument("train: --ema is in [0, 1), not " + fraction_text(o.ema));
     if (!(o.relation_lr_scale > 0))
       throw std::invalid_argument("train: --relation-lr must be positive");
     if (!o.lr_decay_at.empty() && !o.lr_steps.empty())
@@ -278,10 +287,20 @@ TrainSummary train(const TrainOptions& given) {
                                   " has another class list than the training tensors");
   }
 
+  // The average of the weights (--ema), made before the seed is set, so that the trained network
+  // starts from the same weights with and without it; it starts as a copy of them.
+  std::optional<Vmrn> averaged;
+  if (o.ema > 0) {
+    averaged.emplace(config);
+    (*averaged)->to(device);
+    (*averaged)->eval();
+  }
   torch::manual_seed(o.seed);
   Vmrn net(config);
   // Moved before the optimiser is made and the checkpoint loaded, so that both are on the device.
   net->to(device);
+  if (averaged) copy_weights(**averaged, *net);
+  VmrnImpl* const averaged_net = averaged ? averaged->get() : nullptr;
   // The options of every parameter group: SGD with Nesterov momentum, or AdamW (decoupled
   // weight decay; momentum is its beta1).
   const auto sgd = torch::optim::SGDOptions(o.lr)
@@ -322,7 +341,7 @@ TrainSummary train(const TrainOptions& given) {
   TrainState state;
   state.seed = o.seed;
   if (given.resume) {
-    state = load_checkpoint(checkpoint_path, *net, optimiser);
+    state = load_checkpoint(checkpoint_path, *net, optimiser, averaged_net);
     loader.seek(state.epoch, state.position);
     truncate_log(log_path, state.iteration);
     if (std::filesystem::exists(val_path)) truncate_log(val_path, state.iteration);
@@ -339,7 +358,8 @@ TrainSummary train(const TrainOptions& given) {
   std::int64_t validated_at = -1;  // the iteration of the latest validation of this call
   const auto validate = [&] {
     const auto t = Clock::now();
-    const Metrics m = evaluate_on(*net, *val);
+    // The weights that predict uses: the average when the run keeps one.
+    const Metrics m = evaluate_on(averaged_net != nullptr ? *averaged_net : *net, *val);
     net->train();
     ValidationResult v;
     v.iteration = state.iteration;
@@ -360,7 +380,7 @@ TrainSummary train(const TrainOptions& given) {
   const auto save = [&] {
     state.epoch = loader.epoch();
     state.position = loader.position();
-    save_checkpoint(checkpoint_path, *net, optimiser, state);
+    save_checkpoint(checkpoint_path, *net, optimiser, state, averaged_net);
   };
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   net->train();
@@ -378,6 +398,8 @@ TrainSummary train(const TrainOptions& given) {
     const VmrnLoss loss = net->loss(batch, state.iteration >= o.warmup);
     loss.total.backward();
     optimiser.step();
+    if (averaged_net != nullptr)  // one update a step, so a resume's count is the iteration
+      update_average(*averaged_net, *net, average_decay(o.ema, state.iteration));
     ++state.iteration;
     const double step_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
 

@@ -6,7 +6,7 @@
 //   reads them back, so only the stopping criteria, the thread count and the progress callback
 //   of a resume's options count);
 // - checkpoint.pt: the latest checkpoint (checkpoint.hpp), written every checkpoint_every
-//   iterations and at the end;
+//   iterations and at the end; with ema, the averaged weights beside the trained ones;
 // - metrics.jsonl: one JSON object a line per iteration: iteration, lr, loss, detection, loc,
 //   conf, online, offline, online_pairs, offline_pairs, seconds (since the run began, resumed
 //   runs included) and images_per_second (over the iteration). A resumed run first drops the lines
@@ -14,7 +14,8 @@
 // - val.jsonl (with a validation file): one JSON object a line per validation, at the end of every
 //   epoch and at the end of each call: iteration, epoch (epochs completed), seconds, images, mAP,
 //   rel_accuracy (null when absent), obj_recall, obj_precision, img_accuracy (fractions, as
-//   vmrd eval --json). A resumed run drops the lines after the checkpoint's iteration;
+//   vmrd eval --json), of the averaged weights with ema. A resumed run drops the lines after the
+//   checkpoint's iteration;
 // - curves.png: the training curves (curves.hpp), redrawn at every checkpoint and validation.
 #pragma once
 
@@ -99,6 +100,11 @@ struct TrainOptions {
   // train.json holds the values used; runs from before these options used 0.5 and 0.5.
   std::optional<double> match_iou, negative_iou;
   std::string rel_data = "both";  // online, offline or both
+  // The decay of an exponential moving average of the weights, updated after every step
+  // (weight_average.hpp: the ramp average_decay(ema, iteration)), kept in checkpoint.pt beside
+  // the trained weights; validation and `vmrn predict` use it. In [0, 1); 0: none (--ema 0).
+  // Runs from before this option kept none.
+  double ema = 0;
   std::int64_t checkpoint_every = 500;
   std::function<void(const TrainProgress&)> progress;      // after every iteration
   std::function<void(const ValidationResult&)> validated;  // after every validation
@@ -112,12 +118,14 @@ struct TrainSummary {
 
 // Trains (or resumes) a run. Throws std::invalid_argument for options that make no sense (no
 // bound at all, a batch size of 0, an unknown config, optimiser, rel_data or device, lr_decay_at
-// fractions outside (0, 1) or given with lr_steps, a match_iou outside (0, 1] or a negative_iou
-// outside [0, match_iou], stride4_convs, stride8_convs or stride16_convs outside [0, 16] or given
-// to vgg16, patch_stem given to vgg16, stride8_channels outside [1, 512] or given to vgg16, a
-// validation file with another class list than the training file's),
-// std::runtime_error when `out` holds a run and `resume` is off, or `resume` is on and `out` has no
-// checkpoint, and what the tensor file reader and the checkpoint throw.
+// fractions outside (0, 1) or given with lr_steps, a max_expand outside [1, 4], an ema outside
+// [0, 1), a match_iou outside (0, 1] or a negative_iou outside [0, match_iou], stride4_convs,
+// stride8_convs or stride16_convs outside [0, 16] or given to vgg16, patch_stem given to vgg16,
+// stride8_channels outside [1, 512] or given to vgg16, a validation file with another class list
+// than the training file's), std::runtime_error when `out` holds a run and `resume` is off, or
+// `resume` is on and `out` has no checkpoint, when a resumed run's train.json does not parse or
+// holds a max_expand or an ema out of range (naming the file), and what the tensor file reader
+// and the checkpoint throw.
 TrainSummary train(const TrainOptions& options);
 
 }  // namespace vmrn
