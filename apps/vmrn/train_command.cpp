@@ -48,9 +48,9 @@ int run_train(TrainOptions options, std::ostream& out, std::ostream& err) {
     };
     if (terminal) std::fputc('\n', stderr);
     out << "validation at iteration " << v.iteration << " (epoch " << v.epoch << ", " << v.images
-        << " images): mAP " << percent(v.map) << "  Rel. " << percent(v.rel) << "  Obj. Rec. "
-        << percent(v.obj_recall) << "  Obj. Prec. " << percent(v.obj_precision) << "  Img. "
-        << percent(v.img) << "\n"
+        << " images" << (v.averaged ? ", averaged weights" : "") << "): mAP " << percent(v.map)
+        << "  Rel. " << percent(v.rel) << "  Obj. Rec. " << percent(v.obj_recall) << "  Obj. Prec. "
+        << percent(v.obj_precision) << "  Img. " << percent(v.img) << "\n"
         << std::flush;
   };
   try {

@@ -87,7 +87,7 @@ TEST(Curves, ReadsLogsSkippingTornAndForeignLines) {
              "{\"epoch\": 2}\n"
              "{\"iteration\": 4, \"epoch\": 2, \"seconds\": 9, \"images\": 30, \"mAP\": 0.375, "
              "\"rel_accuracy\": null, \"obj_recall\": 0.5, \"obj_precision\": 0.75, "
-             "\"img_accuracy\": 0.25}\n"
+             "\"img_accuracy\": 0.25, \"weights\": \"averaged\"}\n"
              "{\"iteration\": 6, \"epo");
 
   const TrainingLog log = read_training_log(dir.path());
@@ -127,6 +127,7 @@ TEST(Curves, ReadsLogsSkippingTornAndForeignLines) {
   EXPECT_EQ(v.obj_recall, 0.25);
   EXPECT_EQ(v.obj_precision, 0.5);
   EXPECT_EQ(v.img, 0.125);
+  EXPECT_FALSE(v.averaged);  // no "weights": a run from before --ema
   const ValPoint w{.iteration = 4,
                    .epoch = 2,
                    .seconds = 9,
@@ -135,7 +136,8 @@ TEST(Curves, ReadsLogsSkippingTornAndForeignLines) {
                    .rel = std::nullopt,
                    .obj_recall = 0.5,
                    .obj_precision = 0.75,
-                   .img = 0.25};
+                   .img = 0.25,
+                   .averaged = true};
   EXPECT_EQ(log.validation[1], w);
 }
 
@@ -193,6 +195,13 @@ TEST(Curves, PlotHasDocumentedSizeAndIsDeterministic) {
   EXPECT_TRUE(
       same_bytes(a(cv::Rect(0, 0, 590, kCurvesHeight)), b(cv::Rect(0, 0, 590, kCurvesHeight))));
   EXPECT_FALSE(same_bytes(a, b));
+  // Validation of averaged weights says so in the subtitle, above the plot only.
+  TrainingLog averaged = log;
+  averaged.validation.back().averaged = true;
+  const cv::Mat c = plot_training_curves(averaged);
+  EXPECT_FALSE(same_bytes(a(cv::Rect(600, 40, 600, 20)), c(cv::Rect(600, 40, 600, 20))));
+  EXPECT_TRUE(same_bytes(a(cv::Rect(0, 60, kCurvesWidth, kCurvesHeight - 60)),
+                         c(cv::Rect(0, 60, kCurvesWidth, kCurvesHeight - 60))));
 }
 
 TEST(Curves, PlotsEmptyTinyAndDegenerateLogs) {

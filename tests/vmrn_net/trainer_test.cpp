@@ -153,6 +153,7 @@ TEST(Trainer, ValidatesEveryEpochAndAtTheEnd) {
     EXPECT_TRUE(lines[0].contains(key)) << key;
   EXPECT_EQ(lines[2]["iteration"], 5);
   EXPECT_EQ(lines[2]["images"], 8);
+  EXPECT_EQ(lines[2]["weights"], "trained");  // no --ema
   const cv::Mat curves = cv::imread((o.out / "curves.png").string());
   EXPECT_FALSE(curves.empty());
   EXPECT_TRUE(std::filesystem::path(train_json(o.out).at("val").get<std::string>()).is_absolute());
@@ -544,7 +545,14 @@ TEST(Trainer, EmaAveragesTheWeightsOfEveryStepAndResumesExactly) {
 
   o.ema = 0.2;
   o.out = dir / "ema";
+  o.val = o.data;  // validation scores the average, and changes no step
+  bool averaged_validation = false;
+  o.validated = [&](const ValidationResult& v) { averaged_validation = v.averaged; };
   train(o);
+  o.val.clear();
+  o.validated = nullptr;
+  EXPECT_TRUE(averaged_validation);
+  EXPECT_EQ(read_log(o.out / "val.jsonl").back().at("weights"), "averaged");
   EXPECT_EQ(train_json(o.out).at("ema"), 0.2);
   EXPECT_EQ(losses_of(o.out), losses_of(dir / "plain3"));  // the average does not train
   const auto trained = weights_of(o.out, Weights::trained);

@@ -406,7 +406,8 @@ void draw_validation(cv::Mat& img, const TrainingLog& log, double x_max) {
     return;
   }
   const ValPoint& last = log.validation.back();
-  std::string subtitle = "latest, iteration " + std::to_string(last.iteration) + ":";
+  std::string subtitle = "latest, iteration " + std::to_string(last.iteration) +
+                         (last.averaged ? " (averaged weights):" : ":");
   if (last.map) subtitle += " mAP " + format("%.3f", *last.map) + ",";
   if (last.rel) subtitle += " Rel. " + format("%.3f", *last.rel) + ",";
   subtitle += " Img. " + format("%.3f", last.img);
@@ -479,6 +480,8 @@ TrainingLog read_training_log(const fs::path& run) {
       p.obj_recall = number(j, "obj_recall");
       p.obj_precision = number(j, "obj_precision");
       p.img = number(j, "img_accuracy");
+      const auto weights = j.find("weights");
+      p.averaged = weights != j.end() && weights->is_string() && *weights == "averaged";
       log.validation.push_back(p);
     });
   }

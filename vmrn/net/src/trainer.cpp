@@ -156,7 +156,7 @@ json validation_json(const ValidationResult& v) {
           {"seconds", v.seconds},       {"images", v.images},
           {"mAP", optional(v.map)},     {"rel_accuracy", optional(v.rel)},
           {"obj_recall", v.obj_recall}, {"obj_precision", v.obj_precision},
-          {"img_accuracy", v.img}};
+          {"img_accuracy", v.img},      {"weights", v.averaged ? "averaged" : "trained"}};
 }
 
 }  // namespace
@@ -371,6 +371,7 @@ TrainSummary train(const TrainOptions& given) {
     v.obj_recall = m.obj_recall;
     v.obj_precision = m.obj_precision;
     v.img = m.img_accuracy;
+    v.averaged = averaged_net != nullptr;
     std::ofstream(val_path, std::ios::app) << validation_json(v).dump() << "\n" << std::flush;
     validated_at = state.iteration;
     write_training_curves(out);

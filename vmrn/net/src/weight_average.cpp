@@ -57,10 +57,9 @@ void update_average(torch::nn::Module& average, const torch::nn::Module& model, 
 
 void copy_weights(torch::nn::Module& to, const torch::nn::Module& from) {
   torch::NoGradGuard no_grad;
-  for_each_pair(to, from,
-                [](at::Tensor to_tensor, const at::Tensor& from_tensor, bool) {
-                  to_tensor.copy_(from_tensor.detach());
-                });
+  for_each_pair(to, from, [](at::Tensor to_tensor, const at::Tensor& from_tensor, bool) {
+    to_tensor.copy_(from_tensor.detach());
+  });
 }
 
 }  // namespace vmrn

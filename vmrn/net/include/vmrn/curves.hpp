@@ -39,13 +39,15 @@ struct LossPoint {
 };
 
 // One line of val.jsonl: fractions, as `vmrd eval --json`. A number missing from the line reads
-// as 0; a missing or null mAP or rel_accuracy is absent.
+// as 0; a missing or null mAP or rel_accuracy is absent; averaged when "weights" is "averaged"
+// (runs from before --ema have no "weights": their trained weights).
 struct ValPoint {
   std::int64_t iteration = 0, epoch = 0;
   double seconds = 0;
   std::int64_t images = 0;
   std::optional<double> map = std::nullopt, rel = std::nullopt;
   double obj_recall = 0, obj_precision = 0, img = 0;
+  bool averaged = false;
   bool operator==(const ValPoint&) const = default;
 };
 

@@ -14,8 +14,8 @@
 // - val.jsonl (with a validation file): one JSON object a line per validation, at the end of every
 //   epoch and at the end of each call: iteration, epoch (epochs completed), seconds, images, mAP,
 //   rel_accuracy (null when absent), obj_recall, obj_precision, img_accuracy (fractions, as
-//   vmrd eval --json), of the averaged weights with ema. A resumed run drops the lines after the
-//   checkpoint's iteration;
+//   vmrd eval --json), and weights: "averaged" (the moving average, with ema) or "trained". A
+//   resumed run drops the lines after the checkpoint's iteration;
 // - curves.png: the training curves (curves.hpp), redrawn at every checkpoint and validation.
 #pragma once
 
@@ -44,6 +44,7 @@ struct ValidationResult {
   std::size_t images = 0;
   std::optional<double> map, rel;
   double obj_recall = 0, obj_precision = 0, img = 0;
+  bool averaged = false;  // of the moving average of the weights (ema), not the trained ones
 };
 
 struct TrainOptions {
