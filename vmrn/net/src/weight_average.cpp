@@ -18,7 +18,8 @@ bool is_batch_statistic(const std::string& name) {
   return ends_with("running_mean") || ends_with("running_var");
 }
 
-// Calls f(name, to, from, averaged) for every parameter and buffer of the two modules.
+// Calls f(to, from, averaged) for every parameter and buffer of the two modules, matched by
+// name; averaged: a parameter or a batch statistic (the rest are copied).
 template <typename F>
 void for_each_pair(torch::nn::Module& to, const torch::nn::Module& from, F f) {
   const auto to_parameters = to.named_parameters(), from_parameters = from.named_parameters();
