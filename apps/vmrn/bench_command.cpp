@@ -33,6 +33,7 @@ int run_bench(const BenchCommand& cmd, std::ostream& out, std::ostream& err) {
     BenchOptions options;
     options.objects = cmd.objects;
     options.runs = cmd.runs;
+    options.flip = cmd.flip;
     const BenchResult r = bench(*net, options, images ? &*images : nullptr);
     out << (cmd.model.empty() ? "untrained " + config.name
                               : cmd.model.string() + " (" + config.name + ")")
@@ -72,6 +73,8 @@ CLI::App* add_bench_command(CLI::App& app, Runner& run) {
       ->check(CLI::Range(2, 100));
   sub->add_option("--runs", cmd->runs, "Timed runs per part; the median is shown (default 20)")
       ->check(CLI::PositiveNumber);
+  sub->add_flag("--flip", cmd->flip,
+                "Time vmrn predict --flip: each part also on the image flipped left to right");
   sub->add_option("--threads", cmd->threads, "libtorch threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--device", cmd->device, device_help());

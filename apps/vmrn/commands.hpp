@@ -28,6 +28,7 @@ struct PredictCommand {
   std::filesystem::path output;
   double relation_threshold = 0.5;
   std::string weights = "best";  // best, trained or averaged (vmrn::Weights)
+  bool flip = false;             // PredictOptions::flip
   int threads = 0;
   std::string device = "auto";
 };
@@ -40,6 +41,7 @@ struct BenchCommand {
   std::filesystem::path data;  // tensor file, or empty
   std::vector<int> objects = {2, 5, 10};
   int runs = 20;
+  bool flip = false;  // BenchOptions::flip
   int threads = 0;
   std::string device = "auto";
 };

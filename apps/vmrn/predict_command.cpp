@@ -40,6 +40,7 @@ int run_predict(const PredictCommand& cmd, std::ostream& out, std::ostream& err)
                                std::to_string(net->config().num_classes));
     PredictOptions predict_options;
     predict_options.relation_threshold = cmd.relation_threshold;
+    predict_options.flip = cmd.flip;
     const Predictions predictions = predict(*net, file, predict_options);
     write_predictions(cmd.output, predictions);
     std::filesystem::remove(tensors);
@@ -72,6 +73,9 @@ CLI::App* add_predict_command(CLI::App& app, Runner& run) {
                   "--ema; else the trained weights; the default), trained (the last step's) or "
                   "averaged")
       ->check(CLI::IsMember({"best", "trained", "averaged"}));
+  sub->add_flag("--flip", cmd->flip,
+                "Also run every image flipped left to right and average the two passes' "
+                "detections (per default box, before NMS) and relation scores (twice the time)");
   sub->add_option("--threads", cmd->threads, "libtorch threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--device", cmd->device, device_help());

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -331,6 +332,35 @@ TEST(VmrnCli, PredictWeights) {
                        ": the checkpoint holds no averaged weights (a run without --ema)\n");
   EXPECT_FALSE(fs::exists(dir / "none.json"));
   EXPECT_EQ(predict("plain", " --weights newest", "bad.json").exit_code, 2);
+}
+
+// predict --flip and bench --flip: another predictions file that vmrd eval reads, and the bench
+// table says it timed both passes.
+TEST(VmrnCli, PredictAndBenchFlip) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  const fs::path sample = testing::test_data_dir() / "sample";
+  ASSERT_EQ(train_one_step(dir, "run", "").exit_code, 0);
+  for (const auto& [flags, name] : {std::pair{"", "plain.json"}, {" --flip", "flip.json"}}) {
+    const Result r = vmrn("predict --model " + q(dir / "run") + " --data " + q(sample) +
+                          " --split trainval -o " + q(dir / name) + " --threads 1" + flags);
+    ASSERT_EQ(r.exit_code, 0) << flags << r.err;
+  }
+  EXPECT_NE(read_file(dir / "plain.json"), read_file(dir / "flip.json"));
+  EXPECT_EQ(vmrn::read_predictions(dir / "flip.json").images.size(),
+            vmrn::read_predictions(dir / "plain.json").images.size());
+  const std::string eval = std::string(VMRD_EXE) + " eval " + q(sample) +
+                           " --split trainval --pred " + q(dir / "flip.json") + " > " +
+                           q(dir / "eval.txt") + " 2>&1";
+  EXPECT_EQ(std::system(eval.c_str()), 0) << read_file(dir / "eval.txt");
+  const Result bench = vmrn("bench --model " + q(dir / "run") + " --runs 1 --objects 2 --flip" +
+                            " --threads 1 --data " + q(dir / "t.h5"));
+  ASSERT_EQ(bench.exit_code, 0) << bench.err;
+  EXPECT_NE(bench.out.find(", flipped pass too (--flip)\n"), std::string::npos) << bench.out;
+  EXPECT_EQ(vmrn("predict --model " + q(dir / "run") + " --data " + q(sample) + " -o " +
+                 q(dir / "x.json") + " --flip 2")
+                .exit_code,
+            2);
 }
 
 TEST(VmrnCli, UsageErrorsExitWithTwo) {

@@ -49,6 +49,32 @@ TEST(Bench, TimesEveryPartForEachObjectCount) {
   EXPECT_NE(table.find("\n      4  "), std::string::npos) << table;
 }
 
+// --flip: the same rows, said in the header; the plain table does not say it.
+TEST(Bench, FlipTimesBothPassesAndSaysSo) {
+  torch::manual_seed(0);
+  NetConfig config = make_config("compact", 5, 64);
+  Vmrn net(config);
+  BenchOptions options;
+  options.objects = {3};
+  options.runs = 2;
+  options.warmup = 0;
+  const BenchResult plain = bench(*net, options);
+  options.flip = true;
+  const BenchResult flipped = bench(*net, options);
+  EXPECT_FALSE(plain.flip);
+  EXPECT_TRUE(flipped.flip);
+  ASSERT_EQ(flipped.rows.size(), 1u);
+  EXPECT_EQ(flipped.rows[0].objects, 3);
+  EXPECT_GT(flipped.rows[0].features_ms, 0);
+  EXPECT_GT(flipped.rows[0].detector_ms, 0);
+  EXPECT_GT(flipped.rows[0].relations_ms, 0);
+  EXPECT_LE(flipped.detections, static_cast<std::size_t>(config.max_detections));
+  EXPECT_NE(format_bench(flipped).find("M parameters, flipped pass too (--flip)\n"),
+            std::string::npos)
+      << format_bench(flipped);
+  EXPECT_EQ(format_bench(plain).find("flipped"), std::string::npos);
+}
+
 TEST(Bench, RefusesWhatCannotBeMeasured) {
   Vmrn net(make_config("compact", 5, 64));
   BenchOptions options;

@@ -11,6 +11,8 @@
 #include "support/temp_dir.hpp"
 #include "vmrd/dataset.hpp"
 #include "vmrd/tensors.hpp"
+#include "vmrn/data_loader.hpp"
+#include "vmrn/detection_output.hpp"
 #include "vmrn/op2l.hpp"
 #include "vmrn/predictor.hpp"
 
@@ -96,6 +98,68 @@ TEST(Predictor, PredictsEveryImageInTheFileFormat) {
 
   Vmrn other(make_config("compact", static_cast<int>(file.classes().size()) + 1, 64));
   EXPECT_THROW(predict(*other, file), std::invalid_argument);
+}
+
+// predict with flip: the detections are those of the two passes averaged per default box (the
+// flipped one mirrored back), and the relation scores the mean of the two passes', the boxes
+// mirrored on the flipped map; both differ from the plain prediction's.
+TEST(Predictor, FlipAveragesThePassesOfTheImageAndOfItsMirrorImage) {
+  vmrd::testing::TempDir dir;
+  vmrd::testing::sample_tensors(dir);
+  const vmrd::TensorFile file(dir / "t.h5");
+  torch::manual_seed(0);
+  NetConfig config = make_config("compact", static_cast<int>(file.classes().size()), 64);
+  config.max_detections = 6;
+  Vmrn net(config);
+  PredictOptions options;
+  options.relation_threshold = 0.02;
+  options.batch_size = 1;  // the images one at a time, as below
+  const Predictions plain = predict(*net, file, options);
+  options.flip = true;
+  const Predictions flipped = predict(*net, file, options);
+  ASSERT_EQ(flipped.images.size(), file.size());
+
+  net->eval();
+  torch::NoGradGuard no_grad;
+  const vmrd::TensorSample s = file.sample(0);
+  const at::Tensor image = make_batch({s}).images;
+  const VmrnOutput out = net->forward(image), mirror = net->forward(image.flip({3}));
+  const Detections d = select_detections(
+      average_mirrored(decode_output(out.loc, out.conf, net->priors(), config),
+                       decode_output(mirror.loc, mirror.conf, net->priors(), config),
+                       mirror_permutation(net->priors())),
+      config, config.score_threshold, config.max_detections)[0];
+  const ImagePredictions& got = flipped.images[0];
+  ASSERT_EQ(got.detections.size(), static_cast<std::size_t>(d.scores.size(0)));
+  for (std::size_t i = 0; i < got.detections.size(); ++i) {
+    const auto k = static_cast<std::int64_t>(i);
+    EXPECT_FLOAT_EQ(static_cast<float>(got.detections[i].score), d.scores[k].item<float>());
+    EXPECT_EQ(got.detections[i].label,
+              file.classes()[static_cast<std::size_t>(d.labels[k].item<std::int64_t>())]);
+    const vmrd::Box b = to_pixel_box({d.boxes[k][0].item<float>(), d.boxes[k][1].item<float>(),
+                                      d.boxes[k][2].item<float>(), d.boxes[k][3].item<float>()},
+                                     s.width, s.height);
+    EXPECT_EQ(got.detections[i].box, b);
+  }
+  std::vector<float> gt;
+  for (const auto& box : s.boxes) gt.insert(gt.end(), box.begin(), box.end());
+  const at::Tensor gt_boxes = at::tensor(gt).view({-1, 4});
+  ASSERT_GE(gt_boxes.size(0), 2);
+  const at::Tensor expected = (net->relation_scores(out.shared(), {gt_boxes})[0] +
+                               net->relation_scores(mirror.shared(), {mirror_boxes(gt_boxes)})[0]) /
+                              2;
+  ASSERT_TRUE(got.gt_relations.has_value());
+  ASSERT_EQ(got.gt_relations->size(), static_cast<std::size_t>(expected.size(0)));
+  for (std::size_t r = 0; r < got.gt_relations->size(); ++r) {
+    const auto& scores = std::get<RelationScores>((*got.gt_relations)[r].value);
+    for (std::int64_t c = 0; c < 3; ++c)
+      EXPECT_NEAR(scores[static_cast<std::size_t>(c)],
+                  expected[static_cast<std::int64_t>(r)][c].item<double>(), 1e-6);
+  }
+  EXPECT_NE(format_predictions(flipped), format_predictions(plain));
+  EXPECT_NE(std::get<RelationScores>(got.gt_relations->front().value),
+            std::get<RelationScores>(plain.images[0].gt_relations->front().value));
+  EXPECT_EQ(parse_predictions(format_predictions(flipped), "p.json"), flipped);
 }
 
 // The tensor file's ground truth is the dataset's: the same objects, relations and boxes (to

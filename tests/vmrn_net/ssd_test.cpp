@@ -1,6 +1,7 @@
 // SSD parts: default boxes, box coding, matching, hard negative mining, NMS, detection output.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -302,6 +303,75 @@ TEST(Detection, DecodesPerClassAndCapsTheCount) {
   // The default threshold 0.01 lets everything through but NMS still applies.
   // Class 0: prior 1 suppressed by prior 0; class 1: prior 2 and prior 1 (probability 0.018).
   EXPECT_EQ(detect(loc, conf, priors, config)[0].scores.size(0), 3);
+}
+
+// Every default box of both configs has its mirror image (cx -> 1 - cx, the same cy, w and h),
+// the permutation is its own inverse, and a set of boxes without symmetry is refused by name.
+TEST(Detection, MirrorPermutationPairsEveryDefaultBoxWithItsMirrorImage) {
+  for (const char* name : {"compact", "vgg16"}) {
+    SCOPED_TRACE(name);
+    const NetConfig config = make_config(name, 3, 300);
+    const at::Tensor priors = default_boxes(config, Backbone(config)->map_sizes());
+    const at::Tensor m = mirror_permutation(priors);
+    ASSERT_EQ(m.sizes(), (at::IntArrayRef{priors.size(0)}));
+    EXPECT_TRUE(torch::equal(m.index_select(0, m), torch::arange(priors.size(0))));
+    EXPECT_TRUE(torch::equal(std::get<0>(m.sort()), torch::arange(priors.size(0))));
+    const at::Tensor mirrored = priors.index_select(0, m);
+    EXPECT_TRUE(torch::allclose(mirrored.select(1, 0), 1 - priors.select(1, 0), 0, 1e-6));
+    EXPECT_TRUE(torch::equal(mirrored.narrow(1, 1, 3), priors.narrow(1, 1, 3)));
+    EXPECT_GT(
+        (m != torch::arange(priors.size(0))).sum().item<std::int64_t>(),
+        priors.size(0) * 9 / 10);  // only boxes centred on the middle column map to themselves
+  }
+  const at::Tensor lopsided =
+      torch::tensor({0.3f, 0.5f, 0.2f, 0.2f, 0.7f, 0.5f, 0.2f, 0.2f, 0.4f, 0.5f, 0.1f, 0.1f})
+          .view({3, 4});
+  try {
+    mirror_permutation(lopsided);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "mirror_permutation: default box 2 (cx 0.400000) has no mirror image among the "
+                 "default boxes");
+  }
+  EXPECT_THROW(mirror_permutation(torch::zeros({4, 3})), std::invalid_argument);
+}
+
+// The flipped pass is mirrored back box by box and averaged with the plain one: exact values on
+// two default boxes that mirror each other, and an output averaged with its own mirror image is
+// itself.
+TEST(Detection, FlipAveragingMirrorsTheFlippedPassBack) {
+  const at::Tensor m = torch::tensor({1, 0}, torch::kLong);
+  DecodedOutput plain, flipped;
+  plain.probs = torch::tensor({0.2f, 0.8f, 0.6f, 0.4f}).view({1, 2, 2});
+  plain.boxes = torch::tensor({0.1f, 0.2f, 0.3f, 0.4f, 0.6f, 0.5f, 0.9f, 0.7f}).view({1, 2, 4});
+  flipped.probs = torch::tensor({0.5f, 0.5f, 0.4f, 0.6f}).view({1, 2, 2});
+  flipped.boxes = torch::tensor({0.1f, 0.5f, 0.5f, 0.9f, 0.7f, 0.2f, 0.8f, 0.4f}).view({1, 2, 4});
+  const DecodedOutput a = average_mirrored(plain, flipped, m);
+  // Box 0 pairs with the flipped pass's box 1, (0.7, 0.2, 0.8, 0.4) mirrored: (0.2, 0.2, 0.3, 0.4).
+  EXPECT_TRUE(
+      torch::allclose(a.probs, torch::tensor({0.3f, 0.7f, 0.55f, 0.45f}).view({1, 2, 2}), 0, 1e-6));
+  EXPECT_TRUE(torch::allclose(
+      a.boxes, torch::tensor({0.15f, 0.2f, 0.3f, 0.4f, 0.55f, 0.5f, 0.9f, 0.8f}).view({1, 2, 4}), 0,
+      1e-6));
+  EXPECT_TRUE(torch::allclose(mirror_boxes(torch::tensor({0.1f, 0.2f, 0.3f, 0.4f}).view({1, 4})),
+                              torch::tensor({0.7f, 0.2f, 0.9f, 0.4f}).view({1, 4}), 0, 1e-6));
+
+  torch::manual_seed(5);
+  const NetConfig config = make_config("compact", 4, 300);
+  const at::Tensor priors = default_boxes(config, Backbone(config)->map_sizes());
+  const at::Tensor mirror = mirror_permutation(priors);
+  const std::int64_t p = priors.size(0);
+  const DecodedOutput d =
+      decode_output(torch::randn({2, p, 4}) * 0.3, torch::randn({2, p, 5}), priors, config);
+  // The mirror image of d: box m[i] of it is box i of d mirrored (the permutation is its own
+  // inverse).
+  DecodedOutput image;
+  image.probs = d.probs.index_select(1, mirror);
+  image.boxes = mirror_boxes(d.boxes.view({-1, 4})).view({2, p, 4}).index_select(1, mirror);
+  const DecodedOutput same = average_mirrored(d, image, mirror);
+  EXPECT_TRUE(torch::equal(same.probs, d.probs));
+  EXPECT_TRUE(torch::allclose(same.boxes, d.boxes, 0, 1e-6));
 }
 
 // The detection output equals a reference built from tensor operations and the public nms():

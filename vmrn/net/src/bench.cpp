@@ -86,14 +86,24 @@ BenchResult bench(VmrnImpl& net, const BenchOptions& options, const vmrd::Tensor
   const bool was_training = net.is_training();
   net.eval();
   torch::NoGradGuard no_grad;
-  std::vector<at::Tensor> maps = net.features(image);
-  const at::Tensor shared = maps.front();
-  const double features =
-      time_ms([&] { net.features(image); }, options.runs, options.warmup, device);
+  // With options.flip each part also runs on the image flipped left to right, and the two passes
+  // are combined as vmrn predict --flip combines them.
+  const at::Tensor flipped_image = image.flip({3});
+  const std::vector<at::Tensor> maps = net.features(image);
+  const std::vector<at::Tensor> flipped_maps =
+      options.flip ? net.features(flipped_image) : std::vector<at::Tensor>{};
+  const double features = time_ms(
+      [&] {
+        net.features(image);
+        if (options.flip) net.features(image.flip({3}));
+      },
+      options.runs, options.warmup, device);
   const double detector = time_ms(
       [&] {
         const VmrnOutput out = net.heads(maps);
-        result.detections = static_cast<std::size_t>(net.detect(out)[0].scores.size(0));
+        const std::vector<Detections> d =
+            options.flip ? net.detect(out, net.heads(flipped_maps)) : net.detect(out);
+        result.detections = static_cast<std::size_t>(d[0].scores.size(0));
       },
       options.runs, options.warmup, device);
   for (int n : options.objects) {
@@ -102,8 +112,14 @@ BenchResult bench(VmrnImpl& net, const BenchOptions& options, const vmrd::Tensor
     row.objects = n;
     row.features_ms = features;
     row.detector_ms = detector;
-    row.relations_ms = time_ms([&] { net.relation_scores(shared, {boxes}); }, options.runs,
-                               options.warmup, device);
+    row.relations_ms = time_ms(
+        [&] {
+          if (options.flip)
+            net.relation_scores(maps.front(), flipped_maps.front(), {boxes});
+          else
+            net.relation_scores(maps.front(), {boxes});
+        },
+        options.runs, options.warmup, device);
     result.rows.push_back(row);
   }
   if (was_training) net.train();
@@ -114,6 +130,7 @@ BenchResult bench(VmrnImpl& net, const BenchOptions& options, const vmrd::Tensor
   result.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // kilobytes on Linux
   result.threads = torch::get_num_threads();
   result.device = device.str();
+  result.flip = options.flip;
   return result;
 }
 
@@ -121,9 +138,10 @@ std::string format_bench(const BenchResult& r) {
   std::string s;
   char line[256];
   std::snprintf(line, sizeof line,
-                "batch 1, %s, %d threads, image %s (%zu detections), %.2f M parameters\n",
+                "batch 1, %s, %d threads, image %s (%zu detections), %.2f M parameters%s\n",
                 r.device.c_str(), r.threads, r.image.c_str(), r.detections,
-                static_cast<double>(r.parameters) / 1e6);
+                static_cast<double>(r.parameters) / 1e6,
+                r.flip ? ", flipped pass too (--flip)" : "");
   s += line;
   s += "objects  features ms  detector ms  OP2L+head ms  total ms  OP2L+head share\n";
   for (const BenchRow& row : r.rows) {

@@ -21,15 +21,21 @@ vmrd::Box to_pixel_box(const std::array<float, 4>& b, int width, int height) {
 namespace {
 
 // Unordered-pair scores of `boxes` [n, 4] on image `b` of `shared` as PairPredictions, subject and
-// object named by `names` (positions or <index> values).
-std::vector<PairPrediction> pairs_of(VmrnImpl& net, const at::Tensor& shared, std::int64_t b,
+// object named by `names` (positions or <index> values). With `flipped` (the shared map of the
+// images flipped left to right) defined, the scores are the mean of both passes', the boxes
+// mirrored for the second.
+std::vector<PairPrediction> pairs_of(VmrnImpl& net, const at::Tensor& shared,
+                                     const at::Tensor& flipped, std::int64_t b,
                                      const at::Tensor& boxes, const std::vector<int>& names) {
   std::vector<PairPrediction> out;
   const auto n = static_cast<std::int64_t>(names.size());
   if (n < 2) return out;
-  const at::Tensor scores = net.relation_scores(shared.narrow(0, b, 1), {boxes})[0]
-                                .to(at::kCPU, at::kDouble)
-                                .contiguous();
+  const at::Tensor scores =
+      (flipped.defined()
+           ? net.relation_scores(shared.narrow(0, b, 1), flipped.narrow(0, b, 1), {boxes})
+           : net.relation_scores(shared.narrow(0, b, 1), {boxes}))[0]
+          .to(at::kCPU, at::kDouble)
+          .contiguous();
   const double* s = scores.data_ptr<double>();
   std::int64_t row = 0;
   for (std::int64_t i = 0; i < n; ++i)
@@ -58,7 +64,10 @@ Predictions predict(VmrnImpl& net, const vmrd::TensorFile& file, const PredictOp
         file.batch(first, std::min(options.batch_size, file.size() - first));
     const at::Tensor images = make_batch(batch.samples).images.to(device);
     const VmrnOutput out = net.forward(images);
-    const std::vector<Detections> detections = net.detect(out);
+    const VmrnOutput flipped = options.flip ? net.forward(images.flip({3})) : VmrnOutput{};
+    const std::vector<Detections> detections =
+        options.flip ? net.detect(out, flipped) : net.detect(out);
+    const at::Tensor flipped_shared = options.flip ? flipped.shared() : at::Tensor();
     for (std::size_t k = 0; k < batch.samples.size(); ++k) {
       const vmrd::TensorSample& s = batch.samples[k];
       const auto b = static_cast<std::int64_t>(k);
@@ -82,13 +91,13 @@ Predictions predict(VmrnImpl& net, const vmrd::TensorFile& file, const PredictOp
               .index_select(
                   0, at::tensor(std::vector<std::int64_t>(kept.begin(), kept.end()), at::kLong))
               .to(device);
-      image.relations = pairs_of(net, out.shared(), b, kept_boxes, kept);
+      image.relations = pairs_of(net, out.shared(), flipped_shared, b, kept_boxes, kept);
 
       std::vector<float> gt;
       for (const auto& box : s.boxes) gt.insert(gt.end(), box.begin(), box.end());
       const at::Tensor gt_boxes =
           at::tensor(gt, at::kFloat).view({static_cast<std::int64_t>(s.objects()), 4}).to(device);
-      image.gt_relations = pairs_of(net, out.shared(), b, gt_boxes, s.indices);
+      image.gt_relations = pairs_of(net, out.shared(), flipped_shared, b, gt_boxes, s.indices);
       predictions.images.push_back(std::move(image));
     }
     if (options.progress) options.progress(first + batch.samples.size(), file.size());

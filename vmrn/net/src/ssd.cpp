@@ -7,6 +7,8 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <string>
+#include <tuple>
 
 #include <ATen/ATen.h>
 
@@ -248,19 +250,88 @@ std::vector<Detections> detect(const at::Tensor& loc, const at::Tensor& conf,
   return detect(loc, conf, priors, config, config.score_threshold, config.max_detections);
 }
 
+DecodedOutput decode_output(const at::Tensor& loc, const at::Tensor& conf, const at::Tensor& priors,
+                            const NetConfig& config) {
+  at::NoGradGuard no_grad;
+  DecodedOutput d;
+  d.probs = at::softmax(conf.detach(), 2).to(at::kCPU, at::kFloat).contiguous();
+  d.boxes = decode_boxes(loc.detach().to(at::kCPU, at::kFloat), priors.to(at::kCPU, at::kFloat),
+                         config.variance_center, config.variance_size)
+                .clamp(0, 1)
+                .contiguous();
+  return d;
+}
+
+at::Tensor mirror_permutation(const at::Tensor& priors) {
+  if (priors.dim() != 2 || priors.size(1) != 4)
+    throw std::invalid_argument("mirror_permutation: default boxes must be [P, 4]");
+  const at::Tensor pr = priors.detach().to(at::kCPU, at::kFloat).contiguous();
+  const float* v = pr.data_ptr<float>();
+  const std::int64_t p = pr.size(0);
+  // Boxes that mirror each other share cy, w and h bit for bit (the same row and shape); among
+  // the boxes of one (cy, w, h), sorted by cx, the k-th from the left mirrors the k-th from the
+  // right.
+  std::vector<std::int64_t> order(static_cast<std::size_t>(p));
+  std::iota(order.begin(), order.end(), 0);
+  const auto key = [&](std::int64_t i) {
+    return std::make_tuple(v[4 * i + 1], v[4 * i + 2], v[4 * i + 3], v[4 * i]);
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::int64_t a, std::int64_t b) { return key(a) < key(b); });
+  std::vector<std::int64_t> mirror(static_cast<std::size_t>(p));
+  for (std::size_t first = 0; first < order.size();) {
+    std::size_t last = first;
+    const auto same = [&](std::int64_t a, std::int64_t b) {
+      return v[4 * a + 1] == v[4 * b + 1] && v[4 * a + 2] == v[4 * b + 2] &&
+             v[4 * a + 3] == v[4 * b + 3];
+    };
+    while (last < order.size() && same(order[first], order[last])) ++last;
+    for (std::size_t k = first; k < last; ++k) {
+      const std::int64_t i = order[k], j = order[first + last - 1 - k];
+      if (std::abs(v[4 * i] + v[4 * j] - 1.0f) > 1e-4f)
+        throw std::invalid_argument("mirror_permutation: default box " + std::to_string(i) +
+                                    " (cx " + std::to_string(v[4 * i]) +
+                                    ") has no mirror image among the default boxes");
+      mirror[static_cast<std::size_t>(i)] = j;
+    }
+    first = last;
+  }
+  return at::tensor(mirror, at::kLong);
+}
+
+DecodedOutput average_mirrored(const DecodedOutput& output, const DecodedOutput& flipped,
+                               const at::Tensor& mirror) {
+  at::NoGradGuard no_grad;
+  const at::Tensor index = mirror.to(at::kCPU, at::kLong);
+  const at::Tensor fb = flipped.boxes.index_select(1, index);
+  // (x0, y0, x1, y1) of the flipped image is (1 - x1, y0, 1 - x0, y1) of the image.
+  const at::Tensor unflipped =
+      at::stack({1 - fb.select(2, 2), fb.select(2, 1), 1 - fb.select(2, 0), fb.select(2, 3)}, 2);
+  DecodedOutput d;
+  d.probs = ((output.probs + flipped.probs.index_select(1, index)) / 2).contiguous();
+  d.boxes = ((output.boxes + unflipped) / 2).contiguous();
+  return d;
+}
+
+at::Tensor mirror_boxes(const at::Tensor& boxes) {
+  return at::stack(
+      {1 - boxes.select(1, 2), boxes.select(1, 1), 1 - boxes.select(1, 0), boxes.select(1, 3)}, 1);
+}
+
 std::vector<Detections> detect(const at::Tensor& loc, const at::Tensor& conf,
                                const at::Tensor& priors, const NetConfig& config,
                                double score_threshold, int max_detections) {
+  return select_detections(decode_output(loc, conf, priors, config), config, score_threshold,
+                           max_detections);
+}
+
+std::vector<Detections> select_detections(const DecodedOutput& output, const NetConfig& config,
+                                          double score_threshold, int max_detections) {
   // The selection runs over plain arrays: per class a few comparisons per default box, where a
   // chain of small tensor operations per class would cost more than the network's head.
-  at::NoGradGuard no_grad;
-  const at::Tensor probs_all = at::softmax(conf.detach(), 2).to(at::kCPU, at::kFloat).contiguous();
-  const at::Tensor boxes_all =
-      decode_boxes(loc.detach().to(at::kCPU, at::kFloat), priors.to(at::kCPU, at::kFloat),
-                   config.variance_center, config.variance_size)
-          .clamp(0, 1)
-          .contiguous();
-  const std::int64_t batch = loc.size(0), p = probs_all.size(1), width = probs_all.size(2);
+  const at::Tensor probs_all = output.probs.to(at::kCPU, at::kFloat).contiguous();
+  const at::Tensor boxes_all = output.boxes.to(at::kCPU, at::kFloat).contiguous();
+  const std::int64_t batch = probs_all.size(0), p = probs_all.size(1), width = probs_all.size(2);
   const auto threshold = static_cast<float>(score_threshold);  // compared in float32, as before
   const auto top_k = static_cast<std::size_t>(std::max(0, config.top_k_per_class));
   std::vector<Detections> out;

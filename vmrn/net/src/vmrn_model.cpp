@@ -225,6 +225,7 @@ VmrnImpl::VmrnImpl(NetConfig config) : config_(std::move(config)) {
                                config_.roi_size, config_.batch_norm, config_.relation_masks,
                                config_.relation_geometry));
   priors_ = register_buffer("priors", default_boxes(config_, backbone_->map_sizes()));
+  mirror_ = mirror_permutation(priors_);
 }
 
 VmrnOutput VmrnImpl::forward(const at::Tensor& images) {
@@ -280,6 +281,24 @@ std::vector<at::Tensor> VmrnImpl::relation_scores(const at::Tensor& shared,
 
 std::vector<Detections> VmrnImpl::detect(const VmrnOutput& out) const {
   return vmrn::detect(out.loc, out.conf, priors_, config_);
+}
+
+std::vector<Detections> VmrnImpl::detect(const VmrnOutput& out, const VmrnOutput& flipped) const {
+  return select_detections(
+      average_mirrored(decode_output(out.loc, out.conf, priors_, config_),
+                       decode_output(flipped.loc, flipped.conf, priors_, config_), mirror_),
+      config_, config_.score_threshold, config_.max_detections);
+}
+
+std::vector<at::Tensor> VmrnImpl::relation_scores(const at::Tensor& shared,
+                                                  const at::Tensor& flipped_shared,
+                                                  const std::vector<at::Tensor>& boxes) {
+  std::vector<at::Tensor> mirrored;
+  for (const at::Tensor& b : boxes) mirrored.push_back(mirror_boxes(b));
+  std::vector<at::Tensor> out = relation_scores(shared, boxes);
+  const std::vector<at::Tensor> other = relation_scores(flipped_shared, mirrored);
+  for (std::size_t b = 0; b < out.size(); ++b) out[b] = (out[b] + other[b]) / 2;
+  return out;
 }
 
 namespace {

@@ -29,6 +29,8 @@ struct BenchOptions {
   int runs = 20;
   int warmup = 3;
   std::uint64_t seed = 0;
+  // Each part also on the image flipped left to right, combined as PredictOptions::flip does.
+  bool flip = false;
 };
 
 struct BenchRow {
@@ -46,6 +48,7 @@ struct BenchResult {
   int threads = 0;     // libtorch intra-op threads
   std::string device;  // e.g. "cpu", "cuda:0"
   std::string image;   // the image's id, or "pseudo-random"
+  bool flip = false;   // BenchOptions::flip
 };
 
 // Measures `net` (put in evaluation mode, without gradients) on its device. Throws

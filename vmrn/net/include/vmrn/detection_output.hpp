@@ -31,4 +31,27 @@ std::vector<Detections> detect(const at::Tensor& loc, const at::Tensor& conf,
                                const at::Tensor& priors, const NetConfig& config,
                                double score_threshold, int max_detections);
 
+// detect() in two halves, so that two passes can be combined between them.
+struct DecodedOutput {
+  at::Tensor probs;  // [B, P, C + 1] float32 softmax probabilities, background first, on the CPU
+  at::Tensor boxes;  // [B, P, 4] float32 corner form, normalised, clamped to [0, 1], on the CPU
+};
+DecodedOutput decode_output(const at::Tensor& loc, const at::Tensor& conf, const at::Tensor& priors,
+                            const NetConfig& config);
+std::vector<Detections> select_detections(const DecodedOutput& output, const NetConfig& config,
+                                          double score_threshold, int max_detections);
+
+// Horizontal-flip test-time augmentation.
+// mirror_permutation: [P] int64, priors[m[i]] is priors[i] (centre form) mirrored left to right,
+// cx -> 1 - cx with the same cy, w and h; throws std::invalid_argument naming a default box that
+// has no mirror image (SSD's grids and shapes are symmetric, so every one has).
+at::Tensor mirror_permutation(const at::Tensor& priors);
+// The mean of `output` (of the images) and `flipped` (of the images flipped left to right), per
+// default box: the flipped pass's box m[i] is mirrored back and paired with box i; probabilities
+// and corner coordinates are averaged.
+DecodedOutput average_mirrored(const DecodedOutput& output, const DecodedOutput& flipped,
+                               const at::Tensor& mirror);
+// Normalised corner-form boxes [n, 4] mirrored left to right: (1 - x1, y0, 1 - x0, y1).
+at::Tensor mirror_boxes(const at::Tensor& boxes);
+
 }  // namespace vmrn

@@ -29,6 +29,11 @@ namespace vmrn {
 struct PredictOptions {
   double relation_threshold = kDefaultRelationThreshold;
   std::size_t batch_size = 8;
+  // Horizontal-flip test-time augmentation: every image also goes through the network flipped
+  // left to right; detections come from the mean of the two passes' probabilities and
+  // (mirrored back) boxes per default box before NMS, and relation scores are the mean of the
+  // two passes' (the boxes mirrored on the flipped shared map). Twice the network's time.
+  bool flip = false;
   std::function<void(std::size_t done, std::size_t total)> progress;  // after each batch
 };
 

@@ -62,6 +62,15 @@ class VmrnImpl : public torch::nn::Module {
 
   std::vector<Detections> detect(const VmrnOutput& out) const;
 
+  // Horizontal-flip test-time augmentation (vmrn predict --flip). `flipped` is forward() of the
+  // same images flipped left to right, `flipped_shared` its shared map. Detections: the mean of
+  // the two passes per default box (average_mirrored, before NMS); relation scores: the mean of
+  // relation_scores on `shared` and on `flipped_shared` with the boxes mirrored (mirror_boxes).
+  std::vector<Detections> detect(const VmrnOutput& out, const VmrnOutput& flipped) const;
+  std::vector<at::Tensor> relation_scores(const at::Tensor& shared,
+                                          const at::Tensor& flipped_shared,
+                                          const std::vector<at::Tensor>& boxes);
+
   // The training loss of a batch. `relations` off: the detector-only warm-up (total = L_det, the
   // relation terms 0 and not computed).
   VmrnLoss loss(const Batch& batch, bool relations = true);
@@ -72,6 +81,7 @@ class VmrnImpl : public torch::nn::Module {
   torch::nn::ModuleList loc_heads_{nullptr}, conf_heads_{nullptr};
   RelationHead relation_{nullptr};
   at::Tensor priors_;
+  at::Tensor mirror_;  // mirror_permutation(priors_), on the CPU (not a buffer: no state)
 };
 TORCH_MODULE(Vmrn);
 
