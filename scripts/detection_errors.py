@@ -15,7 +15,10 @@ of its class with the largest IoU above 0.5, falling back to the next). Then it 
   another class (a kept detection of another class covers it), or missed (no detection of its
   class covers it at any score); and how many are found by size (the square root of the box's
   share of the image: under 0.15, 0.15 to 0.25, 0.25 and over) and by the largest share of the
-  box that another object's box covers (at most 20%, 20% to 50%, over 50%);
+  box that another object's box covers (at most 20%, 20% to 50%, over 50%); and how many of those
+  found only below the threshold have all classes together at or above it (the best score of
+  each class among the detections that cover the object, added up): the detector is sure of an
+  object there and splits its probability between classes;
 - every ground-truth pair (the n(n-1)/2 of Obj. Rec.): right, label wrong, or lost because an
   object was not found; every false pair (Obj. Prec.): label wrong, or holding a false
   detection.
@@ -158,6 +161,7 @@ def analyse(root, ids, predictions, threshold):
         # band -> [found, objects]
         "by size": {band: [0, 0] for band in SIZE_BANDS},
         "by cover": {band: [0, 0] for band in COVER_BANDS},
+        "split": 0,
     }
     for image_id in ids:
         annotation = os.path.join(root, "Annotations", image_id + ".xml")
@@ -208,6 +212,13 @@ def analyse(root, ids, predictions, threshold):
                 kind = "lost to another object's detection"
             elif same:
                 kind = "found only below the threshold"
+                # Is the object sure and its class not? The best score of each class among the
+                # detections that cover it, added up.
+                best = {}
+                for k in covering:
+                    label = name_of(detections[k]["label"])
+                    best[label] = max(best.get(label, 0.0), detections[k]["score"])
+                counts["split"] += sum(best.values()) >= threshold
             elif any(detections[k]["score"] >= threshold for k in covering):
                 kind = "taken as another class"
             else:
@@ -296,6 +307,9 @@ def main():
                     if band == SIZE_BANDS[3] and total == 0:
                         continue
                     print(f"  {band:<36} {found:>6} of {total:>6} {percent(found, total):>6}")
+            below = c["objects"]["found only below the threshold"]
+            print("found only below the threshold, all classes together at or above it: "
+                  f"{c['split']} of {below} ({percent(c['split'], below)})")
     tp = c["pairs"]["right"]
     ngt = sum(c["pairs"].values())
     fp = sum(c["false pairs"].values())

@@ -38,7 +38,7 @@ def det(label, score, box):
 
 
 # Image a: a cup (2) rests on a box (1); two pens (3, 7) nearly on top of each other; a pen (4)
-# detected only at 0.3; a cup (5) detected as a box; a box (6) nobody detects. Kept detections
+# detected only at 0.3, and as a cup at 0.22 (together 0.52: sure of an object, not of its class); a cup (5) detected as a box; a box (6) nobody detects. Kept detections
 # (>= 0.5): the box, the cup and a second cup on it (a duplicate), the pen on pen 3 (which pen 7
 # then lacks), the box on cup 5 (wrong class), a pen a little off pens 3 and 7 (IoU 0.32, 0.37:
 # mislocalised) and a box on nothing (background). Of the 21 pairs of the kept detections, 3
@@ -62,7 +62,8 @@ PREDICTIONS = {"format": "vmrd-predictions", "version": 1, "images": [
         det("box", 0.9, [0, 0, 39, 39]), det("cup", 0.8, [30, 30, 59, 59]),
         det("cup", 0.7, [31, 31, 59, 59]), det("pen", 0.9, [70, 70, 89, 89]),
         det("pen", 0.3, [70, 0, 89, 19]), det("box", 0.6, [0, 70, 19, 89]),
-        det("pen", 0.8, [76, 76, 95, 95]), det("box", 0.55, [50, 0, 60, 10])],
+        det("pen", 0.8, [76, 76, 95, 95]), det("box", 0.55, [50, 0, 60, 10]),
+        det("cup", 0.22, [70, 0, 89, 19])],
      "relations": [{"subject": 1, "object": 0, "label": "child"},
                    {"subject": 0, "object": 3, "scores": [0.2, 0.5, 0.3]}]},
     {"id": "b", "detections": [det("box", 0.9, [0, 0, 49, 49]), det("pen", 0.8, [60, 60, 79, 79])],
@@ -88,6 +89,7 @@ objects found, by the largest share of the box that another object's box covers:
   at most 20%                               4 of      7  57.1%
   20% to 50%                                0 of      0      -
   over 50%                                  1 of      2  50.0%
+found only below the threshold, all classes together at or above it: 1 of 1 (100.0%)
 ground-truth pairs (Obj. Rec.): 22
   right                                     3  13.6%
   label wrong                               1   4.5%
