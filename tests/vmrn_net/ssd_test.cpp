@@ -368,7 +368,7 @@ TEST(Detection, FlipAveragingMirrorsTheFlippedPassBack) {
   // inverse).
   DecodedOutput image;
   image.probs = d.probs.index_select(1, mirror);
-  image.boxes = mirror_boxes(d.boxes.view({-1, 4})).view({2, p, 4}).index_select(1, mirror);
+  image.boxes = mirror_boxes(d.boxes).index_select(1, mirror);
   const DecodedOutput same = average_mirrored(d, image, mirror);
   EXPECT_TRUE(torch::equal(same.probs, d.probs));
   EXPECT_TRUE(torch::allclose(same.boxes, d.boxes, 0, 1e-6));

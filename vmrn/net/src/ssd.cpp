@@ -303,19 +303,16 @@ DecodedOutput average_mirrored(const DecodedOutput& output, const DecodedOutput&
                                const at::Tensor& mirror) {
   at::NoGradGuard no_grad;
   const at::Tensor index = mirror.to(at::kCPU, at::kLong);
-  const at::Tensor fb = flipped.boxes.index_select(1, index);
-  // (x0, y0, x1, y1) of the flipped image is (1 - x1, y0, 1 - x0, y1) of the image.
-  const at::Tensor unflipped =
-      at::stack({1 - fb.select(2, 2), fb.select(2, 1), 1 - fb.select(2, 0), fb.select(2, 3)}, 2);
   DecodedOutput d;
   d.probs = ((output.probs + flipped.probs.index_select(1, index)) / 2).contiguous();
-  d.boxes = ((output.boxes + unflipped) / 2).contiguous();
+  d.boxes = ((output.boxes + mirror_boxes(flipped.boxes.index_select(1, index))) / 2).contiguous();
   return d;
 }
 
 at::Tensor mirror_boxes(const at::Tensor& boxes) {
   return at::stack(
-      {1 - boxes.select(1, 2), boxes.select(1, 1), 1 - boxes.select(1, 0), boxes.select(1, 3)}, 1);
+      {1 - boxes.select(-1, 2), boxes.select(-1, 1), 1 - boxes.select(-1, 0), boxes.select(-1, 3)},
+      -1);
 }
 
 std::vector<Detections> detect(const at::Tensor& loc, const at::Tensor& conf,

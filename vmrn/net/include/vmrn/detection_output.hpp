@@ -51,7 +51,7 @@ at::Tensor mirror_permutation(const at::Tensor& priors);
 // and corner coordinates are averaged.
 DecodedOutput average_mirrored(const DecodedOutput& output, const DecodedOutput& flipped,
                                const at::Tensor& mirror);
-// Normalised corner-form boxes [n, 4] mirrored left to right: (1 - x1, y0, 1 - x0, y1).
+// Normalised corner-form boxes [..., 4] mirrored left to right: (1 - x1, y0, 1 - x0, y1).
 at::Tensor mirror_boxes(const at::Tensor& boxes);
 
 }  // namespace vmrn
