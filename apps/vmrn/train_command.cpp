@@ -137,6 +137,9 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
                 "No pair geometry (the two boxes as numbers) in the relation head");
   sub->add_flag("--no-top-down", *no_top_down,
                 "compact without the top-down path into the shared map (vgg16 has none)");
+  sub->add_flag("--class-head", o->class_head,
+                "A second look at each detection's class from its ROI-aligned features, its "
+                "score the geometric mean of the two classifiers'");
   // compact's backbone depth; the help gives the config's defaults.
   const NetConfig compact = make_config("compact", 1);
   for (const auto& [flag, value, fallback, what] :

@@ -300,6 +300,15 @@ TEST(VmrnCli, TrainEma) {
   EXPECT_EQ(err.rfind("vmrn train: --ema: Value 1.5 not in range", 0), 0u) << err;
 }
 
+// --class-head: off by default; on, train.json and the run's metrics say so.
+TEST(VmrnCli, TrainClassHead) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  EXPECT_EQ(trained_options(dir, "default", "").at("class_head"), false);
+  EXPECT_EQ(trained_options(dir, "head", " --class-head").at("class_head"), true);
+  EXPECT_NE(read_file(dir / "head" / "metrics.jsonl").find("\"class_boxes\""), std::string::npos);
+}
+
 // predict --weights: the averaged weights by default when the run kept them, the trained ones on
 // request; a run without them has only the trained ones.
 TEST(VmrnCli, PredictWeights) {

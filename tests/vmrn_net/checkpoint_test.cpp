@@ -41,11 +41,11 @@ TEST(Checkpoint, ConfigTextRefusesUnknownKeysAndBadValues) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(good + "colour blue\n"), "config line 37: unknown key 'colour'");
-  EXPECT_EQ(message(good + "mu half\n"), "config line 37: bad value for 'mu': half");
-  EXPECT_EQ(message(good + "online 2\n"), "config line 37: bad value for 'online': 2");
+  EXPECT_EQ(message(good + "colour blue\n"), "config line 38: unknown key 'colour'");
+  EXPECT_EQ(message(good + "mu half\n"), "config line 38: bad value for 'mu': half");
+  EXPECT_EQ(message(good + "online 2\n"), "config line 38: bad value for 'online': 2");
   EXPECT_EQ(message(good + "min_sizes 0.1 x\n"),
-            "config line 37: bad value for 'min_sizes': 0.1 x");
+            "config line 38: bad value for 'min_sizes': 0.1 x");
   EXPECT_EQ(message("name compact\nimage_size 300\n"), "config: no 'num_classes' line");
 }
 
@@ -80,6 +80,22 @@ TEST(Checkpoint, ConfigTextWithoutTopDownHasNone) {
   c.top_down = false;
   EXPECT_EQ(config_from_text(text), c);
   EXPECT_NE(to_text(make_config("vgg16", 3)).find("\ntop_down 0\n"), std::string::npos);
+}
+
+// The class head (--class-head) is off in both configs; its line reads back, and a config text
+// from before it (no class_head line) has none, so that older checkpoints still load.
+TEST(Checkpoint, ConfigTextKeepsTheClassHead) {
+  for (const char* name : {"compact", "vgg16"}) {
+    SCOPED_TRACE(name);
+    NetConfig c = make_config(name, 3);
+    EXPECT_FALSE(c.class_head);
+    std::string text = to_text(c);
+    ASSERT_NE(text.find("\nclass_head 0\n"), std::string::npos) << text;
+    text.erase(text.find("class_head 0\n"), std::string("class_head 0\n").size());
+    EXPECT_EQ(config_from_text(text), c);
+    c.class_head = true;
+    EXPECT_EQ(config_from_text(to_text(c)), c);
+  }
 }
 
 // compact's backbone is in the text. One from before the stem and stride-8 width options (the

@@ -162,6 +162,41 @@ TEST(Predictor, FlipAveragesThePassesOfTheImageAndOfItsMirrorImage) {
   EXPECT_EQ(parse_predictions(format_predictions(flipped), "p.json"), flipped);
 }
 
+// A network with the class head: predict writes the detections that rescore makes of detect's,
+// scores and order, and relations among those of the rescored scores.
+TEST(Predictor, ClassHeadRescoresTheDetections) {
+  vmrd::testing::TempDir dir;
+  vmrd::testing::sample_tensors(dir);
+  const vmrd::TensorFile file(dir / "t.h5");
+  torch::manual_seed(0);
+  NetConfig config = make_config("compact", static_cast<int>(file.classes().size()), 64);
+  config.max_detections = 6;
+  config.class_head = true;
+  Vmrn net(config);
+  PredictOptions options;
+  options.relation_threshold = 0.02;
+  options.batch_size = 1;
+  const Predictions got = predict(*net, file, options);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  const vmrd::TensorSample s = file.sample(0);
+  const VmrnOutput out = net->forward(make_batch({s}).images);
+  const Detections plain = net->detect(out)[0];
+  const Detections d = net->rescore(out.shared(), at::Tensor(), {plain})[0];
+  const ImagePredictions& image = got.images[0];
+  ASSERT_EQ(image.detections.size(), static_cast<std::size_t>(d.scores.size(0)));
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < image.detections.size(); ++i) {
+    const auto k = static_cast<std::int64_t>(i);
+    EXPECT_FLOAT_EQ(static_cast<float>(image.detections[i].score), d.scores[k].item<float>());
+    EXPECT_EQ(image.detections[i].label,
+              file.classes()[static_cast<std::size_t>(d.labels[k].item<std::int64_t>())]);
+    if (image.detections[i].score >= options.relation_threshold) ++kept;
+  }
+  EXPECT_FALSE(torch::allclose(d.scores, plain.scores));  // the second look changed them
+  EXPECT_EQ(image.relations.size(), kept * (kept - 1) / 2);
+}
+
 // The tensor file's ground truth is the dataset's: the same objects, relations and boxes (to
 // float32 rounding), so the dataset's own boxes as predictions score perfectly against it.
 TEST(Predictor, GroundTruthOfATensorFileIsTheDatasets) {

@@ -266,6 +266,44 @@ TEST(Trainer, NoTopDownRunsAndResumesWithoutThePath) {
   EXPECT_FALSE(read_checkpoint_config(o.out / "checkpoint.pt").top_down);
 }
 
+// --class-head: train.json and the checkpoint's config hold it, each metrics line has the class
+// head's loss and box count, a resume keeps the head, and a run folder from before the option
+// (no "class_head" in train.json) resumes without one.
+TEST(Trainer, ClassHeadRunsLogsItsLossAndResumes) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o = one_step(dir);
+  for (const bool head : {true, false}) {
+    SCOPED_TRACE(head ? "--class-head" : "none");
+    o.out = dir / (head ? "on" : "off");
+    o.class_head = head;
+    o.iterations = 1;
+    o.resume = false;
+    train(o);
+    EXPECT_EQ(train_json(o.out).at("class_head"), head);
+    EXPECT_EQ(read_checkpoint_config(o.out / "checkpoint.pt").class_head, head);
+    o.iterations = 2;
+    o.resume = true;
+    o.class_head = !head;  // ignored: a resumed run keeps its own options
+    EXPECT_EQ(train(o).iterations, 2);
+    EXPECT_EQ(read_checkpoint_config(o.out / "checkpoint.pt").class_head, head);
+    const auto lines = read_log(o.out / "metrics.jsonl");
+    ASSERT_EQ(lines.size(), 2u);
+    for (const auto& line : lines) {
+      EXPECT_EQ(line.contains("class"), head);
+      if (head) {
+        EXPECT_GT(line.at("class").get<double>(), 0.0);
+        // At least the four images' ground-truth boxes.
+        EXPECT_GE(line.at("class_boxes").get<std::int64_t>(), 4);
+      }
+    }
+  }
+  forget_options(dir / "off", {"class_head"});
+  o.out = dir / "off";
+  o.iterations = 3;
+  EXPECT_EQ(train(o).iterations, 3);
+  EXPECT_FALSE(read_checkpoint_config(o.out / "checkpoint.pt").class_head);
+}
+
 // --match-iou and --negative-iou: train.json holds the values used (the config's when not
 // given), the checkpoint's config has them, a resume keeps them, and a run folder from before
 // the options (no keys in train.json) matches as SSD does. Values outside their ranges are

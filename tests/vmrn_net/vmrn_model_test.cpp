@@ -4,6 +4,8 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "vmrd/synth.hpp"
 #include "vmrd/tensors.hpp"
 #include "vmrn/data_loader.hpp"
+#include "vmrn/detection_output.hpp"
 #include "vmrn/op2l.hpp"
 #include "vmrn/relation_data.hpp"
 #include "vmrn/vmrn_model.hpp"
@@ -285,6 +288,146 @@ TEST(Vmrn, LossWeighsDetectionOnlineAndOffline) {
   EXPECT_NEAR(o.total.item<double>(),
               0.3 * o.detection.item<double>() + 0.7 * o.offline.item<double>(), 1e-5);
   EXPECT_EQ(o.online_pairs, 0);
+}
+
+// --class-head: the class head trains on every ground-truth box (its class) and on the online
+// detections (the class of the ground truth each overlaps most by online_min_iou, else the
+// background), inside the detector's term, and its loss reaches the backbone even with
+// --no-rel-grad. Without it the network has no such module and the loss is as before.
+TEST(ClassHead, LossTrainsItOnTheGroundTruthAndTheDetections) {
+  NetConfig config = make_config("compact", 3, 64);
+  config.class_head = true;
+  config.online_score = 0.0;  // the untrained detector's best detections...
+  config.online_max_detections = 3;
+  config.mu = 0.3;
+  config.relation_grad = false;
+  torch::manual_seed(4);
+  Vmrn net(config);
+  ASSERT_TRUE(net->class_head());
+  const Batch batch = tiny_batch();
+  const VmrnLoss l = net->loss(batch);
+  EXPECT_EQ(l.class_boxes, 5 + 2 * 3);  // five ground truths, three detections an image
+  EXPECT_NEAR(l.total.item<double>(),
+              0.3 * (l.detection.item<double>() + l.cls.item<double>()) +
+                  0.7 * (0.5 * l.online.item<double>() + 0.5 * l.offline.item<double>()),
+              1e-5);
+  // The loss again, from the same weights and the same detections, by hand.
+  const VmrnOutput out = net->forward(batch.images);
+  const std::vector<Detections> dets =
+      detect(out.loc, out.conf, net->priors(), config, 0.0, config.online_max_detections);
+  std::vector<at::Tensor> boxes, targets;
+  for (std::size_t b = 0; b < 2; ++b) {
+    const at::Tensor assigned = assign_detections(dets[b].boxes, batch.boxes[b], 0.5);
+    std::vector<std::int64_t> t;
+    for (std::int64_t i = 0; i < batch.classes[b].size(0); ++i)
+      t.push_back(batch.classes[b][i].item<std::int64_t>() + 1);
+    for (std::int64_t i = 0; i < assigned.size(0); ++i) {
+      const std::int64_t g = assigned[i].item<std::int64_t>();
+      t.push_back(g < 0 ? 0 : batch.classes[b][g].item<std::int64_t>() + 1);
+    }
+    boxes.push_back(torch::cat({batch.boxes[b], dets[b].boxes}));
+    targets.push_back(torch::tensor(t, torch::kLong));
+  }
+  const at::Tensor logits = net->class_logits(out.shared(), boxes);
+  EXPECT_EQ(logits.sizes(), (std::vector<std::int64_t>{11, 4}));
+  EXPECT_NEAR(l.cls.item<double>(),
+              torch::nn::functional::cross_entropy(logits, torch::cat(targets)).item<double>(),
+              1e-5);
+  // The class head's gradient reaches the backbone, --no-rel-grad or not.
+  config.mu = 1;  // the detector's term only
+  double backbone[2] = {0, 0};
+  for (bool head : {false, true}) {
+    config.class_head = head;
+    torch::manual_seed(4);
+    Vmrn n(config);
+    n->loss(batch).total.backward();
+    if (head) {
+      EXPECT_GT(gradient_mass(n->class_head()->parameters()), 0.0);
+    }
+    backbone[head ? 1 : 0] = gradient_mass(n->backbone()->parameters());
+  }
+  EXPECT_GT(backbone[0], 0.0);
+  EXPECT_NE(backbone[1], backbone[0]);
+  // Without the head: no module, no parameters named class_head.*, a zero loss.
+  config.class_head = false;
+  Vmrn plain(config);
+  EXPECT_FALSE(plain->class_head());
+  for (const auto& item : plain->named_parameters())
+    EXPECT_NE(item.key().rfind("class_head.", 0), 0u) << item.key();
+  const VmrnLoss p = plain->loss(batch);
+  EXPECT_EQ(p.cls.item<double>(), 0.0);
+  EXPECT_EQ(p.class_boxes, 0);
+  try {
+    plain->class_logits(out.shared(), boxes);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::logic_error& e) {
+    EXPECT_STREQ(e.what(), "class_logits: the network has no class head (config class_head off)");
+  }
+}
+
+// rescore: each detection's score becomes sqrt(score * q), q the class head's probability of its
+// class, and the detections are sorted again; with a flipped map, q is the mean of the two
+// passes. The head's last layer is set so that q is the same everywhere: 0.1, 0.2, 0.3, 0.4
+// (background, classes 0, 1, 2).
+TEST(ClassHead, RescoreTakesTheGeometricMeanAndSortsAgain) {
+  NetConfig config = make_config("compact", 3, 64);
+  config.class_head = true;
+  torch::manual_seed(5);
+  Vmrn net(config);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  torch::nn::Linear last{nullptr};
+  for (const auto& m : net->class_head()->modules(false))
+    if (auto linear = std::dynamic_pointer_cast<torch::nn::LinearImpl>(m))
+      last = torch::nn::Linear(linear);
+  ASSERT_TRUE(last);
+  ASSERT_EQ(last->weight.size(0), 4);
+  last->weight.zero_();
+  last->bias.copy_(torch::log(torch::tensor({0.1f, 0.2f, 0.3f, 0.4f})));
+  const at::Tensor shared = net->forward(torch::randn({2, 3, 64, 64})).shared();
+  Detections d;
+  d.boxes = torch::tensor({0.1f, 0.1f, 0.5f, 0.5f, 0.2f, 0.3f, 0.9f, 0.8f, 0.0f, 0.0f, 1.0f, 1.0f})
+                .view({3, 4});
+  d.scores = torch::tensor({0.9f, 0.5f, 0.3f});
+  d.labels = torch::tensor({0, 2, 1}, torch::kLong);
+  Detections none;
+  none.boxes = torch::zeros({0, 4});
+  none.scores = torch::zeros({0});
+  none.labels = torch::zeros({0}, torch::kLong);
+  for (const bool flipped : {false, true}) {
+    SCOPED_TRACE(flipped ? "with the flipped pass" : "one pass");
+    const std::vector<Detections> r =
+        net->rescore(shared, flipped ? shared.flip({3}) : at::Tensor(), {d, none});
+    ASSERT_EQ(r.size(), 2u);
+    // sqrt(0.9 * 0.2) = 0.424, sqrt(0.5 * 0.4) = 0.447, sqrt(0.3 * 0.3) = 0.3: 1, 0, 2.
+    ASSERT_EQ(r[0].scores.size(0), 3);
+    EXPECT_NEAR(r[0].scores[0].item<float>(), std::sqrt(0.5f * 0.4f), 1e-6);
+    EXPECT_NEAR(r[0].scores[1].item<float>(), std::sqrt(0.9f * 0.2f), 1e-6);
+    EXPECT_NEAR(r[0].scores[2].item<float>(), std::sqrt(0.3f * 0.3f), 1e-6);
+    EXPECT_TRUE(torch::equal(r[0].labels, torch::tensor({2, 0, 1}, torch::kLong)));
+    EXPECT_TRUE(torch::equal(r[0].boxes, d.boxes.index_select(0, torch::tensor({1, 0, 2}))));
+    EXPECT_EQ(r[1].scores.size(0), 0);
+  }
+  // q taken at each box: with the trained layer back, the scores differ box by box, and the
+  // mean with the flipped pass differs from one pass.
+  last->weight.normal_(0, 1);
+  const Detections one = net->rescore(shared, at::Tensor(), {d, none})[0];
+  const Detections two = net->rescore(shared, shared.flip({3}), {d, none})[0];
+  EXPECT_FALSE(torch::allclose(one.scores, two.scores));
+  const at::Tensor q = torch::softmax(net->class_logits(shared, {d.boxes, none.boxes}), 1);
+  for (std::int64_t i = 0; i < 3; ++i) {
+    const std::int64_t k = (one.labels == d.labels[i]).nonzero()[0][0].item<std::int64_t>();
+    EXPECT_NEAR(one.scores[k].item<float>(),
+                std::sqrt(d.scores[i].item<float>() *
+                          q[i][d.labels[i].item<std::int64_t>() + 1].item<float>()),
+                1e-6);
+  }
+  // Without the head, the detections as they are.
+  config.class_head = false;
+  Vmrn plain(config);
+  const Detections same = plain->rescore(shared, at::Tensor(), {d})[0];
+  EXPECT_TRUE(torch::equal(same.scores, d.scores));
+  EXPECT_TRUE(torch::equal(same.labels, d.labels));
 }
 
 TEST(RelationData, OnlineDetectionsTakeTheGroundTruthTheyOverlapMost) {

@@ -101,8 +101,10 @@ BenchResult bench(VmrnImpl& net, const BenchOptions& options, const vmrd::Tensor
   const double detector = time_ms(
       [&] {
         const VmrnOutput out = net.heads(maps);
+        // The class head's second look, where the network has one, is the detector's.
         const std::vector<Detections> d =
-            options.flip ? net.detect(out, net.heads(flipped_maps)) : net.detect(out);
+            net.rescore(out.shared(), options.flip ? flipped_maps.front() : at::Tensor(),
+                        options.flip ? net.detect(out, net.heads(flipped_maps)) : net.detect(out));
         result.detections = static_cast<std::size_t>(d[0].scores.size(0));
       },
       options.runs, options.warmup, device);

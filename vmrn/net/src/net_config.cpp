@@ -162,6 +162,7 @@ const std::map<std::string, Field>& fields() {
       {"relation_fc", scalar(&NetConfig::relation_fc)},
       {"relation_masks", scalar(&NetConfig::relation_masks)},
       {"relation_geometry", scalar(&NetConfig::relation_geometry)},
+      {"class_head", scalar(&NetConfig::class_head)},
       {"mu", scalar(&NetConfig::mu)},
       {"lambda", scalar(&NetConfig::lambda)},
       {"relation_grad", scalar(&NetConfig::relation_grad)},

@@ -10,6 +10,7 @@
 #include <ATen/Parallel.h>
 #include <torch/torch.h>
 
+#include "vmrn/class_head.hpp"
 #include "vmrn/op2l.hpp"
 #include "vmrn/relation_head.hpp"
 #include "vmrn/roi_align.hpp"
@@ -604,6 +605,19 @@ at::Tensor RelationHeadImpl::forward(const PairFeatures& pairs) {
                                    pairs.object, first->weight, first->bias);
   for (auto layer = fc_->begin() + 1; layer != fc_->end(); ++layer) x = layer->forward(x);
   return x;
+}
+
+ClassHeadImpl::ClassHeadImpl(int in_channels, int roi_size, int num_classes) {
+  namespace nn = torch::nn;
+  const std::int64_t flat = std::int64_t{in_channels} * roi_size * roi_size;
+  fc_ = register_module(
+      "fc", nn::Sequential(nn::Flatten(), nn::Linear(flat, kUnits), nn::ReLU(nn::ReLUOptions(true)),
+                           nn::Linear(kUnits, kUnits), nn::ReLU(nn::ReLUOptions(true)),
+                           nn::Linear(kUnits, num_classes + 1)));
+}
+
+at::Tensor ClassHeadImpl::forward(const at::Tensor& box_features) {
+  return fc_->forward(box_features);
 }
 
 }  // namespace vmrn

@@ -65,9 +65,9 @@ Predictions predict(VmrnImpl& net, const vmrd::TensorFile& file, const PredictOp
     const at::Tensor images = make_batch(batch.samples).images.to(device);
     const VmrnOutput out = net.forward(images);
     const VmrnOutput flipped = options.flip ? net.forward(images.flip({3})) : VmrnOutput{};
-    const std::vector<Detections> detections =
-        options.flip ? net.detect(out, flipped) : net.detect(out);
     const at::Tensor flipped_shared = options.flip ? flipped.shared() : at::Tensor();
+    const std::vector<Detections> detections = net.rescore(
+        out.shared(), flipped_shared, options.flip ? net.detect(out, flipped) : net.detect(out));
     for (std::size_t k = 0; k < batch.samples.size(); ++k) {
       const vmrd::TensorSample& s = batch.samples[k];
       const auto b = static_cast<std::int64_t>(k);

@@ -207,6 +207,7 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
   add_option("rel_data", "rel_data");
   add_option("relation_grad", "relation_grad");
   add_option("top-down path", "top_down");
+  add_option("detector: class head (second look)", "class_head");
   if (option("config") == std::optional<std::string>("compact")) {
     // Runs from before --stem and --stride8-channels: 3x3 convolutions, 64 channels.
     rows.emplace_back("backbone: stem", option("patch_stem") == std::optional<std::string>("true")

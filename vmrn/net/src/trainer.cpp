@@ -51,6 +51,7 @@ json options_json(const TrainOptions& o) {
           {"masks", o.masks},
           {"geometry", o.geometry},
           {"top_down", o.top_down},
+          {"class_head", o.class_head},
           {"stride4_convs", o.stride4_convs.value_or(0)},
           {"stride8_convs", o.stride8_convs.value_or(0)},
           {"stride16_convs", o.stride16_convs.value_or(0)},
@@ -89,6 +90,7 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   o.masks = j.contains("masks") && j.at("masks").get<bool>();
   o.geometry = j.contains("geometry") && j.at("geometry").get<bool>();
   o.top_down = j.contains("top_down") && j.at("top_down").get<bool>();
+  o.class_head = j.contains("class_head") && j.at("class_head").get<bool>();
   // Runs from before the matching options matched as SSD does.
   o.match_iou = j.contains("match_iou") ? j.at("match_iou").get<double>() : 0.5;
   o.negative_iou = j.contains("negative_iou") ? j.at("negative_iou").get<double>() : 0.5;
@@ -269,6 +271,7 @@ TrainSummary train(const TrainOptions& given) {
   config.relation_masks = o.masks;
   config.relation_geometry = o.geometry;
   config.top_down = config.top_down && o.top_down;
+  config.class_head = o.class_head;
   config.stride4_convs = o.stride4_convs.value_or(config.stride4_convs);
   config.stride8_convs = o.stride8_convs.value_or(config.stride8_convs);
   config.stride16_convs = o.stride16_convs.value_or(config.stride16_convs);
@@ -431,6 +434,10 @@ TrainSummary train(const TrainOptions& given) {
               {"offline_pairs", loss.offline_pairs},
               {"seconds", seconds_before + p.seconds},
               {"images_per_second", p.images_per_second}};
+    if (o.class_head) {
+      line["class"] = loss.cls.item<double>();
+      line["class_boxes"] = loss.class_boxes;
+    }
     log << line.dump() << "\n" << std::flush;
     if (o.progress) o.progress(p);
     if (o.checkpoint_every > 0 && state.iteration % o.checkpoint_every == 0) {

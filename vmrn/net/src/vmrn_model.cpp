@@ -1,6 +1,7 @@
 // The backbones, the SSD head, the relation training data and the full VMRN module.
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 #include <utility>
 
@@ -8,10 +9,12 @@
 
 #include "vmrn/backbone.hpp"
 #include "vmrn/box_coding.hpp"
+#include "vmrn/class_head.hpp"
 #include "vmrn/default_boxes.hpp"
 #include "vmrn/multibox_loss.hpp"
 #include "vmrn/op2l.hpp"
 #include "vmrn/relation_data.hpp"
+#include "vmrn/roi_align.hpp"
 #include "vmrn/vmrn_model.hpp"
 
 namespace vmrn {
@@ -224,6 +227,9 @@ VmrnImpl::VmrnImpl(NetConfig config) : config_(std::move(config)) {
       "relation", RelationHead(channels[0], config_.relation_branch_channels, config_.relation_fc,
                                config_.roi_size, config_.batch_norm, config_.relation_masks,
                                config_.relation_geometry));
+  if (config_.class_head)
+    class_head_ = register_module("class_head",
+                                  ClassHead(channels[0], config_.roi_size, config_.num_classes));
   priors_ = register_buffer("priors", default_boxes(config_, backbone_->map_sizes()));
   mirror_ = mirror_permutation(priors_);
 }
@@ -283,6 +289,54 @@ std::vector<Detections> VmrnImpl::detect(const VmrnOutput& out) const {
   return vmrn::detect(out.loc, out.conf, priors_, config_);
 }
 
+at::Tensor VmrnImpl::class_logits(const at::Tensor& shared, const std::vector<at::Tensor>& boxes) {
+  if (!class_head_)
+    throw std::logic_error("class_logits: the network has no class head (config class_head off)");
+  const auto options = shared.options();
+  std::vector<at::Tensor> rows;
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    const at::Tensor bx = boxes[b].detach().to(options.device(), options.dtype().toScalarType());
+    rows.push_back(at::cat({at::full({bx.size(0), 1}, static_cast<double>(b), options), bx}, 1));
+  }
+  const at::Tensor rois = rows.empty() ? at::zeros({0, 5}, options) : at::cat(rows);
+  if (rois.size(0) == 0) return at::zeros({0, config_.num_classes + 1}, options);
+  return class_head_->forward(roi_align(shared, rois, config_.roi_size, config_.roi_sampling));
+}
+
+std::vector<Detections> VmrnImpl::rescore(const at::Tensor& shared,
+                                          const at::Tensor& flipped_shared,
+                                          std::vector<Detections> detections) {
+  if (!class_head_) return detections;
+  at::NoGradGuard no_grad;
+  std::vector<at::Tensor> boxes;
+  for (const Detections& d : detections) boxes.push_back(d.boxes);
+  at::Tensor q = at::softmax(class_logits(shared, boxes), 1);
+  if (flipped_shared.defined()) {
+    std::vector<at::Tensor> mirrored;
+    for (const at::Tensor& b : boxes) mirrored.push_back(mirror_boxes(b));
+    q = (q + at::softmax(class_logits(flipped_shared, mirrored), 1)) / 2;
+  }
+  q = q.to(at::kCPU, at::kFloat).contiguous();
+  std::int64_t offset = 0;
+  for (Detections& d : detections) {
+    const std::int64_t k = d.scores.size(0);
+    const at::Tensor labels = d.labels.to(at::kCPU, at::kLong);
+    const at::Tensor mine = q.narrow(0, offset, k).gather(1, (labels + 1).unsqueeze(1)).squeeze(1);
+    const at::Tensor scores = at::sqrt(d.scores.to(at::kCPU, at::kFloat) * mine).contiguous();
+    const float* sp = scores.data_ptr<float>();
+    std::vector<std::int64_t> order(static_cast<std::size_t>(k));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::int64_t a, std::int64_t b) { return sp[a] > sp[b]; });
+    const at::Tensor index = at::tensor(order, at::kLong);
+    d.scores = scores.index_select(0, index).to(d.scores.device());
+    d.labels = d.labels.index_select(0, index.to(d.labels.device()));
+    d.boxes = d.boxes.index_select(0, index.to(d.boxes.device()));
+    offset += k;
+  }
+  return detections;
+}
+
 std::vector<Detections> VmrnImpl::detect(const VmrnOutput& out, const VmrnOutput& flipped) const {
   return select_detections(
       average_mirrored(decode_output(out.loc, out.conf, priors_, config_),
@@ -319,6 +373,31 @@ std::pair<at::Tensor, std::int64_t> relation_loss(VmrnImpl& net, const at::Tenso
   return {at::cross_entropy_loss(logits, at::cat(targets).to(logits.device())), count};
 }
 
+// Mean cross entropy of the class head over the ground-truth boxes and the detections `dets` of
+// a batch, and the number of boxes.
+std::pair<at::Tensor, std::int64_t> class_loss(VmrnImpl& net, const at::Tensor& shared,
+                                               const Batch& batch,
+                                               const std::vector<Detections>& dets) {
+  std::vector<at::Tensor> boxes, targets;
+  std::int64_t count = 0;
+  for (std::size_t b = 0; b < batch.size(); ++b) {
+    const at::Tensor& gt = batch.boxes[b];
+    const at::Tensor classes = batch.classes[b].to(at::kLong) + 1;  // 0 is the background
+    const at::Tensor det = dets[b].boxes.to(gt.device(), gt.scalar_type());
+    const at::Tensor assigned = assign_detections(det, gt, net.config().online_min_iou);
+    const at::Tensor det_targets =
+        gt.size(0) == 0 ? at::zeros({det.size(0)}, classes.options())
+                        : at::where(assigned >= 0, classes.index_select(0, assigned.clamp_min(0)),
+                                    at::zeros_like(assigned));
+    boxes.push_back(at::cat({gt, det}));
+    targets.push_back(at::cat({classes, det_targets}));
+    count += gt.size(0) + det.size(0);
+  }
+  if (count == 0) return {at::zeros({}, shared.options()), 0};
+  const at::Tensor logits = net.class_logits(shared, boxes);
+  return {at::cross_entropy_loss(logits, at::cat(targets).to(logits.device())), count};
+}
+
 }  // namespace
 
 VmrnLoss VmrnImpl::loss(const Batch& batch, bool relations) {
@@ -332,8 +411,18 @@ VmrnLoss VmrnImpl::loss(const Batch& batch, bool relations) {
   l.positives = mb.positives;
   l.online = at::zeros({}, l.detection.options());
   l.offline = at::zeros({}, l.detection.options());
+  l.cls = at::zeros({}, l.detection.options());
+  // The online detections: the online relation data's, and the class head's boxes.
+  const bool online = relations && config_.online;
+  std::vector<Detections> dets;
+  if (online || config_.class_head)
+    dets = vmrn::detect(out.loc, out.conf, priors_, config_, config_.online_score,
+                        config_.online_max_detections);
+  if (config_.class_head)
+    std::tie(l.cls, l.class_boxes) = class_loss(*this, out.shared(), batch, dets);
+  const at::Tensor detector = config_.class_head ? l.detection + l.cls : l.detection;
   if (!relations || (!config_.online && !config_.offline)) {
-    l.total = l.detection;
+    l.total = detector;
     return l;
   }
   const at::Tensor shared = config_.relation_grad ? out.shared() : out.shared().detach();
@@ -343,9 +432,7 @@ VmrnLoss VmrnImpl::loss(const Batch& batch, bool relations) {
       samples.push_back(offline_relation_samples(batch.boxes[b], batch.relations[b]));
     std::tie(l.offline, l.offline_pairs) = relation_loss(*this, shared, samples);
   }
-  if (config_.online) {
-    const std::vector<Detections> dets = vmrn::detect(
-        out.loc, out.conf, priors_, config_, config_.online_score, config_.online_max_detections);
+  if (online) {
     std::vector<RelationSamples> samples;
     for (std::size_t b = 0; b < batch.size(); ++b)
       samples.push_back(online_relation_samples(dets[b].boxes.to(batch.boxes[b].device()),
@@ -355,7 +442,7 @@ VmrnLoss VmrnImpl::loss(const Batch& batch, bool relations) {
   }
   const double lambda = !config_.online ? 0.0 : !config_.offline ? 1.0 : config_.lambda;
   l.total =
-      config_.mu * l.detection + (1 - config_.mu) * (lambda * l.online + (1 - lambda) * l.offline);
+      config_.mu * detector + (1 - config_.mu) * (lambda * l.online + (1 - lambda) * l.offline);
   return l;
 }
 

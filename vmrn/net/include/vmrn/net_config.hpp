@@ -95,6 +95,11 @@ struct NetConfig {
   // The head also takes the pair's boxes as numbers (pair_geometry, op2l.hpp). On in both
   // configs; off: --no-geometry. Missing from a config text (older checkpoints): off.
   bool relation_geometry = true;
+  // A second look at each detection's class (class_head.hpp), trained on the ground-truth boxes
+  // and the online detections; at inference a detection's score becomes the geometric mean of
+  // the SSD head's probability and this head's for its class (VmrnImpl::rescore). Off in both
+  // configs (on: --class-head). Missing from a config text (older checkpoints): off.
+  bool class_head = false;
 
   // Training loss: mu * L_det + (1 - mu) * (lambda * L_online + (1 - lambda) * L_offline).
   double mu = 0.5, lambda = 0.5;

@@ -86,6 +86,7 @@ struct TrainOptions {
   bool masks = true;          // the relation head's spatial masks (false: --no-masks)
   bool geometry = true;       // the relation head's pair geometry (false: --no-geometry)
   bool top_down = true;       // the config's top-down path, where it has one (false: --no-top-down)
+  bool class_head = false;    // a second look at the detections' classes (NetConfig::class_head)
   // compact's backbone (NetConfig::stride4_convs, stride8_convs, stride16_convs), each in
   // [0, 16]; vgg16 takes none. Unset: the config's. train.json holds the values used; compact
   // runs from before these options had 1, 1 and 0 (and runs from before stride16_convs, 0).

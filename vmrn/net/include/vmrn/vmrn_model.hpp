@@ -6,6 +6,12 @@
 // relation data enabled (config.online / config.offline) it takes the whole (1 - mu). A kind of
 // data with no pair in the batch adds 0. With config.relation_grad off (--no-rel-grad) OP2L pools
 // from a detached copy of the shared map, so the relation loss trains only the relation head.
+// With config.class_head, the detector's term also holds the class head's loss:
+//   L = mu * (L_det + L_class) + ...,
+// L_class the mean cross entropy of the class head (class_head.hpp) over the batch's
+// ground-truth boxes (their classes) and the online detections (the class of the ground truth
+// each overlaps most by at least online_min_iou, else the background), from the shared map (not
+// detached: it is the detector's).
 #pragma once
 
 #include <cstdint>
@@ -16,6 +22,7 @@
 
 #include "vmrn/backbone.hpp"
 #include "vmrn/batch.hpp"
+#include "vmrn/class_head.hpp"
 #include "vmrn/detection_output.hpp"
 #include "vmrn/net_config.hpp"
 #include "vmrn/relation_head.hpp"
@@ -30,8 +37,9 @@ struct VmrnOutput {
 };
 
 struct VmrnLoss {
-  at::Tensor total, detection, loc, conf, online, offline;  // scalars
-  std::int64_t positives = 0, online_pairs = 0, offline_pairs = 0;
+  at::Tensor total, detection, loc, conf, online, offline;  // scalars; detection = loc + conf
+  at::Tensor cls;  // scalar, the class head's loss (0 without the head)
+  std::int64_t positives = 0, online_pairs = 0, offline_pairs = 0, class_boxes = 0;
 };
 
 class VmrnImpl : public torch::nn::Module {
@@ -43,6 +51,8 @@ class VmrnImpl : public torch::nn::Module {
   const at::Tensor& priors() const { return priors_; }
   Backbone backbone() const { return backbone_; }
   RelationHead relation_head() const { return relation_; }
+  // The second look at the detections' classes; null without config.class_head.
+  ClassHead class_head() const { return class_head_; }
 
   // forward(images) = heads(features(images)): the two halves, timed apart by `vmrn bench`.
   VmrnOutput forward(const at::Tensor& images);
@@ -62,6 +72,17 @@ class VmrnImpl : public torch::nn::Module {
 
   std::vector<Detections> detect(const VmrnOutput& out) const;
 
+  // The class head's logits [sum n_b, C + 1] (background first) for boxes[b] [n_b, 4] of each
+  // image of `shared` [B, C, H, W]. Throws std::logic_error without config.class_head.
+  at::Tensor class_logits(const at::Tensor& shared, const std::vector<at::Tensor>& boxes);
+  // With config.class_head, each detection's score becomes sqrt(score * q), q the class head's
+  // probability of the detection's class at its box (with `flipped_shared` defined, the shared
+  // map of the images flipped left to right: the mean of q there, the box mirrored, and q here),
+  // and each image's detections are sorted again, best first (equal scores keep their order).
+  // Without the head, `detections` unchanged.
+  std::vector<Detections> rescore(const at::Tensor& shared, const at::Tensor& flipped_shared,
+                                  std::vector<Detections> detections);
+
   // Horizontal-flip test-time augmentation (vmrn predict --flip). `flipped` is forward() of the
   // same images flipped left to right, `flipped_shared` its shared map. Detections: the mean of
   // the two passes per default box (average_mirrored, before NMS); relation scores: the mean of
@@ -80,6 +101,7 @@ class VmrnImpl : public torch::nn::Module {
   Backbone backbone_{nullptr};
   torch::nn::ModuleList loc_heads_{nullptr}, conf_heads_{nullptr};
   RelationHead relation_{nullptr};
+  ClassHead class_head_{nullptr};
   at::Tensor priors_;
   at::Tensor mirror_;  // mirror_permutation(priors_), on the CPU (not a buffer: no state)
 };
