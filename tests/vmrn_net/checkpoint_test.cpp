@@ -41,11 +41,11 @@ TEST(Checkpoint, ConfigTextRefusesUnknownKeysAndBadValues) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(good + "colour blue\n"), "config line 38: unknown key 'colour'");
-  EXPECT_EQ(message(good + "mu half\n"), "config line 38: bad value for 'mu': half");
-  EXPECT_EQ(message(good + "online 2\n"), "config line 38: bad value for 'online': 2");
+  EXPECT_EQ(message(good + "colour blue\n"), "config line 40: unknown key 'colour'");
+  EXPECT_EQ(message(good + "mu half\n"), "config line 40: bad value for 'mu': half");
+  EXPECT_EQ(message(good + "online 2\n"), "config line 40: bad value for 'online': 2");
   EXPECT_EQ(message(good + "min_sizes 0.1 x\n"),
-            "config line 38: bad value for 'min_sizes': 0.1 x");
+            "config line 40: bad value for 'min_sizes': 0.1 x");
   EXPECT_EQ(message("name compact\nimage_size 300\n"), "config: no 'num_classes' line");
 }
 
@@ -95,6 +95,23 @@ TEST(Checkpoint, ConfigTextKeepsTheClassHead) {
     EXPECT_EQ(config_from_text(text), c);
     c.class_head = true;
     EXPECT_EQ(config_from_text(to_text(c)), c);
+    // The class head's detections in training; a text from before them (the first class head's
+    // checkpoints) trained it on the online data's.
+    EXPECT_EQ(c.class_score, 0.05);
+    EXPECT_EQ(c.class_max_detections, 24);
+    c.class_score = 0.25;
+    c.class_max_detections = 7;
+    EXPECT_EQ(config_from_text(to_text(c)), c);
+    text = to_text(c);
+    for (const std::string line : {"class_score 0.25\n", "class_max_detections 7\n"}) {
+      ASSERT_NE(text.find("\n" + line), std::string::npos) << line << " in\n" << text;
+      text.erase(text.find(line), line.size());
+    }
+    c.class_score = c.online_score;
+    c.class_max_detections = c.online_max_detections;
+    EXPECT_EQ(c.class_score, 0.5);
+    EXPECT_EQ(c.class_max_detections, 10);
+    EXPECT_EQ(config_from_text(text), c);
   }
 }
 

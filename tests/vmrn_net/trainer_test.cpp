@@ -266,9 +266,11 @@ TEST(Trainer, NoTopDownRunsAndResumesWithoutThePath) {
   EXPECT_FALSE(read_checkpoint_config(o.out / "checkpoint.pt").top_down);
 }
 
-// --class-head: train.json and the checkpoint's config hold it, each metrics line has the class
-// head's loss and box count, a resume keeps the head, and a run folder from before the option
-// (no "class_head" in train.json) resumes without one.
+// --class-head: train.json and the checkpoint's config hold it and its detections' thresholds,
+// each metrics line has the class head's loss and box count, a resume keeps the head, a run
+// folder from before the option (no "class_head" in train.json) resumes without one, and one of
+// the first class head (no thresholds) with the online data's. Thresholds out of range are
+// refused.
 TEST(Trainer, ClassHeadRunsLogsItsLossAndResumes) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);
@@ -281,6 +283,11 @@ TEST(Trainer, ClassHeadRunsLogsItsLossAndResumes) {
     train(o);
     EXPECT_EQ(train_json(o.out).at("class_head"), head);
     EXPECT_EQ(read_checkpoint_config(o.out / "checkpoint.pt").class_head, head);
+    // The class head's detections: the config's unless given, kept in both files.
+    EXPECT_EQ(train_json(o.out).at("class_score"), 0.05);
+    EXPECT_EQ(train_json(o.out).at("class_max_detections"), 24);
+    EXPECT_EQ(read_checkpoint_config(o.out / "checkpoint.pt").class_score, 0.05);
+    EXPECT_EQ(read_checkpoint_config(o.out / "checkpoint.pt").class_max_detections, 24);
     o.iterations = 2;
     o.resume = true;
     o.class_head = !head;  // ignored: a resumed run keeps its own options
@@ -302,6 +309,34 @@ TEST(Trainer, ClassHeadRunsLogsItsLossAndResumes) {
   o.iterations = 3;
   EXPECT_EQ(train(o).iterations, 3);
   EXPECT_FALSE(read_checkpoint_config(o.out / "checkpoint.pt").class_head);
+  // A class-head run from before its own detections trained it on the online data's (0.5, 10):
+  // its train.json has no keys for them, and it resumes with those.
+  o.out = dir / "first";
+  o.class_head = true;
+  o.class_score = 0.5;
+  o.class_max_detections = 10;
+  o.iterations = 1;
+  o.resume = false;
+  train(o);
+  forget_options(o.out, {"class_score", "class_max_detections"});
+  o.class_score.reset();
+  o.class_max_detections.reset();
+  o.iterations = 2;
+  o.resume = true;
+  EXPECT_EQ(train(o).iterations, 2);
+  const NetConfig first = read_checkpoint_config(o.out / "checkpoint.pt");
+  EXPECT_EQ(first.class_score, 0.5);
+  EXPECT_EQ(first.class_max_detections, 10);
+  // Values out of range are refused before anything is written.
+  o.resume = false;
+  o.class_score = 1.5;
+  EXPECT_EQ(refusal(o, dir), "train: class_score is in [0, 1], not 1.5");
+  o.class_score = -0.1;
+  EXPECT_EQ(refusal(o, dir), "train: class_score is in [0, 1], not -0.1");
+  o.class_score = 0.05;
+  o.class_max_detections = 0;
+  EXPECT_EQ(refusal(o, dir), "train: class_max_detections is at least 1, not 0");
+  EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
 // --match-iou and --negative-iou: train.json holds the values used (the config's when not

@@ -296,9 +296,13 @@ TEST(Vmrn, LossWeighsDetectionOnlineAndOffline) {
 // --no-rel-grad. Without it the network has no such module and the loss is as before.
 TEST(ClassHead, LossTrainsItOnTheGroundTruthAndTheDetections) {
   NetConfig config = make_config("compact", 3, 64);
+  EXPECT_EQ(config.class_score, 0.05);
+  EXPECT_EQ(config.class_max_detections, 24);
   config.class_head = true;
-  config.online_score = 0.0;  // the untrained detector's best detections...
-  config.online_max_detections = 3;
+  config.class_score = 0.0;  // the untrained detector's best detections...
+  config.class_max_detections = 3;
+  config.online_score = 0.0;  // ... and fewer for the online relation data
+  config.online_max_detections = 2;
   config.mu = 0.3;
   config.relation_grad = false;
   torch::manual_seed(4);
@@ -307,6 +311,14 @@ TEST(ClassHead, LossTrainsItOnTheGroundTruthAndTheDetections) {
   const Batch batch = tiny_batch();
   const VmrnLoss l = net->loss(batch);
   EXPECT_EQ(l.class_boxes, 5 + 2 * 3);  // five ground truths, three detections an image
+  // The detector-only steps of the warm-up train the head on the same boxes.
+  EXPECT_EQ(net->loss(batch, false).class_boxes, 5 + 2 * 3);
+  // Where the two thresholds are the same, so are the boxes.
+  config.class_max_detections = 2;
+  torch::manual_seed(4);
+  Vmrn same(config);
+  EXPECT_EQ(same->loss(batch).class_boxes, 5 + 2 * 2);
+  config.class_max_detections = 3;
   EXPECT_NEAR(l.total.item<double>(),
               0.3 * (l.detection.item<double>() + l.cls.item<double>()) +
                   0.7 * (0.5 * l.online.item<double>() + 0.5 * l.offline.item<double>()),
@@ -314,7 +326,7 @@ TEST(ClassHead, LossTrainsItOnTheGroundTruthAndTheDetections) {
   // The loss again, from the same weights and the same detections, by hand.
   const VmrnOutput out = net->forward(batch.images);
   const std::vector<Detections> dets =
-      detect(out.loc, out.conf, net->priors(), config, 0.0, config.online_max_detections);
+      detect(out.loc, out.conf, net->priors(), config, 0.0, config.class_max_detections);
   std::vector<at::Tensor> boxes, targets;
   for (std::size_t b = 0; b < 2; ++b) {
     const at::Tensor assigned = assign_detections(dets[b].boxes, batch.boxes[b], 0.5);

@@ -163,6 +163,8 @@ const std::map<std::string, Field>& fields() {
       {"relation_masks", scalar(&NetConfig::relation_masks)},
       {"relation_geometry", scalar(&NetConfig::relation_geometry)},
       {"class_head", scalar(&NetConfig::class_head)},
+      {"class_score", scalar(&NetConfig::class_score)},
+      {"class_max_detections", scalar(&NetConfig::class_max_detections)},
       {"mu", scalar(&NetConfig::mu)},
       {"lambda", scalar(&NetConfig::lambda)},
       {"relation_grad", scalar(&NetConfig::relation_grad)},
@@ -235,6 +237,9 @@ NetConfig config_from_text(std::string_view text) {
   }
   // Older texts have no neutral zone: negatives start where the positives end.
   if (!lines.count("negative_iou")) c.negative_iou = c.match_iou;
+  // The first class head trained on the online data's detections.
+  if (!lines.count("class_score")) c.class_score = c.online_score;
+  if (!lines.count("class_max_detections")) c.class_max_detections = c.online_max_detections;
   return c;
 }
 

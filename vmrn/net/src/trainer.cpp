@@ -30,6 +30,7 @@ using Clock = std::chrono::steady_clock;
 
 // The options that define the run (not the stopping criteria, threads or callback).
 json options_json(const TrainOptions& o) {
+  const NetConfig c;  // for the class head's detections, where unset
   return {{"data", o.data.string()},
           {"val", o.val.string()},
           {"config", o.config},
@@ -52,6 +53,8 @@ json options_json(const TrainOptions& o) {
           {"geometry", o.geometry},
           {"top_down", o.top_down},
           {"class_head", o.class_head},
+          {"class_score", o.class_score.value_or(c.class_score)},
+          {"class_max_detections", o.class_max_detections.value_or(c.class_max_detections)},
           {"stride4_convs", o.stride4_convs.value_or(0)},
           {"stride8_convs", o.stride8_convs.value_or(0)},
           {"stride16_convs", o.stride16_convs.value_or(0)},
@@ -91,6 +94,10 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   o.geometry = j.contains("geometry") && j.at("geometry").get<bool>();
   o.top_down = j.contains("top_down") && j.at("top_down").get<bool>();
   o.class_head = j.contains("class_head") && j.at("class_head").get<bool>();
+  // Runs from before the class head's own detections trained it on the online data's.
+  o.class_score = j.contains("class_score") ? j.at("class_score").get<double>() : 0.5;
+  o.class_max_detections =
+      j.contains("class_max_detections") ? j.at("class_max_detections").get<int>() : 10;
   // Runs from before the matching options matched as SSD does.
   o.match_iou = j.contains("match_iou") ? j.at("match_iou").get<double>() : 0.5;
   o.negative_iou = j.contains("negative_iou") ? j.at("negative_iou").get<double>() : 0.5;
@@ -215,6 +222,14 @@ TrainSummary train(const TrainOptions& given) {
     const NetConfig defaults = make_config(o.config, 1);
     if (!o.match_iou) o.match_iou = defaults.match_iou;
     if (!o.negative_iou) o.negative_iou = o.match_iou;
+    if (!o.class_score) o.class_score = defaults.class_score;
+    if (!o.class_max_detections) o.class_max_detections = defaults.class_max_detections;
+    if (!(*o.class_score >= 0 && *o.class_score <= 1))
+      throw std::invalid_argument("train: class_score is in [0, 1], not " +
+                                  fraction_text(*o.class_score));
+    if (*o.class_max_detections < 1)
+      throw std::invalid_argument("train: class_max_detections is at least 1, not " +
+                                  std::to_string(*o.class_max_detections));
     if (!(*o.match_iou > 0 && *o.match_iou <= 1))
       throw std::invalid_argument("train: --match-iou is in (0, 1], not " +
                                   fraction_text(*o.match_iou));
@@ -272,6 +287,8 @@ TrainSummary train(const TrainOptions& given) {
   config.relation_geometry = o.geometry;
   config.top_down = config.top_down && o.top_down;
   config.class_head = o.class_head;
+  config.class_score = o.class_score.value_or(config.class_score);
+  config.class_max_detections = o.class_max_detections.value_or(config.class_max_detections);
   config.stride4_convs = o.stride4_convs.value_or(config.stride4_convs);
   config.stride8_convs = o.stride8_convs.value_or(config.stride8_convs);
   config.stride16_convs = o.stride16_convs.value_or(config.stride16_convs);

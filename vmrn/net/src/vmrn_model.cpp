@@ -412,14 +412,22 @@ VmrnLoss VmrnImpl::loss(const Batch& batch, bool relations) {
   l.online = at::zeros({}, l.detection.options());
   l.offline = at::zeros({}, l.detection.options());
   l.cls = at::zeros({}, l.detection.options());
-  // The online detections: the online relation data's, and the class head's boxes.
+  // The online detections (the online relation data's) and the class head's, the same ones
+  // where their thresholds are.
   const bool online = relations && config_.online;
   std::vector<Detections> dets;
-  if (online || config_.class_head)
+  if (online)
     dets = vmrn::detect(out.loc, out.conf, priors_, config_, config_.online_score,
                         config_.online_max_detections);
-  if (config_.class_head)
-    std::tie(l.cls, l.class_boxes) = class_loss(*this, out.shared(), batch, dets);
+  if (config_.class_head) {
+    const bool same = online && config_.class_score == config_.online_score &&
+                      config_.class_max_detections == config_.online_max_detections;
+    const std::vector<Detections> class_dets =
+        same ? dets
+             : vmrn::detect(out.loc, out.conf, priors_, config_, config_.class_score,
+                            config_.class_max_detections);
+    std::tie(l.cls, l.class_boxes) = class_loss(*this, out.shared(), batch, class_dets);
+  }
   const at::Tensor detector = config_.class_head ? l.detection + l.cls : l.detection;
   if (!relations || (!config_.online && !config_.offline)) {
     l.total = detector;

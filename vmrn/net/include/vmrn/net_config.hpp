@@ -96,10 +96,18 @@ struct NetConfig {
   // configs; off: --no-geometry. Missing from a config text (older checkpoints): off.
   bool relation_geometry = true;
   // A second look at each detection's class (class_head.hpp), trained on the ground-truth boxes
-  // and the online detections; at inference a detection's score becomes the geometric mean of
-  // the SSD head's probability and this head's for its class (VmrnImpl::rescore). Off in both
-  // configs (on: --class-head). Missing from a config text (older checkpoints): off.
+  // and the detector's current detections; at inference a detection's score becomes the
+  // geometric mean of the SSD head's probability and this head's for its class
+  // (VmrnImpl::rescore). Off in both configs (on: --class-head). Missing from a config text
+  // (older checkpoints): off.
   bool class_head = false;
+  // The class head's detections in training: score >= class_score, at most class_max_detections
+  // an image, best first, each labelled by the ground truth it overlaps most at IoU >=
+  // online_min_iou, else the background. Low enough to hold the boxes on part of an object that
+  // it rescores at inference. Missing from a config text (the first class head's checkpoints):
+  // the online data's, online_score and online_max_detections.
+  double class_score = 0.05;
+  int class_max_detections = 24;
 
   // Training loss: mu * L_det + (1 - mu) * (lambda * L_online + (1 - lambda) * L_offline).
   double mu = 0.5, lambda = 0.5;

@@ -101,6 +101,11 @@ struct TrainOptions {
   // (NetConfig). Unset: the config's match_iou, and negative_iou = match_iou (no neutral zone).
   // train.json holds the values used; runs from before these options used 0.5 and 0.5.
   std::optional<double> match_iou, negative_iou;
+  // The class head's detections in training (NetConfig::class_score, class_max_detections).
+  // Unset: the config's. train.json holds the values used; class-head runs from before these
+  // options trained on the online data's detections (0.5 and 10).
+  std::optional<double> class_score;
+  std::optional<int> class_max_detections;
   std::string rel_data = "both";  // online, offline or both
   // The decay of an exponential moving average of the weights, updated after every step
   // (weight_average.hpp: the ramp average_decay(ema, iteration)), kept in checkpoint.pt beside
@@ -121,7 +126,8 @@ struct TrainSummary {
 // Trains (or resumes) a run. Throws std::invalid_argument for options that make no sense (no
 // bound at all, a batch size of 0, an unknown config, optimiser, rel_data or device, lr_decay_at
 // fractions outside (0, 1) or given with lr_steps, a max_expand outside [1, 4], an ema outside
-// [0, 1), a match_iou outside (0, 1] or a negative_iou outside [0, match_iou], stride4_convs,
+// [0, 1), a match_iou outside (0, 1] or a negative_iou outside [0, match_iou], a class_score
+// outside [0, 1] or a class_max_detections below 1, stride4_convs,
 // stride8_convs or stride16_convs outside [0, 16] or given to vgg16, patch_stem given to vgg16,
 // stride8_channels outside [1, 512] or given to vgg16, a validation file with another class list
 // than the training file's), std::runtime_error when `out` holds a run and `resume` is off, or
