@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -376,7 +377,9 @@ TEST(Detection, FlipAveragingMirrorsTheFlippedPassBack) {
 
 // The detection output equals a reference built from tensor operations and the public nms():
 // per class the candidates of probability >= threshold, the best top_k_per_class, NMS, then the
-// best max_detections over all classes.
+// best max_detections over all classes. Logits of a few integer values make many scores equal,
+// so the order of ties is checked too, and caps below what NMS keeps per class check that the
+// selection may stop early without changing the result.
 TEST(Detection, EqualsAReferenceOnRandomOutputs) {
   torch::manual_seed(3);
   NetConfig config = make_config("compact", 6, 300);
@@ -386,42 +389,101 @@ TEST(Detection, EqualsAReferenceOnRandomOutputs) {
   const at::Tensor sizes = torch::rand({p, 2}) * 0.3 + 0.05;
   const at::Tensor priors = torch::cat({centres, sizes}, 1);
   const at::Tensor loc = torch::randn({2, p, 4}) * 0.5;
-  const at::Tensor conf = torch::randn({2, p, 7}) * 2;
-  for (const auto& [threshold, max] : {std::pair{0.01, 100}, std::pair{0.3, 25}}) {
-    const std::vector<Detections> d = detect(loc, conf, priors, config, threshold, max);
-    ASSERT_EQ(d.size(), 2u);
-    for (std::int64_t b = 0; b < 2; ++b) {
-      SCOPED_TRACE(b);
-      const at::Tensor probs = at::softmax(conf[b], 1);
-      const at::Tensor boxes =
-          decode_boxes(loc[b], priors, config.variance_center, config.variance_size).clamp(0, 1);
-      std::vector<std::tuple<float, std::int64_t, std::int64_t>> expected;  // score, class, order
-      std::int64_t order = 0;
-      for (std::int64_t c = 1; c < 7; ++c) {
-        const at::Tensor s = probs.select(1, c);
-        at::Tensor idx = (s >= threshold).nonzero().squeeze(1);
-        if (idx.numel() == 0) continue;
-        at::Tensor cs = s.index_select(0, idx);
-        const at::Tensor sorted = std::get<1>(cs.sort(/*stable=*/true, 0, /*descending=*/true));
-        idx = idx.index_select(0, sorted.narrow(0, 0, std::min<std::int64_t>(40, sorted.size(0))));
-        cs = s.index_select(0, idx);
-        for (std::int64_t k : nms(boxes.index_select(0, idx), cs, config.nms_iou))
-          expected.emplace_back(cs[k].item<float>(), c - 1, order++);
-      }
-      std::stable_sort(expected.begin(), expected.end(), [](const auto& x, const auto& y) {
-        return std::get<0>(x) > std::get<0>(y);
-      });
-      if (expected.size() > static_cast<std::size_t>(max))
-        expected.resize(static_cast<std::size_t>(max));
-      ASSERT_EQ(d[b].scores.size(0), static_cast<std::int64_t>(expected.size()));
-      EXPECT_GT(expected.size(), 5u);
-      for (std::size_t k = 0; k < expected.size(); ++k) {
-        const auto j = static_cast<std::int64_t>(k);
-        EXPECT_EQ(d[b].scores[j].item<float>(), std::get<0>(expected[k])) << k;
-        EXPECT_EQ(d[b].labels[j].item<std::int64_t>(), std::get<1>(expected[k])) << k;
+  const at::Tensor gaussian = torch::randn({2, p, 7}) * 2;
+  const at::Tensor ties = torch::randint(-1, 2, {2, p, 7}).to(torch::kFloat);
+  std::size_t tied = 0;
+  for (const at::Tensor& conf : {gaussian, ties}) {
+    for (const auto& [threshold, max] :
+         {std::pair{0.01, 100}, std::pair{0.3, 25}, std::pair{0.05, 24}, std::pair{0.01, 5}}) {
+      SCOPED_TRACE(std::to_string(threshold) + " " + std::to_string(max));
+      const std::vector<Detections> d = detect(loc, conf, priors, config, threshold, max);
+      ASSERT_EQ(d.size(), 2u);
+      for (std::int64_t b = 0; b < 2; ++b) {
+        SCOPED_TRACE(b);
+        const at::Tensor probs = at::softmax(conf[b], 1);
+        const at::Tensor boxes =
+            decode_boxes(loc[b], priors, config.variance_center, config.variance_size).clamp(0, 1);
+        // score, class, default box
+        std::vector<std::tuple<float, std::int64_t, std::int64_t>> expected;
+        for (std::int64_t c = 1; c < 7; ++c) {
+          const at::Tensor s = probs.select(1, c);
+          at::Tensor idx = (s >= threshold).nonzero().squeeze(1);
+          if (idx.numel() == 0) continue;
+          at::Tensor cs = s.index_select(0, idx);
+          const at::Tensor sorted = std::get<1>(cs.sort(/*stable=*/true, 0, /*descending=*/true));
+          idx =
+              idx.index_select(0, sorted.narrow(0, 0, std::min<std::int64_t>(40, sorted.size(0))));
+          cs = s.index_select(0, idx);
+          for (std::int64_t k : nms(boxes.index_select(0, idx), cs, config.nms_iou))
+            expected.emplace_back(cs[k].item<float>(), c - 1, idx[k].item<std::int64_t>());
+        }
+        std::stable_sort(expected.begin(), expected.end(), [](const auto& x, const auto& y) {
+          return std::get<0>(x) > std::get<0>(y);
+        });
+        if (expected.size() > static_cast<std::size_t>(max))
+          expected.resize(static_cast<std::size_t>(max));
+        ASSERT_EQ(d[b].scores.size(0), static_cast<std::int64_t>(expected.size()));
+        EXPECT_GE(expected.size(), std::min<std::size_t>(5, static_cast<std::size_t>(max)));
+        for (std::size_t k = 0; k < expected.size(); ++k) {
+          const auto j = static_cast<std::int64_t>(k);
+          EXPECT_EQ(d[b].scores[j].item<float>(), std::get<0>(expected[k])) << k;
+          EXPECT_EQ(d[b].labels[j].item<std::int64_t>(), std::get<1>(expected[k])) << k;
+          EXPECT_TRUE(torch::equal(d[b].boxes[j], boxes[std::get<2>(expected[k])])) << k;
+          if (k > 0 && std::get<0>(expected[k]) == std::get<0>(expected[k - 1])) ++tied;
+        }
       }
     }
   }
+  EXPECT_GT(tied, 20u);  // the integer logits did make ties among the detections
+}
+
+// keep_best on the output of detect() at a lower threshold and a higher cap is detect() at the
+// higher threshold and the lower cap, box for box (the training loss takes the online relation
+// data's detections from the class head's this way); on its own it keeps each image's prefix of
+// scores >= the threshold, at most the cap.
+TEST(Detection, KeepBestOfTheLowerThresholdsIsDetectAtTheHigherOnes) {
+  torch::manual_seed(8);
+  NetConfig config = make_config("compact", 5, 300);
+  config.top_k_per_class = 60;
+  const std::int64_t p = 600;
+  const at::Tensor priors =
+      torch::cat({torch::rand({p, 2}) * 0.8 + 0.1, torch::rand({p, 2}) * 0.3 + 0.05}, 1);
+  const at::Tensor loc = torch::randn({3, p, 4}) * 0.5;
+  for (const at::Tensor& conf :
+       {torch::randn({3, p, 6}) * 3, torch::randint(-2, 3, {3, p, 6}).to(torch::kFloat) * 2}) {
+    for (const auto& [low, high] : {std::pair{std::pair{0.05, 24}, std::pair{0.5, 10}},
+                                    std::pair{std::pair{0.01, 400}, std::pair{0.6, 400}},
+                                    std::pair{std::pair{0.2, 30}, std::pair{0.2, 3}}}) {
+      SCOPED_TRACE(std::to_string(high.first) + " " + std::to_string(high.second));
+      const std::vector<Detections> all = detect(loc, conf, priors, config, low.first, low.second);
+      const std::vector<Detections> want =
+          detect(loc, conf, priors, config, high.first, high.second);
+      const std::vector<Detections> got = keep_best(all, high.first, high.second);
+      ASSERT_EQ(got.size(), 3u);
+      std::int64_t kept = 0, dropped = 0;
+      for (std::size_t b = 0; b < 3; ++b) {
+        EXPECT_TRUE(torch::equal(got[b].boxes, want[b].boxes)) << b;
+        EXPECT_TRUE(torch::equal(got[b].scores, want[b].scores)) << b;
+        EXPECT_TRUE(torch::equal(got[b].labels, want[b].labels)) << b;
+        kept += want[b].scores.size(0);
+        dropped += all[b].scores.size(0) - want[b].scores.size(0);
+      }
+      EXPECT_GT(kept, 3);
+      EXPECT_GT(dropped, 3);  // the lower thresholds did give more
+    }
+  }
+  Detections d;
+  d.boxes = torch::rand({4, 4});
+  d.scores = torch::tensor({0.9f, 0.5f, 0.5f, 0.2f});
+  d.labels = torch::tensor({2, 0, 1, 0}, torch::kLong);
+  const std::vector<Detections> none = keep_best({d}, 0.95, 10);
+  EXPECT_EQ(none[0].scores.size(0), 0);
+  EXPECT_EQ(none[0].boxes.sizes(), (at::IntArrayRef{0, 4}));
+  const std::vector<Detections> three = keep_best({d}, 0.5, 10);  // 0.5 itself is kept
+  EXPECT_TRUE(torch::equal(three[0].labels, torch::tensor({2, 0, 1}, torch::kLong)));
+  EXPECT_TRUE(torch::equal(three[0].boxes, d.boxes.narrow(0, 0, 3)));
+  EXPECT_EQ(keep_best({d}, 0.0, 2)[0].scores.size(0), 2);
+  EXPECT_EQ(keep_best({d}, 0.0, 0)[0].scores.size(0), 0);
 }
 
 }  // namespace

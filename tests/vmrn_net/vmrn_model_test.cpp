@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -290,10 +291,12 @@ TEST(Vmrn, LossWeighsDetectionOnlineAndOffline) {
   EXPECT_EQ(o.online_pairs, 0);
 }
 
-// --class-head: the class head trains on every ground-truth box (its class) and on the online
-// detections (the class of the ground truth each overlaps most by online_min_iou, else the
-// background), inside the detector's term, and its loss reaches the backbone even with
-// --no-rel-grad. Without it the network has no such module and the loss is as before.
+// --class-head: the class head trains on every ground-truth box (its class) and on the
+// detector's detections at its own thresholds (the class of the ground truth each overlaps most
+// by online_min_iou, else the background), inside the detector's term, and its loss reaches the
+// backbone even with --no-rel-grad. The online relation data is the same as without the head
+// (the loss takes it from the class head's detections). Without the head the network has no such
+// module and the loss is as before.
 TEST(ClassHead, LossTrainsItOnTheGroundTruthAndTheDetections) {
   NetConfig config = make_config("compact", 3, 64);
   EXPECT_EQ(config.class_score, 0.05);
@@ -313,12 +316,34 @@ TEST(ClassHead, LossTrainsItOnTheGroundTruthAndTheDetections) {
   EXPECT_EQ(l.class_boxes, 5 + 2 * 3);  // five ground truths, three detections an image
   // The detector-only steps of the warm-up train the head on the same boxes.
   EXPECT_EQ(net->loss(batch, false).class_boxes, 5 + 2 * 3);
-  // Where the two thresholds are the same, so are the boxes.
-  config.class_max_detections = 2;
-  torch::manual_seed(4);
-  Vmrn same(config);
-  EXPECT_EQ(same->loss(batch).class_boxes, 5 + 2 * 2);
-  config.class_max_detections = 3;
+  // The online relation data is the one of the same network without the head (built first,
+  // the head last: the same weights), whether the loss derives it from the class head's
+  // detections (thresholds that take them all in) or detects it apart.
+  // Eight online detections an image, each paired with the ground truth it overlaps most
+  // however little, so that the untrained detector's make pairs.
+  for (const auto& [score, max] :
+       {std::pair{0.0, 12}, std::pair{0.0, 8}, std::pair{0.6, 12}, std::pair{0.0, 4}}) {
+    SCOPED_TRACE(std::to_string(score) + " " + std::to_string(max));
+    NetConfig c = config;
+    c.online_max_detections = 8;
+    c.online_min_iou = 0.0;
+    c.class_score = score;
+    c.class_max_detections = max;
+    torch::manual_seed(4);
+    Vmrn with(c);
+    c.class_head = false;
+    torch::manual_seed(4);
+    Vmrn without(c);
+    const VmrnLoss a = with->loss(batch), b = without->loss(batch);
+    EXPECT_EQ(a.online_pairs, 14);
+    EXPECT_EQ(a.online_pairs, b.online_pairs);
+    EXPECT_EQ(a.online.item<double>(), b.online.item<double>());
+    EXPECT_EQ(a.offline.item<double>(), b.offline.item<double>());
+    EXPECT_EQ(a.detection.item<double>(), b.detection.item<double>());
+    if (score == 0.0) {
+      EXPECT_EQ(a.class_boxes, 5 + 2 * max);
+    }
+  }
   EXPECT_NEAR(l.total.item<double>(),
               0.3 * (l.detection.item<double>() + l.cls.item<double>()) +
                   0.7 * (0.5 * l.online.item<double>() + 0.5 * l.offline.item<double>()),

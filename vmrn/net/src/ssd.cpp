@@ -201,19 +201,22 @@ MultiboxLoss multibox_loss(const at::Tensor& loc, const at::Tensor& conf,
 namespace {
 
 // Greedy NMS over `order` (positions into `boxes`, corner form, 4 floats each), already sorted
-// best first: the positions kept, in that order.
-std::vector<std::int64_t> greedy_nms(const float* boxes, const std::vector<std::int64_t>& order,
-                                     double iou) {
+// best first: the positions kept, in that order, at most `max_keep` (the first ones: whether a box
+// is kept depends only on the boxes before it).
+std::vector<std::int64_t> greedy_nms(
+    const float* boxes, const std::vector<std::int64_t>& order, double iou,
+    std::size_t max_keep = std::numeric_limits<std::size_t>::max()) {
   const auto area = [&](std::int64_t i) {
     return std::max(0.0f, boxes[4 * i + 2] - boxes[4 * i]) *
            std::max(0.0f, boxes[4 * i + 3] - boxes[4 * i + 1]);
   };
   std::vector<char> suppressed(order.size(), 0);
   std::vector<std::int64_t> keep;
-  for (std::size_t a = 0; a < order.size(); ++a) {
+  for (std::size_t a = 0; a < order.size() && keep.size() < max_keep; ++a) {
     if (suppressed[a]) continue;
     const std::int64_t i = order[a];
     keep.push_back(i);
+    if (keep.size() == max_keep) break;
     const float area_i = area(i);
     for (std::size_t c = a + 1; c < order.size(); ++c) {
       if (suppressed[c]) continue;
@@ -331,42 +334,62 @@ std::vector<Detections> select_detections(const DecodedOutput& output, const Net
   const std::int64_t batch = probs_all.size(0), p = probs_all.size(1), width = probs_all.size(2);
   const auto threshold = static_cast<float>(score_threshold);  // compared in float32, as before
   const auto top_k = static_cast<std::size_t>(std::max(0, config.top_k_per_class));
+  const auto cap = static_cast<std::size_t>(std::max(0, max_detections));
   std::vector<Detections> out;
-  std::vector<std::int64_t> candidates;
+  std::vector<std::vector<std::int64_t>> candidates(static_cast<std::size_t>(width));
+  struct Kept {
+    float score;
+    std::int64_t prior, label;
+  };
+  std::vector<Kept> kept;
   for (std::int64_t b = 0; b < batch; ++b) {
     const float* probs = probs_all.data_ptr<float>() + b * p * width;
     const float* boxes = boxes_all.data_ptr<float>() + b * p * 4;
-    struct Kept {
-      float score;
-      std::int64_t prior, label;
-    };
-    std::vector<Kept> kept;
+    // Every class's candidates in one pass over the default boxes, in default-box order.
+    for (auto& c : candidates) c.clear();
+    if (cap > 0)
+      for (std::int64_t i = 0; i < p; ++i) {
+        const float* row = probs + i * width;
+        for (std::int64_t c = 1; c < width; ++c)
+          if (row[c] >= threshold) candidates[static_cast<std::size_t>(c)].push_back(i);
+      }
+    // `kept`: the best `cap` so far over the classes done, best first, equal scores in class
+    // order, then NMS order. A detection below the cap-th can never come back, so every class
+    // only needs the boxes that beat the cap-th best so far (an equal score loses to the earlier
+    // class), and at most `cap` of them. Whether NMS keeps a box depends only on the better
+    // boxes, so cutting the worse ones off changes nothing.
+    kept.clear();
     for (std::int64_t c = 1; c < width; ++c) {
-      candidates.clear();
-      for (std::int64_t i = 0; i < p; ++i)
-        if (probs[i * width + c] >= threshold) candidates.push_back(i);
-      if (candidates.empty()) continue;
+      std::vector<std::int64_t>& list = candidates[static_cast<std::size_t>(c)];
+      if (list.empty()) continue;
       // Best first; equal scores in default-box order.
       const auto better = [&](std::int64_t x, std::int64_t y) {
         const float sx = probs[x * width + c], sy = probs[y * width + c];
         return sx > sy || (sx == sy && x < y);
       };
-      if (candidates.size() > top_k) {
-        std::partial_sort(candidates.begin(),
-                          candidates.begin() + static_cast<std::ptrdiff_t>(top_k), candidates.end(),
-                          better);
-        candidates.resize(top_k);
-      } else {
-        std::sort(candidates.begin(), candidates.end(), better);
+      if (kept.size() == cap) {
+        const float bar = kept.back().score;
+        list.erase(std::remove_if(list.begin(), list.end(),
+                                  [&](std::int64_t i) { return probs[i * width + c] <= bar; }),
+                   list.end());
+        if (list.empty()) continue;
       }
-      for (std::int64_t i : greedy_nms(boxes, candidates, config.nms_iou))
+      if (list.size() > top_k) {
+        std::partial_sort(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(top_k),
+                          list.end(), better);
+        list.resize(top_k);
+      } else {
+        std::sort(list.begin(), list.end(), better);
+      }
+      const std::size_t before = kept.size();
+      for (std::int64_t i : greedy_nms(boxes, list, config.nms_iou, cap))
         kept.push_back({probs[i * width + c], i, c - 1});
+      // Both halves are best first; on equal scores the earlier classes stay first.
+      std::inplace_merge(kept.begin(), kept.begin() + static_cast<std::ptrdiff_t>(before),
+                         kept.end(),
+                         [](const Kept& x, const Kept& y) { return x.score > y.score; });
+      if (kept.size() > cap) kept.resize(cap);
     }
-    // Over all classes, best first; equal scores keep class order, then NMS order.
-    std::stable_sort(kept.begin(), kept.end(),
-                     [](const Kept& x, const Kept& y) { return x.score > y.score; });
-    if (kept.size() > static_cast<std::size_t>(std::max(0, max_detections)))
-      kept.resize(static_cast<std::size_t>(std::max(0, max_detections)));
     const auto k = static_cast<std::int64_t>(kept.size());
     Detections d;
     d.boxes = at::empty({k, 4}, at::kFloat);
@@ -382,6 +405,22 @@ std::vector<Detections> select_detections(const DecodedOutput& output, const Net
       dl[j] = e.label;
     }
     out.push_back(std::move(d));
+  }
+  return out;
+}
+
+std::vector<Detections> keep_best(const std::vector<Detections>& detections, double score_threshold,
+                                  int max_detections) {
+  const auto threshold = static_cast<float>(score_threshold);  // as select_detections compares
+  std::vector<Detections> out;
+  out.reserve(detections.size());
+  for (const Detections& d : detections) {
+    const at::Tensor scores = d.scores.to(at::kCPU, at::kFloat).contiguous();
+    const float* s = scores.data_ptr<float>();
+    std::int64_t k = 0;
+    const std::int64_t n = std::min<std::int64_t>(scores.size(0), std::max(0, max_detections));
+    while (k < n && s[k] >= threshold) ++k;
+    out.push_back({d.boxes.narrow(0, 0, k), d.scores.narrow(0, 0, k), d.labels.narrow(0, 0, k)});
   }
   return out;
 }

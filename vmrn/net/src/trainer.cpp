@@ -94,10 +94,14 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   o.geometry = j.contains("geometry") && j.at("geometry").get<bool>();
   o.top_down = j.contains("top_down") && j.at("top_down").get<bool>();
   o.class_head = j.contains("class_head") && j.at("class_head").get<bool>();
-  // Runs from before the class head's own detections trained it on the online data's.
-  o.class_score = j.contains("class_score") ? j.at("class_score").get<double>() : 0.5;
-  o.class_max_detections =
-      j.contains("class_max_detections") ? j.at("class_max_detections").get<int>() : 10;
+  // Runs from before the class head's own detections trained it on the online data's (whose
+  // thresholds no option changes).
+  const NetConfig online;
+  o.class_score =
+      j.contains("class_score") ? j.at("class_score").get<double>() : online.online_score;
+  o.class_max_detections = j.contains("class_max_detections")
+                               ? j.at("class_max_detections").get<int>()
+                               : online.online_max_detections;
   // Runs from before the matching options matched as SSD does.
   o.match_iou = j.contains("match_iou") ? j.at("match_iou").get<double>() : 0.5;
   o.negative_iou = j.contains("negative_iou") ? j.at("negative_iou").get<double>() : 0.5;

@@ -412,22 +412,25 @@ VmrnLoss VmrnImpl::loss(const Batch& batch, bool relations) {
   l.online = at::zeros({}, l.detection.options());
   l.offline = at::zeros({}, l.detection.options());
   l.cls = at::zeros({}, l.detection.options());
-  // The online detections (the online relation data's) and the class head's, the same ones
-  // where their thresholds are.
+  // The online detections (the online relation data's) and the class head's. Where the class
+  // head's thresholds take in every online detection (the defaults), one pass gives both: the
+  // online ones are the best of the class head's (keep_best).
   const bool online = relations && config_.online;
   std::vector<Detections> dets;
-  if (online)
-    dets = vmrn::detect(out.loc, out.conf, priors_, config_, config_.online_score,
-                        config_.online_max_detections);
+  bool have_dets = false;
   if (config_.class_head) {
-    const bool same = online && config_.class_score == config_.online_score &&
-                      config_.class_max_detections == config_.online_max_detections;
-    const std::vector<Detections> class_dets =
-        same ? dets
-             : vmrn::detect(out.loc, out.conf, priors_, config_, config_.class_score,
-                            config_.class_max_detections);
+    const std::vector<Detections> class_dets = vmrn::detect(
+        out.loc, out.conf, priors_, config_, config_.class_score, config_.class_max_detections);
+    if (online && config_.class_score <= config_.online_score &&
+        config_.class_max_detections >= config_.online_max_detections) {
+      dets = keep_best(class_dets, config_.online_score, config_.online_max_detections);
+      have_dets = true;
+    }
     std::tie(l.cls, l.class_boxes) = class_loss(*this, out.shared(), batch, class_dets);
   }
+  if (online && !have_dets)
+    dets = vmrn::detect(out.loc, out.conf, priors_, config_, config_.online_score,
+                        config_.online_max_detections);
   const at::Tensor detector = config_.class_head ? l.detection + l.cls : l.detection;
   if (!relations || (!config_.online && !config_.offline)) {
     l.total = detector;

@@ -41,6 +41,13 @@ DecodedOutput decode_output(const at::Tensor& loc, const at::Tensor& conf, const
 std::vector<Detections> select_detections(const DecodedOutput& output, const NetConfig& config,
                                           double score_threshold, int max_detections);
 
+// The detections of each image of `detections` (best first, as detect() gives them) of score >=
+// score_threshold, at most max_detections. For the output of detect() at a threshold no higher and
+// a cap no lower, this is exactly what detect() gives at score_threshold and max_detections:
+// whether NMS keeps a box depends only on the better boxes.
+std::vector<Detections> keep_best(const std::vector<Detections>& detections, double score_threshold,
+                                  int max_detections);
+
 // Horizontal-flip test-time augmentation.
 // mirror_permutation: [P] int64, priors[m[i]] is priors[i] (centre form) mirrored left to right,
 // cx -> 1 - cx with the same cy, w and h; throws std::invalid_argument naming a default box that

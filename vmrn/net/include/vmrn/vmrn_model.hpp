@@ -9,9 +9,9 @@
 // With config.class_head, the detector's term also holds the class head's loss:
 //   L = mu * (L_det + L_class) + ...,
 // L_class the mean cross entropy of the class head (class_head.hpp) over the batch's
-// ground-truth boxes (their classes) and the online detections (the class of the ground truth
-// each overlaps most by at least online_min_iou, else the background), from the shared map (not
-// detached: it is the detector's).
+// ground-truth boxes (their classes) and the detector's detections of score >= class_score, at
+// most class_max_detections an image (the class of the ground truth each overlaps most by at least
+// online_min_iou, else the background), from the shared map (not detached: it is the detector's).
 #pragma once
 
 #include <cstdint>
