@@ -78,7 +78,7 @@ TEST(Curves, ReadsLogsSkippingTornAndForeignLines) {
       "[1, 2, 3]\n"  // not an object: skipped
       "{\"iteration\": 2, \"lr\": 0.0005, \"loss\": 10, \"detection\": 18, \"online\": 0.75, "
       "\"offline\": 1, \"online_pairs\": 6, \"offline_pairs\": 20, \"seconds\": 3.25, "
-      "\"images_per_second\": 6.5}\n"
+      "\"images_per_second\": 6.5, \"class\": 0.625, \"class_boxes\": 40}\n"
       "{\"iteration\": 3, \"lr\": 0.0005, \"lo");  // torn
   write_text(dir / "val.jsonl",
              "{\"iteration\": 2, \"epoch\": 1, \"seconds\": 4.5, \"images\": 30, \"mAP\": null, "
@@ -103,6 +103,7 @@ TEST(Curves, ReadsLogsSkippingTornAndForeignLines) {
   EXPECT_EQ(a.offline_pairs, 24);
   EXPECT_EQ(a.seconds, 1.5);
   EXPECT_EQ(a.images_per_second, 5.25);
+  EXPECT_EQ(a.cls, 0.0);  // no "class": a run without --class-head
   const LossPoint b{.iteration = 2,
                     .seconds = 3.25,
                     .lr = 0.0005,
@@ -110,6 +111,7 @@ TEST(Curves, ReadsLogsSkippingTornAndForeignLines) {
                     .detection = 18,
                     .online = 0.75,
                     .offline = 1,
+                    .cls = 0.625,
                     .online_pairs = 6,
                     .offline_pairs = 20,
                     .images_per_second = 6.5};
@@ -180,6 +182,11 @@ TEST(Curves, MovingAverageIsBiasCorrectedAndSkipsNonPositive) {
   EXPECT_FALSE(final_losses(no_relations).online.has_value());
   EXPECT_FALSE(final_losses(no_relations).offline.has_value());
   EXPECT_FALSE(final_losses(TrainingLog{}).loss.has_value());
+  EXPECT_FALSE(f.cls.has_value());  // no class head
+  TrainingLog head = log;
+  for (LossPoint& p : head.losses) p.cls = 0.25;
+  ASSERT_TRUE(final_losses(head).cls.has_value());
+  EXPECT_DOUBLE_EQ(*final_losses(head).cls, 0.25);
 }
 
 TEST(Curves, PlotHasDocumentedSizeAndIsDeterministic) {
@@ -202,6 +209,31 @@ TEST(Curves, PlotHasDocumentedSizeAndIsDeterministic) {
   EXPECT_FALSE(same_bytes(a(cv::Rect(600, 40, 600, 20)), c(cv::Rect(600, 40, 600, 20))));
   EXPECT_TRUE(same_bytes(a(cv::Rect(0, 60, kCurvesWidth, kCurvesHeight - 60)),
                          c(cv::Rect(0, 60, kCurvesWidth, kCurvesHeight - 60))));
+}
+
+// The class head's loss (runs with --class-head) is a fifth line and a fifth legend entry in the
+// left panel; the right panel is the same.
+TEST(Curves, PlotsTheClassHeadsLossWhereTheLogHasIt) {
+  const TrainingLog log = synthetic_log(1000, 100);
+  TrainingLog head = log;
+  for (LossPoint& p : head.losses) p.cls = 0.3 + 0.2 / static_cast<double>(p.iteration);
+  const cv::Mat a = plot_training_curves(log), b = plot_training_curves(head);
+  expect_picture(b);
+  EXPECT_TRUE(same_bytes(b, plot_training_curves(head)));
+  EXPECT_FALSE(same_bytes(a(cv::Rect(0, 60, 590, 380)), b(cv::Rect(0, 60, 590, 380))));  // line
+  EXPECT_FALSE(same_bytes(a(cv::Rect(0, kCurvesHeight - 40, 590, 40)),
+                          b(cv::Rect(0, kCurvesHeight - 40, 590, 40))));  // legend
+  EXPECT_TRUE(
+      same_bytes(a(cv::Rect(610, 0, 590, kCurvesHeight)), b(cv::Rect(610, 0, 590, kCurvesHeight))));
+  // The sky blue of its line is in the left panel, and only with the head.
+  const auto sky = [](const cv::Mat& m) {
+    int n = 0;
+    for (int y = 60; y < kCurvesHeight - 60; ++y)
+      for (int x = 0; x < 590; ++x) n += m.at<cv::Vec3b>(y, x) == cv::Vec3b(233, 180, 86);
+    return n;
+  };
+  EXPECT_EQ(sky(a), 0);
+  EXPECT_GT(sky(b), 100);
 }
 
 TEST(Curves, PlotsEmptyTinyAndDegenerateLogs) {

@@ -127,6 +127,7 @@ TEST(Report, WorkedExample) {
   EXPECT_TRUE(contains(md, "| relation head: rate x | 10 |\n")) << md;
   EXPECT_TRUE(contains(md, "| final loss: online relation | n/a |\n")) << md;  // never positive
   EXPECT_TRUE(contains(md, "| final loss: offline relation | 1 |\n")) << md;
+  EXPECT_FALSE(contains(md, "final loss: class head")) << md;  // no --class-head
   EXPECT_TRUE(contains(md, "![training curves](curves.png)")) << md;
   EXPECT_TRUE(contains(md, "![00001](report/00001.png)")) << md;
 
@@ -226,6 +227,20 @@ TEST(Report, AdamRun) {
   EXPECT_FALSE(contains(md, "Nesterov")) << md;
   // A run from before --ema kept no average.
   EXPECT_TRUE(contains(md, "| weights: moving average | none |\n")) << md;
+}
+
+// A run with --class-head logs the class head's loss ("class"): its final value is a row.
+TEST(Report, ClassHeadLoss) {
+  Example ex;
+  write_text(ex.run / "metrics.jsonl",
+             "{\"iteration\": 1, \"loss\": 11, \"detection\": 22, \"class\": 3, "
+             "\"seconds\": 1}\n"
+             "{\"iteration\": 2, \"loss\": 10, \"detection\": 19, \"class\": 3, "
+             "\"seconds\": 2}\n");
+  const std::string md = vmrd::read_file(write_report(ex.options()).report);
+  EXPECT_TRUE(
+      contains(md, "| final loss: offline relation | n/a |\n| final loss: class head | 3 |\n"))
+      << md;
 }
 
 TEST(Report, RunWithoutLogsAndImageMissing) {

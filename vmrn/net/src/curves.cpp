@@ -85,6 +85,7 @@ const cv::Scalar kGreen(115, 158, 0);
 const cv::Scalar kBlue(178, 114, 0);
 const cv::Scalar kVermillion(0, 94, 213);
 const cv::Scalar kPurple(167, 121, 204);
+const cv::Scalar kSkyBlue(233, 180, 86);
 
 cv::Scalar lighten(const cv::Scalar& c, double towards_white) {
   cv::Scalar out;
@@ -300,11 +301,14 @@ struct LossSeries {
   double LossPoint::*value;
 };
 
-const std::array<LossSeries, 4> kLossSeries = {{
+// The class head's loss last: drawn (and in the legend) only where the log has it, so that the
+// pictures of runs without the head are as they were.
+const std::array<LossSeries, 5> kLossSeries = {{
     {"total", kBlack, &LossPoint::loss},
     {"detection", kBlue, &LossPoint::detection},
     {"online rel.", kVermillion, &LossPoint::online},
     {"offline rel.", kGreen, &LossPoint::offline},
+    {"class head", kSkyBlue, &LossPoint::cls},
 }};
 
 void draw_losses(cv::Mat& img, const TrainingLog& log, double x_max) {
@@ -312,9 +316,12 @@ void draw_losses(cv::Mat& img, const TrainingLog& log, double x_max) {
   draw_titles(img, left, "Training losses",
               "log scale; thin: as logged, thick: moving average (alpha " +
                   format("%g", kLossEmaAlpha) + ")");
-  std::array<Series, 4> raw, smooth;
+  const bool class_head = std::any_of(log.losses.begin(), log.losses.end(),
+                                      [](const LossPoint& p) { return p.cls > 0; });
+  const std::size_t series = kLossSeries.size() - (class_head ? 0 : 1);
+  std::array<Series, kLossSeries.size()> raw, smooth;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (std::size_t s = 0; s < kLossSeries.size(); ++s) {
+  for (std::size_t s = 0; s < series; ++s) {
     std::vector<double> values;
     values.reserve(log.losses.size());
     for (const LossPoint& p : log.losses) {
@@ -366,14 +373,15 @@ void draw_losses(cv::Mat& img, const TrainingLog& log, double x_max) {
     draw_message(img, left, "no positive losses logged");
   }
   // The light lines as logged first, then the averages over them; the total last, on top.
-  for (std::size_t s = kLossSeries.size(); s-- > 0;) {
+  for (std::size_t s = series; s-- > 0;) {
     draw_polyline(img, f, raw[s], lighten(kLossSeries[s].color, 0.68), 1);
   }
-  for (std::size_t s = kLossSeries.size(); s-- > 0;) {
+  for (std::size_t s = series; s-- > 0;) {
     draw_polyline(img, f, smooth[s], kLossSeries[s].color, 2);
   }
   std::vector<LegendEntry> legend;
-  for (const LossSeries& s : kLossSeries) legend.push_back({s.label, s.color, std::nullopt});
+  for (std::size_t s = 0; s < series; ++s)
+    legend.push_back({kLossSeries[s].label, kLossSeries[s].color, std::nullopt});
   draw_legend(img, left, kCurvesHeight - 16, legend);
 }
 
@@ -462,6 +470,7 @@ TrainingLog read_training_log(const fs::path& run) {
     p.detection = number(j, "detection");
     p.online = number(j, "online");
     p.offline = number(j, "offline");
+    p.cls = number(j, "class");
     p.online_pairs = integer(j, "online_pairs");
     p.offline_pairs = integer(j, "offline_pairs");
     p.images_per_second = number(j, "images_per_second");
@@ -513,7 +522,7 @@ FinalLosses final_losses(const TrainingLog& log, double alpha) {
     return ema.back();
   };
   return {last(&LossPoint::loss), last(&LossPoint::detection), last(&LossPoint::online),
-          last(&LossPoint::offline)};
+          last(&LossPoint::offline), last(&LossPoint::cls)};
 }
 
 cv::Mat plot_training_curves(const TrainingLog& log) {

@@ -230,6 +230,7 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
     rows.emplace_back("final loss: detection", loss(f.detection));
     rows.emplace_back("final loss: online relation", loss(f.online));
     rows.emplace_back("final loss: offline relation", loss(f.offline));
+    if (f.cls) rows.emplace_back("final loss: class head", loss(f.cls));
   }
   if (log && !log->validation.empty()) {
     const ValPoint& v = log->validation.back();

@@ -7,8 +7,9 @@
 //
 // The picture (curves.png) is 1200 x 500 pixels, two panels side by side:
 // - left, the training losses against the iteration on a log10 axis: the total loss, the
-//   detection loss and the online and offline relation losses, each drawn thin and light as
-//   logged and thick as a bias-corrected exponential moving average (alpha kLossEmaAlpha).
+//   detection loss, the online and offline relation losses and, where the log has it (runs with
+//   --class-head), the class head's loss, each drawn thin and light as logged and thick as a
+//   bias-corrected exponential moving average (alpha kLossEmaAlpha).
 //   Values that are not positive (the relation losses are 0 before they start, and when an
 //   iteration has no pairs) are left out of the line and of its average;
 // - right, the validation metrics (mAP, Rel., Obj. Rec., Obj. Prec., Img.) against the
@@ -33,6 +34,7 @@ struct LossPoint {
   std::int64_t iteration = 0;
   double seconds = 0;  // since the run began (resumed runs included)
   double lr = 0, loss = 0, detection = 0, online = 0, offline = 0;
+  double cls = 0;  // "class": the class head's loss (0 without --class-head)
   std::int64_t online_pairs = 0, offline_pairs = 0;
   double images_per_second = 0;  // over the iteration
   bool operator==(const LossPoint&) const = default;
@@ -75,7 +77,7 @@ std::vector<double> exponential_moving_average(const std::vector<double>& values
 // the last 100 iterations carry 87% of the weight); absent when the loss is never positive.
 struct FinalLosses {
   std::optional<double> loss = std::nullopt, detection = std::nullopt, online = std::nullopt,
-                        offline = std::nullopt;
+                        offline = std::nullopt, cls = std::nullopt;
 };
 FinalLosses final_losses(const TrainingLog& log, double alpha = kLossEmaAlpha);
 
