@@ -201,8 +201,8 @@ MultiboxLoss multibox_loss(const at::Tensor& loc, const at::Tensor& conf,
 namespace {
 
 // Greedy NMS over `order` (positions into `boxes`, corner form, 4 floats each), already sorted
-// best first: the positions kept, in that order, at most `max_keep` (the first ones: whether a box
-// is kept depends only on the boxes before it).
+// best first: the positions kept, in that order, at most `max_keep` >= 1 (the first ones: whether
+// a box is kept depends only on the boxes before it).
 std::vector<std::int64_t> greedy_nms(
     const float* boxes, const std::vector<std::int64_t>& order, double iou,
     std::size_t max_keep = std::numeric_limits<std::size_t>::max()) {
@@ -212,7 +212,7 @@ std::vector<std::int64_t> greedy_nms(
   };
   std::vector<char> suppressed(order.size(), 0);
   std::vector<std::int64_t> keep;
-  for (std::size_t a = 0; a < order.size() && keep.size() < max_keep; ++a) {
+  for (std::size_t a = 0; a < order.size(); ++a) {
     if (suppressed[a]) continue;
     const std::int64_t i = order[a];
     keep.push_back(i);
