@@ -75,6 +75,7 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   auto no_geometry = std::make_shared<bool>(false);
   auto no_top_down = std::make_shared<bool>(false);
   auto stem = std::make_shared<std::string>();
+  auto lambda = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand("train", "Train (or resume) VMRN on training tensors");
   sub->add_option("--data", o->data, "Training tensors (vmrd export-tensors)")
       ->required()
@@ -175,6 +176,24 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--rel-data", o->rel_data, "Relation data: online, offline or both (default)")
       ->check(CLI::IsMember({"online", "offline", "both"}));
+  sub->add_option("--lambda", *lambda,
+                  "The online relation data's weight in the relation loss, the offline data's "
+                  "being 1 - this: a number in [0, 1] (default 0.5, the paper's) or pairs (each "
+                  "batch's share of online pairs: the mean over all its pairs)")
+      ->check(
+          [](const std::string& v) -> std::string {
+            if (v == "pairs") return "";
+            std::size_t end = 0;
+            double x = -1;
+            try {
+              x = std::stod(v, &end);
+            } catch (const std::exception&) {
+              end = 0;
+            }
+            if (end == v.size() && end > 0 && x >= 0 && x <= 1) return "";
+            return "a number in [0, 1] or pairs, not '" + v + "'";
+          },
+          "NUMBER in [0, 1] or pairs");
   sub->add_option("--ema", o->ema,
                   "Keep a moving average of the weights with this decay (0.999: about the last "
                   "1,000 steps), which validation and predict use (0: none; default 0)")
@@ -183,9 +202,15 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
     if (sub->count("--iters") == 0 && sub->count("--minutes") == 0)
       throw CLI::ValidationError("--iters or --minutes is required");
   });
-  run = [o, no_augment, no_rotate, no_rel_grad, no_masks, no_geometry, no_top_down, stem, sub] {
+  run = [o, no_augment, no_rotate, no_rel_grad, no_masks, no_geometry, no_top_down, stem, lambda,
+         sub] {
     TrainOptions options = *o;
     if (sub->count("--stem") > 0) options.patch_stem = *stem == "patch";
+    if (*lambda == "pairs") {
+      options.lambda_by_pairs = true;
+    } else if (!lambda->empty()) {
+      options.lambda = std::stod(*lambda);
+    }
     options.augment = !*no_augment;
     options.rotate = !*no_rotate;
     options.relation_grad = !*no_rel_grad;

@@ -309,6 +309,27 @@ TEST(VmrnCli, TrainClassHead) {
   EXPECT_NE(read_file(dir / "head" / "metrics.jsonl").find("\"class_boxes\""), std::string::npos);
 }
 
+// --lambda: 0.5 by default, a number in [0, 1], or pairs; anything else is refused.
+TEST(VmrnCli, TrainLambda) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  const nlohmann::json plain = trained_options(dir, "default", "");
+  EXPECT_EQ(plain.at("lambda"), 0.5);
+  EXPECT_EQ(plain.at("lambda_by_pairs"), false);
+  EXPECT_EQ(trained_options(dir, "quarter", " --lambda 0.25").at("lambda"), 0.25);
+  EXPECT_EQ(trained_options(dir, "one", " --lambda 1").at("lambda"), 1.0);
+  const nlohmann::json pairs = trained_options(dir, "pairs", " --lambda pairs");
+  EXPECT_EQ(pairs.at("lambda_by_pairs"), true);
+  EXPECT_EQ(pairs.at("lambda"), 0.5);
+  for (const std::string value : {"1.5", "-0.1", "half", "0.5x", "nan", "Pairs"}) {
+    const std::string err = refused(dir, "bad", " --lambda " + value);
+    EXPECT_EQ(
+        err.rfind("vmrn train: --lambda: a number in [0, 1] or pairs, not '" + value + "'\n", 0),
+        0u)
+        << err;
+  }
+}
+
 // predict --weights: the averaged weights by default when the run kept them, the trained ones on
 // request; a run without them has only the trained ones.
 TEST(VmrnCli, PredictWeights) {

@@ -26,6 +26,7 @@ TEST(Checkpoint, ConfigTextRoundTripsExactly) {
     c.aspect_ratios[0] = {2, 3};
     c.aspect_ratios[5] = {};
     c.online_max_detections = 4;
+    c.lambda_by_pairs = true;
     const NetConfig back = config_from_text(to_text(c));
     EXPECT_EQ(back, c) << to_text(back);
   }
@@ -41,11 +42,11 @@ TEST(Checkpoint, ConfigTextRefusesUnknownKeysAndBadValues) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(good + "colour blue\n"), "config line 40: unknown key 'colour'");
-  EXPECT_EQ(message(good + "mu half\n"), "config line 40: bad value for 'mu': half");
-  EXPECT_EQ(message(good + "online 2\n"), "config line 40: bad value for 'online': 2");
+  EXPECT_EQ(message(good + "colour blue\n"), "config line 41: unknown key 'colour'");
+  EXPECT_EQ(message(good + "mu half\n"), "config line 41: bad value for 'mu': half");
+  EXPECT_EQ(message(good + "online 2\n"), "config line 41: bad value for 'online': 2");
   EXPECT_EQ(message(good + "min_sizes 0.1 x\n"),
-            "config line 40: bad value for 'min_sizes': 0.1 x");
+            "config line 41: bad value for 'min_sizes': 0.1 x");
   EXPECT_EQ(message("name compact\nimage_size 300\n"), "config: no 'num_classes' line");
 }
 
@@ -80,6 +81,25 @@ TEST(Checkpoint, ConfigTextWithoutTopDownHasNone) {
   c.top_down = false;
   EXPECT_EQ(config_from_text(text), c);
   EXPECT_NE(to_text(make_config("vgg16", 3)).find("\ntop_down 0\n"), std::string::npos);
+}
+
+// The relation loss weighted by pairs (--lambda pairs) is off in both configs; its line reads
+// back, and a config text from before it (no lambda_by_pairs line) has the fixed lambda.
+TEST(Checkpoint, ConfigTextKeepsTheLambdaByPairs) {
+  for (const std::string name : {"compact", "vgg16"}) {
+    NetConfig c = make_config(name, 3);
+    EXPECT_FALSE(c.lambda_by_pairs);
+    EXPECT_EQ(c.lambda, 0.5);
+    std::string text = to_text(c);
+    const std::string line = "lambda_by_pairs 0\n";
+    ASSERT_NE(text.find("\n" + line), std::string::npos) << text;
+    c.lambda_by_pairs = true;
+    EXPECT_NE(to_text(c).find("\nlambda_by_pairs 1\n"), std::string::npos);
+    EXPECT_TRUE(config_from_text(to_text(c)).lambda_by_pairs);
+    text.erase(text.find(line), line.size());
+    c.lambda_by_pairs = false;
+    EXPECT_EQ(config_from_text(text), c);
+  }
 }
 
 // The class head (--class-head) is off in both configs; its line reads back, and a config text

@@ -128,6 +128,7 @@ TEST(Report, WorkedExample) {
   EXPECT_TRUE(contains(md, "| final loss: online relation | n/a |\n")) << md;  // never positive
   EXPECT_TRUE(contains(md, "| final loss: offline relation | 1 |\n")) << md;
   EXPECT_FALSE(contains(md, "final loss: class head")) << md;  // no --class-head
+  EXPECT_FALSE(contains(md, "lambda")) << md;  // offline data only: it has the whole weight
   EXPECT_TRUE(contains(md, "![training curves](curves.png)")) << md;
   EXPECT_TRUE(contains(md, "![00001](report/00001.png)")) << md;
 
@@ -241,6 +242,23 @@ TEST(Report, ClassHeadLoss) {
   EXPECT_TRUE(
       contains(md, "| final loss: offline relation | n/a |\n| final loss: class head | 3 |\n"))
       << md;
+}
+
+// The relation loss's weights, where it has both kinds of data: --lambda X, --lambda pairs, and
+// 0.5 for runs from before the option.
+TEST(Report, RelationLossWeights) {
+  Example ex;
+  const std::string head = R"({"config": "compact", "lr": 0.001, "rel_data": "both")";
+  for (const auto& [tail, row] : {std::pair{std::string("}"), std::string("0.5")},
+                                  {R"(, "lambda": 0.25, "lambda_by_pairs": false})", "0.25"},
+                                  {R"(, "lambda": 0.5, "lambda_by_pairs": true})",
+                                   "by pairs (each batch's share of online pairs)"}}) {
+    write_text(ex.run / "train.json", head + tail);
+    const std::string md = vmrd::read_file(write_report(ex.options()).report);
+    EXPECT_TRUE(contains(
+        md, "| rel_data | both |\n| relation loss: online weight (lambda) | " + row + " |\n"))
+        << md;
+  }
 }
 
 TEST(Report, RunWithoutLogsAndImageMissing) {

@@ -675,6 +675,88 @@ TEST(Trainer, EmaAveragesTheWeightsOfEveryStepAndResumesExactly) {
   EXPECT_EQ(losses_of(o.out), losses_of(dir / "plain3"));
 }
 
+// --lambda X and --lambda pairs: train.json and the checkpoint's config hold them, the loss of
+// each step follows them, a resume keeps them, a run folder from before the options (no keys in
+// train.json) resumes with 0.5, and a lambda outside [0, 1] is refused before anything is
+// written.
+TEST(Trainer, LambdaIsKeptInTheRunAndChecked) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o = one_step(dir);
+  o.iterations = 2;
+  // The online weight of each logged step, from its losses: (loss / 0.5 - detection) is the
+  // relation term, lambda * online + (1 - lambda) * offline.
+  const auto check_steps = [](const std::filesystem::path& run, bool by_pairs, double lambda) {
+    for (const auto& line : read_log(run / "metrics.jsonl")) {
+      const double on = line.at("online_pairs").get<double>(),
+                   off = line.at("offline_pairs").get<double>();
+      ASSERT_GT(off, 0);
+      const double w = by_pairs ? on / (on + off) : lambda;
+      EXPECT_NEAR(line.at("loss").get<double>(),
+                  0.5 * line.at("detection").get<double>() +
+                      0.5 * (w * line.at("online").get<double>() +
+                             (1 - w) * line.at("offline").get<double>()),
+                  1e-4)
+          << line.dump();
+    }
+  };
+  for (const auto& [name, by_pairs, lambda] :
+       {std::tuple{"pairs", true, 0.5}, {"quarter", false, 0.25}, {"default", false, 0.5}}) {
+    SCOPED_TRACE(name);
+    o.out = dir / name;
+    o.lambda_by_pairs = by_pairs;
+    o.lambda = lambda;
+    o.iterations = 2;
+    o.resume = false;
+    train(o);
+    EXPECT_EQ(train_json(o.out).at("lambda_by_pairs"), by_pairs);
+    EXPECT_EQ(train_json(o.out).at("lambda"), lambda);
+    const NetConfig c = read_checkpoint_config(o.out / "checkpoint.pt");
+    EXPECT_EQ(c.lambda_by_pairs, by_pairs);
+    EXPECT_EQ(c.lambda, lambda);
+    check_steps(o.out, by_pairs, lambda);
+    // Resumed with other values, ignored: the run keeps its own.
+    o.lambda_by_pairs = !by_pairs;
+    o.lambda = 0.75;
+    o.iterations = 3;
+    o.resume = true;
+    EXPECT_EQ(train(o).iterations, 3);
+    EXPECT_EQ(read_checkpoint_config(o.out / "checkpoint.pt").lambda_by_pairs, by_pairs);
+    EXPECT_EQ(read_checkpoint_config(o.out / "checkpoint.pt").lambda, lambda);
+    check_steps(o.out, by_pairs, lambda);
+  }
+  // The untrained detector finds nothing at 0.5: no online pair, so by pairs the offline data
+  // has the whole relation weight and the losses differ from the halves'.
+  const auto pairs = read_log(dir / "pairs" / "metrics.jsonl"),
+             halves = read_log(dir / "default" / "metrics.jsonl");
+  EXPECT_EQ(pairs.front().at("online_pairs"), 0);
+  EXPECT_EQ(pairs.front().at("detection"), halves.front().at("detection"));
+  EXPECT_NE(pairs.front().at("loss"), halves.front().at("loss"));
+  // An older folder (trained with 0.5, the only weights then): resumed with 0.5, whatever the
+  // options say.
+  o.out = dir / "older";
+  o.lambda_by_pairs = false;
+  o.lambda = 0.5;
+  o.iterations = 1;
+  o.resume = false;
+  train(o);
+  forget_options(o.out, {"lambda", "lambda_by_pairs"});
+  o.lambda_by_pairs = true;
+  o.lambda = 0.75;
+  o.iterations = 2;
+  o.resume = true;
+  EXPECT_EQ(train(o).iterations, 2);
+  EXPECT_FALSE(read_checkpoint_config(o.out / "checkpoint.pt").lambda_by_pairs);
+  EXPECT_EQ(read_checkpoint_config(o.out / "checkpoint.pt").lambda, 0.5);
+  // Out of range.
+  o.resume = false;
+  o.lambda_by_pairs = false;
+  o.lambda = 1.5;
+  EXPECT_EQ(refusal(o, dir), "train: --lambda is in [0, 1] (or pairs), not 1.5");
+  o.lambda = std::nan("");
+  EXPECT_EQ(refusal(o, dir), "train: --lambda is in [0, 1] (or pairs), not nan");
+  EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
+}
+
 // --ema is in [0, 1), and is refused before anything is written.
 TEST(Trainer, EmaOutOfRangeIsRefused) {
   vmrd::testing::TempDir dir;
@@ -717,6 +799,10 @@ TEST(Trainer, BadTrainJsonIsRefusedWithItsPath) {
   std::ofstream(path) << options.dump();
   EXPECT_EQ(resume_error(), path.string() + ": ema is in [0, 1), not 1");
   options["ema"] = 0;
+  options["lambda"] = 2;
+  std::ofstream(path) << options.dump();
+  EXPECT_EQ(resume_error(), path.string() + ": lambda is in [0, 1], not 2");
+  options["lambda"] = 0.5;
   options["patch_stem"] = "yes";
   std::ofstream(path) << options.dump();
   EXPECT_EQ(

@@ -291,6 +291,66 @@ TEST(Vmrn, LossWeighsDetectionOnlineAndOffline) {
   EXPECT_EQ(o.online_pairs, 0);
 }
 
+// --lambda pairs: lambda is the batch's share of online pairs, so the relation term is the mean
+// cross entropy over all its pairs; a batch without online pairs gives the offline ones the
+// whole relation weight (with lambda 0.5 they would have half).
+TEST(Vmrn, LossWeighsTheRelationDataByPairs) {
+  NetConfig config = make_config("compact", 3, 64);
+  EXPECT_EQ(relation_lambda(config, 3, 9), 0.5);  // off: the fixed lambda
+  config.lambda_by_pairs = true;
+  EXPECT_EQ(relation_lambda(config, 3, 9), 0.25);
+  EXPECT_EQ(relation_lambda(config, 0, 9), 0.0);
+  EXPECT_EQ(relation_lambda(config, 5, 0), 1.0);
+  EXPECT_EQ(relation_lambda(config, 0, 0), 0.0);
+  config.online = false;  // one kind of data takes the whole weight, by pairs or not
+  EXPECT_EQ(relation_lambda(config, 0, 9), 0.0);
+  config.online = true;
+  config.offline = false;
+  EXPECT_EQ(relation_lambda(config, 5, 0), 1.0);
+  config.offline = true;
+
+  config.mu = 0.3;
+  config.lambda = 0.9;          // unused by pairs
+  config.online_score = 0.0;    // every detection of the untrained detector...
+  config.online_min_iou = 0.0;  // ...takes a ground truth
+  torch::manual_seed(2);
+  Vmrn net(config);
+  const VmrnLoss l = net->loss(tiny_batch());
+  ASSERT_GT(l.online_pairs, 0);
+  EXPECT_EQ(l.offline_pairs, 8);
+  const double share =
+      static_cast<double>(l.online_pairs) / static_cast<double>(l.online_pairs + l.offline_pairs);
+  EXPECT_NEAR(l.total.item<double>(),
+              0.3 * l.detection.item<double>() +
+                  0.7 * (share * l.online.item<double>() + (1 - share) * l.offline.item<double>()),
+              1e-5);
+  // The same network with a fixed lambda of that share: the same loss.
+  NetConfig fixed = config;
+  fixed.lambda_by_pairs = false;
+  fixed.lambda = share;
+  torch::manual_seed(2);
+  Vmrn same(fixed);
+  EXPECT_NEAR(same->loss(tiny_batch()).total.item<double>(), l.total.item<double>(), 1e-6);
+
+  // No detection reaches the online threshold: no online pair, the offline data has it all.
+  config.online_score = 1.0;
+  torch::manual_seed(2);
+  Vmrn none(config);
+  const VmrnLoss n = none->loss(tiny_batch());
+  EXPECT_EQ(n.online_pairs, 0);
+  EXPECT_EQ(n.offline_pairs, 8);
+  EXPECT_GT(n.offline.item<double>(), 0.0);
+  EXPECT_NEAR(n.total.item<double>(),
+              0.3 * n.detection.item<double>() + 0.7 * n.offline.item<double>(), 1e-5);
+  fixed = config;
+  fixed.lambda_by_pairs = false;
+  fixed.lambda = 0.5;
+  torch::manual_seed(2);
+  Vmrn halves(fixed);
+  EXPECT_NEAR(halves->loss(tiny_batch()).total.item<double>(),
+              0.3 * n.detection.item<double>() + 0.35 * n.offline.item<double>(), 1e-5);
+}
+
 // --class-head: the class head trains on every ground-truth box (its class) and on the
 // detector's detections at its own thresholds (the class of the ground truth each overlaps most
 // by online_min_iou, else the background), inside the detector's term, and its loss reaches the

@@ -167,6 +167,7 @@ const std::map<std::string, Field>& fields() {
       {"class_max_detections", scalar(&NetConfig::class_max_detections)},
       {"mu", scalar(&NetConfig::mu)},
       {"lambda", scalar(&NetConfig::lambda)},
+      {"lambda_by_pairs", scalar(&NetConfig::lambda_by_pairs)},
       {"relation_grad", scalar(&NetConfig::relation_grad)},
       {"online", scalar(&NetConfig::online)},
       {"offline", scalar(&NetConfig::offline)},

@@ -205,6 +205,14 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
     rows.emplace_back("detector-only warm-up", *warmup + " iterations");
   }
   add_option("rel_data", "rel_data");
+  // The relation loss's weights, where it has both kinds of data; runs from before --lambda had
+  // 0.5.
+  if (options && options->contains("lr") && option("rel_data").value_or("both") == "both") {
+    rows.emplace_back("relation loss: online weight (lambda)",
+                      option("lambda_by_pairs") == std::optional<std::string>("true")
+                          ? "by pairs (each batch's share of online pairs)"
+                          : option("lambda").value_or("0.5"));
+  }
   add_option("relation_grad", "relation_grad");
   add_option("top-down path", "top_down");
   add_option("detector: class head (second look)", "class_head");

@@ -63,6 +63,8 @@ json options_json(const TrainOptions& o) {
           {"match_iou", o.match_iou.value_or(0.5)},
           {"negative_iou", o.negative_iou.value_or(0.5)},
           {"rel_data", o.rel_data},
+          {"lambda", o.lambda},
+          {"lambda_by_pairs", o.lambda_by_pairs},
           {"ema", o.ema},
           {"checkpoint_every", o.checkpoint_every}};
 }
@@ -122,6 +124,9 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   o.warmup = j.at("warmup").get<std::int64_t>();
   o.relation_grad = j.at("relation_grad").get<bool>();
   o.rel_data = j.at("rel_data").get<std::string>();
+  // Runs from before --lambda weighed the two relation data by halves.
+  o.lambda = j.contains("lambda") ? j.at("lambda").get<double>() : 0.5;
+  o.lambda_by_pairs = j.contains("lambda_by_pairs") && j.at("lambda_by_pairs").get<bool>();
   // Runs from before --ema kept no average.
   o.ema = j.contains("ema") ? j.at("ema").get<double>() : 0.0;
   o.checkpoint_every = j.at("checkpoint_every").get<std::int64_t>();
@@ -199,6 +204,9 @@ TrainSummary train(const TrainOptions& given) {
     if (!(o.ema >= 0 && o.ema < 1))
       throw std::runtime_error(options_path.string() + ": ema is in [0, 1), not " +
                                fraction_text(o.ema));
+    if (!(o.lambda >= 0 && o.lambda <= 1))
+      throw std::runtime_error(options_path.string() + ": lambda is in [0, 1], not " +
+                               fraction_text(o.lambda));
   } else {
     if (std::filesystem::exists(options_path) || std::filesystem::exists(checkpoint_path))
       throw std::runtime_error(out.string() +
@@ -215,6 +223,9 @@ TrainSummary train(const TrainOptions& given) {
                                   fraction_text(o.max_expand));
     if (!(o.ema >= 0 && o.ema < 1))
       throw std::invalid_argument("train: --ema is in [0, 1), not " + fraction_text(o.ema));
+    if (!(o.lambda >= 0 && o.lambda <= 1))
+      throw std::invalid_argument("train: --lambda is in [0, 1] (or pairs), not " +
+                                  fraction_text(o.lambda));
     if (!(o.relation_lr_scale > 0))
       throw std::invalid_argument("train: --relation-lr must be positive");
     if (!o.lr_decay_at.empty() && !o.lr_steps.empty())
@@ -300,6 +311,8 @@ TrainSummary train(const TrainOptions& given) {
   config.stride8_channels = o.stride8_channels.value_or(config.stride8_channels);
   config.match_iou = o.match_iou.value_or(config.match_iou);
   config.negative_iou = o.negative_iou.value_or(config.match_iou);
+  config.lambda = o.lambda;
+  config.lambda_by_pairs = o.lambda_by_pairs;
   config.online = o.rel_data != "offline";
   config.offline = o.rel_data != "online";
 

@@ -400,6 +400,15 @@ std::pair<at::Tensor, std::int64_t> class_loss(VmrnImpl& net, const at::Tensor& 
 
 }  // namespace
 
+double relation_lambda(const NetConfig& config, std::int64_t online_pairs,
+                       std::int64_t offline_pairs) {
+  if (!config.online) return 0.0;
+  if (!config.offline) return 1.0;
+  if (!config.lambda_by_pairs) return config.lambda;
+  const std::int64_t pairs = online_pairs + offline_pairs;
+  return pairs == 0 ? 0.0 : static_cast<double>(online_pairs) / static_cast<double>(pairs);
+}
+
 VmrnLoss VmrnImpl::loss(const Batch& batch, bool relations) {
   const VmrnOutput out = forward(batch.images);
   const MultiboxLoss mb =
@@ -451,7 +460,7 @@ VmrnLoss VmrnImpl::loss(const Batch& batch, bool relations) {
                                                 config_.online_min_iou));
     std::tie(l.online, l.online_pairs) = relation_loss(*this, shared, samples);
   }
-  const double lambda = !config_.online ? 0.0 : !config_.offline ? 1.0 : config_.lambda;
+  const double lambda = relation_lambda(config_, l.online_pairs, l.offline_pairs);
   l.total =
       config_.mu * detector + (1 - config_.mu) * (lambda * l.online + (1 - lambda) * l.offline);
   return l;

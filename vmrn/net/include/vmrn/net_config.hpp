@@ -111,6 +111,12 @@ struct NetConfig {
 
   // Training loss: mu * L_det + (1 - mu) * (lambda * L_online + (1 - lambda) * L_offline).
   double mu = 0.5, lambda = 0.5;
+  // lambda_by_pairs: each batch's lambda is its online pairs over all its relation pairs (online
+  // and offline), so that the relation term is the mean cross entropy over every pair of the
+  // batch, whichever data it comes from; a batch without online pairs (early in training) gives
+  // the offline pairs the whole relation weight. `lambda` is then unused. Off in both configs
+  // (on: --lambda pairs). Missing from a config text (older checkpoints): off.
+  bool lambda_by_pairs = false;
   bool relation_grad = true;  // false: --no-rel-grad, the shared map is detached before OP2L
   bool online = true, offline = true;  // which relation data (--rel-data)
   // Online data: detections with score >= online_score (at most online_max_detections per

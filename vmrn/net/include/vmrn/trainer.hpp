@@ -107,6 +107,11 @@ struct TrainOptions {
   std::optional<double> class_score;
   std::optional<int> class_max_detections;
   std::string rel_data = "both";  // online, offline or both
+  // The relation loss's weights (NetConfig::lambda, lambda_by_pairs): online data lambda,
+  // offline data 1 - lambda, where both are used; lambda in [0, 1] (--lambda X), or each batch's
+  // share of online pairs (--lambda pairs). Runs from before these options had 0.5.
+  double lambda = 0.5;
+  bool lambda_by_pairs = false;
   // The decay of an exponential moving average of the weights, updated after every step
   // (weight_average.hpp: the ramp average_decay(ema, iteration)), kept in checkpoint.pt beside
   // the trained weights; validation and `vmrn predict` use it. In [0, 1); 0: none (--ema 0).
@@ -126,14 +131,14 @@ struct TrainSummary {
 // Trains (or resumes) a run. Throws std::invalid_argument for options that make no sense (no
 // bound at all, a batch size of 0, an unknown config, optimiser, rel_data or device, lr_decay_at
 // fractions outside (0, 1) or given with lr_steps, a max_expand outside [1, 4], an ema outside
-// [0, 1), a match_iou outside (0, 1] or a negative_iou outside [0, match_iou], a class_score
-// outside [0, 1] or a class_max_detections below 1, stride4_convs,
+// [0, 1), a lambda outside [0, 1], a match_iou outside (0, 1] or a negative_iou outside
+// [0, match_iou], a class_score outside [0, 1] or a class_max_detections below 1, stride4_convs,
 // stride8_convs or stride16_convs outside [0, 16] or given to vgg16, patch_stem given to vgg16,
 // stride8_channels outside [1, 512] or given to vgg16, a validation file with another class list
 // than the training file's), std::runtime_error when `out` holds a run and `resume` is off, or
 // `resume` is on and `out` has no checkpoint, when a resumed run's train.json does not parse or
-// holds a max_expand or an ema out of range (naming the file), and what the tensor file reader
-// and the checkpoint throw.
+// holds a max_expand, an ema or a lambda out of range (naming the file), and what the tensor
+// file reader and the checkpoint throw.
 TrainSummary train(const TrainOptions& options);
 
 }  // namespace vmrn

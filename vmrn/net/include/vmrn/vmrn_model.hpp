@@ -4,9 +4,11 @@
 // L_det the multibox loss (loc + conf), L_online and L_offline the mean cross entropy over the
 // pairs of the online and offline relation data (relation_data.hpp). With only one kind of
 // relation data enabled (config.online / config.offline) it takes the whole (1 - mu). A kind of
-// data with no pair in the batch adds 0. With config.relation_grad off (--no-rel-grad) OP2L pools
-// from a detached copy of the shared map, so the relation loss trains only the relation head.
-// With config.class_head, the detector's term also holds the class head's loss:
+// data with no pair in the batch adds 0. With config.lambda_by_pairs, lambda is the batch's
+// share of online pairs (relation_lambda): the relation term is the mean over all its pairs. With
+// config.relation_grad off (--no-rel-grad) OP2L pools from a detached copy of the shared map, so
+// the relation loss trains only the relation head. With config.class_head, the detector's term also
+// holds the class head's loss:
 //   L = mu * (L_det + L_class) + ...,
 // L_class the mean cross entropy of the class head (class_head.hpp) over the batch's
 // ground-truth boxes (their classes) and the detector's detections of score >= class_score, at
@@ -41,6 +43,12 @@ struct VmrnLoss {
   at::Tensor cls;  // scalar, the class head's loss (0 without the head)
   std::int64_t positives = 0, online_pairs = 0, offline_pairs = 0, class_boxes = 0;
 };
+
+// The lambda of a batch with these pair counts: 0 without online data, 1 without offline data;
+// with both, config.lambda, or with config.lambda_by_pairs online / (online + offline), 0 where
+// the batch has no pair at all.
+double relation_lambda(const NetConfig& config, std::int64_t online_pairs,
+                       std::int64_t offline_pairs);
 
 class VmrnImpl : public torch::nn::Module {
  public:
