@@ -60,7 +60,8 @@ step "vmrd export-tensors (trainval and validation, 300x300)"
 # in the image, so quarter turns only teach views the test images never show (docs/results.md).
 # --class-head: a second look at each detection's class, ahead at every validation at equal steps.
 # --lambda pairs: the relation loss is the mean over all the batch's pairs, online and offline
-# (Rel. +3.7 to +4.0 at 2,500 steps, +2.3 at 5,000, the rest level or ahead; docs/results.md).
+# (Rel. +3.7 to +4.0 at 2,500 steps, +2.3 at 5,000; Obj. Prec. -1.9 at 5,000 steps, the rest
+# level or ahead; docs/results.md).
 step "vmrn train --config compact --minutes $minutes --optimizer $optimizer --no-rotate $class_head --lambda $lambda (validation after every epoch)"
 "$vmrn" train --data "$out/train.h5" --val "$out/val.h5" --out "$run" --config compact \
   --minutes "$minutes" --optimizer "$optimizer" --no-rotate --seed 1 $class_head --lambda "$lambda"
