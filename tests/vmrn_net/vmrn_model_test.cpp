@@ -266,12 +266,19 @@ TEST(Vmrn, RelationLossReachesTheBackboneUnlessNoRelGrad) {
   EXPECT_GT(gradient_mass(net->backbone()->parameters()), 0.0);
 }
 
-TEST(Vmrn, LossWeighsDetectionOnlineAndOffline) {
+// compact at 64 pixels with mu 0.3 and this lambda, in which every detection of the untrained
+// detector takes a ground truth, so that tiny_batch() has online pairs.
+NetConfig online_pairs_config(double lambda) {
   NetConfig config = make_config("compact", 3, 64);
   config.mu = 0.3;
-  config.lambda = 0.6;
-  config.online_score = 0.0;    // every detection of the untrained detector...
-  config.online_min_iou = 0.0;  // ...takes a ground truth
+  config.lambda = lambda;
+  config.online_score = 0.0;
+  config.online_min_iou = 0.0;
+  return config;
+}
+
+TEST(Vmrn, LossWeighsDetectionOnlineAndOffline) {
+  NetConfig config = online_pairs_config(0.6);
   torch::manual_seed(2);
   Vmrn net(config);
   const VmrnLoss l = net->loss(tiny_batch());
@@ -307,12 +314,9 @@ TEST(Vmrn, LossWeighsTheRelationDataByPairs) {
   config.online = true;
   config.offline = false;
   EXPECT_EQ(relation_lambda(config, 5, 0), 1.0);
-  config.offline = true;
 
-  config.mu = 0.3;
-  config.lambda = 0.9;          // unused by pairs
-  config.online_score = 0.0;    // every detection of the untrained detector...
-  config.online_min_iou = 0.0;  // ...takes a ground truth
+  config = online_pairs_config(0.9);  // lambda unused by pairs
+  config.lambda_by_pairs = true;
   torch::manual_seed(2);
   Vmrn net(config);
   const VmrnLoss l = net->loss(tiny_batch());
