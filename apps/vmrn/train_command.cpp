@@ -23,6 +23,25 @@ std::string clock_time(double seconds) {
   return buffer;
 }
 
+// %g: 0.05 as 0.05.
+std::string short_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", v);
+  return buffer;
+}
+
+// Whether `v` is, whole, a number in [0, 1] (NaN is not).
+bool is_fraction(const std::string& v) {
+  std::size_t end = 0;
+  double x = -1;
+  try {
+    x = std::stod(v, &end);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return end == v.size() && x >= 0 && x <= 1;
+}
+
 }  // namespace
 
 int run_train(TrainOptions options, std::ostream& out, std::ostream& err) {
@@ -138,11 +157,39 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
                 "No pair geometry (the two boxes as numbers) in the relation head");
   sub->add_flag("--no-top-down", *no_top_down,
                 "compact without the top-down path into the shared map (vgg16 has none)");
-  sub->add_flag("--class-head", o->class_head,
-                "A second look at each detection's class from its ROI-aligned features, its "
-                "score the geometric mean of the two classifiers'");
-  // compact's backbone depth; the help gives the config's defaults.
+  auto* class_head =
+      sub->add_flag("--class-head", o->class_head,
+                    "A second look at each detection's class from its ROI-aligned features, its "
+                    "score the geometric mean of the two classifiers'");
+  // compact's backbone depth and the class head's boxes; the help gives the config's defaults.
   const NetConfig compact = make_config("compact", 1);
+  sub->add_option("--class-score", o->class_score,
+                  "The class head trains on the detections of at least this score (default " +
+                      short_number(compact.class_score) + ")")
+      ->check(
+          [](const std::string& v) -> std::string {
+            return is_fraction(v) ? "" : "a number in [0, 1], not '" + v + "'";
+          },
+          "NUMBER in [0, 1]")
+      ->needs(class_head);
+  sub->add_option("--class-max-detections", o->class_max_detections,
+                  "The class head trains on at most this many detections an image, best first "
+                  "(default " +
+                      std::to_string(compact.class_max_detections) + ")")
+      ->check(
+          [](const std::string& v) -> std::string {
+            std::size_t end = 0;
+            long n = 0;
+            try {
+              n = std::stol(v, &end);
+            } catch (const std::exception&) {
+              end = 0;
+            }
+            if (end == v.size() && end > 0 && n >= 1) return "";
+            return "a whole number of at least 1, not '" + v + "'";
+          },
+          "INTEGER >= 1")
+      ->needs(class_head);
   for (const auto& [flag, value, fallback, what] :
        {std::tuple{"--stride4-convs", &o->stride4_convs, compact.stride4_convs,
                    "32 channels at stride 4 after the downsampling one"},
@@ -182,15 +229,7 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
                   "batch's share of online pairs: the mean over all its pairs)")
       ->check(
           [](const std::string& v) -> std::string {
-            if (v == "pairs") return "";
-            std::size_t end = 0;
-            double x = -1;
-            try {
-              x = std::stod(v, &end);
-            } catch (const std::exception&) {
-              end = 0;
-            }
-            if (end == v.size() && end > 0 && x >= 0 && x <= 1) return "";
+            if (v == "pairs" || is_fraction(v)) return "";
             return "a number in [0, 1] or pairs, not '" + v + "'";
           },
           "NUMBER in [0, 1] or pairs");

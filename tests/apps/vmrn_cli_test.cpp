@@ -330,6 +330,35 @@ TEST(VmrnCli, TrainLambda) {
   }
 }
 
+// --class-score and --class-max-detections: the class head's training boxes, kept in train.json
+// (the trainer's tests follow them into the checkpoint's config); refused out of range or
+// without --class-head.
+TEST(VmrnCli, TrainClassHeadBoxes) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  const nlohmann::json plain = trained_options(dir, "default", " --class-head");
+  EXPECT_EQ(plain.at("class_score"), 0.05);
+  EXPECT_EQ(plain.at("class_max_detections"), 24);
+  const nlohmann::json set =
+      trained_options(dir, "set", " --class-head --class-score 0.3 --class-max-detections 12");
+  EXPECT_EQ(set.at("class_score"), 0.3);
+  EXPECT_EQ(set.at("class_max_detections"), 12);
+  for (const auto& [flags, message] :
+       {std::pair{" --class-head --class-score 1.5",
+                  "--class-score: a number in [0, 1], not '1.5'"},
+        {" --class-head --class-score nan", "--class-score: a number in [0, 1], not 'nan'"},
+        {" --class-head --class-score 0.3x", "--class-score: a number in [0, 1], not '0.3x'"},
+        {" --class-head --class-max-detections 0",
+         "--class-max-detections: a whole number of at least 1, not '0'"},
+        {" --class-head --class-max-detections 2.5",
+         "--class-max-detections: a whole number of at least 1, not '2.5'"},
+        {" --class-score 0.3", "--class-score requires --class-head"},
+        {" --class-max-detections 12", "--class-max-detections requires --class-head"}}) {
+    const std::string err = refused(dir, "bad", flags);
+    EXPECT_EQ(err.rfind("vmrn train: " + std::string(message) + "\n", 0), 0u) << flags << err;
+  }
+}
+
 // predict --weights: the averaged weights by default when the run kept them, the trained ones on
 // request; a run without them has only the trained ones.
 TEST(VmrnCli, PredictWeights) {
