@@ -221,6 +221,10 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
                   "Default boxes whose IoU is in [this, --match-iou) are not mined as negatives "
                   "(default: --match-iou, none)")
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--negatives-per-positive", o->negatives_per_positive,
+                  "The hard negative mining's background boxes per positive one (default " +
+                      std::to_string(compact.negatives_per_positive) + ", as in SSD)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--rel-data", o->rel_data, "Relation data: online, offline or both (default)")
       ->check(CLI::IsMember({"online", "offline", "both"}));
   sub->add_option("--lambda", *lambda,
@@ -233,6 +237,10 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
             return "a number in [0, 1] or pairs, not '" + v + "'";
           },
           "NUMBER in [0, 1] or pairs");
+  sub->add_option("--mu", o->mu,
+                  "The detection loss's weight, the relation loss's being 1 - this (default 0.5, "
+                  "the paper's)")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--ema", o->ema,
                   "Keep a moving average of the weights with this decay (0.999: about the last "
                   "1,000 steps), which validation and predict use (0: none; default 0)")

@@ -223,6 +223,22 @@ TEST(VmrnCli, TrainMatchingThresholds) {
   EXPECT_NE(range.find("--match-iou"), std::string::npos) << range;
 }
 
+// --mu and --negatives-per-positive reach train.json; values outside their ranges exit with 2.
+TEST(VmrnCli, TrainLossWeightAndHardNegatives) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  const nlohmann::json j = trained_options(dir, "weights", " --mu 0.75 --negatives-per-positive 2");
+  EXPECT_EQ(j.at("mu"), 0.75);
+  EXPECT_EQ(j.at("negatives_per_positive"), 2);
+  const nlohmann::json defaults = trained_options(dir, "defaults", "");
+  EXPECT_EQ(defaults.at("mu"), 0.5);
+  EXPECT_EQ(defaults.at("negatives_per_positive"), 3);
+  const std::string mu = refused(dir, "mu", " --mu 1.5");
+  EXPECT_NE(mu.find("--mu"), std::string::npos) << mu;
+  const std::string negatives = refused(dir, "negatives", " --negatives-per-positive 0");
+  EXPECT_NE(negatives.find("--negatives-per-positive"), std::string::npos) << negatives;
+}
+
 TEST(VmrnCli, TrainBackboneDepth) {
   testing::TempDir dir;
   small_tensors(dir);

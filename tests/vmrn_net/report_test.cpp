@@ -43,7 +43,7 @@ struct Example {
  "lr_decay_at": [], "gamma": 0.1, "warmup": 1, "relation_grad": false, "rel_data": "offline",
  "masks": true, "geometry": false, "top_down": true, "match_iou": 0.5, "negative_iou": 0.4,
  "stride4_convs": 0, "stride8_convs": 3, "stride16_convs": 2, "patch_stem": true,
- "stride8_channels": 96, "relation_lr_scale": 10,
+ "stride8_channels": 96, "relation_lr_scale": 10, "mu": 0.75,
  "checkpoint_every": 2, "device": "cpu"})");
     write_text(run / "metrics.jsonl",
                "{\"iteration\": 1, \"lr\": 0.001, \"loss\": 11, \"detection\": 22, \"loc\": 2, "
@@ -122,6 +122,9 @@ TEST(Report, WorkedExample) {
   EXPECT_TRUE(contains(md, "| backbone: convolutions after the stride-16 one | 2 |\n")) << md;
   EXPECT_TRUE(contains(md, "| default boxes: positive from IoU | 0.5 |\n")) << md;
   EXPECT_TRUE(contains(md, "| default boxes: negatives below IoU | 0.4 |\n")) << md;
+  // No negatives_per_positive: a run from before the option, which mined 3.
+  EXPECT_TRUE(contains(md, "| default boxes: hard negatives per positive | 3 |\n")) << md;
+  EXPECT_TRUE(contains(md, "| loss: detection weight (mu) | 0.75 |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation head: spatial masks | true |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation head: pair geometry | false |\n")) << md;
   EXPECT_TRUE(contains(md, "| relation head: rate x | 10 |\n")) << md;

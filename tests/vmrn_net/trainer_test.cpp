@@ -757,6 +757,74 @@ TEST(Trainer, LambdaIsKeptInTheRunAndChecked) {
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
+// --mu and --negatives-per-positive: train.json holds the values used (the paper's 0.5 and the
+// config's 3 when not given), the checkpoint's config has them, they reach the first step's
+// losses, a resume keeps them, and a run folder from before the options (no keys in train.json)
+// resumes with 0.5 and 3. Values outside their ranges are refused before anything is written.
+TEST(Trainer, LossWeightAndHardNegativesAreKeptInTheRunAndChecked) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o = one_step(dir);
+  const auto stored = [](const std::filesystem::path& run) {
+    const nlohmann::json j = train_json(run);
+    const NetConfig c = read_checkpoint_config(run / "checkpoint.pt");
+    return std::tuple{j.at("mu").get<double>(), j.at("negatives_per_positive").get<int>(), c.mu,
+                      c.negatives_per_positive};
+  };
+  const auto first = [](const std::filesystem::path& run) {
+    return read_log(run / "metrics.jsonl").front();
+  };
+  o.out = dir / "default";
+  train(o);
+  EXPECT_EQ(stored(o.out), std::tuple(0.5, 3, 0.5, 3));
+
+  // The detector's term only: the step's loss is its detection loss. The same first batch and
+  // weights, so the detection loss is the default run's.
+  o.out = dir / "detector";
+  o.mu = 1;
+  train(o);
+  EXPECT_EQ(stored(o.out), std::tuple(1.0, 3, 1.0, 3));
+  EXPECT_EQ(first(o.out).at("loss"), first(o.out).at("detection"));
+  EXPECT_EQ(first(o.out).at("detection"), first(dir / "default").at("detection"));
+  EXPECT_NE(first(dir / "default").at("loss"), first(dir / "default").at("detection"));
+
+  // One negative a positive: fewer background boxes in the confidence loss, whose positive part
+  // is the same, so it is lower.
+  o.out = dir / "fewer";
+  o.mu = 0.75;
+  o.negatives_per_positive = 1;
+  train(o);
+  EXPECT_EQ(stored(o.out), std::tuple(0.75, 1, 0.75, 1));
+  EXPECT_LT(first(o.out).at("conf").get<double>(), first(dir / "default").at("conf").get<double>());
+  EXPECT_EQ(first(o.out).at("loc"), first(dir / "default").at("loc"));
+
+  // Resumed with other values, ignored: a resumed run keeps its own options.
+  TrainOptions resumed = o;
+  resumed.iterations = 2;
+  resumed.resume = true;
+  resumed.mu = 0.25;
+  resumed.negatives_per_positive = 5;
+  EXPECT_EQ(train(resumed).iterations, 2);
+  EXPECT_EQ(stored(o.out), std::tuple(0.75, 1, 0.75, 1));
+
+  // An older run folder (trained with 0.5 and 3, the only values then): no keys in train.json.
+  forget_options(dir / "default", {"mu", "negatives_per_positive"});
+  resumed.out = dir / "default";
+  EXPECT_EQ(train(resumed).iterations, 2);
+  const NetConfig old = read_checkpoint_config(dir / "default" / "checkpoint.pt");
+  EXPECT_EQ(old.mu, 0.5);
+  EXPECT_EQ(old.negatives_per_positive, 3);
+
+  o.negatives_per_positive.reset();
+  o.mu = 1.5;
+  EXPECT_EQ(refusal(o, dir), "train: --mu is in [0, 1], not 1.5");
+  o.mu = std::nan("");
+  EXPECT_EQ(refusal(o, dir), "train: --mu is in [0, 1], not nan");
+  o.mu = 0.5;
+  o.negatives_per_positive = 0;
+  EXPECT_EQ(refusal(o, dir), "train: --negatives-per-positive is at least 1, not 0");
+  EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
+}
+
 // --ema is in [0, 1), and is refused before anything is written.
 TEST(Trainer, EmaOutOfRangeIsRefused) {
   vmrd::testing::TempDir dir;

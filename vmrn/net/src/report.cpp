@@ -228,6 +228,12 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
   }
   add_option("default boxes: positive from IoU", "match_iou");
   add_option("default boxes: negatives below IoU", "negative_iou");
+  // Runs from before --negatives-per-positive and --mu mined 3 and weighed the losses by halves.
+  if (options && options->contains("lr")) {
+    rows.emplace_back("default boxes: hard negatives per positive",
+                      option("negatives_per_positive").value_or("3"));
+    rows.emplace_back("loss: detection weight (mu)", option("mu").value_or("0.5"));
+  }
   add_option("relation head: spatial masks", "masks");
   add_option("relation head: pair geometry", "geometry");
   add_option("relation head: rate x", "relation_lr_scale");

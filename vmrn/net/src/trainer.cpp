@@ -62,9 +62,11 @@ json options_json(const TrainOptions& o) {
           {"stride8_channels", o.stride8_channels.value_or(0)},
           {"match_iou", o.match_iou.value_or(0.5)},
           {"negative_iou", o.negative_iou.value_or(0.5)},
+          {"negatives_per_positive", o.negatives_per_positive.value_or(3)},
           {"rel_data", o.rel_data},
           {"lambda", o.lambda},
           {"lambda_by_pairs", o.lambda_by_pairs},
+          {"mu", o.mu},
           {"ema", o.ema},
           {"checkpoint_every", o.checkpoint_every}};
 }
@@ -107,6 +109,9 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   // Runs from before the matching options matched as SSD does.
   o.match_iou = j.contains("match_iou") ? j.at("match_iou").get<double>() : 0.5;
   o.negative_iou = j.contains("negative_iou") ? j.at("negative_iou").get<double>() : 0.5;
+  // ... and mined 3 negatives per positive.
+  o.negatives_per_positive =
+      j.contains("negatives_per_positive") ? j.at("negatives_per_positive").get<int>() : 3;
   // Runs from before the backbone options: compact had one convolution after each downsampling
   // one, vgg16 its own layers.
   const int legacy_convs = o.config == "compact" ? 1 : 0;
@@ -127,6 +132,8 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   // Runs from before --lambda weighed the two relation data by halves.
   o.lambda = j.contains("lambda") ? j.at("lambda").get<double>() : 0.5;
   o.lambda_by_pairs = j.contains("lambda_by_pairs") && j.at("lambda_by_pairs").get<bool>();
+  // Runs from before --mu weighed the detection and relation losses by halves.
+  o.mu = j.contains("mu") ? j.at("mu").get<double>() : 0.5;
   // Runs from before --ema kept no average.
   o.ema = j.contains("ema") ? j.at("ema").get<double>() : 0.0;
   o.checkpoint_every = j.at("checkpoint_every").get<std::int64_t>();
@@ -207,6 +214,12 @@ TrainSummary train(const TrainOptions& given) {
     if (!(o.lambda >= 0 && o.lambda <= 1))
       throw std::runtime_error(options_path.string() + ": lambda is in [0, 1], not " +
                                fraction_text(o.lambda));
+    if (!(o.mu >= 0 && o.mu <= 1))
+      throw std::runtime_error(options_path.string() + ": mu is in [0, 1], not " +
+                               fraction_text(o.mu));
+    if (*o.negatives_per_positive < 1)
+      throw std::runtime_error(options_path.string() + ": negatives_per_positive is at least 1, " +
+                               "not " + std::to_string(*o.negatives_per_positive));
   } else {
     if (std::filesystem::exists(options_path) || std::filesystem::exists(checkpoint_path))
       throw std::runtime_error(out.string() +
@@ -226,6 +239,8 @@ TrainSummary train(const TrainOptions& given) {
     if (!(o.lambda >= 0 && o.lambda <= 1))
       throw std::invalid_argument("train: --lambda is in [0, 1] (or pairs), not " +
                                   fraction_text(o.lambda));
+    if (!(o.mu >= 0 && o.mu <= 1))
+      throw std::invalid_argument("train: --mu is in [0, 1], not " + fraction_text(o.mu));
     if (!(o.relation_lr_scale > 0))
       throw std::invalid_argument("train: --relation-lr must be positive");
     if (!o.lr_decay_at.empty() && !o.lr_steps.empty())
@@ -237,6 +252,10 @@ TrainSummary train(const TrainOptions& given) {
     const NetConfig defaults = make_config(o.config, 1);
     if (!o.match_iou) o.match_iou = defaults.match_iou;
     if (!o.negative_iou) o.negative_iou = o.match_iou;
+    if (!o.negatives_per_positive) o.negatives_per_positive = defaults.negatives_per_positive;
+    if (*o.negatives_per_positive < 1)
+      throw std::invalid_argument("train: --negatives-per-positive is at least 1, not " +
+                                  std::to_string(*o.negatives_per_positive));
     if (!o.class_score) o.class_score = defaults.class_score;
     if (!o.class_max_detections) o.class_max_detections = defaults.class_max_detections;
     if (!(*o.class_score >= 0 && *o.class_score <= 1))
@@ -311,6 +330,8 @@ TrainSummary train(const TrainOptions& given) {
   config.stride8_channels = o.stride8_channels.value_or(config.stride8_channels);
   config.match_iou = o.match_iou.value_or(config.match_iou);
   config.negative_iou = o.negative_iou.value_or(config.match_iou);
+  config.negatives_per_positive = o.negatives_per_positive.value_or(config.negatives_per_positive);
+  config.mu = o.mu;
   config.lambda = o.lambda;
   config.lambda_by_pairs = o.lambda_by_pairs;
   config.online = o.rel_data != "offline";

@@ -101,6 +101,10 @@ struct TrainOptions {
   // (NetConfig). Unset: the config's match_iou, and negative_iou = match_iou (no neutral zone).
   // train.json holds the values used; runs from before these options used 0.5 and 0.5.
   std::optional<double> match_iou, negative_iou;
+  // The hard negative mining's background boxes per positive one (NetConfig::
+  // negatives_per_positive; SSD's 3). Unset: the config's. train.json holds the value used; runs
+  // from before this option mined 3. At least 1.
+  std::optional<int> negatives_per_positive;
   // The class head's detections in training (NetConfig::class_score, class_max_detections).
   // Unset: the config's. train.json holds the values used; class-head runs from before these
   // options trained on the online data's detections (0.5 and 10).
@@ -112,6 +116,9 @@ struct TrainOptions {
   // share of online pairs (--lambda pairs). Runs from before these options had 0.5.
   double lambda = 0.5;
   bool lambda_by_pairs = false;
+  // The detection loss's weight (NetConfig::mu): mu * L_det + (1 - mu) * L_rel, in [0, 1]
+  // (--mu). Runs from before this option had the paper's 0.5.
+  double mu = 0.5;
   // The decay of an exponential moving average of the weights, updated after every step
   // (weight_average.hpp: the ramp average_decay(ema, iteration)), kept in checkpoint.pt beside
   // the trained weights; validation and `vmrn predict` use it. In [0, 1); 0: none (--ema 0).
