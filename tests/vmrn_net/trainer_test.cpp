@@ -839,8 +839,8 @@ TEST(Trainer, EmaOutOfRangeIsRefused) {
 }
 
 // A train.json that does not parse, holds a value of the wrong type, a max_expand the
-// augmentation cannot use or an ema outside [0, 1), is refused on resume with the file's path, and
-// the run is left as it was.
+// augmentation cannot use, an ema outside [0, 1), a lambda or mu outside [0, 1] or fewer than one
+// negative per positive, is refused on resume with the file's path, and the run is left as it was.
 TEST(Trainer, BadTrainJsonIsRefusedWithItsPath) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);
@@ -871,6 +871,14 @@ TEST(Trainer, BadTrainJsonIsRefusedWithItsPath) {
   std::ofstream(path) << options.dump();
   EXPECT_EQ(resume_error(), path.string() + ": lambda is in [0, 1], not 2");
   options["lambda"] = 0.5;
+  options["mu"] = -0.25;
+  std::ofstream(path) << options.dump();
+  EXPECT_EQ(resume_error(), path.string() + ": mu is in [0, 1], not -0.25");
+  options["mu"] = 0.5;
+  options["negatives_per_positive"] = 0;
+  std::ofstream(path) << options.dump();
+  EXPECT_EQ(resume_error(), path.string() + ": negatives_per_positive is at least 1, not 0");
+  options["negatives_per_positive"] = 3;
   options["patch_stem"] = "yes";
   std::ofstream(path) << options.dump();
   EXPECT_EQ(
