@@ -42,6 +42,23 @@ bool is_fraction(const std::string& v) {
   return end == v.size() && x >= 0 && x <= 1;
 }
 
+// CLI checks that name what they take, for the options whose values train.json keeps.
+std::string fraction_check(const std::string& v) {
+  return is_fraction(v) ? "" : "a number in [0, 1], not '" + v + "'";
+}
+
+std::string at_least_one_check(const std::string& v) {
+  std::size_t end = 0;
+  long n = 0;
+  try {
+    n = std::stol(v, &end);
+  } catch (const std::exception&) {
+    end = 0;
+  }
+  if (end == v.size() && end > 0 && n >= 1) return "";
+  return "a whole number of at least 1, not '" + v + "'";
+}
+
 }  // namespace
 
 int run_train(TrainOptions options, std::ostream& out, std::ostream& err) {
@@ -166,29 +183,13 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_option("--class-score", o->class_score,
                   "The class head trains on the detections of at least this score (default " +
                       short_number(compact.class_score) + ")")
-      ->check(
-          [](const std::string& v) -> std::string {
-            return is_fraction(v) ? "" : "a number in [0, 1], not '" + v + "'";
-          },
-          "NUMBER in [0, 1]")
+      ->check(fraction_check, "NUMBER in [0, 1]")
       ->needs(class_head);
   sub->add_option("--class-max-detections", o->class_max_detections,
                   "The class head trains on at most this many detections an image, best first "
                   "(default " +
                       std::to_string(compact.class_max_detections) + ")")
-      ->check(
-          [](const std::string& v) -> std::string {
-            std::size_t end = 0;
-            long n = 0;
-            try {
-              n = std::stol(v, &end);
-            } catch (const std::exception&) {
-              end = 0;
-            }
-            if (end == v.size() && end > 0 && n >= 1) return "";
-            return "a whole number of at least 1, not '" + v + "'";
-          },
-          "INTEGER >= 1")
+      ->check(at_least_one_check, "INTEGER >= 1")
       ->needs(class_head);
   for (const auto& [flag, value, fallback, what] :
        {std::tuple{"--stride4-convs", &o->stride4_convs, compact.stride4_convs,
@@ -224,7 +225,7 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_option("--negatives-per-positive", o->negatives_per_positive,
                   "The hard negative mining's background boxes per positive one (default " +
                       std::to_string(compact.negatives_per_positive) + ", as in SSD)")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least_one_check, "INTEGER >= 1");
   sub->add_option("--rel-data", o->rel_data, "Relation data: online, offline or both (default)")
       ->check(CLI::IsMember({"online", "offline", "both"}));
   sub->add_option("--lambda", *lambda,
@@ -240,7 +241,7 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_option("--mu", o->mu,
                   "The detection loss's weight, the relation loss's being 1 - this (default 0.5, "
                   "the paper's)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(fraction_check, "NUMBER in [0, 1]");
   sub->add_option("--ema", o->ema,
                   "Keep a moving average of the weights with this decay (0.999: about the last "
                   "1,000 steps), which validation and predict use (0: none; default 0)")

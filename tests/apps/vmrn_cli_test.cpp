@@ -233,10 +233,19 @@ TEST(VmrnCli, TrainLossWeightAndHardNegatives) {
   const nlohmann::json defaults = trained_options(dir, "defaults", "");
   EXPECT_EQ(defaults.at("mu"), 0.5);
   EXPECT_EQ(defaults.at("negatives_per_positive"), 3);
-  const std::string mu = refused(dir, "mu", " --mu 1.5");
-  EXPECT_NE(mu.find("--mu"), std::string::npos) << mu;
-  const std::string negatives = refused(dir, "negatives", " --negatives-per-positive 0");
-  EXPECT_NE(negatives.find("--negatives-per-positive"), std::string::npos) << negatives;
+  EXPECT_EQ(
+      refused(dir, "mu", " --mu 1.5").rfind("vmrn train: --mu: a number in [0, 1], not '1.5'\n", 0),
+      0u);
+  EXPECT_EQ(
+      refused(dir, "negatives", " --negatives-per-positive 0")
+          .rfind("vmrn train: --negatives-per-positive: a whole number of at least 1, not '0'\n",
+                 0),
+      0u);
+  EXPECT_EQ(
+      refused(dir, "half", " --negatives-per-positive 2.5")
+          .rfind("vmrn train: --negatives-per-positive: a whole number of at least 1, not '2.5'\n",
+                 0),
+      0u);
 }
 
 TEST(VmrnCli, TrainBackboneDepth) {
