@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "checks.hpp"
 #include "commands.hpp"
 #include "vmrn/report.hpp"
 
@@ -39,10 +40,11 @@ CLI::App* add_report_command(CLI::App& app, Runner& run) {
   sub->add_option("--split", cmd->split, "Split (ImageSets/Main/NAME.txt); default: every image");
   sub->add_option("--pred", cmd->predictions, "Predictions file of vmrn predict on that split")
       ->required();
-  sub->add_option("--images", cmd->images, "Test images to draw (default 6)");
+  sub->add_option("--images", cmd->images, "Test images to draw (default 6)")
+      ->check(whole_number_at_least(0));
   sub->add_option("--rel-threshold", cmd->relation_threshold,
                   "Overrides the predictions file's relation score threshold")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(number_in(0, 1));
   run = [cmd] { return run_report(*cmd, std::cout, std::cerr); };
   return sub;
 }

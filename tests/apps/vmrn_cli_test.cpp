@@ -219,8 +219,10 @@ TEST(VmrnCli, TrainMatchingThresholds) {
   EXPECT_EQ(j.at("negative_iou"), 0.3);
   EXPECT_EQ(refused(dir, "above", " --negative-iou 0.6"),
             "train: --negative-iou is in [0, 0.5] (--match-iou), not 0.6\n");
-  const std::string range = refused(dir, "range", " --match-iou 1.5");
-  EXPECT_NE(range.find("--match-iou"), std::string::npos) << range;
+  for (const std::string flag : {"--match-iou", "--negative-iou"}) {
+    const std::string err = refused(dir, "range", " " + flag + " 1.5");
+    EXPECT_EQ(err.rfind("vmrn train: " + flag + ": a number in [0, 1], not '1.5'\n", 0), 0u) << err;
+  }
 }
 
 // --mu and --negatives-per-positive reach train.json; values outside their ranges exit with 2.
@@ -260,7 +262,8 @@ TEST(VmrnCli, TrainBackboneDepth) {
             "train: --stride8-convs is for compact (vgg16 has its own layers)\n");
   for (const std::string flag : {"--stride4-convs", "--stride8-convs", "--stride16-convs"}) {
     const std::string err = refused(dir, "range", " " + flag + " 17");
-    EXPECT_NE(err.find(flag), std::string::npos) << err;
+    EXPECT_EQ(err.rfind("vmrn train: " + flag + ": a whole number in [0, 16], not '17'\n", 0), 0u)
+        << err;
   }
 }
 
@@ -279,7 +282,9 @@ TEST(VmrnCli, TrainStemAndStride8Channels) {
   EXPECT_EQ(refused(dir, "vgg", " --config vgg16 --stride8-channels 64"),
             "train: --stride8-channels is for compact (vgg16 has its own layers)\n");
   std::string err = refused(dir, "range", " --stride8-channels 0");
-  EXPECT_NE(err.find("--stride8-channels"), std::string::npos) << err;
+  EXPECT_EQ(err.rfind("vmrn train: --stride8-channels: a whole number in [1, 512], not '0'\n", 0),
+            0u)
+      << err;
   err = refused(dir, "stem", " --stem pixels");
   EXPECT_NE(err.find("--stem"), std::string::npos) << err;
 }
@@ -309,7 +314,8 @@ TEST(VmrnCli, TrainMaxExpand) {
   EXPECT_EQ(err.rfind("vmrn train: --no-augment excludes --max-expand\n", 0), 0u) << err;
   for (const std::string value : {"0.5", "4.5"}) {
     err = refused(dir, "range", " --max-expand " + value);
-    EXPECT_EQ(err.rfind("vmrn train: --max-expand: Value " + value + " not in range", 0), 0u)
+    EXPECT_EQ(err.rfind("vmrn train: --max-expand: a number in [1, 4], not '" + value + "'\n", 0),
+              0u)
         << err;
   }
 }
@@ -319,10 +325,10 @@ TEST(VmrnCli, TrainEma) {
   small_tensors(dir);
   EXPECT_EQ(trained_options(dir, "default", "").at("ema"), 0.0);
   EXPECT_EQ(trained_options(dir, "ema", " --ema 0.999").at("ema"), 0.999);
-  // 1 passes CLI11's range; train() refuses it (the average would never move).
+  // 1 passes the command's check; train() refuses it (the average would never move).
   EXPECT_EQ(refused(dir, "one", " --ema 1"), "train: --ema is in [0, 1), not 1\n");
   const std::string err = refused(dir, "range", " --ema 1.5");
-  EXPECT_EQ(err.rfind("vmrn train: --ema: Value 1.5 not in range", 0), 0u) << err;
+  EXPECT_EQ(err.rfind("vmrn train: --ema: a number in [0, 1], not '1.5'\n", 0), 0u) << err;
 }
 
 // --class-head: off by default; on, train.json and the run's metrics say so.
@@ -445,6 +451,49 @@ TEST(VmrnCli, PredictAndBenchFlip) {
                  q(dir / "x.json") + " --flip 2")
                 .exit_code,
             2);
+}
+
+// Every number option of train, predict, bench and report refuses a value out of its range with
+// what it takes (apps/vmrn/checks.hpp), exit 2, before anything is written.
+TEST(VmrnCli, NumberOptionsRefuseWithWhatTheyTake) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  const std::string train =
+      "train --data " + q(dir / "t.h5") + " --out " + q(dir / "run") + " --iters 1";
+  const std::string predict =
+      "predict --model " + q(dir.path()) + " --data " + q(dir.path()) + " -o " + q(dir / "p.json");
+  const std::string report =
+      "report --run " + q(dir.path()) + " --data " + q(dir.path()) + " --pred " + q(dir / "p.json");
+  for (const auto& [command, flags, message] :
+       {std::tuple{train, " --batch 0", "train: --batch: a whole number of at least 1, not '0'"},
+        {train, " --batch 2.5", "train: --batch: a whole number of at least 1, not '2.5'"},
+        {train, " --threads 0", "train: --threads: a whole number of at least 1, not '0'"},
+        {train, " --lr 0", "train: --lr: a positive number, not '0'"},
+        {train, " --lr inf", "train: --lr: a positive number, not 'inf'"},
+        {train, " --relation-lr -2", "train: --relation-lr: a positive number, not '-2'"},
+        {train, " --warmup -1", "train: --warmup: a whole number of at least 0, not '-1'"},
+        {train, " --checkpoint-every 0",
+         "train: --checkpoint-every: a whole number of at least 1, not '0'"},
+        {"train --data " + q(dir / "t.h5") + " --out " + q(dir / "run") + " --iters 0", "",
+         "train: --iters: a whole number of at least 1, not '0'"},
+        {"train --data " + q(dir / "t.h5") + " --out " + q(dir / "run") + " --minutes 0", "",
+         "train: --minutes: a positive number, not '0'"},
+        {predict, " --threads 0", "predict: --threads: a whole number of at least 1, not '0'"},
+        {predict, " --rel-threshold 2", "predict: --rel-threshold: a number in [0, 1], not '2'"},
+        {std::string("bench --config compact"), " --runs 0",
+         "bench: --runs: a whole number of at least 1, not '0'"},
+        {std::string("bench --config compact"), " --threads -1",
+         "bench: --threads: a whole number of at least 1, not '-1'"},
+        {std::string("bench --config compact"), " --objects 2,1",
+         "bench: --objects: a whole number in [2, 100], not '1'"},
+        {report, " --rel-threshold 1.5", "report: --rel-threshold: a number in [0, 1], not '1.5'"},
+        {report, " --images -1", "report: --images: a whole number of at least 0, not '-1'"}}) {
+    const Result r = vmrn(command + flags);
+    EXPECT_EQ(r.exit_code, 2) << command << flags;
+    EXPECT_EQ(r.err.rfind("vmrn " + std::string(message) + "\n", 0), 0u) << flags << r.err;
+    EXPECT_FALSE(fs::exists(dir / "run")) << flags;
+    EXPECT_FALSE(fs::exists(dir / "p.json")) << flags;
+  }
 }
 
 TEST(VmrnCli, UsageErrorsExitWithTwo) {

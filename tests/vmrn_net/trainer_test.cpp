@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -879,6 +880,15 @@ TEST(Trainer, BadTrainJsonIsRefusedWithItsPath) {
   std::ofstream(path) << options.dump();
   EXPECT_EQ(resume_error(), path.string() + ": negatives_per_positive is at least 1, not 0");
   options["negatives_per_positive"] = 3;
+  const double lr = options.at("lr");
+  options["lr"] = 0;
+  std::ofstream(path) << options.dump();
+  EXPECT_EQ(resume_error(), path.string() + ": lr is a positive number, not 0");
+  options["lr"] = lr;
+  options["relation_lr_scale"] = -1;
+  std::ofstream(path) << options.dump();
+  EXPECT_EQ(resume_error(), path.string() + ": relation_lr_scale is a positive number, not -1");
+  options["relation_lr_scale"] = 1;
   options["patch_stem"] = "yes";
   std::ofstream(path) << options.dump();
   EXPECT_EQ(
@@ -938,7 +948,23 @@ TEST(Trainer, TheRelationHeadCanHaveItsOwnRate) {
   EXPECT_EQ(train(more).iterations, 2);
 
   o.relation_lr_scale = 0;
-  EXPECT_EQ(refusal(o, dir), "train: --relation-lr must be positive");
+  EXPECT_EQ(refusal(o, dir), "train: --relation-lr is a positive number, not 0");
+  o.relation_lr_scale = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(refusal(o, dir), "train: --relation-lr is a positive number, not inf");
+  o.relation_lr_scale = 1;
+  // The rate itself: torch's optimisers would throw only after train.json is written.
+  for (const auto& [lr, shown] :
+       {std::pair{0.0, "0"}, {-0.01, "-0.01"}, {std::numeric_limits<double>::quiet_NaN(), "nan"}}) {
+    o.lr = lr;
+    EXPECT_EQ(refusal(o, dir), std::string("train: --lr is a positive number, not ") + shown);
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
+  // A time bound of nan would never end the run.
+  o.lr = 0.01;
+  o.minutes = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(refusal(o, dir), "train: --minutes is a positive number (or 0: no bound), not nan");
+  o.minutes = -1;
+  EXPECT_EQ(refusal(o, dir), "train: --minutes is a positive number (or 0: no bound), not -1");
 }
 
 // AdamW's first step moves every weight with a gradient by the rate (m / sqrt(v) is the sign of

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <optional>
 #include <set>
@@ -174,6 +175,11 @@ std::string fraction_text(double v) {
   return s.str();
 }
 
+// Finite and above 0 (a learning rate).
+bool is_positive(double v) {
+  return v > 0 && std::isfinite(v);
+}
+
 // The JSON line of val.jsonl.
 json validation_json(const ValidationResult& v) {
   const auto optional = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
@@ -187,6 +193,9 @@ json validation_json(const ValidationResult& v) {
 }  // namespace
 
 TrainSummary train(const TrainOptions& given) {
+  if (!(given.minutes >= 0 && std::isfinite(given.minutes)))  // nan would never stop the run
+    throw std::invalid_argument("train: --minutes is a positive number (or 0: no bound), not " +
+                                fraction_text(given.minutes));
   if (given.iterations <= 0 && given.minutes <= 0)
     throw std::invalid_argument("train: give a number of iterations or of minutes");
   const auto start = Clock::now();
@@ -220,6 +229,13 @@ TrainSummary train(const TrainOptions& given) {
     if (*o.negatives_per_positive < 1)
       throw std::runtime_error(options_path.string() + ": negatives_per_positive is at least 1, " +
                                "not " + std::to_string(*o.negatives_per_positive));
+    if (!is_positive(o.lr))
+      throw std::runtime_error(options_path.string() + ": lr is a positive number, not " +
+                               fraction_text(o.lr));
+    if (!is_positive(o.relation_lr_scale))
+      throw std::runtime_error(options_path.string() +
+                               ": relation_lr_scale is a positive number, not " +
+                               fraction_text(o.relation_lr_scale));
   } else {
     if (std::filesystem::exists(options_path) || std::filesystem::exists(checkpoint_path))
       throw std::runtime_error(out.string() +
@@ -241,8 +257,11 @@ TrainSummary train(const TrainOptions& given) {
                                   fraction_text(o.lambda));
     if (!(o.mu >= 0 && o.mu <= 1))
       throw std::invalid_argument("train: --mu is in [0, 1], not " + fraction_text(o.mu));
-    if (!(o.relation_lr_scale > 0))
-      throw std::invalid_argument("train: --relation-lr must be positive");
+    if (!is_positive(o.lr))
+      throw std::invalid_argument("train: --lr is a positive number, not " + fraction_text(o.lr));
+    if (!is_positive(o.relation_lr_scale))
+      throw std::invalid_argument("train: --relation-lr is a positive number, not " +
+                                  fraction_text(o.relation_lr_scale));
     if (!o.lr_decay_at.empty() && !o.lr_steps.empty())
       throw std::invalid_argument("train: --lr-steps and --lr-decay-at do not go together");
     if (o.rel_data != "online" && o.rel_data != "offline" && o.rel_data != "both")

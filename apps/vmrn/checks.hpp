@@ -1,0 +1,28 @@
+// Checks of the vmrn commands' option values. A refusal names what the option takes and the value
+// given ("vmrn train: --lr: a positive number, not '0'"), where CLI11's own range checks print
+// their bounds in full ("Value 0 not in range 0.000000 to 1797693...", 308 digits).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+namespace vmrn::app {
+
+// `text`, whole, as a finite number (`1e-3`, `.5`) or a whole number (`12`, `-3`); nothing for
+// anything else: a sign of +, spaces, trailing characters, inf, nan, or a whole number past
+// the range of long long.
+std::optional<double> parse_number(const std::string& text);
+std::optional<long long> parse_whole_number(const std::string& text);
+
+// A number in [lo, hi]: "a number in [0, 1], not '1.5'". Help: "NUMBER in [0, 1]".
+CLI::Validator number_in(double lo, double hi);
+// A number above 0: "a positive number, not '0'". Help: "NUMBER > 0".
+CLI::Validator positive_number();
+// A whole number in [lo, hi]: "a whole number in [0, 16], not '17'". Help: "INTEGER in [0, 16]".
+CLI::Validator whole_number_in(long long lo, long long hi);
+// A whole number of at least lo: "a whole number of at least 1, not '0'". Help: "INTEGER >= 1".
+CLI::Validator whole_number_at_least(long long lo);
+
+}  // namespace vmrn::app
