@@ -1,3 +1,4 @@
+add_subdirectory(common)
 add_subdirectory(vmrd)
 if(VMRD_WITH_TORCH)
   add_subdirectory(vmrn)

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "vmrd/annotator/script.hpp"
 #include "vmrd/annotator/session.hpp"
@@ -114,7 +115,7 @@ CLI::App* add_annotate_command(CLI::App& app, Runner& run) {
   sub->add_option("--autosave", cmd->autosave,
                   "Journal unsaved changes this many seconds after they were made (default 30; "
                   "0: after every change)")
-      ->check(CLI::Range(0.0, 86400.0));
+      ->check(cli::number_in(0, 86400));
   sub->add_flag("--no-journal", cmd->no_journal,
                 "Keep no recovery journal (unsaved changes are lost on a crash)");
   run = [cmd] { return run_annotate(*cmd, std::cout, std::cerr); };

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "vmrd/coco.hpp"
 #include "vmrd/conversion.hpp"
@@ -135,7 +136,8 @@ CLI::App* add_convert_command(CLI::App& app, Runner& run) {
       ->required();
   sub->add_option("--split", cmd->split, "Only the images of this split (--from vmrd)");
   sub->add_flag("--force", cmd->force, "Write into a non-empty folder or over an existing file");
-  sub->add_option("--threads", cmd->threads, "Threads for reading (default: one per core)");
+  sub->add_option("--threads", cmd->threads, "Threads for reading (default: one per core)")
+      ->check(cli::whole_number_at_least(0));
   run = [cmd] { return run_convert(*cmd, std::cout, std::cerr); };
   return sub;
 }

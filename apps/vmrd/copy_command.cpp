@@ -1,6 +1,7 @@
 // vmrd copy: a copy of a dataset, every annotation rewritten by the library.
 #include <iostream>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "terminal.hpp"
 #include "vmrd/copy.hpp"
@@ -31,7 +32,8 @@ CLI::App* add_copy_command(CLI::App& app, Runner& run) {
   sub->add_option("-o,--output", cmd->out, "Output folder")->required();
   sub->add_option("--split", cmd->split, "Only the images of this split");
   sub->add_flag("--force", cmd->force, "Write into an existing non-empty folder");
-  sub->add_option("--threads", cmd->threads, "Threads for reading (default: one per core)");
+  sub->add_option("--threads", cmd->threads, "Threads for reading (default: one per core)")
+      ->check(cli::whole_number_at_least(0));
   run = [cmd] { return run_copy(*cmd, std::cout, std::cerr); };
   return sub;
 }

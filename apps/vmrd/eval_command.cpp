@@ -4,6 +4,7 @@
 #include <iostream>
 #include <string>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/xml_io.hpp"
@@ -133,7 +134,8 @@ CLI::App* add_eval_command(CLI::App& app, Runner& run) {
       ->check(CLI::ExistingFile);
   sub->add_option("--ap", cmd->ap, "AP: voc07 (11-point, the reference) or area (VOC 2010+)")
       ->check(CLI::IsMember({"voc07", "area"}));
-  sub->add_option("--threads", cmd->threads, "Threads (default: one per core)");
+  sub->add_option("--threads", cmd->threads, "Threads (default: one per core)")
+      ->check(cli::whole_number_at_least(0));
   run = [cmd, threshold, threshold_opt] {
     if (threshold_opt->count() > 0) cmd->rel_threshold = *threshold;
     return run_eval(*cmd, std::cout, std::cerr);

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "terminal.hpp"
 #include "vmrd/tensors.hpp"
@@ -41,7 +42,7 @@ CLI::App* add_export_tensors_command(CLI::App& app, Runner& run) {
   sub->add_option("--split", cmd->split,
                   "Split to export (ImageSets/Main/NAME.txt); default: every annotation");
   sub->add_option("--size", cmd->size, "Images are resized to SIZE x SIZE (default 300)")
-      ->check(CLI::Range(1, 4096));
+      ->check(cli::whole_number_in(1, 4096));
   sub->add_option("-o,--output", cmd->output, "Output file (.h5)")->required();
   sub->add_flag("--compress", cmd->compress, "Deflate (level 4, with shuffle) every chunk");
   sub->add_flag("--force", cmd->force, "Replace an existing output file");

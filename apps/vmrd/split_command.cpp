@@ -4,6 +4,7 @@
 #include <iostream>
 #include <set>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "vmrd/dataset.hpp"
 #include "vmrd/image_sets.hpp"
@@ -100,7 +101,7 @@ CLI::App* add_split_command(CLI::App& app, Runner& run) {
   sub->add_option("ROOT", cmd->root, "Dataset folder")->required();
   sub->add_option("--test-ratio", cmd->test_ratio, "Share of images in the second split")
       ->required()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(cli::number_in(0, 1));
   sub->add_option("--seed", cmd->seed, "Random seed")->required();
   sub->add_option("--stratify", cmd->stratify, "objects (default), classes or none")
       ->check(CLI::IsMember({"objects", "classes", "none"}));

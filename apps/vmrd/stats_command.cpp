@@ -6,6 +6,7 @@
 #include <iostream>
 #include <map>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "stats_plot.hpp"
 #include "vmrd/classes.hpp"
@@ -99,7 +100,8 @@ CLI::App* add_stats_command(CLI::App& app, Runner& run) {
   sub->add_flag("--json", cmd->json, "One JSON object on stdout");
   sub->add_option("--plot", cmd->plot,
                   "Also draw the category distribution and relation statistics into this PNG");
-  sub->add_option("--threads", cmd->threads, "Threads for reading (default: one per core)");
+  sub->add_option("--threads", cmd->threads, "Threads for reading (default: one per core)")
+      ->check(cli::whole_number_at_least(0));
   run = [cmd] { return run_stats(*cmd, std::cout, std::cerr); };
   return sub;
 }

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <regex>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "terminal.hpp"
 #include "vmrd/synth.hpp"
@@ -53,18 +54,19 @@ CLI::App* add_synth_command(CLI::App& app, Runner& run) {
   sub->add_option("OUT", cmd->out, "Output folder (new, or empty; see --force)")->required();
   sub->add_option("--images", cmd->images, "Number of images")
       ->required()
-      ->check(CLI::Range(1, 10000000));
+      ->check(cli::whole_number_in(1, 10000000));
   sub->add_option("--seed", cmd->seed, "Random seed: equal options give identical output")
       ->required();
   sub->add_option("--objects", cmd->objects,
                   "A folder of URDF object models that add to or replace the builtin ones")
       ->check(CLI::ExistingDirectory);
   sub->add_option("--min-objects", cmd->min_objects, "Fewest objects per image (default 2)")
-      ->check(CLI::Range(1, 30));
+      ->check(cli::whole_number_in(1, 30));
   sub->add_option("--max-objects", cmd->max_objects, "Most objects per image (default 5)")
-      ->check(CLI::Range(1, 30));
+      ->check(cli::whole_number_in(1, 30));
   sub->add_option("--size", cmd->size, "Image size WIDTHxHEIGHT (default 640x480)");
-  sub->add_option("--threads", cmd->threads, "Threads (default: one per core)");
+  sub->add_option("--threads", cmd->threads, "Threads (default: one per core)")
+      ->check(cli::whole_number_at_least(0));
   sub->add_flag("--urdf", cmd->urdf, "Also Scenes/<id>.urdf and Scenes/<id>.camera.json");
   sub->add_flag("--force", cmd->force, "Write into a non-empty OUT");
   run = [cmd] { return run_synth(*cmd, std::cout, std::cerr); };

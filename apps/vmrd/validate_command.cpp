@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "terminal.hpp"
 #include "vmrd/classes.hpp"
@@ -90,7 +91,8 @@ CLI::App* add_validate_command(CLI::App& app, Runner& run) {
   sub->add_option("--classes", cmd->classes, "Class list, one name per line")
       ->check(CLI::ExistingFile);
   sub->add_flag("--no-images", cmd->no_images, "Skip the image checks (missing, unreadable, size)");
-  sub->add_option("--threads", cmd->threads, "Threads (default: one per core)");
+  sub->add_option("--threads", cmd->threads, "Threads (default: one per core)")
+      ->check(cli::whole_number_at_least(0));
   run = [cmd] { return run_validate(*cmd, std::cout, std::cerr); };
   return sub;
 }

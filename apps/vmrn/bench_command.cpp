@@ -5,7 +5,7 @@
 #include <memory>
 #include <optional>
 
-#include "checks.hpp"
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "vmrd/tensors.hpp"
 #include "vmrn/bench.hpp"
@@ -14,6 +14,8 @@
 #include "vmrn/net_config.hpp"
 
 namespace vmrn::app {
+
+namespace cli = vmrd::cli;
 
 int run_bench(const BenchCommand& cmd, std::ostream& out, std::ostream& err) {
   try {
@@ -71,13 +73,13 @@ CLI::App* add_bench_command(CLI::App& app, Runner& run) {
       ->check(CLI::ExistingFile);
   sub->add_option("--objects", cmd->objects, "Object counts (default 2,5,10)")
       ->delimiter(',')
-      ->check(whole_number_in(2, 100));
+      ->check(cli::whole_number_in(2, 100));
   sub->add_option("--runs", cmd->runs, "Timed runs per part; the median is shown (default 20)")
-      ->check(whole_number_at_least(1));
+      ->check(cli::whole_number_at_least(1));
   sub->add_flag("--flip", cmd->flip,
                 "Time vmrn predict --flip: each part also on the image flipped left to right");
   sub->add_option("--threads", cmd->threads, "libtorch threads (default: all cores)")
-      ->check(whole_number_at_least(1));
+      ->check(cli::whole_number_at_least(1));
   sub->add_option("--device", cmd->device, device_help());
   sub->callback([sub] {
     if (sub->count("--model") == 0 && sub->count("--config") == 0)

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <memory>
 
-#include "checks.hpp"
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "vmrd/tensors.hpp"
 #include "vmrn/checkpoint.hpp"
@@ -15,6 +15,8 @@
 #include "vmrn/predictor.hpp"
 
 namespace vmrn::app {
+
+namespace cli = vmrd::cli;
 
 int run_predict(const PredictCommand& cmd, std::ostream& out, std::ostream& err) {
   const std::filesystem::path tensors =
@@ -68,7 +70,7 @@ CLI::App* add_predict_command(CLI::App& app, Runner& run) {
   sub->add_option("-o,--output", cmd->output, "Predictions file (.json)")->required();
   sub->add_option("--rel-threshold", cmd->relation_threshold,
                   "Relations among detections of at least this score (default 0.5)")
-      ->check(number_in(0, 1));
+      ->check(cli::number_in(0, 1));
   sub->add_option("--weights", cmd->weights,
                   "best (the run's moving average of the weights when it kept one, vmrn train "
                   "--ema; else the trained weights; the default), trained (the last step's) or "
@@ -78,7 +80,7 @@ CLI::App* add_predict_command(CLI::App& app, Runner& run) {
                 "Also run every image flipped left to right and average the two passes' "
                 "detections (per default box, before NMS) and relation scores (twice the time)");
   sub->add_option("--threads", cmd->threads, "libtorch threads (default: all cores)")
-      ->check(whole_number_at_least(1));
+      ->check(cli::whole_number_at_least(1));
   sub->add_option("--device", cmd->device, device_help());
   run = [cmd] { return run_predict(*cmd, std::cout, std::cerr); };
   return sub;

@@ -5,11 +5,13 @@
 #include <memory>
 #include <optional>
 
-#include "checks.hpp"
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "vmrn/report.hpp"
 
 namespace vmrn::app {
+
+namespace cli = vmrd::cli;
 
 int run_report(const ReportCommand& cmd, std::ostream& out, std::ostream& err) {
   try {
@@ -41,10 +43,10 @@ CLI::App* add_report_command(CLI::App& app, Runner& run) {
   sub->add_option("--pred", cmd->predictions, "Predictions file of vmrn predict on that split")
       ->required();
   sub->add_option("--images", cmd->images, "Test images to draw (default 6)")
-      ->check(whole_number_at_least(0));
+      ->check(cli::whole_number_at_least(0));
   sub->add_option("--rel-threshold", cmd->relation_threshold,
                   "Overrides the predictions file's relation score threshold")
-      ->check(number_in(0, 1));
+      ->check(cli::number_in(0, 1));
   run = [cmd] { return run_report(*cmd, std::cout, std::cerr); };
   return sub;
 }

@@ -8,12 +8,14 @@
 #include <string>
 #include <tuple>
 
-#include "checks.hpp"
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "vmrn/device.hpp"
 #include "vmrn/net_config.hpp"
 
 namespace vmrn::app {
+
+namespace cli = vmrd::cli;
 
 namespace {
 
@@ -97,22 +99,22 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_option("--config", o->config, "Network: compact or vgg16 (default compact)")
       ->check(CLI::IsMember(config_names()));
   auto* iters = sub->add_option("--iters", o->iterations, "Stop at this iteration")
-                    ->check(whole_number_at_least(1));
+                    ->check(cli::whole_number_at_least(1));
   auto* minutes = sub->add_option("--minutes", o->minutes, "Stop after this many minutes")
-                      ->check(positive_number());
+                      ->check(cli::positive_number());
   iters->excludes(minutes);
   sub->add_option("--seed", o->seed, "Seed of the initial weights, the order and augmentation");
   sub->add_option("--threads", o->threads, "libtorch threads (default: all cores)")
-      ->check(whole_number_at_least(1));
+      ->check(cli::whole_number_at_least(1));
   sub->add_flag("--resume", o->resume, "Continue the run in --out from its checkpoint");
   sub->add_option("--batch", o->batch_size, "Images per batch (default 8)")
-      ->check(whole_number_at_least(1));
+      ->check(cli::whole_number_at_least(1));
   sub->add_option("--optimizer", o->optimizer,
                   "sgd (Nesterov momentum 0.9, weight decay 5e-4; the paper's, the default) or "
                   "adam (AdamW, weight decay 0.01; trains compact faster, docs/results.md)")
       ->check(CLI::IsMember({"sgd", "adam"}));
   sub->add_option("--lr", o->lr, "Learning rate (default 0.01 with sgd, 0.001 with adam)")
-      ->check(positive_number());
+      ->check(cli::positive_number());
   auto* steps = sub->add_option("--lr-steps", o->lr_steps,
                                 "Iterations at which the rate is multiplied by 0.1")
                     ->delimiter(',');
@@ -123,12 +125,12 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   steps->excludes(decay);
   sub->add_option("--relation-lr", o->relation_lr_scale,
                   "The relation head's rate as a multiple of --lr (default 1)")
-      ->check(positive_number());
+      ->check(cli::positive_number());
   sub->add_option("--warmup", o->warmup, "Detector-only iterations at the start (default 0)")
-      ->check(whole_number_at_least(0));
+      ->check(cli::whole_number_at_least(0));
   sub->add_option("--checkpoint-every", o->checkpoint_every,
                   "Iterations between checkpoints (default 500)")
-      ->check(whole_number_at_least(1));
+      ->check(cli::whole_number_at_least(1));
   auto* augment_off = sub->add_flag("--no-augment", *no_augment, "Train on the images as they are");
   sub->add_flag("--no-rotate", *no_rotate,
                 "Augment without quarter turns (the images keep their up)")
@@ -136,7 +138,7 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_option("--max-expand", o->max_expand,
                   "Zoom-out: half of the images go on a canvas up to this many times each side "
                   "(1: none; default 2)")
-      ->check(number_in(1, 4))
+      ->check(cli::number_in(1, 4))
       ->excludes(augment_off);
   sub->add_flag("--no-rel-grad", *no_rel_grad,
                 "The relation loss does not reach the shared features");
@@ -155,13 +157,13 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_option("--class-score", o->class_score,
                   "The class head trains on the detections of at least this score (default " +
                       short_number(compact.class_score) + ")")
-      ->check(number_in(0, 1))
+      ->check(cli::number_in(0, 1))
       ->needs(class_head);
   sub->add_option("--class-max-detections", o->class_max_detections,
                   "The class head trains on at most this many detections an image, best first "
                   "(default " +
                       std::to_string(compact.class_max_detections) + ")")
-      ->check(whole_number_at_least(1))
+      ->check(cli::whole_number_at_least(1))
       ->needs(class_head);
   for (const auto& [flag, value, fallback, what] :
        {std::tuple{"--stride4-convs", &o->stride4_convs, compact.stride4_convs,
@@ -175,7 +177,7 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
     sub->add_option(flag, *value,
                     std::string("compact: 3x3 convolutions of ") + what + " (default " +
                         std::to_string(fallback) + ")")
-        ->check(whole_number_in(0, 16));
+        ->check(cli::whole_number_in(0, 16));
   sub->add_option(
          "--stem", *stem,
          std::string("compact: patch (one 4x4 convolution of stride 4 to 32 channels) or "
@@ -185,19 +187,19 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_option("--stride8-channels", o->stride8_channels,
                   "compact: channels at stride 8, and so of the shared map (default " +
                       std::to_string(compact.stride8_channels) + ")")
-      ->check(whole_number_in(1, 512));
+      ->check(cli::whole_number_in(1, 512));
   sub->add_option("--match-iou", o->match_iou,
                   "IoU with a ground truth from which a default box is positive (default 0.5, as "
                   "in SSD)")
-      ->check(number_in(0, 1));
+      ->check(cli::number_in(0, 1));
   sub->add_option("--negative-iou", o->negative_iou,
                   "Default boxes whose IoU is in [this, --match-iou) are not mined as negatives "
                   "(default: --match-iou, none)")
-      ->check(number_in(0, 1));
+      ->check(cli::number_in(0, 1));
   sub->add_option("--negatives-per-positive", o->negatives_per_positive,
                   "The hard negative mining's background boxes per positive one (default " +
                       std::to_string(compact.negatives_per_positive) + ", as in SSD)")
-      ->check(whole_number_at_least(1));
+      ->check(cli::whole_number_at_least(1));
   sub->add_option("--rel-data", o->rel_data, "Relation data: online, offline or both (default)")
       ->check(CLI::IsMember({"online", "offline", "both"}));
   sub->add_option("--lambda", *lambda,
@@ -206,7 +208,7 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
                   "batch's share of online pairs: the mean over all its pairs)")
       ->check(
           [](const std::string& v) -> std::string {
-            const std::optional<double> x = parse_number(v);
+            const std::optional<double> x = cli::parse_number(v);
             if (v == "pairs" || (x && *x >= 0 && *x <= 1)) return "";
             return "a number in [0, 1] or pairs, not '" + v + "'";
           },
@@ -214,11 +216,11 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
   sub->add_option("--mu", o->mu,
                   "The detection loss's weight, the relation loss's being 1 - this (default 0.5, "
                   "the paper's)")
-      ->check(number_in(0, 1));
+      ->check(cli::number_in(0, 1));
   sub->add_option("--ema", o->ema,
                   "Keep a moving average of the weights with this decay (0.999: about the last "
                   "1,000 steps), which validation and predict use (0: none; default 0)")
-      ->check(number_in(0, 1));
+      ->check(cli::number_in(0, 1));
   sub->callback([sub] {
     if (sub->count("--iters") == 0 && sub->count("--minutes") == 0)
       throw CLI::ValidationError("--iters or --minutes is required");

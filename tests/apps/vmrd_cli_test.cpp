@@ -146,6 +146,41 @@ TEST(VmrdCli, UsageErrorsExit2WithAHint) {
   EXPECT_EQ(r.err, "/nonexistent: not a dataset: no such folder\n");
 }
 
+// A number option given a value it does not take is refused with what it takes
+// (apps/common/cli_checks.hpp), exit 2, before anything is read or written. The folders named do
+// not exist (annotate's, which must, is empty), so a check that let the value through would fail
+// otherwise.
+TEST(VmrdCli, NumberOptionsRefuseWithWhatTheyTake) {
+  testing::TempDir dir;
+  const std::string none = q(dir / "none");
+  for (const auto& [args, message] : {
+           std::pair{"synth " + none + " --images 0 --seed 1",
+                     "synth: --images: a whole number in [1, 10000000], not '0'"},
+           {"synth " + none + " --images 2 --seed 1 --max-objects 31",
+            "synth: --max-objects: a whole number in [1, 30], not '31'"},
+           {"synth " + none + " --images 2 --seed 1 --min-objects 1.5",
+            "synth: --min-objects: a whole number in [1, 30], not '1.5'"},
+           {"split " + none + " --test-ratio 1.5 --seed 1",
+            "split: --test-ratio: a number in [0, 1], not '1.5'"},
+           {"split " + none + " --test-ratio nan --seed 1",
+            "split: --test-ratio: a number in [0, 1], not 'nan'"},
+           {"export-tensors " + q(kSample) + " -o " + q(dir / "t.h5") + " --size 0",
+            "export-tensors: --size: a whole number in [1, 4096], not '0'"},
+           {"annotate " + q(dir.path()) + " --autosave -1",
+            "annotate: --autosave: a number in [0, 86400], not '-1'"},
+           {"validate " + none + " --threads -1",
+            "validate: --threads: a whole number of at least 0, not '-1'"},
+           {"stats " + none + " --threads 1.5",
+            "stats: --threads: a whole number of at least 0, not '1.5'"},
+       }) {
+    const Result r = vmrd(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(r.err.rfind("vmrd " + std::string(message) + "\n", 0), 0u) << args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "none"));
+  EXPECT_FALSE(fs::exists(dir / "t.h5"));
+}
+
 TEST(VmrdCli, CopyRoundTripsAndRefusesNonEmptyOutput) {
   testing::TempDir dir;
   Result r = vmrd("copy " + q(kSmall) + " -o " + q(dir / "out"));

@@ -454,7 +454,7 @@ TEST(VmrnCli, PredictAndBenchFlip) {
 }
 
 // Every number option of train, predict, bench and report refuses a value out of its range with
-// what it takes (apps/vmrn/checks.hpp), exit 2, before anything is written.
+// what it takes (apps/common/cli_checks.hpp), exit 2, before anything is written.
 TEST(VmrnCli, NumberOptionsRefuseWithWhatTheyTake) {
   testing::TempDir dir;
   small_tensors(dir);

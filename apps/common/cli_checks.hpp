@@ -1,6 +1,6 @@
-// Checks of the vmrn commands' option values. A refusal names what the option takes and the value
-// given ("vmrn train: --lr: a positive number, not '0'"), where CLI11's own range checks print
-// their bounds in full ("Value 0 not in range 0.000000 to 1797693...", 308 digits).
+// Checks of the vmrd and vmrn commands' number options. A refusal names what the option takes
+// and the value given ("vmrn train: --lr: a positive number, not '0'"), where CLI11's own range
+// checks print their bounds in full ("Value 0 not in range 0.000000 to 1797693...", 308 digits).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-namespace vmrn::app {
+namespace vmrd::cli {
 
 // `text`, whole, as a finite number (`1e-3`, `.5`) or a whole number (`12`, `-3`); nothing for
 // anything else: a sign of +, spaces, trailing characters, inf, nan, or a whole number past
@@ -25,4 +25,4 @@ CLI::Validator whole_number_in(long long lo, long long hi);
 // A whole number of at least lo: "a whole number of at least 1, not '0'". Help: "INTEGER >= 1".
 CLI::Validator whole_number_at_least(long long lo);
 
-}  // namespace vmrn::app
+}  // namespace vmrd::cli

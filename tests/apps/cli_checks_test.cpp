@@ -1,12 +1,13 @@
-// The vmrn commands' option checks (apps/vmrn/checks.hpp): what they accept, and the exact
-// refusal and help text. tests/apps/vmrn_cli_test.cpp checks that the commands use them.
+// The commands' number checks (apps/common/cli_checks.hpp): what they accept, and the exact
+// refusal and help text. tests/apps/vmrd_cli_test.cpp and vmrn_cli_test.cpp check that the
+// commands use them.
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "checks.hpp"
+#include "cli_checks.hpp"
 
-namespace vmrn::app {
+namespace vmrd::cli {
 namespace {
 
 // What a check says of `value`: "" when it takes it.
@@ -79,4 +80,4 @@ TEST(Checks, WholeNumberAtLeast) {
 }
 
 }  // namespace
-}  // namespace vmrn::app
+}  // namespace vmrd::cli

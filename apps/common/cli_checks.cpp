@@ -1,10 +1,10 @@
-#include "checks.hpp"
+#include "cli_checks.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 
-namespace vmrn::app {
+namespace vmrd::cli {
 
 namespace {
 
@@ -79,4 +79,4 @@ CLI::Validator whole_number_at_least(long long lo) {
       "INTEGER >= " + least);
 }
 
-}  // namespace vmrn::app
+}  // namespace vmrd::cli

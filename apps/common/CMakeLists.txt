@@ -1,0 +1,6 @@
+# What the command lines share: the number options' checks (cli_checks.hpp).
+find_package(CLI11 REQUIRED)
+add_library(vmrd_cli_checks STATIC cli_checks.cpp)
+vmrd_target_defaults(vmrd_cli_checks)
+target_include_directories(vmrd_cli_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vmrd_cli_checks PUBLIC CLI11::CLI11)
