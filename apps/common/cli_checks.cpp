@@ -15,8 +15,9 @@ std::string shown(double v) {
   return buffer;
 }
 
+// `text` as a T, all of it (from_chars: no leading spaces or +, nothing after the number).
 template <typename T>
-std::optional<T> parse_whole(const std::string& text) {
+std::optional<T> parse_entire(const std::string& text) {
   T value{};
   const char* end = text.data() + text.size();
   const auto [stop, error] = std::from_chars(text.data(), end, value);
@@ -27,13 +28,13 @@ std::optional<T> parse_whole(const std::string& text) {
 }  // namespace
 
 std::optional<double> parse_number(const std::string& text) {
-  const std::optional<double> value = parse_whole<double>(text);
+  const std::optional<double> value = parse_entire<double>(text);
   if (!value || !std::isfinite(*value)) return std::nullopt;
   return value;
 }
 
 std::optional<long long> parse_whole_number(const std::string& text) {
-  return parse_whole<long long>(text);
+  return parse_entire<long long>(text);
 }
 
 CLI::Validator number_in(double lo, double hi) {
