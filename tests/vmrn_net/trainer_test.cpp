@@ -859,41 +859,24 @@ TEST(Trainer, BadTrainJsonIsRefusedWithItsPath) {
     }
     return std::string("no error");
   };
-  nlohmann::json options = train_json(o.out);
-  options["max_expand"] = 0.5;
-  std::ofstream(path) << options.dump();
-  EXPECT_EQ(resume_error(), path.string() + ": max_expand is in [1, 4], not 0.5");
-  options["max_expand"] = 2;
-  options["ema"] = 1;
-  std::ofstream(path) << options.dump();
-  EXPECT_EQ(resume_error(), path.string() + ": ema is in [0, 1), not 1");
-  options["ema"] = 0;
-  options["lambda"] = 2;
-  std::ofstream(path) << options.dump();
-  EXPECT_EQ(resume_error(), path.string() + ": lambda is in [0, 1], not 2");
-  options["lambda"] = 0.5;
-  options["mu"] = -0.25;
-  std::ofstream(path) << options.dump();
-  EXPECT_EQ(resume_error(), path.string() + ": mu is in [0, 1], not -0.25");
-  options["mu"] = 0.5;
-  options["negatives_per_positive"] = 0;
-  std::ofstream(path) << options.dump();
-  EXPECT_EQ(resume_error(), path.string() + ": negatives_per_positive is at least 1, not 0");
-  options["negatives_per_positive"] = 3;
-  const double lr = options.at("lr");
-  options["lr"] = 0;
-  std::ofstream(path) << options.dump();
-  EXPECT_EQ(resume_error(), path.string() + ": lr is a positive number, not 0");
-  options["lr"] = lr;
-  options["relation_lr_scale"] = -1;
-  std::ofstream(path) << options.dump();
-  EXPECT_EQ(resume_error(), path.string() + ": relation_lr_scale is a positive number, not -1");
-  options["relation_lr_scale"] = 1;
-  options["patch_stem"] = "yes";
-  std::ofstream(path) << options.dump();
-  EXPECT_EQ(
-      resume_error(),
-      path.string() + ": [json.exception.type_error.302] type must be boolean, but is string");
+  // Each key hand-edited alone in the run's own train.json.
+  const nlohmann::json options = train_json(o.out);
+  for (const auto& [key, bad, message] :
+       {std::tuple{"max_expand", nlohmann::json(0.5), "max_expand is in [1, 4], not 0.5"},
+        {"ema", nlohmann::json(1), "ema is in [0, 1), not 1"},
+        {"lambda", nlohmann::json(2), "lambda is in [0, 1], not 2"},
+        {"mu", nlohmann::json(-0.25), "mu is in [0, 1], not -0.25"},
+        {"negatives_per_positive", nlohmann::json(0),
+         "negatives_per_positive is at least 1, not 0"},
+        {"lr", nlohmann::json(0), "lr is a positive number, not 0"},
+        {"relation_lr_scale", nlohmann::json(-1), "relation_lr_scale is a positive number, not -1"},
+        {"patch_stem", nlohmann::json("yes"),
+         "[json.exception.type_error.302] type must be boolean, but is string"}}) {
+    nlohmann::json edited = options;
+    edited[key] = bad;
+    std::ofstream(path) << edited.dump();
+    EXPECT_EQ(resume_error(), path.string() + ": " + message) << key;
+  }
   std::ofstream(path) << "{\"data\": ";
   EXPECT_EQ(resume_error().rfind(path.string() + ": [json.exception.parse_error.101]", 0), 0u)
       << resume_error();
