@@ -58,6 +58,14 @@ struct ReportCommand {
 int run_report(const ReportCommand& cmd, std::ostream& out, std::ostream& err);
 CLI::App* add_report_command(CLI::App& app, Runner& run);
 
+struct CompareCommand {
+  std::vector<std::filesystem::path> runs;  // run folders
+  std::filesystem::path output;             // FILE.png
+  std::string axis = "iteration";           // or "minutes" (vmrn::CompareAxis)
+};
+int run_compare(const CompareCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_compare_command(CLI::App& app, Runner& run);
+
 // vmrn train: the options map one to one onto vmrn::TrainOptions.
 int run_train(TrainOptions options, std::ostream& out, std::ostream& err);
 CLI::App* add_train_command(CLI::App& app, Runner& run);

@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "vmrn 0.1.0");
 
   std::vector<std::pair<CLI::App*, Runner>> commands;
-  for (auto add : {add_train_command, add_predict_command, add_bench_command, add_report_command}) {
+  for (auto add : {add_train_command, add_predict_command, add_bench_command, add_report_command,
+                   add_compare_command}) {
     Runner run;
     CLI::App* sub = add(app, run);
     commands.emplace_back(sub, std::move(run));

@@ -1,10 +1,12 @@
 // The vmrn program: `vmrn train` on the bundled sample's tensors, its files, resume and refusals.
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -513,6 +515,64 @@ TEST(VmrnCli, UsageErrorsExitWithTwo) {
   r = vmrn(base + " --iters 1");  // parses, but the file is not a tensor file
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("t.h5"), std::string::npos) << r.err;
+}
+
+// vmrn compare: the logs of two run folders in one picture and a table of their last validations;
+// each refusal names what is wrong, exits 2 and writes no picture.
+TEST(VmrnCli, CompareDrawsRunsAndTabulatesTheirLastValidations) {
+  const testing::TempDir dir;
+  for (const char* name : {"a", "b", "empty"}) fs::create_directories(dir / "exp" / name);
+  testing::write_text(dir / "exp/a/metrics.jsonl",
+                      "{\"iteration\": 1, \"detection\": 9, \"seconds\": 30}\n"
+                      "{\"iteration\": 2, \"detection\": 8, \"seconds\": 60}\n");
+  testing::write_text(dir / "exp/a/val.jsonl",
+                      "{\"iteration\": 2, \"mAP\": 0.5, \"rel_accuracy\": 0.75, \"obj_recall\": "
+                      "0.25, \"obj_precision\": 0.125, \"img_accuracy\": 0.0625, \"weights\": "
+                      "\"averaged\"}\n");
+  testing::write_text(dir / "exp/b/metrics.jsonl",
+                      "{\"iteration\": 5, \"detection\": 7, \"seconds\": 600}\n");
+  const fs::path png = dir / "cmp.png";
+  const std::string runs = q(dir / "exp/a") + " " + q(dir / "exp/b");
+  const std::string table =
+      "run  iterations  minutes  validated at    mAP   Rel.  Obj. Rec.  Obj. Prec.  Img.  "
+      "weights\n"
+      "a             2      1.0             2  50.00  75.00      25.00       12.50  6.25  "
+      "averaged\n"
+      "b             5     10.0             -      -      -          -           -     -  -\n";
+  for (const std::string axis : {"iteration", "minutes"}) {
+    const Result r = vmrn("compare " + runs + " -o " + q(png) + " --x " + axis);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, table + "wrote " + png.string() + " (2 runs, by " + axis + ")\n");
+    // A PNG of the documented width (its IHDR chunk: the width, big-endian, at byte 16).
+    const std::string bytes = read_file(png);
+    ASSERT_GT(bytes.size(), 24u);
+    EXPECT_EQ(bytes.substr(1, 3), "PNG");
+    EXPECT_EQ(bytes.substr(16, 4), std::string("\0\0\x07\x08", 4));  // 1800
+    fs::remove(png);
+  }
+  EXPECT_EQ(vmrn("compare " + runs + " -o " + q(png)).out,
+            table + "wrote " + png.string() + " (2 runs, by iteration)\n");  // the default axis
+  fs::remove(png);
+
+  std::string eight;
+  for (int k = 0; k < 8; ++k) eight += " " + q(dir / "exp/a");
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {runs + " " + q(dir / "exp/none") + " -o " + q(png),
+            (dir / "exp/none").string() + ": no such run folder\n"},
+           {q(dir / "exp/empty") + " -o " + q(png),
+            (dir / "exp/empty/metrics.jsonl").string() + ": cannot open\n"},
+           {runs + " -o " + q(dir / "cmp.jpg"),
+            (dir / "cmp.jpg").string() + ": the picture is a PNG file: name it FILE.png\n"},
+           {eight + " -o " + q(png), "compare: at most 7 runs, a colour each, not 8\n"},
+           {runs + " -o " + q(png) + " --x hours",
+            "vmrn compare: --x: hours not in {iteration,minutes}\nRun 'vmrn compare --help' for "
+            "usage.\n"}}) {
+    const Result r = vmrn("compare " + args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(r.err, message) << args;
+    EXPECT_FALSE(fs::exists(png)) << args;
+    EXPECT_FALSE(fs::exists(dir / "cmp.jpg")) << args;
+  }
 }
 
 }  // namespace

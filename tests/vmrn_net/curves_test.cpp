@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -278,6 +279,152 @@ TEST(Curves, WritesPngOfThePicture) {
   EXPECT_EQ(png.rows, kCurvesHeight);
   EXPECT_EQ(png.type(), CV_8UC3);
   EXPECT_TRUE(same_bytes(png, plot_training_curves(read_training_log(dir.path()))));
+}
+
+// ---- comparing runs ----
+
+// Pixels of exactly `colour` in `region` of img.
+int count_colour(const cv::Mat& img, const cv::Rect& region, const cv::Vec3b& colour) {
+  int n = 0;
+  for (int y = region.y; y < region.y + region.height; ++y)
+    for (int x = region.x; x < region.x + region.width; ++x) n += img.at<cv::Vec3b>(y, x) == colour;
+  return n;
+}
+
+const cv::Vec3b kFirstRun(178, 114, 0);  // blue, then vermillion: the first two runs' colours
+const cv::Vec3b kSecondRun(0, 94, 213);
+
+TEST(Curves, ComparisonAxisIsTheIterationOrTheMinutesOfTheIterationsLine) {
+  TrainingLog log;
+  for (int i : {1, 2, 4, 5})
+    log.losses.push_back({.iteration = i, .seconds = 30.0 * i, .loss = 1, .detection = 1});
+  for (int i : {0, 2, 3, 9}) log.validation.push_back({.iteration = i, .seconds = 7});
+  EXPECT_EQ(losses_x(log, CompareAxis::iteration), (std::vector<double>{1, 2, 4, 5}));
+  EXPECT_EQ(losses_x(log, CompareAxis::minutes), (std::vector<double>{0.5, 1, 2, 2.5}));
+  EXPECT_EQ(validation_x(log, CompareAxis::iteration), (std::vector<double>{0, 2, 3, 9}));
+  // At the time of the last line at or before the iteration (a validation's own "seconds" is
+  // how long it took, not when); before any line, 0.
+  EXPECT_EQ(validation_x(log, CompareAxis::minutes), (std::vector<double>{0, 1, 1, 2.5}));
+  EXPECT_TRUE(validation_x(TrainingLog{}, CompareAxis::minutes).empty());
+}
+
+TEST(Curves, RunNamesAreFolderNamesUnlessTwoShareOne) {
+  EXPECT_EQ(run_names({"exp/run60p", "exp/s2b8/", "s3b8"}),
+            (std::vector<std::string>{"run60p", "s2b8", "s3b8"}));
+  EXPECT_EQ(run_names({"a/run", "b/run", "c/other"}),
+            (std::vector<std::string>{"a/run", "b/run", "other"}));
+  EXPECT_TRUE(run_names({}).empty());
+  // "." and ".." are named by the folder they mean.
+  const std::filesystem::path here = std::filesystem::current_path();
+  EXPECT_EQ(run_names({"."}), (std::vector<std::string>{here.filename().string()}));
+  EXPECT_EQ(run_names({here / "x" / ".."}), (std::vector<std::string>{here.filename().string()}));
+}
+
+TEST(Curves, ComparisonTableGivesEachRunsLastValidation) {
+  TrainingLog a;
+  a.losses = {{.iteration = 1, .seconds = 6}, {.iteration = 6418, .seconds = 3601.5}};
+  a.validation = {{.iteration = 625, .map = 0.5},
+                  {.iteration = 6418,
+                   .map = 0.8961559354805883,
+                   .rel = 0.9319727891156463,
+                   .obj_recall = 0.47278911564625853,
+                   .obj_precision = 0.7942857142857143,
+                   .img = 0.47,
+                   .averaged = true}};
+  TrainingLog b;  // no validation
+  b.losses = {{.iteration = 30, .seconds = 78}};
+  TrainingLog c;  // a validation without mAP and Rel., of the trained weights
+  c.losses = {{.iteration = 10, .seconds = 1}};
+  c.validation = {{.iteration = 10, .obj_recall = 1, .obj_precision = 0.125, .img = 0}};
+  EXPECT_EQ(comparison_table({{"run60p", a}, {"b", b}, {"a-longer-name", c}, {"empty", {}}}),
+            "run            iterations  minutes  validated at    mAP   Rel.  Obj. Rec.  "
+            "Obj. Prec.   Img.  weights\n"
+            "run60p               6418     60.0          6418  89.62  93.20      47.28       "
+            "79.43  47.00  averaged\n"
+            "b                      30      1.3             -      -      -          -           "
+            "-      -  -\n"
+            "a-longer-name          10      0.0            10      -      -     100.00       "
+            "12.50   0.00  trained\n"
+            "empty                   -        -             -      -      -          -           "
+            "-      -  -\n");
+}
+
+TEST(Curves, ComparisonDrawsEachRunInItsColourAndIsDeterministic) {
+  const TrainingLog first = synthetic_log(1000, 100);
+  TrainingLog second = synthetic_log(600, 200);  // shorter, its loss above the first's
+  for (LossPoint& p : second.losses) p.detection *= 1.5;
+  const cv::Mat a =
+      plot_run_comparison({{"first", first}, {"second", second}}, CompareAxis::iteration);
+  // Two rows of panels and one legend row.
+  EXPECT_EQ(a.cols, kComparisonWidth);
+  EXPECT_EQ(a.rows, 2 * kComparisonPanelHeight + 14 + kComparisonLegendRow);
+  EXPECT_EQ(a.type(), CV_8UC3);
+  EXPECT_TRUE(same_bytes(
+      a, plot_run_comparison({{"first", first}, {"second", second}}, CompareAxis::iteration)));
+  // Each run's colour is in the loss panel (top left) and the mAP panel (top middle).
+  const cv::Rect loss_panel(66, 66, 510, 314), map_panel(600 + 66, 66, 510, 314);
+  for (const cv::Rect& panel : {loss_panel, map_panel}) {
+    EXPECT_GT(count_colour(a, panel, kFirstRun), 50);
+    EXPECT_GT(count_colour(a, panel, kSecondRun), 50);
+  }
+  // Without the second run's validations its colour leaves the metric panels only.
+  TrainingLog unvalidated = second;
+  unvalidated.validation.clear();
+  const cv::Mat b =
+      plot_run_comparison({{"first", first}, {"second", unvalidated}}, CompareAxis::iteration);
+  EXPECT_GT(count_colour(b, loss_panel, kSecondRun), 50);
+  EXPECT_EQ(count_colour(b, map_panel, kSecondRun), 0);
+  EXPECT_GT(count_colour(b, map_panel, kFirstRun), 50);
+  EXPECT_TRUE(same_bytes(a(loss_panel), b(loss_panel)));
+  // By minutes the curves move (the synthetic runs log half a second an iteration).
+  const cv::Mat c =
+      plot_run_comparison({{"first", first}, {"second", second}}, CompareAxis::minutes);
+  EXPECT_EQ(c.size(), a.size());
+  EXPECT_FALSE(same_bytes(a(map_panel), c(map_panel)));
+  // A single run, runs without any log, without validations, and with times that are not
+  // finite (left out on the minutes axis): still a picture.
+  TrainingLog odd = synthetic_log(50, 10);
+  odd.losses[0].seconds = std::nan("");
+  odd.losses[9].seconds = HUGE_VAL;
+  for (const auto& runs :
+       {std::vector<NamedLog>{{"one", first}}, std::vector<NamedLog>{{"none", {}}, {"nothing", {}}},
+        std::vector<NamedLog>{{"unvalidated", unvalidated}},
+        std::vector<NamedLog>{{"odd", odd}, {"first", first}}}) {
+    const cv::Mat d = plot_run_comparison(runs, CompareAxis::minutes);
+    EXPECT_EQ(d.cols, kComparisonWidth);
+    EXPECT_EQ(d.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 255, 255));
+  }
+}
+
+TEST(Curves, ComparisonLegendTakesTheRowsItsNamesNeed) {
+  std::vector<NamedLog> runs;
+  for (int k = 0; k < 7; ++k)
+    runs.push_back({"experiments/ablation-" + std::to_string(k) + "/no-rel-grad-online", {}});
+  const cv::Mat img = plot_run_comparison(runs, CompareAxis::iteration);
+  EXPECT_EQ(img.rows, 2 * kComparisonPanelHeight + 14 + 2 * kComparisonLegendRow);
+  for (NamedLog& run : runs) run.name = run.name.substr(12, 10);  // "ablation-k"
+  EXPECT_EQ(plot_run_comparison(runs, CompareAxis::iteration).rows,
+            2 * kComparisonPanelHeight + 14 + kComparisonLegendRow);
+  // A name longer than 48 characters is shortened from the left: the picture is the same as with
+  // its last 45 characters after "...".
+  const std::string long_name(60, 'x');
+  const cv::Mat shortened = plot_run_comparison({{long_name, {}}}, CompareAxis::iteration);
+  EXPECT_TRUE(same_bytes(shortened, plot_run_comparison({{"..." + std::string(45, 'x'), {}}},
+                                                        CompareAxis::iteration)));
+}
+
+TEST(Curves, ComparisonRefusesNoRunAndMoreThanItHasColours) {
+  for (std::size_t n : {std::size_t{0}, kMaxComparedRuns + 1}) {
+    try {
+      plot_run_comparison(std::vector<NamedLog>(n), CompareAxis::iteration);
+      FAIL() << n << " runs drawn";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), n == 0 ? "compare: no run to compare"
+                                              : "compare: at most 7 runs, a colour each, not 8");
+    }
+  }
+  EXPECT_NO_THROW(
+      plot_run_comparison(std::vector<NamedLog>(kMaxComparedRuns), CompareAxis::iteration));
 }
 
 }  // namespace

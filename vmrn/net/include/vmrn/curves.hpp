@@ -20,9 +20,11 @@
 // picture, bit for bit.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -92,5 +94,53 @@ cv::Mat plot_training_curves(const TrainingLog& log);
 // atomically (vmrd::write_png). Throws as read_training_log does, and std::runtime_error
 // naming the file when it cannot be written.
 void write_training_curves(const std::filesystem::path& run);
+
+// ---- comparing runs (vmrn compare)
+// ---------------------------------------------------------------
+
+// A run's log and the name it is shown under.
+struct NamedLog {
+  std::string name;
+  TrainingLog log;
+};
+
+// What the comparison's horizontal axis counts: the training iteration, or the minutes since the
+// run began (metrics.jsonl's "seconds", which a resumed run carries on; a validation is placed at
+// the time of its iteration's line, the last line at or before it, else 0).
+enum class CompareAxis { iteration, minutes };
+
+// Where the points of a run lie on `axis`: one value per loss line (losses_x) or per validation
+// (validation_x), in file order.
+std::vector<double> losses_x(const TrainingLog& log, CompareAxis axis);
+std::vector<double> validation_x(const TrainingLog& log, CompareAxis axis);
+
+// The names runs are shown under: each folder's name (its path's last component, a trailing
+// separator ignored; for "." or "..", the name of the folder it means); where two runs would
+// share a name, every run of that name is shown by its path as given.
+std::vector<std::string> run_names(const std::vector<std::filesystem::path>& runs);
+
+// At most this many runs in one comparison: one colour of the palette each.
+constexpr std::size_t kMaxComparedRuns = 7;
+
+// The comparison picture: kComparisonWidth pixels wide, six panels of 600 x kComparisonPanelHeight
+// in two rows of three: the detection loss of each run (its bias-corrected moving average, alpha
+// kLossEmaAlpha, on a log10 axis), then mAP, Rel., Obj. Rec., Obj. Prec. and Img. of each run's
+// validations, 0 to 1, a line with markers; below them a legend of the runs, as many rows as their
+// names need (kComparisonLegendRow pixels each; a name of more than 48 characters is shortened
+// from the left). Each run keeps its colour (and marker) in every panel, in the order given.
+// Every panel shares the axis, from 0 to the first tick at or after the last point of any run.
+// A run without validations is absent from the metric panels, which say "no validation (--val)"
+// when no run has any. The same logs give the same picture, bit for bit. Throws
+// std::invalid_argument("compare: ...") for no run or more than kMaxComparedRuns.
+constexpr int kComparisonWidth = 1800;
+constexpr int kComparisonPanelHeight = 440;
+constexpr int kComparisonLegendRow = 30;
+cv::Mat plot_run_comparison(const std::vector<NamedLog>& runs, CompareAxis axis);
+
+// A table of the runs, one line each, columns aligned: the name, the last iteration logged and
+// its minutes, then the last validation's iteration, its mAP, Rel., Obj. Rec., Obj. Prec. and
+// Img. in percent (two decimals, as vmrd eval prints them) and its weights ("averaged" or
+// "trained"); "-" where the run has no validation or no mAP / Rel. value. Ends with a newline.
+std::string comparison_table(const std::vector<NamedLog>& runs);
 
 }  // namespace vmrn
