@@ -127,7 +127,8 @@ constexpr std::size_t kMaxComparedRuns = 7;
 // kLossEmaAlpha, on a log10 axis), then mAP, Rel., Obj. Rec., Obj. Prec. and Img. of each run's
 // validations, 0 to 1, a line with markers; below them a legend of the runs, as many rows as their
 // names need (kComparisonLegendRow pixels each; a name of more than 48 characters is shortened
-// from the left). Each run keeps its colour (and marker) in every panel, in the order given.
+// from the left): 2 x kComparisonPanelHeight + 14 + kComparisonLegendRow x rows pixels high.
+// Each run keeps its colour (and marker) in every panel, in the order given.
 // Every panel shares the axis, from 0 to the first tick at or after the last point of any run.
 // A run without validations is absent from the metric panels, which say "no validation (--val)"
 // when no run has any. The same logs give the same picture, bit for bit. Throws
