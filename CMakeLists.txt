@@ -32,19 +32,10 @@ if(VMRD_BUILD_TESTS OR VMRD_BUILD_BENCHMARKS OR VMRD_FUZZ)
   add_subdirectory(tests)
 endif()
 
-# find_package(vmrd) for consumers: exports vmrd::core, vmrd::validators and vmrn::metrics; the
-# components "converters" (vmrd::converters) and "net" (vmrn::net, with libtorch) load those and
-# their dependencies only when asked for.
+# find_package(vmrd [COMPONENTS ...]) for consumers: each library is a component in its own
+# export set (cmake/vmrd_target.cmake), loaded with what it needs (cmake/vmrdConfig.cmake.in).
 include(CMakePackageConfigHelpers)
-install(EXPORT vmrdTargets NAMESPACE vmrd:: FILE vmrdTargets.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vmrd)
-install(EXPORT vmrnTargets NAMESPACE vmrn:: FILE vmrnTargets.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vmrd)
-install(EXPORT vmrdConvertersTargets NAMESPACE vmrd:: FILE vmrdConvertersTargets.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vmrd)
 if(VMRD_WITH_TORCH)
-  install(EXPORT vmrnNetTargets NAMESPACE vmrn:: FILE vmrnNetTargets.cmake
-          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vmrd)
   set(VMRD_PACKAGE_HAS_NET TRUE)
 else()
   set(VMRD_PACKAGE_HAS_NET FALSE)

@@ -1,5 +1,5 @@
 # vmrd::annotator: the annotation session (edits, undo/redo, atomic saves, the recovery journal),
-# script mode and the drawing of the canvas, with no UI. Depends on vmrd::core, vmrd::converters
+# script mode and the drawing of the canvas, with no UI. Depends on vmrd::core, vmrd::tensors
 # (export of training tensors) and OpenCV core/imgproc/imgcodecs.
 #
 # vmrd::annotator_window: the OpenCV window on top of it (highgui, Qt here); built only with
@@ -24,7 +24,7 @@ target_include_directories(vmrd_annotator PUBLIC
 target_include_directories(vmrd_annotator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vmrd_annotator
   PUBLIC vmrd::core opencv_core
-  PRIVATE vmrd::converters opencv_imgproc opencv_imgcodecs)
+  PRIVATE vmrd::tensors opencv_imgproc opencv_imgcodecs)
 
 if(VMRD_WITH_GUI)
   find_package(OpenCV REQUIRED COMPONENTS highgui)

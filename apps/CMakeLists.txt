@@ -1,5 +1,3 @@
 add_subdirectory(common)
 add_subdirectory(vmrd)
-if(VMRD_WITH_TORCH)
-  add_subdirectory(vmrn)
-endif()
+add_subdirectory(vmrn)

@@ -27,6 +27,7 @@ if(VMRD_BUILD_TESTS)
     vmrd/parallel_test.cpp
     vmrd/relation_graph_test.cpp
     vmrd/round_trip_test.cpp
+    vmrd/split_test.cpp
     vmrd/staged_folder_test.cpp
     vmrd/stats_test.cpp
     vmrd/utf8_test.cpp
@@ -36,7 +37,6 @@ if(VMRD_BUILD_TESTS)
   gtest_discover_tests(vmrd_core_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(vmrd_validators_tests validators/findings_test.cpp validators/fix_test.cpp
-                                       validators/split_test.cpp
                                        validators/validate_scale_test.cpp
                                        validators/validate_test.cpp)
   vmrd_target_defaults(vmrd_validators_tests)
@@ -44,7 +44,7 @@ if(VMRD_BUILD_TESTS)
                                                       GTest::gtest_main)
   gtest_discover_tests(vmrd_validators_tests DISCOVERY_TIMEOUT 60)
 
-  add_executable(vmrn_metrics_tests vmrn/metrics_test.cpp vmrn/predictions_test.cpp)
+  add_executable(vmrn_metrics_tests vmrn/metrics/metrics_test.cpp vmrn/metrics/predictions_test.cpp)
   vmrd_target_defaults(vmrn_metrics_tests)
   find_package(nlohmann_json REQUIRED)
   target_link_libraries(vmrn_metrics_tests PRIVATE vmrd_test_support vmrn::metrics GTest::gtest_main
@@ -52,20 +52,21 @@ if(VMRD_BUILD_TESTS)
   gtest_discover_tests(vmrn_metrics_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(vmrd_converters_tests
-    converters/coco_test.cpp
-    converters/labelimg_test.cpp
-    converters/object_model_test.cpp
-    converters/raster_test.cpp
-    converters/regrad_test.cpp
-    converters/render_test.cpp
-    converters/scene_graph_test.cpp
-    converters/synth_test.cpp
-    converters/tensors_test.cpp)
+    converters/conversions/coco_test.cpp
+    converters/conversions/labelimg_test.cpp
+    converters/conversions/regrad_test.cpp
+    converters/conversions/scene_graph_test.cpp
+    converters/pictures/render_test.cpp
+    converters/scene/object_model_test.cpp
+    converters/scene/raster_test.cpp
+    converters/scene/synth_test.cpp
+    converters/tensors/tensors_test.cpp)
   vmrd_target_defaults(vmrd_converters_tests)
   find_package(urdfdom REQUIRED)
   find_package(HDF5 REQUIRED COMPONENTS CXX)  # the tensor tests edit files to be refused
   find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)  # write_png's test reads it back
-  target_link_libraries(vmrd_converters_tests PRIVATE vmrd_test_support vmrd::converters
+  target_link_libraries(vmrd_converters_tests PRIVATE vmrd_test_support vmrd::conversions
+                                                      vmrd::tensors vmrd::pictures vmrd::scene
                                                       vmrd::validators urdfdom::urdfdom_model
                                                       opencv_imgcodecs GTest::gtest_main
                                                       ${HDF5_CXX_LIBRARIES})
@@ -81,26 +82,34 @@ if(VMRD_BUILD_TESTS)
     annotator/session_test.cpp)
   vmrd_target_defaults(vmrd_annotator_tests)
   target_link_libraries(vmrd_annotator_tests PRIVATE vmrd_test_support vmrd::annotator
-                                                     vmrd::converters GTest::gtest_main)
+                                                     vmrd::tensors vmrd::scene GTest::gtest_main)
   gtest_discover_tests(vmrd_annotator_tests DISCOVERY_TIMEOUT 60)
+
+  # What a run folder says, without libtorch (vmrn::report).
+  add_executable(vmrn_report_tests vmrn/report/curves_test.cpp vmrn/report/prediction_picture_test.cpp
+                                   vmrn/report/report_test.cpp)
+  vmrd_target_defaults(vmrn_report_tests)
+  find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+  target_link_libraries(vmrn_report_tests PRIVATE vmrd_test_support vmrn::report opencv_imgcodecs
+                                                  nlohmann_json::nlohmann_json GTest::gtest_main)
+  gtest_discover_tests(vmrn_report_tests DISCOVERY_TIMEOUT 60)
 
   # The network on libtorch (vmrn::net): CPU only, each test under a minute alone. Under `ctest
   # -j` on a loaded machine, OpenMP threads that wait spinning (libgomp's default) take the cores
   # from each other and a 5 s test took over 150 s; they wait passively here, and the time limit
   # leaves room (a test is about correctness; speed is the benchmarks').
   if(VMRD_WITH_TORCH)
-    add_executable(vmrn_net_tests vmrn_net/augment_test.cpp vmrn_net/bench_test.cpp
-                                  vmrn_net/checkpoint_test.cpp vmrn_net/curves_test.cpp
-                                  vmrn_net/data_loader_test.cpp vmrn_net/device_test.cpp
-                                  vmrn_net/op2l_test.cpp vmrn_net/predictor_test.cpp
-                                  vmrn_net/report_test.cpp
-                                  vmrn_net/ssd_test.cpp
-                                  vmrn_net/trainer_test.cpp vmrn_net/vmrn_model_test.cpp
-                                  vmrn_net/weight_average_test.cpp)
+    add_executable(vmrn_net_tests vmrn/net/augment_test.cpp vmrn/net/bench_test.cpp
+                                  vmrn/net/checkpoint_test.cpp
+                                  vmrn/net/data_loader_test.cpp vmrn/net/device_test.cpp
+                                  vmrn/net/op2l_test.cpp vmrn/net/predictor_test.cpp
+                                  vmrn/net/ssd_test.cpp
+                                  vmrn/net/trainer_test.cpp vmrn/net/vmrn_model_test.cpp
+                                  vmrn/net/weight_average_test.cpp)
     vmrd_target_defaults(vmrn_net_tests)
     find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
     find_package(Torch REQUIRED)  # its imported targets are local to the folder that finds it
-    target_link_libraries(vmrn_net_tests PRIVATE vmrd_test_support vmrn::net vmrd::converters
+    target_link_libraries(vmrn_net_tests PRIVATE vmrd_test_support vmrn::net vmrd::scene
                                                  opencv_imgproc opencv_imgcodecs
                                                  nlohmann_json::nlohmann_json
                                                  GTest::gtest_main)
@@ -109,7 +118,7 @@ if(VMRD_BUILD_TESTS)
     if(VMRD_BUILD_APPS)
       add_executable(vmrn_cli_tests apps/vmrn_cli_test.cpp)
       vmrd_target_defaults(vmrn_cli_tests)
-      target_link_libraries(vmrn_cli_tests PRIVATE vmrd_test_support vmrd::converters
+      target_link_libraries(vmrn_cli_tests PRIVATE vmrd_test_support vmrd::scene
                                                    GTest::gtest_main)
       target_compile_definitions(vmrn_cli_tests PRIVATE VMRN_EXE="$<TARGET_FILE:vmrn>"
                                                         VMRD_EXE="$<TARGET_FILE:vmrd>")
@@ -121,9 +130,23 @@ if(VMRD_BUILD_TESTS)
 
   if(VMRD_BUILD_APPS)
     find_package(nlohmann_json REQUIRED)
+    if(NOT VMRD_WITH_TORCH)
+      # A build without libtorch: vmrn's train, predict and bench say what they need (exit 2);
+      # report and compare are there (their tests need a trained run: vmrn_cli_tests).
+      foreach(command train predict bench)
+        add_test(NAME vmrn_${command}_needs_libtorch
+                 COMMAND sh -c "\"$1\" ${command} --data x 2>&1; echo \"exit $?\"" sh
+                         $<TARGET_FILE:vmrn>)
+        set_tests_properties(vmrn_${command}_needs_libtorch PROPERTIES PASS_REGULAR_EXPRESSION
+          "^vmrn ${command}: this vmrn was built without libtorch [^\n]*\nexit 2\n$")
+      endforeach()
+      add_test(NAME vmrn_compare_without_libtorch COMMAND vmrn compare --help)
+      set_tests_properties(vmrn_compare_without_libtorch PROPERTIES PASS_REGULAR_EXPRESSION
+                           "one picture")
+    endif()
     add_executable(cli_checks_tests apps/cli_checks_test.cpp apps/suggest_test.cpp)
     vmrd_target_defaults(cli_checks_tests)
-    target_link_libraries(cli_checks_tests PRIVATE vmrd_cli_checks GTest::gtest_main)
+    target_link_libraries(cli_checks_tests PRIVATE vmrd_cli GTest::gtest_main)
     gtest_discover_tests(cli_checks_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
     add_executable(vmrd_cli_tests
       apps/vmrd_cli_test.cpp

@@ -14,7 +14,7 @@
 #include "vmrd/error.hpp"
 #include "vmrd/image_header.hpp"
 #include "vmrd/relation_graph.hpp"
-#include "vmrd/tensors.hpp"
+#include "vmrd/tensors/tensors.hpp"
 #include "vmrd/xml_io.hpp"
 
 namespace vmrd::annotator {

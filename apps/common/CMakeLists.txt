@@ -1,12 +1,13 @@
-# What the command lines share: the number options' checks (cli_checks.hpp), the "did you mean"
-# suggestions for mistyped subcommands and options (suggest.hpp), and JSON output that is always
-# valid (json_output.hpp).
+# What the command lines share (vmrd_cli): the exit codes and main's loop (program.hpp), progress
+# on a terminal (progress.hpp), the number options' checks (cli_checks.hpp) and the "did you
+# mean" suggestions for mistyped subcommands and options (suggest.hpp); and (vmrd_cli_json) JSON
+# output that is always valid (json_output.hpp).
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_library(vmrd_cli_checks STATIC cli_checks.cpp suggest.cpp)
-vmrd_target_defaults(vmrd_cli_checks)
-target_include_directories(vmrd_cli_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vmrd_cli_checks PUBLIC CLI11::CLI11)
+add_library(vmrd_cli STATIC cli_checks.cpp program.cpp progress.cpp suggest.cpp)
+vmrd_target_defaults(vmrd_cli)
+target_include_directories(vmrd_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vmrd_cli PUBLIC CLI11::CLI11 vmrd::core)
 
 add_library(vmrd_cli_json STATIC json_output.cpp)
 vmrd_target_defaults(vmrd_cli_json)

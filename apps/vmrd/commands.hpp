@@ -14,29 +14,19 @@
 #include <ostream>
 #include <string>
 
+#include "program.hpp"
+#include "progress.hpp"
 #include "vmrd/types.hpp"
 #include "vmrd/utf8.hpp"
 
 namespace vmrd::app {
 
-// Exit codes (docs/cli.md).
-constexpr int kExitOk = 0;
-constexpr int kExitFindings = 1;
-constexpr int kExitUsage = 2;  // usage errors and unreadable input
-
-using Runner = std::function<int()>;
-
-// Runs a command body; an exception (bad input: the message names file, line and column) becomes
-// exit code 2 with its message on `err`, bytes that are not UTF-8 written `\xFF` (utf8.hpp).
-template <typename F>
-int guarded(std::ostream& err, F&& body) {
-  try {
-    return body();
-  } catch (const std::exception& e) {
-    err << escape_invalid_utf8(e.what()) << "\n";
-  }
-  return kExitUsage;
-}
+using cli::guarded;
+using cli::kExitFindings;
+using cli::kExitOk;
+using cli::kExitUsage;
+using cli::Progress;
+using cli::Runner;
 
 // load_dataset with progress on a terminal.
 Dataset load_with_progress(const std::filesystem::path& root, const std::string& split,

@@ -1,5 +1,5 @@
 #include "commands.hpp"
-#include "terminal.hpp"
+#include "progress.hpp"
 #include "vmrd/dataset.hpp"
 
 namespace vmrd::app {

@@ -3,7 +3,7 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
-#include "terminal.hpp"
+#include "progress.hpp"
 #include "vmrd/copy.hpp"
 
 namespace vmrd::app {

@@ -9,8 +9,8 @@
 #include "vmrd/classes.hpp"
 #include "vmrd/utf8.hpp"
 #include "vmrd/xml_io.hpp"
-#include "vmrn/metrics.hpp"
-#include "vmrn/predictions.hpp"
+#include "vmrn/metrics/metrics.hpp"
+#include "vmrn/metrics/predictions.hpp"
 
 namespace vmrd::app {
 

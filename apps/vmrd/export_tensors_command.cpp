@@ -6,8 +6,8 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
-#include "terminal.hpp"
-#include "vmrd/tensors.hpp"
+#include "progress.hpp"
+#include "vmrd/tensors/tensors.hpp"
 
 namespace vmrd::app {
 

@@ -4,21 +4,21 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "vmrd/render.hpp"
 #include "vmrd/utf8.hpp"
 #include "vmrd/xml_io.hpp"
+#include "vmrn/report/prediction_picture.hpp"
 
 namespace vmrd::app {
 
 int run_render(const RenderCommand& cmd, std::ostream& out, std::ostream& err) {
   return guarded(err, [&] {
-    RenderFileOptions options;
+    vmrn::RenderFileOptions options;
     options.root = cmd.root;
     options.id = cmd.id;
     options.output = cmd.output;
     options.predictions = cmd.pred;
     options.relation_score_threshold = cmd.rel_threshold;
-    const RenderFileResult result = render_to_file(options);
+    const vmrn::RenderFileResult result = vmrn::render_to_file(options);
     for (const std::string& w : result.warnings) {
       err << "warning: " << escape_invalid_utf8(w) << "\n";
     }

@@ -13,7 +13,7 @@
 #include "commands.hpp"
 #include "vmrd/dataset.hpp"
 #include "vmrd/image_sets.hpp"
-#include "vmrd/validators/split.hpp"
+#include "vmrd/split.hpp"
 
 namespace vmrd::app {
 
@@ -113,12 +113,12 @@ int run_split(const SplitCommand& cmd, std::ostream& out, std::ostream& err) {
           << " has 1 image; two splits need at least 2 (one in each)\n";
       return kExitUsage;
     }
-    const std::size_t test_size = validators::test_split_size(cmd.test_ratio, images);
+    const std::size_t test_size = test_split_size(cmd.test_ratio, images);
     if (test_size == 0 || test_size == images) {
       // The ratios that leave neither split empty: round(ratio x images) in [1, images - 1],
       // shown so that every ratio in the range shown works.
       const auto works = [&](double r) {
-        const std::size_t t = validators::test_split_size(r, images);
+        const std::size_t t = test_split_size(r, images);
         return t >= 1 && t + 1 <= images;
       };
       const double n = double(images);
@@ -133,16 +133,16 @@ int run_split(const SplitCommand& cmd, std::ostream& out, std::ostream& err) {
           << ") leaves neither empty\n";
       return kExitUsage;
     }
-    validators::SplitOptions options;
+    SplitOptions options;
     options.test_ratio = cmd.test_ratio;
     options.seed = cmd.seed;
-    options.stratify = cmd.stratify == "none"      ? validators::Stratify::none
-                       : cmd.stratify == "classes" ? validators::Stratify::classes
-                                                   : validators::Stratify::objects;
+    options.stratify = cmd.stratify == "none"      ? Stratify::none
+                       : cmd.stratify == "classes" ? Stratify::classes
+                                                   : Stratify::objects;
     options.group = cmd.group;
-    validators::SplitResult r;
+    SplitResult r;
     try {
-      r = validators::make_split(ds, options);
+      r = make_split(ds, options);
     } catch (const std::invalid_argument& e) {
       err << "vmrd split: " << e.what() << "\n";
       return kExitUsage;
@@ -196,8 +196,8 @@ int run_split(const SplitCommand& cmd, std::ostream& out, std::ostream& err) {
     }
     if (refused) return kExitUsage;
 
-    const auto train = validators::describe_split(ds, r.train);
-    const auto test = validators::describe_split(ds, r.test);
+    const auto train = describe_split(ds, r.train);
+    const auto test = describe_split(ds, r.test);
     const double n = static_cast<double>(ds.ids.size());
     char line[160];
     std::snprintf(line, sizeof line, "%-10s %6zu images (%.1f%%)\n%-10s %6zu images (%.1f%%)\n",

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "vmrd/render.hpp"
+#include "vmrd/pictures/render.hpp"
 
 namespace vmrd::app {
 

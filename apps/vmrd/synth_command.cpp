@@ -6,10 +6,10 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
+#include "progress.hpp"
 #include "stop_signals.hpp"
-#include "terminal.hpp"
+#include "vmrd/scene/synth.hpp"
 #include "vmrd/staged_folder.hpp"
-#include "vmrd/synth.hpp"
 
 namespace vmrd::app {
 

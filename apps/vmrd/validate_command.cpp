@@ -8,7 +8,7 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
-#include "terminal.hpp"
+#include "progress.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/validators/validate.hpp"
 

@@ -1,9 +1,15 @@
-# vmrn: the network's command line (train, predict, bench, report, compare). Only with VMRD_WITH_TORCH.
+# vmrn: the network's command line. report and compare (vmrn::report) are there in every build;
+# train, predict and bench need libtorch (VMRD_WITH_TORCH), and say so in a build without it.
 find_package(CLI11 REQUIRED)
-find_package(Torch REQUIRED)  # its imported targets are local to the folder that finds it
-add_executable(vmrn main.cpp bench_command.cpp compare_command.cpp predict_command.cpp
-                    report_command.cpp train_command.cpp)
+add_executable(vmrn main.cpp compare_command.cpp report_command.cpp)
 vmrd_target_defaults(vmrn)
-target_link_libraries(vmrn PRIVATE vmrd_cli_checks vmrn::net vmrn::metrics vmrd::converters
-                                   CLI11::CLI11)
+target_link_libraries(vmrn PRIVATE vmrd_cli vmrn::report CLI11::CLI11)
+if(VMRD_WITH_TORCH)
+  find_package(Torch REQUIRED)  # its imported targets are local to the folder that finds it
+  target_sources(vmrn PRIVATE bench_command.cpp predict_command.cpp train_command.cpp)
+  target_link_libraries(vmrn PRIVATE vmrn::net)
+  target_compile_definitions(vmrn PRIVATE VMRN_WITH_TORCH=1)
+else()
+  target_sources(vmrn PRIVATE no_torch_commands.cpp)
+endif()
 install(TARGETS vmrn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

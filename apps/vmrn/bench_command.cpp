@@ -7,11 +7,11 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
-#include "vmrd/tensors.hpp"
-#include "vmrn/bench.hpp"
-#include "vmrn/checkpoint.hpp"
-#include "vmrn/device.hpp"
-#include "vmrn/net_config.hpp"
+#include "vmrd/tensors/tensors.hpp"
+#include "vmrn/net/bench.hpp"
+#include "vmrn/net/checkpoint.hpp"
+#include "vmrn/net/device.hpp"
+#include "vmrn/net/net_config.hpp"
 
 namespace vmrn::app {
 

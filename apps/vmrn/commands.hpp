@@ -1,5 +1,6 @@
 // The vmrn subcommands: each parses its options into a plain struct and calls the library
-// (vmrn::net); main.cpp only wires them up. Exit codes as vmrd's (docs/cli.md): 0 done, 2 usage
+// (vmrn::net, vmrn::report); main.cpp only lists them. Without libtorch, train, predict and bench
+// are declared by no_torch_commands.cpp. Exit codes as vmrd's (docs/cli.md): 0 done, 2 usage
 // errors and unreadable input.
 #pragma once
 
@@ -12,14 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "vmrn/trainer.hpp"
+#include "program.hpp"
 
 namespace vmrn::app {
 
-constexpr int kExitOk = 0;
-constexpr int kExitUsage = 2;
-
-using Runner = std::function<int()>;
+using vmrd::cli::kExitOk;
+using vmrd::cli::kExitUsage;
+using vmrd::cli::Runner;
 
 struct PredictCommand {
   std::filesystem::path model;  // run folder
@@ -66,8 +66,7 @@ struct CompareCommand {
 int run_compare(const CompareCommand& cmd, std::ostream& out, std::ostream& err);
 CLI::App* add_compare_command(CLI::App& app, Runner& run);
 
-// vmrn train: the options map one to one onto vmrn::TrainOptions.
-int run_train(TrainOptions options, std::ostream& out, std::ostream& err);
+// vmrn train: the options map one to one onto vmrn::TrainOptions (train_command.cpp).
 CLI::App* add_train_command(CLI::App& app, Runner& run);
 
 }  // namespace vmrn::app

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "vmrd/render.hpp"
-#include "vmrn/curves.hpp"
+#include "vmrd/pictures/render.hpp"
+#include "vmrn/report/curves.hpp"
 
 namespace vmrn::app {
 

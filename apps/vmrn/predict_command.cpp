@@ -9,10 +9,10 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
-#include "vmrd/tensors.hpp"
-#include "vmrn/checkpoint.hpp"
-#include "vmrn/device.hpp"
-#include "vmrn/predictor.hpp"
+#include "vmrd/tensors/tensors.hpp"
+#include "vmrn/net/checkpoint.hpp"
+#include "vmrn/net/device.hpp"
+#include "vmrn/net/predictor.hpp"
 
 namespace vmrn::app {
 

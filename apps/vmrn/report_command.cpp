@@ -7,7 +7,7 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
-#include "vmrn/report.hpp"
+#include "vmrn/report/report.hpp"
 
 namespace vmrn::app {
 

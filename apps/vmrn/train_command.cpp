@@ -1,4 +1,4 @@
-// vmrn train: trains or resumes a run (vmrn/trainer.hpp) with progress on a terminal.
+// vmrn train: trains or resumes a run (vmrn/net/trainer.hpp) with progress on a terminal.
 #include <unistd.h>
 
 #include <cstdio>
@@ -10,8 +10,9 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
-#include "vmrn/device.hpp"
-#include "vmrn/net_config.hpp"
+#include "vmrn/net/device.hpp"
+#include "vmrn/net/net_config.hpp"
+#include "vmrn/net/trainer.hpp"
 
 namespace vmrn::app {
 
@@ -32,8 +33,6 @@ std::string short_number(double v) {
   std::snprintf(buffer, sizeof buffer, "%g", v);
   return buffer;
 }
-
-}  // namespace
 
 int run_train(TrainOptions options, std::ostream& out, std::ostream& err) {
   // Progress on stderr only when both streams are terminals (as vmrd's progress lines).
@@ -75,6 +74,8 @@ int run_train(TrainOptions options, std::ostream& out, std::ostream& err) {
     return kExitUsage;
   }
 }
+
+}  // namespace
 
 CLI::App* add_train_command(CLI::App& app, Runner& run) {
   auto o = std::make_shared<TrainOptions>();

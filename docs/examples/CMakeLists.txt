@@ -9,4 +9,4 @@ target_link_libraries(example_evaluate PRIVATE vmrd::core vmrn::metrics)
 
 add_executable(example_tensors tensors.cpp)
 vmrd_target_defaults(example_tensors)
-target_link_libraries(example_tensors PRIVATE vmrd::converters)
+target_link_libraries(example_tensors PRIVATE vmrd::tensors)

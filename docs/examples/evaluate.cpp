@@ -3,8 +3,8 @@
 
 #include "vmrd/dataset.hpp"
 #include "vmrd/error.hpp"
-#include "vmrn/metrics.hpp"
-#include "vmrn/predictions.hpp"
+#include "vmrn/metrics/metrics.hpp"
+#include "vmrn/metrics/predictions.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 4) {

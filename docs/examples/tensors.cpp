@@ -1,7 +1,7 @@
 // docs/examples/tensors.cpp: a dataset written as training tensors, then read back one batch.
 #include <iostream>
 
-#include "vmrd/tensors.hpp"
+#include "vmrd/tensors/tensors.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 3) {

@@ -16,7 +16,7 @@
 #include "vmrd/dataset.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
-#include "vmrd/tensors.hpp"
+#include "vmrd/tensors/tensors.hpp"
 #include "vmrd/xml_io.hpp"
 
 namespace vmrd::annotator {

@@ -17,8 +17,8 @@
 #include "vmrd/dataset.hpp"
 #include "vmrd/file_io.hpp"
 #include "vmrd/image_sets.hpp"
-#include "vmrd/tensors.hpp"
-#include "vmrn/predictions.hpp"
+#include "vmrd/tensors/tensors.hpp"
+#include "vmrn/metrics/predictions.hpp"
 
 namespace vmrd {
 namespace {

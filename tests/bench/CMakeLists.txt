@@ -47,11 +47,11 @@ vmrd_add_benchmark(vmrn_eval_bench eval_bench.cpp vmrn::metrics)
 # Usage at the top of synth_bench.cpp.
 add_executable(vmrd_synth_bench synth_bench.cpp)
 vmrd_target_defaults(vmrd_synth_bench)
-target_link_libraries(vmrd_synth_bench PRIVATE vmrd::converters opencv_imgcodecs)
+target_link_libraries(vmrd_synth_bench PRIVATE vmrd::scene opencv_imgcodecs)
 
 # vmrd_tensors_bench: the time and peak memory of `vmrd export-tensors` on 20,000 generated images.
 # Usage at the top of tensors_bench.cpp.
-vmrd_add_benchmark(vmrd_tensors_bench tensors_bench.cpp vmrd::converters opencv_imgcodecs)
+vmrd_add_benchmark(vmrd_tensors_bench tensors_bench.cpp vmrd::tensors vmrd::scene opencv_imgcodecs)
 
 # vmrd_annotator_bench: opening a folder of 10,000 images up to the first image drawn, and
 # redrawing an image with 20 boxes and their relations at 1280x960. Usage at the top of

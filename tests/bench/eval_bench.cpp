@@ -71,8 +71,8 @@
 #include "vmrd/file_io.hpp"
 #include "vmrd/image_sets.hpp"
 #include "vmrd/types.hpp"
-#include "vmrn/metrics.hpp"
-#include "vmrn/predictions.hpp"
+#include "vmrn/metrics/metrics.hpp"
+#include "vmrn/metrics/predictions.hpp"
 
 namespace fs = std::filesystem;
 

@@ -25,7 +25,7 @@
 
 #include "vmrd/classes.hpp"
 #include "vmrd/parallel.hpp"
-#include "vmrd/synth.hpp"
+#include "vmrd/scene/synth.hpp"
 
 namespace {
 

@@ -36,7 +36,7 @@
 #include "vmrd/dataset.hpp"
 #include "vmrd/file_io.hpp"
 #include "vmrd/grasp_io.hpp"
-#include "vmrd/tensors.hpp"
+#include "vmrd/tensors/tensors.hpp"
 #include "vmrd/xml_io.hpp"
 
 namespace fs = std::filesystem;

@@ -21,9 +21,9 @@ target_link_libraries(vmrd_validate_fuzz PRIVATE vmrd::validators)
 # The predictions reader and writer, and the metrics on what it reads.
 target_link_libraries(vmrd_predictions_fuzz PRIVATE vmrn::metrics)
 # The COCO reader and writer (parse(format(d)) == d).
-target_link_libraries(vmrd_coco_fuzz PRIVATE vmrd::converters)
+target_link_libraries(vmrd_coco_fuzz PRIVATE vmrd::conversions)
 # The REGRAD reader (parse_regrad_view).
-target_link_libraries(vmrd_regrad_fuzz PRIVATE vmrd::converters)
+target_link_libraries(vmrd_regrad_fuzz PRIVATE vmrd::conversions)
 # The annotator's script mode, run on a copy of the bundled sample.
 target_link_libraries(vmrd_script_fuzz PRIVATE vmrd::annotator)
 target_compile_definitions(vmrd_script_fuzz PRIVATE

@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-#include "vmrd/coco.hpp"
+#include "vmrd/conversions/coco.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/types.hpp"
 

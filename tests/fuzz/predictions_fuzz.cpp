@@ -23,8 +23,8 @@
 #include "vmrd/classes.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/types.hpp"
-#include "vmrn/metrics.hpp"
-#include "vmrn/predictions.hpp"
+#include "vmrn/metrics/metrics.hpp"
+#include "vmrn/metrics/predictions.hpp"
 
 namespace {
 

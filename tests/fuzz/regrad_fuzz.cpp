@@ -16,8 +16,8 @@
 #include <string_view>
 #include <vector>
 
+#include "vmrd/conversions/regrad.hpp"
 #include "vmrd/error.hpp"
-#include "vmrd/regrad.hpp"
 #include "vmrd/types.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "vmrd/types.hpp"
-#include "vmrn/predictions.hpp"
+#include "vmrn/metrics/predictions.hpp"
 
 namespace vmrd::testing {
 

@@ -4,7 +4,7 @@
 
 #include "vmrd/dataset.hpp"
 #include "vmrd/relation_graph.hpp"
-#include "vmrn/metrics.hpp"
+#include "vmrn/metrics/metrics.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;

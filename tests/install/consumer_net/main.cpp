@@ -4,8 +4,8 @@
 
 #include <torch/torch.h>
 
-#include "vmrn/net_config.hpp"
-#include "vmrn/vmrn_model.hpp"
+#include "vmrn/net/net_config.hpp"
+#include "vmrn/net/vmrn_model.hpp"
 
 int main() {
   torch::manual_seed(0);

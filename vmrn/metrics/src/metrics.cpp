@@ -1,7 +1,7 @@
 // The reference protocol (docs/evaluation.md). Where the reference code's arithmetic decides a
 // boundary (the recall thresholds of the 11-point AP, the order of the IoU terms) it is followed
 // literally, so that results agree with it to the last bit wherever its sort is stable.
-#include "vmrn/metrics.hpp"
+#include "vmrn/metrics/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "vmrd/utf8.hpp"
-#include "vmrn/metrics.hpp"
+#include "vmrn/metrics/metrics.hpp"
 
 namespace vmrn {
 

@@ -2,7 +2,7 @@
 // 50,000-image file is parsed without a JSON tree (which would take ~20 times the file's size in
 // memory), and every key and type is checked on the way, so that a wrong file is refused with
 // the entry it concerns rather than half read.
-#include "vmrn/predictions.hpp"
+#include "vmrn/metrics/predictions.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-#include "vmrn/augment.hpp"
+#include "vmrn/net/augment.hpp"
 
 #include <algorithm>
 #include <cmath>

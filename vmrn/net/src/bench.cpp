@@ -1,4 +1,4 @@
-#include "vmrn/bench.hpp"
+#include "vmrn/net/bench.hpp"
 
 #include <sys/resource.h>
 
@@ -12,7 +12,7 @@
 #include <torch/cuda.h>
 #include <torch/torch.h>
 
-#include "vmrn/data_loader.hpp"
+#include "vmrn/net/data_loader.hpp"
 
 namespace vmrn {
 

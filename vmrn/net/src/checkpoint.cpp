@@ -1,4 +1,4 @@
-#include "vmrn/checkpoint.hpp"
+#include "vmrn/net/checkpoint.hpp"
 
 #include <algorithm>
 #include <stdexcept>

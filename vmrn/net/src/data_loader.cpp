@@ -1,4 +1,4 @@
-#include "vmrn/data_loader.hpp"
+#include "vmrn/net/data_loader.hpp"
 
 #include <algorithm>
 #include <numeric>

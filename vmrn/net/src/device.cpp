@@ -1,4 +1,4 @@
-#include "vmrn/device.hpp"
+#include "vmrn/net/device.hpp"
 
 #include <algorithm>
 #include <cstdlib>

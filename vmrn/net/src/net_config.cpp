@@ -1,4 +1,4 @@
-#include "vmrn/net_config.hpp"
+#include "vmrn/net/net_config.hpp"
 
 #include <cstdio>
 #include <functional>

@@ -10,10 +10,10 @@
 #include <ATen/Parallel.h>
 #include <torch/torch.h>
 
-#include "vmrn/class_head.hpp"
-#include "vmrn/op2l.hpp"
-#include "vmrn/relation_head.hpp"
-#include "vmrn/roi_align.hpp"
+#include "vmrn/net/class_head.hpp"
+#include "vmrn/net/op2l.hpp"
+#include "vmrn/net/relation_head.hpp"
+#include "vmrn/net/roi_align.hpp"
 
 namespace vmrn {
 

@@ -1,11 +1,11 @@
-#include "vmrn/predictor.hpp"
+#include "vmrn/net/predictor.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
 #include <torch/torch.h>
 
-#include "vmrn/data_loader.hpp"
+#include "vmrn/net/data_loader.hpp"
 
 namespace vmrn {
 

@@ -12,10 +12,10 @@
 
 #include <ATen/ATen.h>
 
-#include "vmrn/box_coding.hpp"
-#include "vmrn/default_boxes.hpp"
-#include "vmrn/detection_output.hpp"
-#include "vmrn/multibox_loss.hpp"
+#include "vmrn/net/box_coding.hpp"
+#include "vmrn/net/default_boxes.hpp"
+#include "vmrn/net/detection_output.hpp"
+#include "vmrn/net/multibox_loss.hpp"
 
 namespace vmrn {
 

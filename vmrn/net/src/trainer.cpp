@@ -1,4 +1,4 @@
-#include "vmrn/trainer.hpp"
+#include "vmrn/net/trainer.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,13 +14,13 @@
 #include <nlohmann/json.hpp>
 
 #include "vmrd/file_io.hpp"
-#include "vmrn/checkpoint.hpp"
-#include "vmrn/curves.hpp"
-#include "vmrn/data_loader.hpp"
-#include "vmrn/device.hpp"
-#include "vmrn/predictor.hpp"
-#include "vmrn/vmrn_model.hpp"
-#include "vmrn/weight_average.hpp"
+#include "vmrn/net/checkpoint.hpp"
+#include "vmrn/net/data_loader.hpp"
+#include "vmrn/net/device.hpp"
+#include "vmrn/net/predictor.hpp"
+#include "vmrn/net/vmrn_model.hpp"
+#include "vmrn/net/weight_average.hpp"
+#include "vmrn/report/curves.hpp"
 
 namespace vmrn {
 

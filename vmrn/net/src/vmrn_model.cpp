@@ -7,15 +7,15 @@
 
 #include <torch/torch.h>
 
-#include "vmrn/backbone.hpp"
-#include "vmrn/box_coding.hpp"
-#include "vmrn/class_head.hpp"
-#include "vmrn/default_boxes.hpp"
-#include "vmrn/multibox_loss.hpp"
-#include "vmrn/op2l.hpp"
-#include "vmrn/relation_data.hpp"
-#include "vmrn/roi_align.hpp"
-#include "vmrn/vmrn_model.hpp"
+#include "vmrn/net/backbone.hpp"
+#include "vmrn/net/box_coding.hpp"
+#include "vmrn/net/class_head.hpp"
+#include "vmrn/net/default_boxes.hpp"
+#include "vmrn/net/multibox_loss.hpp"
+#include "vmrn/net/op2l.hpp"
+#include "vmrn/net/relation_data.hpp"
+#include "vmrn/net/roi_align.hpp"
+#include "vmrn/net/vmrn_model.hpp"
 
 namespace vmrn {
 

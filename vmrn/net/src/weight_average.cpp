@@ -1,4 +1,4 @@
-#include "vmrn/weight_average.hpp"
+#include "vmrn/net/weight_average.hpp"
 
 #include <algorithm>
 #include <stdexcept>

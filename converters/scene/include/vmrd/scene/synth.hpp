@@ -1,0 +1,74 @@
+// Synthetic VMRD datasets: table-top scenes composed from object models, rendered, and written
+// in exact VMRD layout (docs/synthetic-data.md).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vmrd/scene/object_model.hpp"
+#include "vmrd/scene/raster.hpp"
+#include "vmrd/scene/scene.hpp"
+#include "vmrd/types.hpp"
+
+namespace vmrd {
+
+struct SynthOptions {
+  int images = 100;
+  std::uint64_t seed = 0;
+  std::filesystem::path objects;  // extra or replacing URDF models (empty: the builtin ones)
+  SceneOptions scene;
+  int width = 640, height = 480;
+  unsigned threads = 0;  // 0: one per core
+  bool urdf = false;     // also Scenes/<id>.urdf and Scenes/<id>.camera.json
+  bool force = false;    // write into a non-empty output folder
+  // Called on the calling thread now and then with (images written, images to write).
+  std::function<void(std::size_t, std::size_t)> progress;
+  // Asked before each image, from any thread: true stops the run (vmrd::Cancelled is thrown,
+  // vmrd/staged_folder.hpp); an exception it throws fails the run like any other. Either way
+  // the output is left as it was.
+  std::function<bool()> cancelled;
+};
+
+// One synthetic image: the scene, the camera, the picture and its annotation.
+struct SynthImage {
+  Scene scene;
+  Camera camera;
+  std::vector<unsigned char> jpeg;
+  Annotation annotation;  // object k of the scene is annotation.objects[k], <index> k + 1
+  std::vector<Grasp> grasps;
+  std::vector<double> visible_fraction;  // per object: visible pixels / pixels if alone
+  int redraws = 0;  // scenes composed and thrown away first (an object almost hidden, or cut)
+};
+
+// Makes image number `number` (0-based) of a dataset: deterministic in (options.seed, number),
+// whatever the thread. `composer` holds the model library.
+SynthImage synthesize_image(const SceneComposer& composer, const SynthOptions& options,
+                            std::size_t number);
+
+// Whether every corner of a grasp (plain image coordinates) lies within the pixels of `box`
+// (1-based, inclusive): [xmin - 1, xmax] x [ymin - 1, ymax].
+bool grasp_inside(const Grasp& grasp, const Box& box);
+
+// The id of image `number` (0-based): 00001, 00002, ... (wider past 99999 images).
+std::string synth_id(std::size_t number, std::size_t images);
+
+struct SynthSummary {
+  std::size_t images = 0, objects = 0, relations = 0, difficult = 0, grasps = 0;
+  std::size_t redrawn = 0;         // scenes composed again because an object was almost hidden
+  std::vector<std::string> notes;  // a temporary of an earlier run removed, or left (StagedFolder)
+};
+
+// Writes a complete dataset under `out`: Annotations/, JPEGImages/, ImageSets/Main/{trainval,
+// test}.txt (9:1), Grasps/, classes.txt, and with options.urdf Scenes/. Refuses a non-empty `out`
+// unless options.force. Byte-identical output for equal options, whatever options.threads.
+// Whole or nothing: the dataset is written into a temporary folder beside `out`
+// (`.OUT.synth-tmp.XXXXXX`) and moved into place once complete (StagedFolder); a failure, an
+// exception from options.cancelled or a cancel leaves `out` as it was and no temporary behind.
+// With several failing images, the error thrown is the first image's.
+SynthSummary synthesize_dataset(const std::filesystem::path& out, const SynthOptions& options);
+
+}  // namespace vmrd

@@ -1,0 +1,453 @@
+// One synthetic image: compose a scene, choose a camera that sees every object, render, read
+// each object's tight box and visible fraction off the id buffer, and redraw the scene when an
+// object is almost hidden. Every random choice comes from a generator seeded by (seed, image
+// number), so an image does not depend on which thread made it or on the images before it.
+#include "vmrd/scene/synth.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <numbers>
+#include <stdexcept>
+
+#include "scene_urdf.hpp"
+#include "vmrd/classes.hpp"
+#include "vmrd/copy.hpp"
+#include "vmrd/dataset.hpp"
+#include "vmrd/file_io.hpp"
+#include "vmrd/grasp_io.hpp"
+#include "vmrd/image_sets.hpp"
+#include "vmrd/parallel.hpp"
+#include "vmrd/staged_folder.hpp"
+#include "vmrd/xml_io.hpp"
+
+namespace vmrd {
+
+namespace {
+
+constexpr double kMinVisible = 0.08;  // an object less visible than this: redraw the scene
+constexpr double kDifficult = 0.25;   // an object less visible than this is `difficult`
+constexpr int kMinPixels = 40;        // nor may an object show fewer pixels than this
+constexpr int kMaxRedraws = 40;
+
+std::mt19937_64 image_rng(std::uint64_t seed, std::size_t number) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(number), static_cast<std::uint32_t>(number >> 32),
+                    0x766d7264u};
+  return std::mt19937_64(seq);
+}
+
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+
+// A camera looking at `target` from above: `tilt` from the vertical, from the side `azimuth`.
+Camera look_at(const Eigen::Vector3d& target, double distance, double tilt, double azimuth,
+               double focal, int width, int height) {
+  Camera cam;
+  cam.width = width;
+  cam.height = height;
+  cam.fx = cam.fy = focal;
+  cam.cx = width / 2.0;
+  cam.cy = height / 2.0;
+  const Eigen::Vector3d d(std::cos(azimuth), std::sin(azimuth), 0);  // the way the camera faces
+  const Eigen::Vector3d back = -std::sin(tilt) * d + std::cos(tilt) * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d centre = target + distance * back;
+  const Eigen::Vector3d z = -back;            // optical axis
+  const Eigen::Vector3d x(d.y(), -d.x(), 0);  // image right
+  const Eigen::Vector3d y = z.cross(x);       // image down
+  Eigen::Matrix3d r;
+  r.row(0) = x.transpose();
+  r.row(1) = y.transpose();
+  r.row(2) = z.transpose();
+  cam.world_to_camera = Eigen::Isometry3d::Identity();
+  cam.world_to_camera.linear() = r;
+  cam.world_to_camera.translation() = -r * centre;
+  return cam;
+}
+
+// A table texture: wood, cloth, or a plain noisy surface, 128 x 128, in BGR.
+cv::Mat table_texture(std::mt19937_64& rng) {
+  cv::Mat tex(128, 128, CV_8UC3);
+  const int kind = std::uniform_int_distribution<int>(0, 2)(rng);
+  const cv::Vec3d base(uniform(rng, 60, 200), uniform(rng, 60, 200), uniform(rng, 60, 200));
+  const double f1 = uniform(rng, 2, 8), f2 = uniform(rng, 0.5, 3), phase = uniform(rng, 0, 6.28);
+  std::normal_distribution<double> noise(0, 1);
+  for (int v = 0; v < tex.rows; ++v) {
+    for (int u = 0; u < tex.cols; ++u) {
+      const double x = u / 128.0, y = v / 128.0;
+      double shade = 1;
+      if (kind == 0) {  // wood: stripes along x, wavy
+        shade = 0.85 +
+                0.15 * std::sin(2 * std::numbers::pi *
+                                (f1 * y + 0.1 * std::sin(2 * std::numbers::pi * f2 * x + phase)));
+      } else if (kind == 1) {  // cloth: a weave
+        shade = 0.9 + 0.1 * std::sin(2 * std::numbers::pi * 16 * x) *
+                          std::sin(2 * std::numbers::pi * 16 * y);
+      }
+      shade += 0.03 * noise(rng);
+      cv::Vec3b& px = tex.at<cv::Vec3b>(v, u);
+      for (int c = 0; c < 3; ++c) px[c] = cv::saturate_cast<unsigned char>(base[c] * shade);
+    }
+  }
+  return tex;
+}
+
+}  // namespace
+
+bool grasp_inside(const Grasp& grasp, const Box& box) {
+  // The box covers the pixels xmin..xmax (1-based), that is [xmin - 1, xmax] in plain image
+  // coordinates.
+  for (const Point& p : grasp.corners) {
+    if (p.x < box.xmin - 1 || p.x > box.xmax || p.y < box.ymin - 1 || p.y > box.ymax) return false;
+  }
+  return true;
+}
+
+namespace {
+
+// Grasp rectangles on the graspable parts of object k, as image corners: p1 -> p2 across the
+// part (the gripper's opening), p2 -> p3 along it (the fingers' width).
+std::vector<Grasp> object_grasps(std::mt19937_64& rng, const ObjectModel& model,
+                                 const Eigen::Isometry3d& pose, const Camera& camera, int index,
+                                 const Box& box, bool any_part) {
+  std::vector<Grasp> out;
+  for (const Part& part : model.parts) {
+    if (!part.graspable && !any_part) continue;
+    const Eigen::Isometry3d world = pose * part.pose;
+    const Eigen::Matrix3d r = world.linear();
+    // The horizontal axes of the part and its half extents along them.
+    Eigen::Vector3d across = Eigen::Vector3d::Zero(), along = Eigen::Vector3d::Zero();
+    double half_across = 0, half_along = 0;
+    switch (part.shape) {
+      case Shape::box: {
+        int best = -1, other = -1;
+        for (int k = 0; k < 3; ++k) {
+          if (std::abs(r(2, k)) > 0.5) continue;  // the vertical axis
+          if (best < 0 || part.size[k] < part.size[best]) {
+            other = best;
+            best = k;
+          } else {
+            other = k;
+          }
+        }
+        if (best < 0 || other < 0) continue;
+        across = r.col(best);
+        along = r.col(other);
+        half_across = part.size[best] / 2;
+        half_along = part.size[other] / 2;
+        break;
+      }
+      case Shape::cylinder:
+        if (std::abs(r(2, 2)) < 0.5) {  // lying: close across the axis
+          along = r.col(2);
+          across = Eigen::Vector3d::UnitZ().cross(along).normalized();
+          half_across = part.size.x();
+          half_along = part.size.z() / 2;
+        } else {
+          const double a = uniform(rng, 0, std::numbers::pi);
+          across = {std::cos(a), std::sin(a), 0};
+          along = {-std::sin(a), std::cos(a), 0};
+          half_across = half_along = part.size.x();
+        }
+        break;
+      case Shape::sphere: {
+        const double a = uniform(rng, 0, std::numbers::pi);
+        across = {std::cos(a), std::sin(a), 0};
+        along = {-std::sin(a), std::cos(a), 0};
+        half_across = half_along = part.size.x();
+        break;
+      }
+    }
+    across.z() = 0;
+    along.z() = 0;
+    if (across.norm() < 1e-9 || along.norm() < 1e-9) continue;
+    across.normalize();
+    along.normalize();
+    // Up to two grasps spread along the part, each 2 cm wide, opening 1 cm beyond the part
+    // (or 3 mm when that does not fit the visible box); candidates nearer the part's centre
+    // first.
+    int kept = 0;
+    const double offsets[] = {0, 0.6, -0.6, 0.3, -0.3};
+    const double shift = uniform(rng, -0.2, 0.2);
+    for (double margin : {0.01, 0.003}) {
+      for (double offset : offsets) {
+        if (kept == 2 || (kept == 1 && half_along <= 0.03)) break;
+        const double t = std::clamp(offset + shift, -0.8, 0.8) * std::max(0.0, half_along - 0.01);
+        const Eigen::Vector3d c = world.translation() + along * t;
+        const double wa = half_across + margin, wb = std::min(0.01, half_along);
+        const Eigen::Vector3d corners[4] = {
+            c - across * wa - along * wb, c + across * wa - along * wb,
+            c + across * wa + along * wb, c - across * wa + along * wb};
+        Grasp grasp;
+        grasp.object_index = index;
+        for (int k = 0; k < 4; ++k) {
+          // Grasp corners are plain image coordinates (not shifted by one like boxes).
+          const Eigen::Vector2d p = camera.project(corners[k]);
+          grasp.corners[k] = {std::round(p.x() * 10) / 10, std::round(p.y() * 10) / 10};
+        }
+        if (!grasp_inside(grasp, box)) continue;
+        if (std::find(out.begin(), out.end(), grasp) != out.end()) continue;
+        out.push_back(grasp);
+        ++kept;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string synth_id(std::size_t number, std::size_t images) {
+  std::string digits = std::to_string(number + 1);
+  const std::size_t width = std::max<std::size_t>(5, std::to_string(images).size());
+  return std::string(width > digits.size() ? width - digits.size() : 0, '0') + digits;
+}
+
+SynthImage synthesize_image(const SceneComposer& composer, const SynthOptions& options,
+                            std::size_t number) {
+  std::mt19937_64 rng = image_rng(options.seed, number);
+  const std::vector<ObjectModel>& library = composer.library();
+  SynthImage image;
+  for (int attempt = 0;; ++attempt) {
+    if (attempt > kMaxRedraws) {
+      throw std::runtime_error("synth: image " + std::to_string(number + 1) +
+                               ": no scene with every object visible after " +
+                               std::to_string(kMaxRedraws) + " tries");
+    }
+    image.scene = composer.compose(rng, options.scene);
+    const auto n = static_cast<int>(image.scene.objects.size());
+    if (n < std::max(1, options.scene.min_objects)) continue;
+    // The camera: 0.35 to 0.7 m away, up to 35 degrees from the vertical, from any side.
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    for (const PlacedObject& o : image.scene.objects) target += o.position;
+    target /= n;
+    target.z() = 0;
+    const double focal = uniform(rng, 0.85, 1.0) * options.width;
+    image.camera =
+        look_at(target, uniform(rng, 0.35, 0.7), uniform(rng, 0, 35 * std::numbers::pi / 180),
+                uniform(rng, 0, 2 * std::numbers::pi), focal, options.width, options.height);
+    // Every object must lie inside the picture, with a margin.
+    bool framed = true;
+    for (const PlacedObject& o : image.scene.objects) {
+      const Eigen::AlignedBox3d& b = library[o.model].bounds;
+      const Eigen::Isometry3d pose = o.pose();
+      for (int c = 0; c < 8 && framed; ++c) {
+        const Eigen::Vector3d corner =
+            pose * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c));
+        double depth = 0;
+        const Eigen::Vector2d p = image.camera.project(corner, &depth);
+        framed = depth > 0.05 && p.x() >= 4 && p.y() >= 4 && p.x() <= options.width - 4 &&
+                 p.y() <= options.height - 4;
+      }
+    }
+    if (!framed) continue;
+
+    // Colours jittered per object, then the meshes.
+    std::vector<Mesh> meshes;
+    std::normal_distribution<double> jitter(0, 0.06);
+    for (int k = 0; k < n; ++k) {
+      const PlacedObject& o = image.scene.objects[k];
+      const double gain = 1 + jitter(rng);
+      for (const Part& part : library[o.model].parts) {
+        Part p = part;
+        for (int c = 0; c < 3; ++c)
+          p.color[c] = std::clamp(part.color[c] * gain + jitter(rng) * 0.3, 0.0, 1.0);
+        meshes.push_back(part_mesh(p, o.pose(), k));
+      }
+    }
+    Table table;
+    table.texture = table_texture(rng);
+    table.half_size = uniform(rng, 0.5, 0.8);
+    table.texture_period = uniform(rng, 0.15, 0.5);
+    table.background = cv::Vec3b(static_cast<unsigned char>(uniform(rng, 10, 90)),
+                                 static_cast<unsigned char>(uniform(rng, 10, 90)),
+                                 static_cast<unsigned char>(uniform(rng, 10, 90)));
+    Lighting light;
+    light.direction =
+        Eigen::Vector3d(uniform(rng, -0.6, 0.6), uniform(rng, -0.6, 0.6), 1).normalized();
+    light.ambient = uniform(rng, 0.25, 0.45);
+    light.diffuse = 1 - light.ambient;
+    const Frame frame = render(table, meshes, image.camera, light);
+    const std::vector<int> alone = unoccluded_pixel_counts(meshes, image.camera, n);
+
+    // Tight boxes of the visible pixels.
+    std::vector<int> count(n, 0), umin(n, options.width), vmin(n, options.height), umax(n, -1),
+        vmax(n, -1);
+    for (int v = 0; v < frame.ids.rows; ++v) {
+      const int* row = frame.ids.ptr<int>(v);
+      for (int u = 0; u < frame.ids.cols; ++u) {
+        const int id = row[u];
+        if (id < 0 || id >= n) continue;
+        ++count[id];
+        umin[id] = std::min(umin[id], u);
+        umax[id] = std::max(umax[id], u);
+        vmin[id] = std::min(vmin[id], v);
+        vmax[id] = std::max(vmax[id], v);
+      }
+    }
+    image.visible_fraction.assign(n, 0);
+    bool hidden = false;
+    for (int k = 0; k < n; ++k) {
+      image.visible_fraction[k] = alone[k] > 0 ? static_cast<double>(count[k]) / alone[k] : 0;
+      if (count[k] < kMinPixels || image.visible_fraction[k] < kMinVisible) hidden = true;
+    }
+    if (hidden) continue;
+
+    // The picture: sensor noise, then JPEG at a varied quality.
+    cv::Mat bgr = frame.bgr;
+    const double sigma = uniform(rng, 0, 4);
+    if (sigma > 0.5) {
+      cv::Mat noise(bgr.size(), CV_16SC3);
+      cv::RNG cvrng(rng());
+      cvrng.fill(noise, cv::RNG::NORMAL, 0, sigma);
+      cv::Mat wide;
+      bgr.convertTo(wide, CV_16SC3);
+      wide += noise;
+      wide.convertTo(bgr, CV_8UC3);
+    }
+    const int quality = std::uniform_int_distribution<int>(75, 95)(rng);
+    cv::imencode(".jpg", bgr, image.jpeg, {cv::IMWRITE_JPEG_QUALITY, quality});
+
+    // The annotation: object k has <index> k + 1; its supports are its parents.
+    Annotation& ann = image.annotation;
+    ann = Annotation{};
+    ann.size = {options.width, options.height, 3};
+    for (int k = 0; k < n; ++k) {
+      Object obj;
+      obj.name = library[image.scene.objects[k].model].class_name;
+      obj.difficult = image.visible_fraction[k] < kDifficult;
+      obj.box = {static_cast<double>(umin[k] + 1), static_cast<double>(vmin[k] + 1),
+                 static_cast<double>(umax[k] + 1), static_cast<double>(vmax[k] + 1)};
+      obj.index = k + 1;
+      for (int s : image.scene.objects[k].supports) obj.parents.push_back(s + 1);
+      std::sort(obj.parents.begin(), obj.parents.end());
+      ann.objects.push_back(obj);
+    }
+    for (int k = 0; k < n; ++k) {
+      for (int s : image.scene.objects[k].supports) ann.objects[s].children.push_back(k + 1);
+    }
+    for (Object& obj : ann.objects) std::sort(obj.children.begin(), obj.children.end());
+    // Grasps: on the graspable parts; where none is visible, on any part; where still none is,
+    // the scene is drawn again (every object of a VMRD image has a grasp).
+    image.grasps.clear();
+    bool ungraspable = false;
+    for (int k = 0; k < n && !ungraspable; ++k) {
+      const PlacedObject& o = image.scene.objects[k];
+      std::vector<Grasp> g = object_grasps(rng, library[o.model], o.pose(), image.camera, k + 1,
+                                           ann.objects[k].box, false);
+      if (g.empty()) {
+        g = object_grasps(rng, library[o.model], o.pose(), image.camera, k + 1, ann.objects[k].box,
+                          true);
+      }
+      ungraspable = g.empty();
+      image.grasps.insert(image.grasps.end(), g.begin(), g.end());
+    }
+    if (ungraspable) continue;
+    image.redraws = attempt;
+    return image;
+  }
+}
+
+SynthSummary synthesize_dataset(const std::filesystem::path& out, const SynthOptions& options) {
+  if (options.images < 1) throw std::invalid_argument("synth: --images must be at least 1");
+  if (options.width < 64 || options.height < 64) {
+    throw std::invalid_argument("synth: the image size must be at least 64x64");
+  }
+  if (options.scene.min_objects < 1 || options.scene.max_objects < options.scene.min_objects) {
+    throw std::invalid_argument("synth: need 1 <= --min-objects <= --max-objects");
+  }
+  const std::vector<std::string>& classes = vmrd_classes();
+  SceneComposer composer(load_object_library(options.objects, classes));
+  StagedFolder staged(out, options.objects, options.force, "synth");
+  const std::filesystem::path& dir = staged.path();
+  for (const char* sub : {"Annotations", "JPEGImages", "ImageSets/Main", "Grasps"}) {
+    std::filesystem::create_directories(dir / sub);
+  }
+  if (options.urdf) std::filesystem::create_directories(dir / "Scenes");
+
+  const auto total = static_cast<std::size_t>(options.images);
+  std::vector<std::string> ids(total);
+  for (std::size_t k = 0; k < total; ++k) ids[k] = synth_id(k, total);
+  struct Counts {
+    std::size_t objects = 0, relations = 0, difficult = 0, grasps = 0, redrawn = 0;
+  };
+  std::vector<Counts> counts(total);
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  std::atomic<std::size_t> error_at{total};
+  parallel_for(
+      total, options.threads,
+      [&](std::size_t k) {
+        // After a failure, the images past it are not made (the run is lost anyway); those
+        // before it still are, so that the error thrown is the first image's, whatever the
+        // threads.
+        if (k > error_at.load()) return;
+        try {
+          if (options.cancelled && options.cancelled()) {
+            throw Cancelled("synth: cancelled; " + out.string() + " left as it was");
+          }
+          const SynthImage image = synthesize_image(composer, options, k);
+          Annotation ann = image.annotation;
+          ann.filename = ids[k] + ".jpg";
+          write_annotation(annotation_path(dir, ids[k]), ann, false);
+          write_file_atomic(
+              image_path(dir, ids[k]),
+              std::string_view(reinterpret_cast<const char*>(image.jpeg.data()), image.jpeg.size()),
+              false);
+          write_grasps(grasp_path(dir, ids[k]), image.grasps, false);
+          if (options.urdf) {
+            write_file_atomic(dir / "Scenes" / (ids[k] + ".urdf"),
+                              format_scene_urdf(ids[k], image, composer.library()), false);
+            write_file_atomic(dir / "Scenes" / (ids[k] + ".camera.json"),
+                              format_camera_json(image.camera), false);
+          }
+          Counts& c = counts[k];
+          c.objects = ann.objects.size();
+          for (const Object& o : ann.objects) {
+            c.relations += o.parents.size();
+            c.difficult += o.difficult ? 1 : 0;
+          }
+          c.grasps = image.grasps.size();
+          c.redrawn = static_cast<std::size_t>(image.redraws);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (k < error_at.load()) {
+            error_at = k;
+            error = std::current_exception();
+          }
+        }
+      },
+      options.progress);
+  if (error) std::rethrow_exception(error);  // `staged` removes the temporary
+
+  // 9:1: every tenth image is a test image.
+  std::vector<std::string> trainval, test;
+  for (std::size_t k = 0; k < total; ++k) (k % 10 == 9 ? test : trainval).push_back(ids[k]);
+  write_image_set(image_set_path(dir, "trainval"), trainval, false);
+  write_image_set(image_set_path(dir, "test"), test, false);
+  std::string class_file;
+  for (const std::string& c : classes) class_file += c + "\n";
+  write_file_atomic(dir / "classes.txt", class_file, false);
+  sync_folder(dir);
+  staged.commit();
+
+  SynthSummary summary;
+  summary.images = total;
+  for (const Counts& c : counts) {
+    summary.objects += c.objects;
+    summary.relations += c.relations;
+    summary.difficult += c.difficult;
+    summary.grasps += c.grasps;
+    summary.redrawn += c.redrawn;
+  }
+  summary.notes = staged.notes();
+  return summary;
+}
+
+}  // namespace vmrd

@@ -1,0 +1,50 @@
+// Pictures of a model's predictions (`vmrd render --pred`, the pictures of `vmrn report`): a
+// predictions file's entry matched to the annotation as the evaluator matches, and drawn by
+// vmrd::render_annotation (vmrd/pictures/render.hpp).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vmrd/pictures/render.hpp"
+#include "vmrd/types.hpp"
+#include "vmrn/metrics/predictions.hpp"
+
+namespace vmrn {
+
+// The detections of `predictions` with score >= `score_threshold`, each matched to an object of
+// `annotation` as the evaluator matches them (same class, IoU > 0.5, in class-list order), and
+// the relations predicted among them: a pair's label is vmrn::predicted_pair_label (an entry
+// (s, o) labelled parent means o rests on s; child, s rests on o). `classes`: the class list
+// (empty: the 31 VMRD classes); names not in it are matched by name, and a detection drawn with
+// such a name gives a warning.
+vmrd::PredictionOverlay prediction_overlay(const vmrd::Annotation& annotation,
+                                           const ImagePredictions& predictions,
+                                           const std::vector<std::string>& classes,
+                                           double score_threshold);
+
+struct RenderFileOptions {
+  std::filesystem::path root;         // the dataset
+  std::string id;                     // ROOT/Annotations/ID.xml over ROOT/JPEGImages/ID.jpg
+  std::filesystem::path output;       // FILE.png
+  std::filesystem::path predictions;  // a vmrd-predictions file, or empty
+  // Overrides the predictions file's relation_score_threshold (else 0.5).
+  std::optional<double> relation_score_threshold;
+};
+
+struct RenderFileResult {
+  int width = 0, height = 0;            // of the picture written
+  double relation_score_threshold = 0;  // the threshold used
+  std::vector<std::string> warnings;    // Rendering::warnings, and an id not in the predictions
+};
+
+// `vmrd render`: reads the annotation, the image, the class list (ROOT/classes.txt, else the 31
+// VMRD classes) and the predictions file (an id it does not mention: no predictions drawn, a note
+// in the picture and a warning), renders, and writes the PNG atomically. Throws ParseError for an
+// annotation, image or predictions file that cannot be read (naming it), std::invalid_argument
+// for an output that is not a .png file or that is one of the inputs.
+RenderFileResult render_to_file(const RenderFileOptions& options);
+
+}  // namespace vmrn
