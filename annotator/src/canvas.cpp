@@ -16,6 +16,7 @@
 
 #include "vmrd/annotator/keymap.hpp"
 #include "vmrd/classes.hpp"
+#include "vmrd/number.hpp"
 #include "vmrd/relation_graph.hpp"
 
 namespace vmrd::annotator {
@@ -52,10 +53,6 @@ const std::array<cv::Scalar, 10> kPalette = {{
     {140, 140, 0},    // teal
     {200, 60, 200},   // magenta
 }};
-
-int iround(double v) {
-  return static_cast<int>(std::lround(v));
-}
 
 bool is_light(const cv::Scalar& c) {
   return 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2] > 140;

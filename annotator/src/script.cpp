@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "vmrd/error.hpp"
+#include "vmrd/number.hpp"
 #include "vmrd/xml_io.hpp"
 
 namespace vmrd::annotator {

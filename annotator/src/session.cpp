@@ -13,6 +13,7 @@
 #include "vmrd/dataset.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/image_header.hpp"
+#include "vmrd/number.hpp"
 #include "vmrd/relation_graph.hpp"
 #include "vmrd/tensors/tensors.hpp"
 #include "vmrd/xml_io.hpp"
@@ -24,12 +25,9 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-std::string num(double v) {
-  return format_number(v);
-}
-
 std::string box_text(const Box& b) {
-  return num(b.xmin) + " " + num(b.ymin) + " " + num(b.xmax) + " " + num(b.ymax);
+  return format_number(b.xmin) + " " + format_number(b.ymin) + " " + format_number(b.xmax) + " " +
+         format_number(b.ymax);
 }
 
 void remove_value(std::vector<int>& list, int value) {
@@ -510,7 +508,9 @@ void Session::move(int index, double dx, double dy) {
     b.xmax += dx;
     b.ymin += dy;
     b.ymax += dy;
-    m.check_box(a, b, "moving " + std::to_string(index) + " by " + num(dx) + " " + num(dy));
+    m.check_box(
+        a, b,
+        "moving " + std::to_string(index) + " by " + format_number(dx) + " " + format_number(dy));
     o.box = b;
   });
 }

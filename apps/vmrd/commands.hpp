@@ -16,6 +16,7 @@
 
 #include "program.hpp"
 #include "progress.hpp"
+#include "vmrd/number.hpp"
 #include "vmrd/types.hpp"
 #include "vmrd/utf8.hpp"
 
@@ -32,8 +33,7 @@ using cli::Runner;
 Dataset load_with_progress(const std::filesystem::path& root, const std::string& split,
                            unsigned threads);
 
-// "1 image", "2 images".
-std::string plural(std::size_t n, const char* one, const char* many);
+using vmrd::plural;
 
 struct StatsCommand {
   std::filesystem::path root;

@@ -14,8 +14,4 @@ Dataset load_with_progress(const std::filesystem::path& root, const std::string&
   return load_dataset(root, options);
 }
 
-std::string plural(std::size_t n, const char* one, const char* many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-
 }  // namespace vmrd::app

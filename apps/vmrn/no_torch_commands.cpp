@@ -30,7 +30,8 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
 }
 
 CLI::App* add_predict_command(CLI::App& app, Runner& run) {
-  return add_needs_torch(app, run, "predict", "Detections and relations of a trained run on a dataset split");
+  return add_needs_torch(app, run, "predict",
+                         "Detections and relations of a trained run on a dataset split");
 }
 
 CLI::App* add_bench_command(CLI::App& app, Runner& run) {

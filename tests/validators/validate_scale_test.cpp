@@ -16,6 +16,7 @@
 #include "vmrd/file_io.hpp"
 #include "vmrd/geometry.hpp"
 #include "vmrd/image_sets.hpp"
+#include "vmrd/number.hpp"
 #include "vmrd/validators/fix.hpp"
 #include "vmrd/validators/validate.hpp"
 #include "vmrd/xml_io.hpp"
@@ -204,7 +205,7 @@ std::vector<std::pair<int, std::string>> every_pair(const std::vector<Boxed>& ob
       if (!std::isfinite(a.xmin + a.ymin + a.xmax + a.ymax + b.xmin + b.ymin + b.xmax + b.ymax))
         continue;
       if (class_key(objects[i].name) != class_key(objects[j].name)) continue;
-      const double v = iou(a, b);
+      const double v = box_iou(a, b);
       if (v > 0.95) {
         const std::string name = class_key(objects[j].name);
         out.emplace_back(static_cast<int>(j) + 1,

@@ -1,5 +1,6 @@
 // One minimal dataset per check: the code, severity, file and line of each finding.
 #include "vmrd/validators/validate.hpp"
+#include "vmrd/geometry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -401,10 +402,10 @@ TEST(Checks, RegistryCodesAreUniqueAndDocumented) {
 }
 
 TEST(Checks, Iou) {
-  EXPECT_DOUBLE_EQ(iou(Box{1, 1, 10, 10}, Box{1, 1, 10, 10}), 1.0);
-  EXPECT_DOUBLE_EQ(iou(Box{1, 1, 10, 10}, Box{11, 1, 20, 10}), 0.0);
+  EXPECT_DOUBLE_EQ(box_iou(Box{1, 1, 10, 10}, Box{1, 1, 10, 10}), 1.0);
+  EXPECT_DOUBLE_EQ(box_iou(Box{1, 1, 10, 10}, Box{11, 1, 20, 10}), 0.0);
   // 1-based inclusive: (1..10) and (10..19) share the column 10.
-  EXPECT_DOUBLE_EQ(iou(Box{1, 1, 10, 10}, Box{10, 1, 19, 10}), 10.0 / 190.0);
+  EXPECT_DOUBLE_EQ(box_iou(Box{1, 1, 10, 10}, Box{10, 1, 19, 10}), 10.0 / 190.0);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
 #include "vmrd/image_header.hpp"
+#include "vmrd/number.hpp"
 #include "vmrd/staged_folder.hpp"
 #include "vmrd/xml_io.hpp"
 
@@ -20,13 +21,7 @@ namespace fs = std::filesystem;
 
 namespace vmrd::validators {
 
-namespace {
-
-std::string num(double v) {
-  return format_number(v);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 Annotation fix_annotation(const Annotation& input, const FixContext& ctx,
                           std::vector<Repair>& repairs) {
@@ -54,9 +49,11 @@ Annotation fix_annotation(const Annotation& input, const FixContext& ctx,
       Box c{std::max(b.xmin, 1.0), std::max(b.ymin, 1.0), std::min(b.xmax, w), std::min(b.ymax, h)};
       if (c == b || c.xmin > c.xmax || c.ymin > c.ymax) continue;
       note("box-outside-image", o,
-           "box clamped to the " + num(w) + "x" + num(h) + " image: (" + num(b.xmin) + ", " +
-               num(b.ymin) + ", " + num(b.xmax) + ", " + num(b.ymax) + ") -> (" + num(c.xmin) +
-               ", " + num(c.ymin) + ", " + num(c.xmax) + ", " + num(c.ymax) + ")");
+           "box clamped to the " + format_number(w) + "x" + format_number(h) + " image: (" +
+               format_number(b.xmin) + ", " + format_number(b.ymin) + ", " + format_number(b.xmax) +
+               ", " + format_number(b.ymax) + ") -> (" + format_number(c.xmin) + ", " +
+               format_number(c.ymin) + ", " + format_number(c.xmax) + ", " + format_number(c.ymax) +
+               ")");
       o.box = c;
     }
   }

@@ -16,6 +16,7 @@
 #include "vmrd/geometry.hpp"
 #include "vmrd/grasp_io.hpp"
 #include "vmrd/image_sets.hpp"
+#include "vmrd/number.hpp"
 #include "vmrd/parallel.hpp"
 #include "vmrd/relation_graph.hpp"
 #include "vmrd/utf8.hpp"
@@ -48,12 +49,9 @@ bool finite(const Box& b) {
          std::isfinite(b.ymax);
 }
 
-std::string num(double v) {
-  return format_number(v);
-}
-
 std::string box_text(const Box& b) {
-  return "(" + num(b.xmin) + ", " + num(b.ymin) + ", " + num(b.xmax) + ", " + num(b.ymax) + ")";
+  return "(" + format_number(b.xmin) + ", " + format_number(b.ymin) + ", " + format_number(b.xmax) +
+         ", " + format_number(b.ymax) + ")";
 }
 
 // One invalid-utf8 finding per line of `text` that holds bytes that are not UTF-8, at the first
@@ -215,7 +213,7 @@ class AnnotationChecker {
       const double v = box_iou(earlier.box, objs[j].box);
       add("duplicate-object", where(j).object, objs[j].index,
           "object " + label(objs[j]) + " has nearly the same box as object " + label(earlier) +
-              " (IoU " + num(std::round(v * 1000) / 1000) + ")");
+              " (IoU " + format_number(std::round(v * 1000) / 1000) + ")");
     }
   }
 
@@ -428,10 +426,6 @@ void cap_findings(std::vector<Finding>& findings, std::size_t max,
 }
 
 }  // namespace
-
-double iou(const Box& a, const Box& b) {
-  return box_iou(a, b);
-}
 
 std::vector<Finding> validate_annotation_text(std::string_view xml, const AnnotationContext& ctx) {
   std::vector<Finding> out;

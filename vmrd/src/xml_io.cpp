@@ -1407,10 +1407,6 @@ Annotation parse_annotation_detailed(std::string_view xml, const std::string& pa
   return parse(xml, path, &details);
 }
 
-std::string format_number(double v) {
-  return detail::format_number(v);
-}
-
 Annotation read_annotation(const std::filesystem::path& path) {
   return parse(read_file(path), path.string(), nullptr);
 }

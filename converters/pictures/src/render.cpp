@@ -4,6 +4,7 @@
 // cross and nodes ordered by barycentre sweeps so that edges cross little. Everything is drawn
 // with integer geometry in a fixed order, so the same input gives the same bytes.
 #include "vmrd/pictures/render.hpp"
+#include "vmrd/number.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -62,10 +63,6 @@ cv::Scalar scalar(cv::Vec3b c) {
 
 bool is_light(const cv::Scalar& c) {
   return 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2] > 150;
-}
-
-int iround(double v) {
-  return static_cast<int>(std::lround(v));
 }
 
 // Sizes, in pixels, for an image: everything scales with one unit.
@@ -1147,10 +1144,6 @@ Block legend_line(const std::string& s, const Style& st,
                kInk, st.text);
   };
   return b;
-}
-
-std::string plural(std::size_t n, const char* one, const char* many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
 std::string class_label(const std::string& name) {

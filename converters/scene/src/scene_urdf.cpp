@@ -5,25 +5,20 @@
 #include <cstdio>
 #include <sstream>
 
+#include "vmrd/number.hpp"
 #include "vmrd/xml_io.hpp"
 
 namespace vmrd {
 
 namespace {
 
-std::string num(double v) {
-  // Six decimals (micrometres, microradians) are plenty for a simulator and keep files stable.
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6f", v);
-  std::string s = buf;
-  while (!s.empty() && s.back() == '0') s.pop_back();
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  if (s == "-0") s = "0";
-  return s;
+// Six decimals (micrometres, microradians) are plenty for a simulator and keep files stable.
+std::string format_decimals6(double v) {
+  return format_decimals(v, 6);
 }
 
 std::string vec(const Eigen::Vector3d& v) {
-  return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
+  return format_decimals6(v.x()) + " " + format_decimals6(v.y()) + " " + format_decimals6(v.z());
 }
 
 // URDF's rpy: R = Rz(yaw) * Ry(pitch) * Rx(roll).
@@ -69,10 +64,11 @@ std::string format_scene_urdf(const std::string& id, const SynthImage& image,
         geometry.append_child("box").append_attribute("size") = vec(part.size).c_str();
       } else if (part.shape == Shape::cylinder) {
         pugi::xml_node c = geometry.append_child("cylinder");
-        c.append_attribute("radius") = num(part.size.x()).c_str();
-        c.append_attribute("length") = num(part.size.z()).c_str();
+        c.append_attribute("radius") = format_decimals6(part.size.x()).c_str();
+        c.append_attribute("length") = format_decimals6(part.size.z()).c_str();
       } else {
-        geometry.append_child("sphere").append_attribute("radius") = num(part.size.x()).c_str();
+        geometry.append_child("sphere").append_attribute("radius") =
+            format_decimals6(part.size.x()).c_str();
       }
       pugi::xml_node material = visual.append_child("material");
       material.append_attribute("name") = (link_name + "_" + std::to_string(p)).c_str();
@@ -82,17 +78,17 @@ std::string format_scene_urdf(const std::string& id, const SynthImage& image,
     Eigen::Isometry3d com = Eigen::Isometry3d::Identity();
     com.translation() = model.com;
     origin(inertial, com);
-    inertial.append_child("mass").append_attribute("value") = num(model.mass).c_str();
+    inertial.append_child("mass").append_attribute("value") = format_decimals6(model.mass).c_str();
     // A solid box of the object's bounds: a rough inertia, enough for a simulator to start.
     const Eigen::Vector3d e = model.bounds.sizes();
     const double m = model.mass / 12;
     pugi::xml_node inertia = inertial.append_child("inertia");
-    inertia.append_attribute("ixx") = num(m * (e.y() * e.y() + e.z() * e.z())).c_str();
+    inertia.append_attribute("ixx") = format_decimals6(m * (e.y() * e.y() + e.z() * e.z())).c_str();
     inertia.append_attribute("ixy") = "0";
     inertia.append_attribute("ixz") = "0";
-    inertia.append_attribute("iyy") = num(m * (e.x() * e.x() + e.z() * e.z())).c_str();
+    inertia.append_attribute("iyy") = format_decimals6(m * (e.x() * e.x() + e.z() * e.z())).c_str();
     inertia.append_attribute("iyz") = "0";
-    inertia.append_attribute("izz") = num(m * (e.x() * e.x() + e.y() * e.y())).c_str();
+    inertia.append_attribute("izz") = format_decimals6(m * (e.x() * e.x() + e.y() * e.y())).c_str();
     pugi::xml_node joint = robot.append_child("joint");
     joint.append_attribute("name") = ("world_to_" + link_name).c_str();
     joint.append_attribute("type") = "fixed";
@@ -125,10 +121,10 @@ std::string format_scene_urdf(const std::string& id, const SynthImage& image,
   c.append_attribute("link") = "camera_optical";
   c.append_attribute("width") = cam.width;
   c.append_attribute("height") = cam.height;
-  c.append_attribute("fx") = num(cam.fx).c_str();
-  c.append_attribute("fy") = num(cam.fy).c_str();
-  c.append_attribute("cx") = num(cam.cx).c_str();
-  c.append_attribute("cy") = num(cam.cy).c_str();
+  c.append_attribute("fx") = format_decimals6(cam.fx).c_str();
+  c.append_attribute("fy") = format_decimals6(cam.fy).c_str();
+  c.append_attribute("cx") = format_decimals6(cam.cx).c_str();
+  c.append_attribute("cy") = format_decimals6(cam.cy).c_str();
   std::ostringstream out;
   doc.save(out, "  ", pugi::format_default, pugi::encoding_utf8);
   return out.str();

@@ -20,10 +20,13 @@
 #include "vmrd/dataset.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
+#include "vmrd/geometry.hpp"
 #include "vmrd/relation_graph.hpp"
 
 namespace vmrn {
 namespace {
+
+using vmrd::box_iou;
 
 using vmrd::Relation;
 

@@ -13,8 +13,8 @@
 #include "vmrd/file_io.hpp"
 #include "vmrd/image_header.hpp"
 #include "vmrd/pictures/render.hpp"
-#include "vmrn/report/prediction_picture.hpp"
 #include "vmrd/xml_io.hpp"
+#include "vmrn/report/prediction_picture.hpp"
 
 namespace vmrd {
 namespace {
@@ -79,10 +79,6 @@ fs::path dataset(const testing::TempDir& dir, const std::string& id, const Annot
   }
   return dir / "ds";
 }
-
-
-
-
 
 TEST(RenderAnnotation, IsDeterministic) {
   const Rendering a = render(grey_image(), scene(), nullptr);

@@ -93,10 +93,6 @@ std::string format_annotation(const Annotation& annotation);
 // an annotation built in code that is to compare equal to what reading its text gives.
 void sort_kept_nodes(Annotation& annotation);
 
-// A number as the writers write it: integral values as integers (38), others in the shortest
-// form that reads back exactly (275.25).
-std::string format_number(double v);
-
 // Writes an annotation atomically (see write_file_atomic).
 void write_annotation(const std::filesystem::path& path, const Annotation& annotation,
                       bool durable = true);

@@ -14,6 +14,7 @@
 #include "vmrd/classes.hpp"
 #include "vmrd/dataset.hpp"
 #include "vmrd/error.hpp"
+#include "vmrd/geometry.hpp"
 #include "vmrd/parallel.hpp"
 
 namespace vmrn {
@@ -119,16 +120,6 @@ const char* to_string(ApMethod method) {
   return method == ApMethod::area ? "area" : "voc07";
 }
 
-double box_iou(const vmrd::Box& a, const vmrd::Box& b) {
-  const double iw = std::max(std::min(a.xmax, b.xmax) - std::max(a.xmin, b.xmin) + 1.0, 0.0);
-  const double ih = std::max(std::min(a.ymax, b.ymax) - std::max(a.ymin, b.ymin) + 1.0, 0.0);
-  const double inter = iw * ih;
-  if (inter <= 0) return 0;
-  const double uni = (a.xmax - a.xmin + 1.0) * (a.ymax - a.ymin + 1.0) +
-                     (b.xmax - b.xmin + 1.0) * (b.ymax - b.ymin + 1.0) - inter;
-  return inter / uni;
-}
-
 double average_precision(const std::vector<double>& recall, const std::vector<double>& precision,
                          ApMethod method) {
   if (method == ApMethod::voc07) {
@@ -206,7 +197,7 @@ ImageMatch match_relation_detections(const std::vector<Detection>& detections,
     double best_iou = 0;
     for (std::size_t g = 0; g < objects.size(); ++g) {
       if (object_classes[g] != cls || taken[g]) continue;
-      const double iou = box_iou(d.box, objects[g].box);
+      const double iou = vmrd::box_iou(d.box, objects[g].box);
       if (iou > kMatchIou && (best < 0 || iou > best_iou)) {
         best = static_cast<int>(g);
         best_iou = iou;
@@ -398,7 +389,7 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
       std::size_t best_object = 0;
       for (std::size_t o = 0; o < objects.size(); ++o) {
         if (cls[o] != static_cast<int>(c)) continue;
-        const double iou = box_iou(box, objects[o].box);
+        const double iou = vmrd::box_iou(box, objects[o].box);
         if (iou > best) {
           best = iou;
           best_object = o;

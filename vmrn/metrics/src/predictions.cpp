@@ -15,6 +15,7 @@
 
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
+#include "vmrd/number.hpp"
 #include "vmrd/utf8.hpp"
 #include "vmrd/xml_io.hpp"
 

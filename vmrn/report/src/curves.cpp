@@ -2,6 +2,7 @@
 // with integer (sub-pixel fixed-point) geometry in a fixed order, so the same log gives the same
 // bytes.
 #include "vmrn/report/curves.hpp"
+#include "vmrd/number.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -22,6 +23,8 @@
 #include "vmrd/pictures/render.hpp"
 
 namespace vmrn {
+
+using vmrd::iround;
 
 namespace {
 
@@ -92,10 +95,6 @@ cv::Scalar lighten(const cv::Scalar& c, double towards_white) {
   cv::Scalar out;
   for (int k = 0; k < 3; ++k) out[k] = std::round(c[k] + (255 - c[k]) * towards_white);
   return out;
-}
-
-int iround(double v) {
-  return static_cast<int>(std::lround(v));
 }
 
 cv::Point fixed(double x, double y) {

@@ -75,9 +75,9 @@ vmrd::PredictionOverlay prediction_overlay(const vmrd::Annotation& annotation,
     }
     detection_classes.push_back(p);
   }
-  const ImageMatch match = match_relation_detections(
-      predictions.detections, detection_classes, annotation.objects, object_classes,
-      score_threshold);
+  const ImageMatch match =
+      match_relation_detections(predictions.detections, detection_classes, annotation.objects,
+                                object_classes, score_threshold);
   std::map<int, int> matched;
   for (std::size_t k = 0; k < match.order.size(); ++k) matched[match.order[k]] = match.matched[k];
   std::vector<int> kept;
@@ -114,12 +114,13 @@ RenderFileResult render_to_file(const RenderFileOptions& options) {
                                 ": the picture is a PNG file: name it FILE.png");
   }
   if (!fs::exists(image_file, ec)) {
-    throw vmrd::ParseError(image_file.string(), 0, 0, "cannot read the image: No such file or directory");
+    throw vmrd::ParseError(image_file.string(), 0, 0,
+                           "cannot read the image: No such file or directory");
   }
   const cv::Mat image = cv::imread(image_file.string(), cv::IMREAD_COLOR);
   if (image.empty()) {
     throw vmrd::ParseError(image_file.string(), 0, 0,
-                     "cannot read the image: not a picture OpenCV decodes");
+                           "cannot read the image: not a picture OpenCV decodes");
   }
 
   vmrd::RenderOptions render;

@@ -1,6 +1,7 @@
 // The run report: evaluation, pictures and the Markdown page. Everything is derived from the
 // files of the run, the dataset and the predictions, so the same inputs give the same report.
 #include "vmrn/report/report.hpp"
+#include "vmrd/number.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -24,6 +25,8 @@
 
 namespace vmrn {
 
+using vmrd::plural;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -38,10 +41,6 @@ std::string format(const char* pattern, double v) {
 // A fraction in percent with one decimal, or n/a.
 std::string percent(std::optional<double> v) {
   return v ? format("%.1f", 100 * *v) : "n/a";
-}
-
-std::string plural(std::size_t n, const char* one, const char* many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
 // Seconds as h:mm:ss.

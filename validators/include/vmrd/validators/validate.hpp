@@ -79,7 +79,4 @@ std::string format_suppressed(const SuppressedFindings& suppressed);
 ValidationReport validate_dataset(const std::filesystem::path& root,
                                   const ValidateOptions& options = {});
 
-// Box overlap with the +1 pixel convention (boxes are 1-based, inclusive): vmrd::box_iou.
-double iou(const Box& a, const Box& b);
-
 }  // namespace vmrd::validators

@@ -26,9 +26,7 @@ enum class ApMethod {
 };
 const char* to_string(ApMethod method);  // "voc07", "area"
 
-// IoU of two boxes in 1-based inclusive pixels: widths and heights count both end pixels
-// (x2 - x1 + 1). Boxes that do not overlap give 0.
-double box_iou(const vmrd::Box& a, const vmrd::Box& b);
+// Overlaps are vmrd::box_iou (vmrd/geometry.hpp): 1-based inclusive pixels.
 
 // The AP of one class from its curve (recall and precision after each detection, in descending
 // score order), by `method`, exactly as the reference computes it.
