@@ -238,6 +238,14 @@ if(VMRD_BUILD_TESTS)
                    -DDATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/sample
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
+  add_test(NAME install_consumer_components
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer_components
+                   -DCONSUMER=consumer_components
+                   -DDATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/sample
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer_test.cmake)
+  set_tests_properties(install_consumer_components PROPERTIES TIMEOUT 600)
   if(VMRD_WITH_TORCH)
     add_test(NAME install_consumer_net
              COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
