@@ -24,11 +24,14 @@ if(VMRD_BUILD_TESTS)
     vmrd/grasp_io_test.cpp
     vmrd/image_header_test.cpp
     vmrd/image_sets_test.cpp
+    vmrd/json_text_test.cpp
     vmrd/parallel_test.cpp
     vmrd/relation_graph_test.cpp
     vmrd/round_trip_test.cpp
+    vmrd/split_summary_test.cpp
     vmrd/split_test.cpp
     vmrd/staged_folder_test.cpp
+    vmrd/stats_json_test.cpp
     vmrd/stats_test.cpp
     vmrd/utf8_test.cpp
     vmrd/xml_io_test.cpp)
@@ -37,6 +40,7 @@ if(VMRD_BUILD_TESTS)
   gtest_discover_tests(vmrd_core_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(vmrd_validators_tests validators/findings_test.cpp validators/fix_test.cpp
+                                       validators/report_json_test.cpp
                                        validators/validate_scale_test.cpp
                                        validators/validate_test.cpp)
   vmrd_target_defaults(vmrd_validators_tests)

@@ -11,6 +11,7 @@ vmrd_library(vmrd_core vmrd core
   src/grasp_io.cpp
   src/image_header.cpp
   src/image_sets.cpp
+  src/json_text.cpp
   src/number.cpp
   src/parallel.cpp
   src/relation_graph.cpp

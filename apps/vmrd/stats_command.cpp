@@ -1,6 +1,4 @@
 // vmrd stats: counts of images, objects, classes and relations.
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -8,15 +6,12 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
-#include "json_output.hpp"
 #include "stats_plot.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/stats.hpp"
 #include "vmrd/utf8.hpp"
 
 namespace vmrd::app {
-
-using ordered_json = nlohmann::ordered_json;
 
 int run_stats(const StatsCommand& cmd, std::ostream& out, std::ostream& err) {
   return guarded(err, [&] {
@@ -28,29 +23,7 @@ int run_stats(const StatsCommand& cmd, std::ostream& out, std::ostream& err) {
       write_stats_plot(s, name + (cmd.split.empty() ? "" : " (" + cmd.split + ")"), cmd.plot);
     }
     if (cmd.json) {
-      ordered_json j;
-      j["root"] = cmd.root.string();
-      j["split"] = cmd.split.empty() ? ordered_json(nullptr) : ordered_json(cmd.split);
-      j["images"] = s.images;
-      j["objects"] = s.objects;
-      j["difficult"] = s.difficult;
-      j["relations"] = s.relations;
-      j["images_with_cycles"] = s.images_with_cycles;
-      ordered_json per_class = ordered_json::object();
-      for (const auto& [name, count] : s.objects_per_class) per_class[name] = count;
-      j["objects_per_class"] = per_class;
-      // Histograms: count (as a string key) -> images.
-      auto histogram = [](const std::map<std::size_t, std::size_t>& h) {
-        ordered_json o = ordered_json::object();
-        for (auto [count, images] : h) o[std::to_string(count)] = images;
-        return o;
-      };
-      j["objects_per_image"] = histogram(s.objects_per_image);
-      j["relations_per_image"] = histogram(s.relations_per_image);
-      j["pick_layers_per_image"] = histogram(s.pick_layers);
-      j["splits"] = ordered_json::object();
-      for (const auto& [name, ids] : ds.splits) j["splits"][name] = ids.size();
-      out << cli::dump_json(j, 2) << "\n";
+      out << format_stats_json(ds, s, cmd.root.string(), cmd.split) << "\n";
       return kExitOk;
     }
     // Names from the data (the root, splits, classes) are written with \xFF escapes for bytes

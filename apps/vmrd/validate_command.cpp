@@ -1,22 +1,15 @@
 // vmrd validate: every check of docs/validation.md, compiler-style or as JSON.
-#include <nlohmann/json.hpp>
-
 #include <iomanip>
 #include <iostream>
 #include <map>
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
-#include "json_output.hpp"
 #include "progress.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/validators/validate.hpp"
 
 namespace vmrd::app {
-
-using ordered_json = nlohmann::ordered_json;
-using validators::Finding;
-using validators::Severity;
 
 int run_validate(const ValidateCommand& cmd, std::ostream& out, std::ostream& err) {
   if (cmd.fail_on != "error" && cmd.fail_on != "warning") {
@@ -41,38 +34,7 @@ int run_validate(const ValidateCommand& cmd, std::ostream& out, std::ostream& er
     const bool fail = cmd.fail_on == "warning" ? errors + warnings > 0 : errors > 0;
 
     if (cmd.json) {
-      ordered_json findings = ordered_json::array();
-      for (const Finding& f : report.findings) {
-        ordered_json j;
-        j["code"] = f.code;
-        j["severity"] = validators::to_string(f.severity);
-        j["file"] = f.file;
-        j["line"] = f.line ? ordered_json(*f.line) : ordered_json(nullptr);
-        j["column"] = f.line && f.column ? ordered_json(*f.column) : ordered_json(nullptr);
-        j["object"] = f.object ? ordered_json(*f.object) : ordered_json(nullptr);
-        j["message"] = f.message;
-        findings.push_back(std::move(j));
-      }
-      ordered_json suppressed = ordered_json::array();
-      for (const validators::SuppressedFindings& s : report.suppressed) {
-        ordered_json j;
-        j["code"] = s.code;
-        j["severity"] = validators::to_string(s.severity);
-        j["file"] = s.file;
-        j["count"] = s.count;
-        suppressed.push_back(std::move(j));
-      }
-      ordered_json summary;
-      summary["annotations"] = report.annotations;
-      summary["errors"] = errors;
-      summary["warnings"] = warnings;
-      summary["by_code"] = ordered_json::object();
-      for (const auto& [code, count] : by_code) summary["by_code"][code] = count;
-      ordered_json j;
-      j["findings"] = std::move(findings);
-      j["suppressed"] = std::move(suppressed);
-      j["summary"] = std::move(summary);
-      out << cli::dump_json(j, 2) << "\n";
+      out << validators::format_report_json(report) << "\n";
       return fail ? kExitFindings : kExitOk;
     }
     // Each "... and N more" right after the last finding shown of its code and file.

@@ -466,12 +466,12 @@ std::string format_suppressed(const SuppressedFindings& s) {
          std::to_string(s.count) + " more";
 }
 
-ValidationReport validate_dataset(const fs::path& root, const ValidateOptions& options) {
-  ValidationReport report;
-  const std::vector<std::string> all_ids = list_annotation_ids(root);  // throws: not a dataset
-  std::vector<Finding>& out = report.findings;
+namespace {
 
-  // The class list.
+// The class list: the one given, else classes.txt (its findings into `out`), else the 31 VMRD
+// classes.
+std::vector<std::string> load_class_list(const fs::path& root, const ValidateOptions& options,
+                                         std::vector<Finding>& out) {
   std::vector<std::string> classes = options.classes;
   if (classes.empty()) {
     const fs::path class_file = root / "classes.txt";
@@ -489,25 +489,40 @@ ValidationReport validate_dataset(const fs::path& root, const ValidateOptions& o
     }
     if (classes.empty()) classes = vmrd_classes();
   }
+  return classes;
+}
 
-  // Split files: read each, with lines, and check them against the annotations.
+// The split files of ImageSets/Main (regular *.txt files), as (name, path), sorted.
+std::vector<std::pair<std::string, fs::path>> list_split_files(const fs::path& root) {
   const fs::path split_dir = root / "ImageSets" / "Main";
   std::vector<std::pair<std::string, fs::path>> split_files;
-  {
-    std::error_code ec;
-    if (fs::is_directory(split_dir, ec)) {
-      for (const auto& e : fs::directory_iterator(split_dir, ec)) {
-        if (e.path().extension() == ".txt" && e.is_regular_file()) {
-          split_files.emplace_back(e.path().stem().string(), e.path());
-        }
+  std::error_code ec;
+  if (fs::is_directory(split_dir, ec)) {
+    for (const auto& e : fs::directory_iterator(split_dir, ec)) {
+      if (e.path().extension() == ".txt" && e.is_regular_file()) {
+        split_files.emplace_back(e.path().stem().string(), e.path());
       }
     }
-    std::sort(split_files.begin(), split_files.end());
   }
+  std::sort(split_files.begin(), split_files.end());
+  return split_files;
+}
+
+// What the split files hold: the ids of each readable one, why the others cannot be read, and
+// the ids in any split.
+struct SplitLists {
   std::map<std::string, std::vector<std::string>> splits;
-  std::map<std::string, ParseError> unreadable_splits;
-  std::map<std::string, std::pair<std::string, int>> seen_in;  // id -> (split file, line)
+  std::map<std::string, ParseError> unreadable;
   std::set<std::string> in_any_split;
+};
+
+// Reads each split file, with lines, and checks it against the annotations (findings into
+// `out`).
+SplitLists read_split_lists(const fs::path& root,
+                            const std::vector<std::pair<std::string, fs::path>>& split_files,
+                            const std::vector<std::string>& all_ids, std::vector<Finding>& out) {
+  SplitLists lists;
+  std::map<std::string, std::pair<std::string, int>> seen_in;  // id -> (split file, line)
   for (const auto& [name, path] : split_files) {
     const std::string file = relative_to(path, root);
     check_utf8_name(name, file, out);
@@ -518,13 +533,13 @@ ValidationReport validate_dataset(const fs::path& root, const ValidateOptions& o
       check_utf8(text, file, out);
       entries = parse_image_set_entries(text, file);
     } catch (const ParseError& e) {
-      unreadable_splits.emplace(name, e);
+      lists.unreadable.emplace(name, e);
       out.push_back(make_finding(
           "split-malformed", file, e.line() > 0 ? std::optional<int>(e.line()) : std::nullopt,
           e.line() > 0 ? std::optional<int>(e.column()) : std::nullopt, std::nullopt, e.reason()));
       continue;
     }
-    std::vector<std::string>& ids = splits[name];
+    std::vector<std::string>& ids = lists.splits[name];
     for (const ImageSetEntry& e : entries) {
       ids.push_back(e.id);
       if (!std::binary_search(all_ids.begin(), all_ids.end(), e.id)) {
@@ -543,102 +558,162 @@ ValidationReport validate_dataset(const fs::path& root, const ValidateOptions& o
                                    "id '" + e.id + "' is also in " + other->second.first + ":" +
                                        std::to_string(other->second.second)));
       }
-      in_any_split.insert(e.id);
+      lists.in_any_split.insert(e.id);
     }
   }
+  return lists;
+}
 
+// The ids to check: every annotation (a no-splits finding into `out` when there are no split
+// files), or those of the split asked for that have an annotation, once each. Throws
+// ParseError when that split cannot be read or does not exist.
+std::vector<std::string> ids_to_check(const fs::path& root, const ValidateOptions& options,
+                                      const std::vector<std::string>& all_ids, bool no_split_files,
+                                      const SplitLists& lists, std::vector<Finding>& out) {
   std::vector<std::string> ids;
   if (options.split.empty()) {
     ids = all_ids;
-    if (split_files.empty()) {
+    if (no_split_files) {
       out.push_back(make_finding("no-splits", "ImageSets/Main", std::nullopt, std::nullopt,
                                  std::nullopt,
                                  "no split files; trainval.txt and test.txt expected"));
     }
-  } else {
-    auto it = splits.find(options.split);
-    if (auto bad = unreadable_splits.find(options.split); bad != unreadable_splits.end()) {
-      throw bad->second;  // the split asked for cannot be read: say where and why
+    return ids;
+  }
+  auto it = lists.splits.find(options.split);
+  if (auto bad = lists.unreadable.find(options.split); bad != lists.unreadable.end()) {
+    throw bad->second;  // the split asked for cannot be read: say where and why
+  }
+  if (it == lists.splits.end()) {
+    throw ParseError(image_set_path(root, options.split).string(), 0, 0,
+                     "no split named '" + options.split + "'");
+  }
+  for (const std::string& id : it->second) {
+    if (std::binary_search(all_ids.begin(), all_ids.end(), id) &&
+        std::find(ids.begin(), ids.end(), id) == ids.end()) {
+      ids.push_back(id);
     }
-    if (it == splits.end()) {
-      throw ParseError(image_set_path(root, options.split).string(), 0, 0,
-                       "no split named '" + options.split + "'");
-    }
-    for (const std::string& id : it->second) {
-      if (std::binary_search(all_ids.begin(), all_ids.end(), id) &&
-          std::find(ids.begin(), ids.end(), id) == ids.end()) {
-        ids.push_back(id);
+  }
+  return ids;
+}
+
+// What checking one annotation needs besides its id.
+struct CheckSetting {
+  const fs::path* root;
+  const std::vector<std::string>* classes;
+  bool check_images = true;
+  bool has_grasps = false;
+  // Whether an annotation in no split is a finding (every annotation checked, splits there).
+  bool want_in_split = false;
+  const std::set<std::string>* in_any_split;
+};
+
+// Every finding about annotation `id`, its image and its grasps, in file order (the
+// annotation's, then its image's, then its grasps').
+std::vector<Finding> check_annotation(const std::string& id, const CheckSetting& s) {
+  const fs::path& root = *s.root;
+  std::vector<Finding> f;
+  AnnotationContext ctx;
+  ctx.id = id;
+  ctx.file = "Annotations/" + id + ".xml";
+  ctx.classes = s.classes;
+  ctx.dataset_has_grasps = s.has_grasps;
+  ctx.grasp_file = "Grasps/" + id + ".txt";
+  const std::string image_file = "JPEGImages/" + id + ".jpg";
+  std::string xml;
+  try {
+    xml = read_file(annotation_path(root, id));
+  } catch (const ParseError& e) {
+    std::error_code dir;
+    f.push_back(make_finding(
+        "annotation-unreadable", ctx.file, std::nullopt, std::nullopt, std::nullopt,
+        fs::is_directory(annotation_path(root, id), dir) ? "is a directory, not an annotation file"
+                                                         : e.reason()));
+    return f;
+  }
+  if (s.check_images) {
+    const fs::path image = image_path(root, id);
+    try {
+      ctx.image = read_image_header(image);
+    } catch (const ParseError& e) {
+      std::error_code missing;
+      if (!fs::exists(image, missing)) {
+        f.push_back(make_finding("image-missing", image_file, std::nullopt, std::nullopt,
+                                 std::nullopt, "no image for annotation " + ctx.file));
+      } else {
+        f.push_back(make_finding("image-unreadable", image_file, std::nullopt, std::nullopt,
+                                 std::nullopt, e.reason()));
       }
     }
   }
+  if (s.has_grasps) {
+    const fs::path grasps = grasp_path(root, id);
+    try {
+      ctx.grasp_text = read_file(grasps);
+    } catch (const ParseError& e) {
+      // No grasp file is grasp-file-missing (the checks say so); one that is there but cannot
+      // be read is not missing.
+      std::error_code there;
+      if (fs::is_directory(grasps, there)) {
+        ctx.grasp_unreadable = "is a directory, not a grasp file";
+      } else if (fs::exists(fs::symlink_status(grasps, there))) {
+        ctx.grasp_unreadable = e.reason();
+      }
+    }
+  }
+  std::vector<Finding> own = validate_annotation_text(xml, ctx);
+  f.insert(f.end(), std::make_move_iterator(own.begin()), std::make_move_iterator(own.end()));
+  check_utf8_name(id, ctx.file, f);
+  if (s.want_in_split && !s.in_any_split->count(id)) {
+    f.push_back(make_finding("not-in-split", ctx.file, std::nullopt, std::nullopt, std::nullopt,
+                             "annotation '" + id + "' is in no split"));
+  }
+  // File order: the annotation's findings, then its image's, then its grasps'.
+  sort_in_file_order(f, {ctx.file, image_file, ctx.grasp_file});
+  return f;
+}
+
+// Appends each annotation's findings, and what was left out of them, to the report, the
+// positions of what was left out shifted by the findings before them.
+void merge_findings(std::vector<std::vector<Finding>>& per_id,
+                    std::vector<std::vector<SuppressedFindings>>& per_id_suppressed,
+                    ValidationReport& report) {
+  std::vector<Finding>& out = report.findings;
+  for (std::size_t k = 0; k < per_id.size(); ++k) {
+    const std::size_t offset = out.size();
+    for (SuppressedFindings& s : per_id_suppressed[k]) {
+      s.after += offset;
+      report.suppressed.push_back(std::move(s));
+    }
+    out.insert(out.end(), std::make_move_iterator(per_id[k].begin()),
+               std::make_move_iterator(per_id[k].end()));
+    std::vector<Finding>().swap(per_id[k]);
+  }
+}
+
+}  // namespace
+
+ValidationReport validate_dataset(const fs::path& root, const ValidateOptions& options) {
+  ValidationReport report;
+  const std::vector<std::string> all_ids = list_annotation_ids(root);  // throws: not a dataset
+  std::vector<Finding>& out = report.findings;
+
+  const std::vector<std::string> classes = load_class_list(root, options, out);
+  const std::vector<std::pair<std::string, fs::path>> split_files = list_split_files(root);
+  const SplitLists lists = read_split_lists(root, split_files, all_ids, out);
+  const std::vector<std::string> ids =
+      ids_to_check(root, options, all_ids, split_files.empty(), lists, out);
 
   std::error_code ec;
-  const bool has_grasps = fs::is_directory(root / "Grasps", ec);
+  CheckSetting setting;
+  setting.root = &root;
+  setting.classes = &classes;
+  setting.check_images = options.check_images;
+  setting.has_grasps = fs::is_directory(root / "Grasps", ec);
+  setting.want_in_split = options.split.empty() && !split_files.empty();
+  setting.in_any_split = &lists.in_any_split;
   const std::size_t total = ids.size();
   std::vector<std::vector<Finding>> per_id(total);
-
-  auto check_one = [&](std::size_t k) {
-    const std::string& id = ids[k];
-    std::vector<Finding>& f = per_id[k];
-    AnnotationContext ctx;
-    ctx.id = id;
-    ctx.file = "Annotations/" + id + ".xml";
-    ctx.classes = &classes;
-    ctx.dataset_has_grasps = has_grasps;
-    ctx.grasp_file = "Grasps/" + id + ".txt";
-    const std::string image_file = "JPEGImages/" + id + ".jpg";
-    std::string xml;
-    try {
-      xml = read_file(annotation_path(root, id));
-    } catch (const ParseError& e) {
-      std::error_code dir;
-      f.push_back(make_finding("annotation-unreadable", ctx.file, std::nullopt, std::nullopt,
-                               std::nullopt,
-                               fs::is_directory(annotation_path(root, id), dir)
-                                   ? "is a directory, not an annotation file"
-                                   : e.reason()));
-      return;
-    }
-    if (options.check_images) {
-      const fs::path image = image_path(root, id);
-      try {
-        ctx.image = read_image_header(image);
-      } catch (const ParseError& e) {
-        std::error_code missing;
-        if (!fs::exists(image, missing)) {
-          f.push_back(make_finding("image-missing", image_file, std::nullopt, std::nullopt,
-                                   std::nullopt, "no image for annotation " + ctx.file));
-        } else {
-          f.push_back(make_finding("image-unreadable", image_file, std::nullopt, std::nullopt,
-                                   std::nullopt, e.reason()));
-        }
-      }
-    }
-    if (has_grasps) {
-      const fs::path grasps = grasp_path(root, id);
-      try {
-        ctx.grasp_text = read_file(grasps);
-      } catch (const ParseError& e) {
-        // No grasp file is grasp-file-missing (the checks say so); one that is there but cannot
-        // be read is not missing.
-        std::error_code there;
-        if (fs::is_directory(grasps, there)) {
-          ctx.grasp_unreadable = "is a directory, not a grasp file";
-        } else if (fs::exists(fs::symlink_status(grasps, there))) {
-          ctx.grasp_unreadable = e.reason();
-        }
-      }
-    }
-    std::vector<Finding> own = validate_annotation_text(xml, ctx);
-    f.insert(f.end(), std::make_move_iterator(own.begin()), std::make_move_iterator(own.end()));
-    check_utf8_name(id, ctx.file, f);
-    if (options.split.empty() && !split_files.empty() && !in_any_split.count(id)) {
-      f.push_back(make_finding("not-in-split", ctx.file, std::nullopt, std::nullopt, std::nullopt,
-                               "annotation '" + id + "' is in no split"));
-    }
-    // File order: the annotation's findings, then its image's, then its grasps'.
-    sort_in_file_order(f, {ctx.file, image_file, ctx.grasp_file});
-  };
 
   // The class list's and the split lists' findings, each file in order, before the images'.
   sort_in_file_order(out);
@@ -649,22 +724,13 @@ ValidationReport validate_dataset(const fs::path& root, const ValidateOptions& o
   parallel_for(
       total, options.threads,
       [&](std::size_t k) {
-        check_one(k);
+        per_id[k] = check_annotation(ids[k], setting);
         cap_findings(per_id[k], options.max_per_code, per_id_suppressed[k]);
       },
       options.progress);
 
   cap_findings(out, options.max_per_code, report.suppressed);
-  for (std::size_t k = 0; k < total; ++k) {
-    const std::size_t offset = out.size();
-    for (SuppressedFindings& s : per_id_suppressed[k]) {
-      s.after += offset;
-      report.suppressed.push_back(std::move(s));
-    }
-    out.insert(out.end(), std::make_move_iterator(per_id[k].begin()),
-               std::make_move_iterator(per_id[k].end()));
-    std::vector<Finding>().swap(per_id[k]);
-  }
+  merge_findings(per_id, per_id_suppressed, report);
   report.annotations = total;
   return report;
 }

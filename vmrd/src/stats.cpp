@@ -1,6 +1,7 @@
 #include "vmrd/stats.hpp"
 
 #include "vmrd/classes.hpp"
+#include "vmrd/json_text.hpp"
 #include "vmrd/relation_graph.hpp"
 
 namespace vmrd {
@@ -38,6 +39,39 @@ DatasetStats compute_stats(const Dataset& ds) {
   }
   for (auto& [name, count] : unknown) s.objects_per_class.emplace_back(name, count);
   return s;
+}
+
+namespace {
+
+// A histogram as a JSON object: count (as a string key) -> images.
+std::string histogram_json(const std::map<std::size_t, std::size_t>& h) {
+  JsonObject o;
+  for (auto [count, images] : h) o.set(std::to_string(count), std::to_string(images));
+  return o.text();
+}
+
+}  // namespace
+
+std::string format_stats_json(const Dataset& dataset, const DatasetStats& s,
+                              const std::string& root, const std::string& split) {
+  JsonObject j;
+  j.set("root", json_string(root));
+  j.set("split", split.empty() ? "null" : json_string(split));
+  j.set("images", std::to_string(s.images));
+  j.set("objects", std::to_string(s.objects));
+  j.set("difficult", std::to_string(s.difficult));
+  j.set("relations", std::to_string(s.relations));
+  j.set("images_with_cycles", std::to_string(s.images_with_cycles));
+  JsonObject per_class;
+  for (const auto& [name, count] : s.objects_per_class) per_class.set(name, std::to_string(count));
+  j.set("objects_per_class", per_class.text());
+  j.set("objects_per_image", histogram_json(s.objects_per_image));
+  j.set("relations_per_image", histogram_json(s.relations_per_image));
+  j.set("pick_layers_per_image", histogram_json(s.pick_layers));
+  JsonObject splits;
+  for (const auto& [name, ids] : dataset.splits) splits.set(name, std::to_string(ids.size()));
+  j.set("splits", splits.text());
+  return j.text();
 }
 
 }  // namespace vmrd

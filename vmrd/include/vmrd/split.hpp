@@ -61,4 +61,11 @@ struct SplitSide {
 };
 SplitSide describe_split(const Dataset& dataset, const std::vector<std::string>& ids);
 
+// What `vmrd split` prints about a split before writing its lists: each side's images and share,
+// the share of each side's images with each objects-per-image count, and the classes in at least
+// two images that are in both sides (naming those that are not). `first_name` names r.train,
+// `second_name` r.test. Every line ends with a line break.
+std::string format_split_summary(const Dataset& dataset, const SplitResult& r,
+                                 const std::string& first_name, const std::string& second_name);
+
 }  // namespace vmrd

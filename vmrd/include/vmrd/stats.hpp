@@ -30,4 +30,11 @@ struct DatasetStats {
 
 DatasetStats compute_stats(const Dataset& dataset);
 
+// What `vmrd stats --json` prints (without the final line break): one JSON object with the root
+// and split given (null when `split` is empty), the counts, objects per class, the histograms
+// (count as a string key -> images) and the images of each of the dataset's splits, laid out as
+// vmrd/json_text.hpp writes JSON (written by hand: vmrd::core depends on no JSON library).
+std::string format_stats_json(const Dataset& dataset, const DatasetStats& stats,
+                              const std::string& root, const std::string& split);
+
 }  // namespace vmrd

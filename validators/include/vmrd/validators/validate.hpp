@@ -74,6 +74,13 @@ struct ValidationReport {
 // `Annotations/00001.xml: warning: [relation-one-sided] ... and 99979 more`
 std::string format_suppressed(const SuppressedFindings& suppressed);
 
+// What `vmrd validate --json` prints (without the final line break): {"findings": [...],
+// "suppressed": [...], "summary": {...}}, each finding with code, severity, file, line, column
+// (null without a line), object and message (null where none applies); each suppressed entry
+// with code, severity, file and count; the summary with annotations, errors, warnings and
+// by_code, every finding counted. Laid out as vmrd/json_text.hpp writes JSON.
+std::string format_report_json(const ValidationReport& report);
+
 // Throws vmrd::ParseError when ROOT is not a dataset (no Annotations folder) or the split named
 // does not exist; everything else is a finding.
 ValidationReport validate_dataset(const std::filesystem::path& root,
