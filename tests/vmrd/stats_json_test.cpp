@@ -51,9 +51,9 @@ TEST(StatsJson, ExactText) {
 
 TEST(StatsJson, SplitNamedAndNoSplits) {
   const std::string text = format_stats_json(Dataset{}, DatasetStats{}, "d\"s", "te\tst");
-  EXPECT_EQ(text.substr(0, 43), "{\n  \"root\": \"d\\\"s\",\n  \"split\": \"te\\tst\",\n");
+  EXPECT_EQ(text.substr(0, 41), "{\n  \"root\": \"d\\\"s\",\n  \"split\": \"te\\tst\",\n");
   EXPECT_NE(text.find("\"objects_per_class\": {},\n"), std::string::npos);
-  EXPECT_EQ(text.substr(text.size() - 17), "  \"splits\": {}\n}");
+  EXPECT_EQ(text.substr(text.size() - 16), "  \"splits\": {}\n}");
 }
 
 }  // namespace
