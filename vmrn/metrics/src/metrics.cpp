@@ -211,25 +211,12 @@ ImageMatch match_relation_detections(const std::vector<Detection>& detections,
   return m;
 }
 
-Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictions,
-                 const EvalOptions& options) {
-  const std::size_t n_images = ground_truth.ids.size();
-  if (ground_truth.annotations.size() != n_images) {
-    throw std::invalid_argument("evaluate: the dataset's ids and annotations differ in number");
-  }
-  Metrics metrics;
-  metrics.ap_method = options.ap;
-  metrics.images = n_images;
-  metrics.relation_score_threshold = options.relation_score_threshold.value_or(
-      predictions.relation_score_threshold.value_or(kDefaultRelationThreshold));
-  if (!std::isfinite(metrics.relation_score_threshold)) {
-    throw std::invalid_argument("the relation score threshold must be a finite number");
-  }
-  const std::string split_label = options.split.empty() ? std::string("the images evaluated")
-                                                        : "split " + in_quotes(options.split);
-  // Rel. takes each image's relation matrix (n x n labels): an image too large for one is refused
-  // here, by its file, not inside the parallel loops below (whose bodies must not throw).
-  for (std::size_t k = 0; k < n_images; ++k) {
+namespace {
+
+// Refused before anything is evaluated: an image too large for a relation matrix (n x n labels).
+// Here, by its file, not inside the parallel loops (whose bodies must not throw).
+void check_relation_matrix_sizes(const vmrd::Dataset& ground_truth) {
+  for (std::size_t k = 0; k < ground_truth.ids.size(); ++k) {
     const std::size_t n = ground_truth.annotations[k].objects.size();
     if (n > vmrd::kMaxRelationGraphObjects) {
       throw vmrd::ParseError(
@@ -239,8 +226,12 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
               std::to_string(vmrd::kMaxRelationGraphObjects) + " objects)");
     }
   }
+}
 
-  // Where each id is, and each class.
+// Where each id is; an id listed twice is refused.
+std::unordered_map<std::string, std::size_t> index_images(const vmrd::Dataset& ground_truth,
+                                                          const EvalOptions& options) {
+  const std::size_t n_images = ground_truth.ids.size();
   std::unordered_map<std::string, std::size_t> image_of;
   image_of.reserve(n_images);
   for (std::size_t k = 0; k < n_images; ++k) {
@@ -253,17 +244,28 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
                                  " is listed twice: each image is evaluated once");
     }
   }
-  const std::vector<std::string>& classes = ground_truth.classes;
+  return image_of;
+}
+
+// The position of each class, by its key.
+std::unordered_map<std::string, int> index_classes(const std::vector<std::string>& classes) {
   std::unordered_map<std::string, int> class_of;
   for (std::size_t c = 0; c < classes.size(); ++c) {
     class_of.emplace(vmrd::class_key(classes[c]), static_cast<int>(c));
   }
-  auto class_list_label = [&] {
-    return ground_truth.has_class_file ? std::string("not in the dataset's class list")
-                                       : std::string("not one of the 31 VMRD classes");
-  };
+  return class_of;
+}
 
-  // Ground-truth classes.
+// What an unknown class is not in, for the error messages.
+std::string class_list_label(const vmrd::Dataset& ground_truth) {
+  return ground_truth.has_class_file ? std::string("not in the dataset's class list")
+                                     : std::string("not one of the 31 VMRD classes");
+}
+
+// The class position of each ground-truth object, image by image.
+std::vector<std::vector<int>> ground_truth_classes(
+    const vmrd::Dataset& ground_truth, const std::unordered_map<std::string, int>& class_of) {
+  const std::size_t n_images = ground_truth.ids.size();
   std::vector<std::vector<int>> object_classes(n_images);
   for (std::size_t k = 0; k < n_images; ++k) {
     const vmrd::Annotation& ann = ground_truth.annotations[k];
@@ -275,16 +277,86 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
             vmrd::annotation_path(ground_truth.root, ground_truth.ids[k]).string(), 0, 0,
             "object " + std::to_string(o + 1) + " (<index> " +
                 std::to_string(ann.objects[o].index) + ") has class " +
-                in_quotes(ann.objects[o].name) + ", " + class_list_label());
+                in_quotes(ann.objects[o].name) + ", " + class_list_label(ground_truth));
       }
       object_classes[k].push_back(it->second);
     }
   }
+  return object_classes;
+}
 
-  // The predictions of each image, and their classes.
-  std::vector<const ImagePredictions*> predicted(n_images, nullptr);
-  std::vector<std::vector<int>> detection_classes(n_images);
+// The ground truth and the predictions resolved to positions.
+struct Resolved {
+  std::vector<std::vector<int>> object_classes;     // per image, per object
+  std::vector<const ImagePredictions*> predicted;   // per image; null where none
+  std::vector<std::vector<int>> detection_classes;  // per image, per detection
   bool has_gt_relations = false;
+};
+
+// The class position of each detection of one predicted image; an unknown class is refused.
+std::vector<int> prediction_classes(const ImagePredictions& image, const std::string& label,
+                                    const std::unordered_map<std::string, int>& class_of,
+                                    const vmrd::Dataset& ground_truth, const EvalOptions& options) {
+  std::vector<int> cls;
+  cls.reserve(image.detections.size());
+  for (std::size_t d = 0; d < image.detections.size(); ++d) {
+    const auto c = class_of.find(vmrd::class_key(image.detections[d].label));
+    if (c == class_of.end()) {
+      throw vmrd::ParseError(options.source, 0, 0,
+                             label + ", detections[" + std::to_string(d) + "]: unknown class " +
+                                 in_quotes(image.detections[d].label) + ": " +
+                                 class_list_label(ground_truth));
+    }
+    cls.push_back(c->second);
+  }
+  return cls;
+}
+
+// Positions and values were checked by the reader; a structure built in code may not have been,
+// so the relations' detection positions are checked again where they index.
+void check_relation_positions(const ImagePredictions& image, const std::string& label,
+                              const EvalOptions& options) {
+  for (std::size_t r = 0; r < image.relations.size(); ++r) {
+    const PairPrediction& pr = image.relations[r];
+    const auto n = static_cast<int>(image.detections.size());
+    if (pr.subject < 0 || pr.subject >= n || pr.object < 0 || pr.object >= n) {
+      throw vmrd::ParseError(
+          options.source, 0, 0,
+          label + ", relations[" + std::to_string(r) + "]: a detection position is out of range");
+    }
+  }
+}
+
+// Each <index> of the image's gt_relations must name exactly one ground-truth object.
+void check_gt_relation_indices(const ImagePredictions& image, const std::string& label,
+                               const vmrd::Annotation& ann, const EvalOptions& options) {
+  for (std::size_t r = 0; r < image.gt_relations->size(); ++r) {
+    const PairPrediction& pr = (*image.gt_relations)[r];
+    for (int index : {pr.subject, pr.object}) {
+      const auto count = std::count_if(ann.objects.begin(), ann.objects.end(),
+                                       [&](const vmrd::Object& o) { return o.index == index; });
+      if (count != 1) {
+        throw vmrd::ParseError(
+            options.source, 0, 0,
+            label + ", gt_relations[" + std::to_string(r) + "]: " +
+                (count == 0 ? "no ground-truth object has <index> " + std::to_string(index)
+                            : std::to_string(count) + " ground-truth objects share <index> " +
+                                  std::to_string(index) + ": the pair is ambiguous"));
+      }
+    }
+  }
+}
+
+// The predictions of each image, and their classes, checked in file order.
+void resolve_predictions(const vmrd::Dataset& ground_truth, const Predictions& predictions,
+                         const EvalOptions& options,
+                         const std::unordered_map<std::string, std::size_t>& image_of,
+                         const std::unordered_map<std::string, int>& class_of,
+                         const std::string& split_label, Resolved& resolved) {
+  const std::size_t n_images = ground_truth.ids.size();
+  resolved.predicted.assign(n_images, nullptr);
+  resolved.detection_classes.assign(n_images, {});
+  resolved.has_gt_relations = false;
   for (std::size_t p = 0; p < predictions.images.size(); ++p) {
     const ImagePredictions& image = predictions.images[p];
     const std::string label =
@@ -293,63 +365,82 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
     if (it == image_of.end()) {
       throw vmrd::ParseError(options.source, 0, 0, label + ": not an image of " + split_label);
     }
-    if (predicted[it->second]) {
+    if (resolved.predicted[it->second]) {
       throw vmrd::ParseError(options.source, 0, 0, label + ": the id is given twice");
     }
-    predicted[it->second] = &image;
-    has_gt_relations = has_gt_relations || image.gt_relations.has_value();
-    std::vector<int>& cls = detection_classes[it->second];
-    cls.reserve(image.detections.size());
-    for (std::size_t d = 0; d < image.detections.size(); ++d) {
-      const auto c = class_of.find(vmrd::class_key(image.detections[d].label));
-      if (c == class_of.end()) {
-        throw vmrd::ParseError(options.source, 0, 0,
-                               label + ", detections[" + std::to_string(d) + "]: unknown class " +
-                                   in_quotes(image.detections[d].label) + ": " +
-                                   class_list_label());
-      }
-      cls.push_back(c->second);
-    }
-    // Positions and values were checked by the reader; a structure built in code may not have
-    // been, so the positions are checked again where they index.
-    for (std::size_t r = 0; r < image.relations.size(); ++r) {
-      const PairPrediction& pr = image.relations[r];
-      const auto n = static_cast<int>(image.detections.size());
-      if (pr.subject < 0 || pr.subject >= n || pr.object < 0 || pr.object >= n) {
-        throw vmrd::ParseError(
-            options.source, 0, 0,
-            label + ", relations[" + std::to_string(r) + "]: a detection position is out of range");
-      }
-    }
+    resolved.predicted[it->second] = &image;
+    resolved.has_gt_relations = resolved.has_gt_relations || image.gt_relations.has_value();
+    resolved.detection_classes[it->second] =
+        prediction_classes(image, label, class_of, ground_truth, options);
+    check_relation_positions(image, label, options);
     if (image.gt_relations) {
-      const vmrd::Annotation& ann = ground_truth.annotations[it->second];
-      for (std::size_t r = 0; r < image.gt_relations->size(); ++r) {
-        const PairPrediction& pr = (*image.gt_relations)[r];
-        for (int index : {pr.subject, pr.object}) {
-          const auto count = std::count_if(ann.objects.begin(), ann.objects.end(),
-                                           [&](const vmrd::Object& o) { return o.index == index; });
-          if (count != 1) {
-            throw vmrd::ParseError(
-                options.source, 0, 0,
-                label + ", gt_relations[" + std::to_string(r) + "]: " +
-                    (count == 0 ? "no ground-truth object has <index> " + std::to_string(index)
-                                : std::to_string(count) + " ground-truth objects share <index> " +
-                                      std::to_string(index) + ": the pair is ambiguous"));
-          }
-        }
-      }
+      check_gt_relation_indices(image, label, ground_truth.annotations[it->second], options);
     }
   }
+}
 
-  // --- mAP: per class, the detections of every image by descending score (stable: image order,
-  // then position, on ties).
+// One class's AP: its detections (sorted here, stably, by descending score) matched greedily to
+// the unclaimed ground truths of their image. `claimed` is this class's share of the flags.
+void class_average_precision(std::size_t c, ClassAp& ca, std::vector<Detected>& dets,
+                             const vmrd::Dataset& ground_truth, const Resolved& resolved,
+                             const std::vector<std::size_t>& claimed_offset,
+                             std::vector<char>& claimed, ApMethod method) {
+  if (ca.ground_truths == 0) return;  // left out of the mean, as the reference does
+  std::stable_sort(dets.begin(), dets.end(),
+                   [](const Detected& a, const Detected& b) { return a.score > b.score; });
+  std::vector<double> recall, precision;
+  recall.reserve(dets.size());
+  precision.reserve(dets.size());
+  double tp = 0, fp = 0;
+  const auto npos = static_cast<double>(ca.ground_truths);
+  for (const Detected& det : dets) {
+    const vmrd::Box& box = resolved.predicted[det.image]->detections[det.position].box;
+    const auto& objects = ground_truth.annotations[det.image].objects;
+    const auto& cls = resolved.object_classes[det.image];
+    double best = -std::numeric_limits<double>::infinity();
+    std::size_t best_object = 0;
+    for (std::size_t o = 0; o < objects.size(); ++o) {
+      if (cls[o] != static_cast<int>(c)) continue;
+      const double iou = vmrd::box_iou(box, objects[o].box);
+      if (iou > best) {
+        best = iou;
+        best_object = o;
+      }
+    }
+    if (best > kMatchIou) {
+      if (!objects[best_object].difficult) {
+        char& taken = claimed[claimed_offset[det.image] + best_object];
+        if (!taken) {
+          taken = 1;
+          tp += 1;
+        } else {
+          fp += 1;
+        }
+      }
+      // A difficult ground truth: neither a true nor a false positive, but the curve still
+      // gets a point, as in the reference (its tp and fp arrays keep a zero there).
+    } else {
+      fp += 1;
+    }
+    recall.push_back(tp / npos);
+    precision.push_back(tp / std::max(tp + fp, std::numeric_limits<double>::epsilon()));
+  }
+  ca.ap = average_precision(recall, precision, method);
+}
+
+// mAP: per class, the detections of every image by descending score (stable: image order, then
+// position, on ties); fills metrics.classes and metrics.map.
+void mean_average_precision(const vmrd::Dataset& ground_truth, const Resolved& resolved,
+                            const EvalOptions& options, Metrics& metrics) {
+  const std::vector<std::string>& classes = ground_truth.classes;
+  const std::size_t n_images = ground_truth.ids.size();
   std::vector<std::vector<Detected>> by_class(classes.size());
   for (std::size_t k = 0; k < n_images; ++k) {
-    if (!predicted[k]) continue;
-    for (std::size_t d = 0; d < predicted[k]->detections.size(); ++d) {
-      by_class[detection_classes[k][d]].push_back({predicted[k]->detections[d].score,
-                                                   static_cast<std::uint32_t>(k),
-                                                   static_cast<std::uint32_t>(d)});
+    if (!resolved.predicted[k]) continue;
+    for (std::size_t d = 0; d < resolved.predicted[k]->detections.size(); ++d) {
+      by_class[resolved.detection_classes[k][d]].push_back(
+          {resolved.predicted[k]->detections[d].score, static_cast<std::uint32_t>(k),
+           static_cast<std::uint32_t>(d)});
     }
   }
   std::vector<std::size_t> claimed_offset(n_images + 1, 0);
@@ -365,126 +456,99 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
   for (std::size_t k = 0; k < n_images; ++k) {
     const auto& objects = ground_truth.annotations[k].objects;
     for (std::size_t o = 0; o < objects.size(); ++o) {
-      ClassAp& ca = metrics.classes[object_classes[k][o]];
+      ClassAp& ca = metrics.classes[resolved.object_classes[k][o]];
       ++(objects[o].difficult ? ca.difficult : ca.ground_truths);
     }
   }
-  const unsigned threads = options.threads;
-  vmrd::parallel_for(classes.size(), threads, [&](std::size_t c) {
-    ClassAp& ca = metrics.classes[c];
-    if (ca.ground_truths == 0) return;  // left out of the mean, as the reference does
-    std::vector<Detected>& dets = by_class[c];
-    std::stable_sort(dets.begin(), dets.end(),
-                     [](const Detected& a, const Detected& b) { return a.score > b.score; });
-    std::vector<double> recall, precision;
-    recall.reserve(dets.size());
-    precision.reserve(dets.size());
-    double tp = 0, fp = 0;
-    const auto npos = static_cast<double>(ca.ground_truths);
-    for (const Detected& det : dets) {
-      const vmrd::Box& box = predicted[det.image]->detections[det.position].box;
-      const auto& objects = ground_truth.annotations[det.image].objects;
-      const auto& cls = object_classes[det.image];
-      double best = -std::numeric_limits<double>::infinity();
-      std::size_t best_object = 0;
-      for (std::size_t o = 0; o < objects.size(); ++o) {
-        if (cls[o] != static_cast<int>(c)) continue;
-        const double iou = vmrd::box_iou(box, objects[o].box);
-        if (iou > best) {
-          best = iou;
-          best_object = o;
-        }
-      }
-      if (best > kMatchIou) {
-        if (!objects[best_object].difficult) {
-          char& taken = claimed[claimed_offset[det.image] + best_object];
-          if (!taken) {
-            taken = 1;
-            tp += 1;
-          } else {
-            fp += 1;
-          }
-        }
-        // A difficult ground truth: neither a true nor a false positive, but the curve still
-        // gets a point, as in the reference (its tp and fp arrays keep a zero there).
-      } else {
-        fp += 1;
-      }
-      recall.push_back(tp / npos);
-      precision.push_back(tp / std::max(tp + fp, std::numeric_limits<double>::epsilon()));
-    }
-    ca.ap = average_precision(recall, precision, options.ap);
+  vmrd::parallel_for(classes.size(), options.threads, [&](std::size_t c) {
+    class_average_precision(c, metrics.classes[c], by_class[c], ground_truth, resolved,
+                            claimed_offset, claimed, options.ap);
   });
-  {
-    double sum = 0;
-    std::size_t counted = 0;
-    for (const ClassAp& ca : metrics.classes) {
-      if (!ca.ap) continue;
-      sum += *ca.ap;
-      ++counted;
-    }
-    if (counted > 0) metrics.map = sum / static_cast<double>(counted);
+  double sum = 0;
+  std::size_t counted = 0;
+  for (const ClassAp& ca : metrics.classes) {
+    if (!ca.ap) continue;
+    sum += *ca.ap;
+    ++counted;
   }
+  if (counted > 0) metrics.map = sum / static_cast<double>(counted);
+}
 
-  // --- Obj. Rec., Obj. Prec., Img. and Rel., per image.
-  std::vector<ImageResult> results(n_images);
-  vmrd::parallel_for(n_images, threads, [&](std::size_t k) {
-    const vmrd::Annotation& ann = ground_truth.annotations[k];
-    const vmrd::RelationGraph graph = vmrd::build_relation_graph(ann);
-    ImageResult& r = results[k];
-    const std::size_t n = ann.objects.size();
-    r.objects = n;
-    r.gt_pairs = n < 2 ? 0 : n * (n - 1) / 2;
-    const ImagePredictions* image = predicted[k];
-    if (image) {
-      const ImageMatch m =
-          match_relation_detections(image->detections, detection_classes[k], ann.objects,
-                                    object_classes[k], metrics.relation_score_threshold);
-      if (m.order.size() >= 2) {
-        // The entries among kept detections, by their rank in the evaluation order.
-        std::vector<int> rank(image->detections.size(), -1);
-        for (std::size_t q = 0; q < m.order.size(); ++q) rank[m.order[q]] = static_cast<int>(q);
-        PairTable table(m.order.size());
-        for (const PairPrediction& e : image->relations) {
-          const int a = rank[e.subject], b = rank[e.object];
-          if (a >= 0 && b >= 0) table.add(a, b, vector_of(e));
-        }
-        for (std::size_t a = 0; a < m.order.size(); ++a) {
-          for (std::size_t b = a + 1; b < m.order.size(); ++b) {
-            if (m.matched[a] >= 0 && m.matched[b] >= 0 &&
-                table.label(a, b) == graph.at(m.matched[a], m.matched[b])) {
-              ++r.tp;
-            } else {
-              ++r.fp;
-            }
-          }
-        }
+// Obj. Rec., Obj. Prec. and Img. of one image: every pair of its kept detections, right where
+// both are matched and the predicted label is the ground truth's.
+void score_relation_detections(const ImagePredictions& image, const std::vector<int>& det_classes,
+                               const vmrd::Annotation& ann, const std::vector<int>& obj_classes,
+                               const vmrd::RelationGraph& graph, double threshold, ImageResult& r) {
+  const ImageMatch m =
+      match_relation_detections(image.detections, det_classes, ann.objects, obj_classes, threshold);
+  if (m.order.size() < 2) return;
+  // The entries among kept detections, by their rank in the evaluation order.
+  std::vector<int> rank(image.detections.size(), -1);
+  for (std::size_t q = 0; q < m.order.size(); ++q) rank[m.order[q]] = static_cast<int>(q);
+  PairTable table(m.order.size());
+  for (const PairPrediction& e : image.relations) {
+    const int a = rank[e.subject], b = rank[e.object];
+    if (a >= 0 && b >= 0) table.add(a, b, vector_of(e));
+  }
+  for (std::size_t a = 0; a < m.order.size(); ++a) {
+    for (std::size_t b = a + 1; b < m.order.size(); ++b) {
+      if (m.matched[a] >= 0 && m.matched[b] >= 0 &&
+          table.label(a, b) == graph.at(m.matched[a], m.matched[b])) {
+        ++r.tp;
+      } else {
+        ++r.fp;
       }
     }
-    r.correct = r.fp == 0 && r.tp == r.gt_pairs;
-    if (has_gt_relations) {
-      PairTable table(n);
-      if (image && image->gt_relations) {
-        // Indices were checked above: each names exactly one object.
-        auto position = [&](int index) {
-          for (std::size_t o = 0; o < n; ++o) {
-            if (ann.objects[o].index == index) return o;
-          }
-          return n;
-        };
-        for (const PairPrediction& e : *image->gt_relations) {
-          table.add(position(e.subject), position(e.object), vector_of(e));
-        }
-      }
-      for (std::size_t i = 0; i < n; ++i) {
-        for (std::size_t j = i + 1; j < n; ++j) {
-          ++r.rel_pairs;
-          if (table.label(i, j) == graph.at(i, j)) ++r.rel_correct;
-        }
-      }
-    }
-  });
+  }
+}
 
+// Rel. of one image: every pair of its ground-truth objects, right where the labels given on
+// ground-truth boxes (none: every pair reads "none") agree with the ground truth.
+void score_gt_relations(const ImagePredictions* image, const vmrd::Annotation& ann,
+                        const vmrd::RelationGraph& graph, ImageResult& r) {
+  const std::size_t n = ann.objects.size();
+  PairTable table(n);
+  if (image && image->gt_relations) {
+    // Indices were checked above: each names exactly one object.
+    auto position = [&](int index) {
+      for (std::size_t o = 0; o < n; ++o) {
+        if (ann.objects[o].index == index) return o;
+      }
+      return n;
+    };
+    for (const PairPrediction& e : *image->gt_relations) {
+      table.add(position(e.subject), position(e.object), vector_of(e));
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      ++r.rel_pairs;
+      if (table.label(i, j) == graph.at(i, j)) ++r.rel_correct;
+    }
+  }
+}
+
+// What one image gives to Obj. Rec., Obj. Prec., Img. and Rel.
+ImageResult image_result(std::size_t k, const vmrd::Dataset& ground_truth, const Resolved& resolved,
+                         double threshold) {
+  const vmrd::Annotation& ann = ground_truth.annotations[k];
+  const vmrd::RelationGraph graph = vmrd::build_relation_graph(ann);
+  ImageResult r;
+  const std::size_t n = ann.objects.size();
+  r.objects = n;
+  r.gt_pairs = n < 2 ? 0 : n * (n - 1) / 2;
+  const ImagePredictions* image = resolved.predicted[k];
+  if (image) {
+    score_relation_detections(*image, resolved.detection_classes[k], ann,
+                              resolved.object_classes[k], graph, threshold, r);
+  }
+  r.correct = r.fp == 0 && r.tp == r.gt_pairs;
+  if (resolved.has_gt_relations) score_gt_relations(image, ann, graph, r);
+  return r;
+}
+
+// The images' results summed into the totals, the accuracy by object count and the ratios.
+void add_up(const std::vector<ImageResult>& results, bool has_gt_relations, Metrics& metrics) {
   std::vector<ObjectCountAccuracy> by_count;
   for (const ImageResult& r : results) {
     metrics.tp += r.tp;
@@ -508,8 +572,46 @@ Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictio
   };
   metrics.obj_recall = ratio(metrics.tp, metrics.gt_pairs);
   metrics.obj_precision = ratio(metrics.tp, metrics.tp + metrics.fp);
-  metrics.img_accuracy = ratio(metrics.images_correct, n_images);
+  metrics.img_accuracy = ratio(metrics.images_correct, results.size());
   if (has_gt_relations) metrics.rel_accuracy = ratio(metrics.rel_correct, metrics.rel_pairs);
+}
+
+}  // namespace
+
+Metrics evaluate(const vmrd::Dataset& ground_truth, const Predictions& predictions,
+                 const EvalOptions& options) {
+  const std::size_t n_images = ground_truth.ids.size();
+  if (ground_truth.annotations.size() != n_images) {
+    throw std::invalid_argument("evaluate: the dataset's ids and annotations differ in number");
+  }
+  Metrics metrics;
+  metrics.ap_method = options.ap;
+  metrics.images = n_images;
+  metrics.relation_score_threshold = options.relation_score_threshold.value_or(
+      predictions.relation_score_threshold.value_or(kDefaultRelationThreshold));
+  if (!std::isfinite(metrics.relation_score_threshold)) {
+    throw std::invalid_argument("the relation score threshold must be a finite number");
+  }
+  const std::string split_label = options.split.empty() ? std::string("the images evaluated")
+                                                        : "split " + in_quotes(options.split);
+  check_relation_matrix_sizes(ground_truth);
+
+  // Where each id is, each class, and the classes and predictions of each image.
+  const std::unordered_map<std::string, std::size_t> image_of = index_images(ground_truth, options);
+  const std::unordered_map<std::string, int> class_of = index_classes(ground_truth.classes);
+  Resolved resolved;
+  resolved.object_classes = ground_truth_classes(ground_truth, class_of);
+  resolve_predictions(ground_truth, predictions, options, image_of, class_of, split_label,
+                      resolved);
+
+  mean_average_precision(ground_truth, resolved, options, metrics);
+
+  // --- Obj. Rec., Obj. Prec., Img. and Rel., per image.
+  std::vector<ImageResult> results(n_images);
+  vmrd::parallel_for(n_images, options.threads, [&](std::size_t k) {
+    results[k] = image_result(k, ground_truth, resolved, metrics.relation_score_threshold);
+  });
+  add_up(results, resolved.has_gt_relations, metrics);
   return metrics;
 }
 
