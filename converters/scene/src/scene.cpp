@@ -258,66 +258,106 @@ bool SceneComposer::overlap(const Scene& scene, int a, int b) const {
   return volumes_overlap(place(geometry_[x.model], x), place(geometry_[y.model], y));
 }
 
-Scene SceneComposer::compose(std::mt19937_64& rng, const SceneOptions& options) const {
-  Scene scene;
-  if (library_.empty()) return scene;
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
-  auto pick = [&](std::size_t n) {
-    return static_cast<std::size_t>(std::uniform_int_distribution<std::size_t>(0, n - 1)(rng));
-  };
-  auto random_model = [&] {
+namespace {
+
+// One composition in progress: the composer's models, the random draws, and the objects placed so
+// far (the scene's objects and their placed geometry, in step).
+class Composition {
+ public:
+  Composition(const std::vector<ObjectModel>& library, const std::vector<ModelGeometry>& geometry,
+              const std::vector<std::vector<int>>& models_of_class, std::mt19937_64& rng,
+              const SceneOptions& options)
+      : library_(library),
+        geometry_(geometry),
+        models_of_class_(models_of_class),
+        rng_(rng),
+        options_(options) {}
+
+  // The composed scene, built by the steps below.
+  Scene run() {
+    const int target = std::uniform_int_distribution<int>(
+        std::max(1, options_.min_objects),
+        std::max(options_.min_objects, options_.max_objects))(rng_);
+    // Sometimes first an object lying across two others (a notebook on two boxes).
+    if (target >= 3 && unit_(rng_) < options_.bridge_chance) place_bridge();
+    int failures = 0;
+    while (static_cast<int>(scene_.objects.size()) < target && failures < 4) {
+      if (!place_one()) ++failures;
+    }
+    return std::move(scene_);
+  }
+
+ private:
+  static constexpr double kTwoPi = 2 * std::numbers::pi;
+
+  // A uniform draw in [lo, hi).
+  double uniform(double lo, double hi) { return lo + (hi - lo) * unit_(rng_); }
+
+  // A uniform draw of a position in [0, n).
+  std::size_t pick(std::size_t n) {
+    return static_cast<std::size_t>(std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_));
+  }
+
+  // A model of a random class (each class as likely), then a random model of that class.
+  int random_model() {
     const std::vector<int>& models = models_of_class_[pick(models_of_class_.size())];
     return models[pick(models.size())];
-  };
-  const double two_pi = 2 * std::numbers::pi;
-  const int target = std::uniform_int_distribution<int>(
-      std::max(1, options.min_objects), std::max(options.min_objects, options.max_objects))(rng);
+  }
 
-  std::vector<Placed> placed;
   // Whether `o` (with its supports set) fits among the objects placed so far.
-  auto fits = [&](const PlacedObject& o) {
+  bool fits(const PlacedObject& o) const {
     const Placed p = place(geometry_[o.model], o);
-    const double limit = options.area_half_size + 0.15;
+    const double limit = options_.area_half_size + 0.15;
     for (const Eigen::Vector2d& q : p.footprint) {
       if (std::abs(q.x()) > limit || std::abs(q.y()) > limit) return false;
     }
     Polygon contacts;
-    for (std::size_t k = 0; k < placed.size(); ++k) {
+    for (std::size_t k = 0; k < placed_.size(); ++k) {
       const bool support =
           std::find(o.supports.begin(), o.supports.end(), static_cast<int>(k)) != o.supports.end();
-      if (volumes_overlap(p, placed[k])) return false;
-      const double below = contact_area(p, placed[k], support ? &contacts : nullptr);
+      if (volumes_overlap(p, placed_[k])) return false;
+      const double below = contact_area(p, placed_[k], support ? &contacts : nullptr);
       if (support && below < kMinPatch) return false;
       if (!support && below > 0) return false;  // touching from below: it would be a parent
-      if (contact_area(placed[k], p) > 0) return false;  // something already resting on it
+      if (contact_area(placed_[k], p) > 0) return false;  // something already resting on it
     }
     if (!o.supports.empty() && !inside_convex(convex_hull(contacts), p.com, kComMargin)) {
       return false;
     }
     return true;
-  };
-  auto add = [&](const PlacedObject& o) {
-    placed.push_back(place(geometry_[o.model], o));
-    scene.objects.push_back(o);
-  };
-  auto on_table = [&](int model) {
+  }
+
+  // Adds `o` to the scene.
+  void add(const PlacedObject& o) {
+    placed_.push_back(place(geometry_[o.model], o));
+    scene_.objects.push_back(o);
+  }
+
+  // Takes the last `count` objects off the scene.
+  void remove_last(std::size_t count) {
+    scene_.objects.resize(scene_.objects.size() - count);
+    placed_.resize(placed_.size() - count);
+  }
+
+  // The model on the table at a random position and yaw.
+  PlacedObject on_table(int model) {
     PlacedObject o;
     o.model = model;
-    o.position = {uniform(-options.area_half_size, options.area_half_size),
-                  uniform(-options.area_half_size, options.area_half_size), 0};
-    o.yaw = uniform(0, two_pi);
+    o.position = {uniform(-options_.area_half_size, options_.area_half_size),
+                  uniform(-options_.area_half_size, options_.area_half_size), 0};
+    o.yaw = uniform(0, kTwoPi);
     return o;
-  };
+  }
+
   // Half extents of a model's footprint along its own x and y.
-  auto half_extents = [&](int model) {
+  Eigen::Vector2d half_extents(int model) const {
     const Eigen::AlignedBox3d& b = library_[model].bounds;
     return Eigen::Vector2d((b.max().x() - b.min().x()) / 2, (b.max().y() - b.min().y()) / 2);
-  };
+  }
 
-  // Sometimes first an object lying across two others (a notebook on two boxes).
-  if (target >= 3 && unit(rng) < options.bridge_chance) {
-    for (int attempt = 0; attempt < options.attempts; ++attempt) {
+  // An object lying across two others of one model, tried up to options.attempts times.
+  void place_bridge() {
+    for (int attempt = 0; attempt < options_.attempts; ++attempt) {
       const int child = random_model();
       const int support = random_model();
       const Eigen::Vector2d hc = half_extents(child), hs = half_extents(support);
@@ -342,16 +382,14 @@ Scene SceneComposer::compose(std::mt19937_64& rng, const SceneOptions& options) 
       if (!fits(s1)) continue;
       add(s1);
       if (!fits(s2)) {
-        scene.objects.pop_back();
-        placed.pop_back();
+        remove_last(1);
         continue;
       }
       add(s2);
-      c.supports = {0 + static_cast<int>(scene.objects.size()) - 2,
-                    static_cast<int>(scene.objects.size()) - 1};
+      c.supports = {0 + static_cast<int>(scene_.objects.size()) - 2,
+                    static_cast<int>(scene_.objects.size()) - 1};
       if (!fits(c)) {
-        scene.objects.resize(scene.objects.size() - 2);
-        placed.resize(placed.size() - 2);
+        remove_last(2);
         continue;
       }
       add(c);
@@ -359,76 +397,111 @@ Scene SceneComposer::compose(std::mt19937_64& rng, const SceneOptions& options) 
     }
   }
 
-  int failures = 0;
-  while (static_cast<int>(scene.objects.size()) < target && failures < 4) {
+  // On another object: its centre of mass over a point of one of the support's tops; none when
+  // the draw misses.
+  std::optional<PlacedObject> stacked(int model) {
+    const int s = static_cast<int>(pick(scene_.objects.size()));
+    const Placed& sp = placed_[s];
+    if (sp.tops.empty()) return std::nullopt;
+    const Polygon& face = sp.tops[pick(sp.tops.size())];
+    Eigen::Vector2d lo = face[0], hi = face[0];
+    for (const Eigen::Vector2d& q : face) {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    Eigen::Vector2d p(uniform(lo.x(), hi.x()), uniform(lo.y(), hi.y()));
+    if (!inside_convex(face, p)) return std::nullopt;
+    PlacedObject o;
+    o.model = model;
+    o.yaw = uniform(0, kTwoPi);
+    const double c = std::cos(o.yaw), sn = std::sin(o.yaw);
+    const Eigen::Vector2d com = geometry_[model].com_xy;
+    o.position << p.x() - (c * com.x() - sn * com.y()), p.y() - (sn * com.x() + c * com.y()),
+        sp.top;
+    o.supports = {s};
+    return o;
+  }
+
+  // The positions of the objects standing on the table.
+  std::vector<int> on_floor() const {
+    std::vector<int> out;
+    for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
+      if (scene_.objects[k].supports.empty()) out.push_back(static_cast<int>(k));
+    }
+    return out;
+  }
+
+  // Against one of the objects `on_floor` on the table, side by side (touching, when `touch`),
+  // or a little behind it.
+  PlacedObject beside(int model, bool touch, const std::vector<int>& on_floor) {
+    PlacedObject o;
+    const PlacedObject& a = scene_.objects[on_floor[pick(on_floor.size())]];
+    const bool turned = unit_(rng_) < 0.5;
+    o.model = model;
+    o.yaw = a.yaw + (turned ? std::numbers::pi / 2 : 0);
+    const int side = static_cast<int>(pick(4));
+    const Eigen::Vector2d ua(std::cos(a.yaw), std::sin(a.yaw)), va(-ua.y(), ua.x());
+    const Eigen::Vector2d dir = side == 0 ? ua : side == 1 ? -ua : side == 2 ? va : -va;
+    const bool along_x = side < 2;
+    const Eigen::Vector2d ha = half_extents(a.model), hb = half_extents(model);
+    // The new object's half extent along dir: its x or y, depending on the turn.
+    const double hb_dir = (along_x != turned) ? hb.x() : hb.y();
+    const double hb_side = (along_x != turned) ? hb.y() : hb.x();
+    const double ha_dir = along_x ? ha.x() : ha.y();
+    const double ha_side = along_x ? ha.y() : ha.x();
+    const double gap = touch ? 0.0 : uniform(0.01, 0.04);  // else: a gap of 1 to 4 cm
+    const Eigen::Vector2d perp(-dir.y(), dir.x());
+    const double shift = uniform(-1, 1) * 0.8 * std::min(ha_side, hb_side);
+    // The footprints are centred on the object origins (normalised models).
+    const Eigen::Vector2d centre =
+        a.position.head<2>() + dir * (ha_dir + hb_dir + gap) + perp * shift;
+    o.position << centre, 0;
+    return o;
+  }
+
+  // One more object of a random model, by a random kind of placement, tried up to
+  // options.attempts times; whether it was placed.
+  bool place_one() {
     const int model = random_model();
-    const double r = unit(rng);
-    bool done = false;
-    for (int attempt = 0; attempt < options.attempts && !done; ++attempt) {
+    const double r = unit_(rng_);
+    for (int attempt = 0; attempt < options_.attempts; ++attempt) {
       PlacedObject o;
-      if (r < options.stack_chance && !scene.objects.empty() &&
+      if (r < options_.stack_chance && !scene_.objects.empty() &&
           !geometry_[model].base_faces.empty()) {
-        // On another object: its centre of mass over a point of one of the support's tops.
-        const int s = static_cast<int>(pick(scene.objects.size()));
-        const Placed& sp = placed[s];
-        if (sp.tops.empty()) continue;
-        const Polygon& face = sp.tops[pick(sp.tops.size())];
-        Eigen::Vector2d lo = face[0], hi = face[0];
-        for (const Eigen::Vector2d& q : face) {
-          lo = lo.cwiseMin(q);
-          hi = hi.cwiseMax(q);
-        }
-        Eigen::Vector2d p(uniform(lo.x(), hi.x()), uniform(lo.y(), hi.y()));
-        if (!inside_convex(face, p)) continue;
-        o.model = model;
-        o.yaw = uniform(0, two_pi);
-        const double c = std::cos(o.yaw), sn = std::sin(o.yaw);
-        const Eigen::Vector2d com = geometry_[model].com_xy;
-        o.position << p.x() - (c * com.x() - sn * com.y()), p.y() - (sn * com.x() + c * com.y()),
-            sp.top;
-        o.supports = {s};
-      } else if (r < options.stack_chance + options.touch_chance + options.behind_chance &&
-                 !scene.objects.empty()) {
-        // Against another object on the table, side by side, or a little behind it.
-        std::vector<int> on_floor;
-        for (std::size_t k = 0; k < scene.objects.size(); ++k) {
-          if (scene.objects[k].supports.empty()) on_floor.push_back(static_cast<int>(k));
-        }
-        if (on_floor.empty()) break;
-        const PlacedObject& a = scene.objects[on_floor[pick(on_floor.size())]];
-        const bool turned = unit(rng) < 0.5;
-        o.model = model;
-        o.yaw = a.yaw + (turned ? std::numbers::pi / 2 : 0);
-        const int side = static_cast<int>(pick(4));
-        const Eigen::Vector2d ua(std::cos(a.yaw), std::sin(a.yaw)), va(-ua.y(), ua.x());
-        const Eigen::Vector2d dir = side == 0 ? ua : side == 1 ? -ua : side == 2 ? va : -va;
-        const bool along_x = side < 2;
-        const Eigen::Vector2d ha = half_extents(a.model), hb = half_extents(model);
-        // The new object's half extent along dir: its x or y, depending on the turn.
-        const double hb_dir = (along_x != turned) ? hb.x() : hb.y();
-        const double hb_side = (along_x != turned) ? hb.y() : hb.x();
-        const double ha_dir = along_x ? ha.x() : ha.y();
-        const double ha_side = along_x ? ha.y() : ha.x();
-        const bool touch =
-            r < options.stack_chance + options.touch_chance;  // else: a gap of 1 to 4 cm
-        const double gap = touch ? 0.0 : uniform(0.01, 0.04);
-        const Eigen::Vector2d perp(-dir.y(), dir.x());
-        const double shift = uniform(-1, 1) * 0.8 * std::min(ha_side, hb_side);
-        // The footprints are centred on the object origins (normalised models).
-        const Eigen::Vector2d centre =
-            a.position.head<2>() + dir * (ha_dir + hb_dir + gap) + perp * shift;
-        o.position << centre, 0;
+        std::optional<PlacedObject> s = stacked(model);
+        if (!s) continue;
+        o = std::move(*s);
+      } else if (r < options_.stack_chance + options_.touch_chance + options_.behind_chance &&
+                 !scene_.objects.empty()) {
+        const std::vector<int> floor = on_floor();
+        if (floor.empty()) break;
+        o = beside(model, r < options_.stack_chance + options_.touch_chance, floor);
       } else {
         o = on_table(model);
       }
       if (fits(o)) {
         add(o);
-        done = true;
+        return true;
       }
     }
-    if (!done) ++failures;
+    return false;
   }
-  return scene;
+
+  const std::vector<ObjectModel>& library_;
+  const std::vector<ModelGeometry>& geometry_;
+  const std::vector<std::vector<int>>& models_of_class_;
+  std::mt19937_64& rng_;
+  const SceneOptions& options_;
+  std::uniform_real_distribution<double> unit_{0.0, 1.0};
+  Scene scene_;
+  std::vector<Placed> placed_;
+};
+
+}  // namespace
+
+Scene SceneComposer::compose(std::mt19937_64& rng, const SceneOptions& options) const {
+  if (library_.empty()) return Scene{};
+  return Composition(library_, geometry_, models_of_class_, rng, options).run();
 }
 
 }  // namespace vmrd

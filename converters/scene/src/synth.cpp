@@ -209,6 +209,171 @@ std::string synth_id(std::size_t number, std::size_t images) {
   return std::string(width > digits.size() ? width - digits.size() : 0, '0') + digits;
 }
 
+namespace {
+
+// The camera: 0.35 to 0.7 m away, up to 35 degrees from the vertical, from any side, aimed at the
+// objects' mean position on the table.
+Camera choose_camera(std::mt19937_64& rng, const Scene& scene, const SynthOptions& options) {
+  const auto n = static_cast<int>(scene.objects.size());
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  for (const PlacedObject& o : scene.objects) target += o.position;
+  target /= n;
+  target.z() = 0;
+  const double focal = uniform(rng, 0.85, 1.0) * options.width;
+  return look_at(target, uniform(rng, 0.35, 0.7), uniform(rng, 0, 35 * std::numbers::pi / 180),
+                 uniform(rng, 0, 2 * std::numbers::pi), focal, options.width, options.height);
+}
+
+// Whether every object lies inside the picture, with a margin.
+bool framed(const Scene& scene, const std::vector<ObjectModel>& library, const Camera& camera,
+            const SynthOptions& options) {
+  bool framed = true;
+  for (const PlacedObject& o : scene.objects) {
+    const Eigen::AlignedBox3d& b = library[o.model].bounds;
+    const Eigen::Isometry3d pose = o.pose();
+    for (int c = 0; c < 8 && framed; ++c) {
+      const Eigen::Vector3d corner =
+          pose * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c));
+      double depth = 0;
+      const Eigen::Vector2d p = camera.project(corner, &depth);
+      framed = depth > 0.05 && p.x() >= 4 && p.y() >= 4 && p.x() <= options.width - 4 &&
+               p.y() <= options.height - 4;
+    }
+  }
+  return framed;
+}
+
+// The meshes of the scene's parts, their colours jittered per object.
+std::vector<Mesh> scene_meshes(std::mt19937_64& rng, const Scene& scene,
+                               const std::vector<ObjectModel>& library) {
+  const auto n = static_cast<int>(scene.objects.size());
+  std::vector<Mesh> meshes;
+  std::normal_distribution<double> jitter(0, 0.06);
+  for (int k = 0; k < n; ++k) {
+    const PlacedObject& o = scene.objects[k];
+    const double gain = 1 + jitter(rng);
+    for (const Part& part : library[o.model].parts) {
+      Part p = part;
+      for (int c = 0; c < 3; ++c)
+        p.color[c] = std::clamp(part.color[c] * gain + jitter(rng) * 0.3, 0.0, 1.0);
+      meshes.push_back(part_mesh(p, o.pose(), k));
+    }
+  }
+  return meshes;
+}
+
+// A random table: its texture, size, texture period and background colour.
+Table random_table(std::mt19937_64& rng) {
+  Table table;
+  table.texture = table_texture(rng);
+  table.half_size = uniform(rng, 0.5, 0.8);
+  table.texture_period = uniform(rng, 0.15, 0.5);
+  table.background = cv::Vec3b(static_cast<unsigned char>(uniform(rng, 10, 90)),
+                               static_cast<unsigned char>(uniform(rng, 10, 90)),
+                               static_cast<unsigned char>(uniform(rng, 10, 90)));
+  return table;
+}
+
+// A random light: its direction from above, and the ambient and diffuse shares.
+Lighting random_lighting(std::mt19937_64& rng) {
+  Lighting light;
+  light.direction =
+      Eigen::Vector3d(uniform(rng, -0.6, 0.6), uniform(rng, -0.6, 0.6), 1).normalized();
+  light.ambient = uniform(rng, 0.25, 0.45);
+  light.diffuse = 1 - light.ambient;
+  return light;
+}
+
+// Per object: its visible pixels and their tight box (umax -1 where none shows).
+struct VisibleBoxes {
+  std::vector<int> count, umin, vmin, umax, vmax;
+};
+
+// Tight boxes of the visible pixels of each of the `n` objects, off the id buffer.
+VisibleBoxes visible_boxes(const Frame& frame, int n, const SynthOptions& options) {
+  VisibleBoxes b{std::vector<int>(n, 0), std::vector<int>(n, options.width),
+                 std::vector<int>(n, options.height), std::vector<int>(n, -1),
+                 std::vector<int>(n, -1)};
+  for (int v = 0; v < frame.ids.rows; ++v) {
+    const int* row = frame.ids.ptr<int>(v);
+    for (int u = 0; u < frame.ids.cols; ++u) {
+      const int id = row[u];
+      if (id < 0 || id >= n) continue;
+      ++b.count[id];
+      b.umin[id] = std::min(b.umin[id], u);
+      b.umax[id] = std::max(b.umax[id], u);
+      b.vmin[id] = std::min(b.vmin[id], v);
+      b.vmax[id] = std::max(b.vmax[id], v);
+    }
+  }
+  return b;
+}
+
+// The picture: sensor noise, then JPEG at a varied quality.
+void encode_picture(std::mt19937_64& rng, const cv::Mat& rendered,
+                    std::vector<unsigned char>& jpeg) {
+  cv::Mat bgr = rendered;
+  const double sigma = uniform(rng, 0, 4);
+  if (sigma > 0.5) {
+    cv::Mat noise(bgr.size(), CV_16SC3);
+    cv::RNG cvrng(rng());
+    cvrng.fill(noise, cv::RNG::NORMAL, 0, sigma);
+    cv::Mat wide;
+    bgr.convertTo(wide, CV_16SC3);
+    wide += noise;
+    wide.convertTo(bgr, CV_8UC3);
+  }
+  const int quality = std::uniform_int_distribution<int>(75, 95)(rng);
+  cv::imencode(".jpg", bgr, jpeg, {cv::IMWRITE_JPEG_QUALITY, quality});
+}
+
+// The annotation: object k has <index> k + 1; its supports are its parents.
+Annotation scene_annotation(const SynthImage& image, const std::vector<ObjectModel>& library,
+                            const VisibleBoxes& b, const SynthOptions& options) {
+  const auto n = static_cast<int>(image.scene.objects.size());
+  Annotation ann{};
+  ann.size = {options.width, options.height, 3};
+  for (int k = 0; k < n; ++k) {
+    Object obj;
+    obj.name = library[image.scene.objects[k].model].class_name;
+    obj.difficult = image.visible_fraction[k] < kDifficult;
+    obj.box = {static_cast<double>(b.umin[k] + 1), static_cast<double>(b.vmin[k] + 1),
+               static_cast<double>(b.umax[k] + 1), static_cast<double>(b.vmax[k] + 1)};
+    obj.index = k + 1;
+    for (int s : image.scene.objects[k].supports) obj.parents.push_back(s + 1);
+    std::sort(obj.parents.begin(), obj.parents.end());
+    ann.objects.push_back(obj);
+  }
+  for (int k = 0; k < n; ++k) {
+    for (int s : image.scene.objects[k].supports) ann.objects[s].children.push_back(k + 1);
+  }
+  for (Object& obj : ann.objects) std::sort(obj.children.begin(), obj.children.end());
+  return ann;
+}
+
+// Grasps: on the graspable parts; where none is visible, on any part. Whether every object got
+// one (else the scene is drawn again: every object of a VMRD image has a grasp).
+bool add_grasps(std::mt19937_64& rng, const std::vector<ObjectModel>& library, SynthImage& image) {
+  const auto n = static_cast<int>(image.scene.objects.size());
+  const Annotation& ann = image.annotation;
+  image.grasps.clear();
+  bool ungraspable = false;
+  for (int k = 0; k < n && !ungraspable; ++k) {
+    const PlacedObject& o = image.scene.objects[k];
+    std::vector<Grasp> g = object_grasps(rng, library[o.model], o.pose(), image.camera, k + 1,
+                                         ann.objects[k].box, false);
+    if (g.empty()) {
+      g = object_grasps(rng, library[o.model], o.pose(), image.camera, k + 1, ann.objects[k].box,
+                        true);
+    }
+    ungraspable = g.empty();
+    image.grasps.insert(image.grasps.end(), g.begin(), g.end());
+  }
+  return !ungraspable;
+}
+
+}  // namespace
+
 SynthImage synthesize_image(const SceneComposer& composer, const SynthOptions& options,
                             std::size_t number) {
   std::mt19937_64 rng = image_rng(options.seed, number);
@@ -223,132 +388,26 @@ SynthImage synthesize_image(const SceneComposer& composer, const SynthOptions& o
     image.scene = composer.compose(rng, options.scene);
     const auto n = static_cast<int>(image.scene.objects.size());
     if (n < std::max(1, options.scene.min_objects)) continue;
-    // The camera: 0.35 to 0.7 m away, up to 35 degrees from the vertical, from any side.
-    Eigen::Vector3d target = Eigen::Vector3d::Zero();
-    for (const PlacedObject& o : image.scene.objects) target += o.position;
-    target /= n;
-    target.z() = 0;
-    const double focal = uniform(rng, 0.85, 1.0) * options.width;
-    image.camera =
-        look_at(target, uniform(rng, 0.35, 0.7), uniform(rng, 0, 35 * std::numbers::pi / 180),
-                uniform(rng, 0, 2 * std::numbers::pi), focal, options.width, options.height);
-    // Every object must lie inside the picture, with a margin.
-    bool framed = true;
-    for (const PlacedObject& o : image.scene.objects) {
-      const Eigen::AlignedBox3d& b = library[o.model].bounds;
-      const Eigen::Isometry3d pose = o.pose();
-      for (int c = 0; c < 8 && framed; ++c) {
-        const Eigen::Vector3d corner =
-            pose * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c));
-        double depth = 0;
-        const Eigen::Vector2d p = image.camera.project(corner, &depth);
-        framed = depth > 0.05 && p.x() >= 4 && p.y() >= 4 && p.x() <= options.width - 4 &&
-                 p.y() <= options.height - 4;
-      }
-    }
-    if (!framed) continue;
+    image.camera = choose_camera(rng, image.scene, options);
+    if (!framed(image.scene, library, image.camera, options)) continue;
 
-    // Colours jittered per object, then the meshes.
-    std::vector<Mesh> meshes;
-    std::normal_distribution<double> jitter(0, 0.06);
-    for (int k = 0; k < n; ++k) {
-      const PlacedObject& o = image.scene.objects[k];
-      const double gain = 1 + jitter(rng);
-      for (const Part& part : library[o.model].parts) {
-        Part p = part;
-        for (int c = 0; c < 3; ++c)
-          p.color[c] = std::clamp(part.color[c] * gain + jitter(rng) * 0.3, 0.0, 1.0);
-        meshes.push_back(part_mesh(p, o.pose(), k));
-      }
-    }
-    Table table;
-    table.texture = table_texture(rng);
-    table.half_size = uniform(rng, 0.5, 0.8);
-    table.texture_period = uniform(rng, 0.15, 0.5);
-    table.background = cv::Vec3b(static_cast<unsigned char>(uniform(rng, 10, 90)),
-                                 static_cast<unsigned char>(uniform(rng, 10, 90)),
-                                 static_cast<unsigned char>(uniform(rng, 10, 90)));
-    Lighting light;
-    light.direction =
-        Eigen::Vector3d(uniform(rng, -0.6, 0.6), uniform(rng, -0.6, 0.6), 1).normalized();
-    light.ambient = uniform(rng, 0.25, 0.45);
-    light.diffuse = 1 - light.ambient;
+    const std::vector<Mesh> meshes = scene_meshes(rng, image.scene, library);
+    const Table table = random_table(rng);
+    const Lighting light = random_lighting(rng);
     const Frame frame = render(table, meshes, image.camera, light);
     const std::vector<int> alone = unoccluded_pixel_counts(meshes, image.camera, n);
-
-    // Tight boxes of the visible pixels.
-    std::vector<int> count(n, 0), umin(n, options.width), vmin(n, options.height), umax(n, -1),
-        vmax(n, -1);
-    for (int v = 0; v < frame.ids.rows; ++v) {
-      const int* row = frame.ids.ptr<int>(v);
-      for (int u = 0; u < frame.ids.cols; ++u) {
-        const int id = row[u];
-        if (id < 0 || id >= n) continue;
-        ++count[id];
-        umin[id] = std::min(umin[id], u);
-        umax[id] = std::max(umax[id], u);
-        vmin[id] = std::min(vmin[id], v);
-        vmax[id] = std::max(vmax[id], v);
-      }
-    }
+    const VisibleBoxes boxes = visible_boxes(frame, n, options);
     image.visible_fraction.assign(n, 0);
     bool hidden = false;
     for (int k = 0; k < n; ++k) {
-      image.visible_fraction[k] = alone[k] > 0 ? static_cast<double>(count[k]) / alone[k] : 0;
-      if (count[k] < kMinPixels || image.visible_fraction[k] < kMinVisible) hidden = true;
+      image.visible_fraction[k] = alone[k] > 0 ? static_cast<double>(boxes.count[k]) / alone[k] : 0;
+      if (boxes.count[k] < kMinPixels || image.visible_fraction[k] < kMinVisible) hidden = true;
     }
     if (hidden) continue;
 
-    // The picture: sensor noise, then JPEG at a varied quality.
-    cv::Mat bgr = frame.bgr;
-    const double sigma = uniform(rng, 0, 4);
-    if (sigma > 0.5) {
-      cv::Mat noise(bgr.size(), CV_16SC3);
-      cv::RNG cvrng(rng());
-      cvrng.fill(noise, cv::RNG::NORMAL, 0, sigma);
-      cv::Mat wide;
-      bgr.convertTo(wide, CV_16SC3);
-      wide += noise;
-      wide.convertTo(bgr, CV_8UC3);
-    }
-    const int quality = std::uniform_int_distribution<int>(75, 95)(rng);
-    cv::imencode(".jpg", bgr, image.jpeg, {cv::IMWRITE_JPEG_QUALITY, quality});
-
-    // The annotation: object k has <index> k + 1; its supports are its parents.
-    Annotation& ann = image.annotation;
-    ann = Annotation{};
-    ann.size = {options.width, options.height, 3};
-    for (int k = 0; k < n; ++k) {
-      Object obj;
-      obj.name = library[image.scene.objects[k].model].class_name;
-      obj.difficult = image.visible_fraction[k] < kDifficult;
-      obj.box = {static_cast<double>(umin[k] + 1), static_cast<double>(vmin[k] + 1),
-                 static_cast<double>(umax[k] + 1), static_cast<double>(vmax[k] + 1)};
-      obj.index = k + 1;
-      for (int s : image.scene.objects[k].supports) obj.parents.push_back(s + 1);
-      std::sort(obj.parents.begin(), obj.parents.end());
-      ann.objects.push_back(obj);
-    }
-    for (int k = 0; k < n; ++k) {
-      for (int s : image.scene.objects[k].supports) ann.objects[s].children.push_back(k + 1);
-    }
-    for (Object& obj : ann.objects) std::sort(obj.children.begin(), obj.children.end());
-    // Grasps: on the graspable parts; where none is visible, on any part; where still none is,
-    // the scene is drawn again (every object of a VMRD image has a grasp).
-    image.grasps.clear();
-    bool ungraspable = false;
-    for (int k = 0; k < n && !ungraspable; ++k) {
-      const PlacedObject& o = image.scene.objects[k];
-      std::vector<Grasp> g = object_grasps(rng, library[o.model], o.pose(), image.camera, k + 1,
-                                           ann.objects[k].box, false);
-      if (g.empty()) {
-        g = object_grasps(rng, library[o.model], o.pose(), image.camera, k + 1, ann.objects[k].box,
-                          true);
-      }
-      ungraspable = g.empty();
-      image.grasps.insert(image.grasps.end(), g.begin(), g.end());
-    }
-    if (ungraspable) continue;
+    encode_picture(rng, frame.bgr, image.jpeg);
+    image.annotation = scene_annotation(image, library, boxes, options);
+    if (!add_grasps(rng, library, image)) continue;
     image.redraws = attempt;
     return image;
   }
