@@ -19,7 +19,9 @@ vmrd_library(vmrd_core vmrd core
   src/stats.cpp
   src/text.cpp
   src/utf8.cpp
-  src/xml_io.cpp)
+  src/xml_kept.cpp
+  src/xml_read.cpp
+  src/xml_write.cpp)
 set_target_properties(vmrd_core PROPERTIES OUTPUT_NAME vmrd_core)
 find_package(Threads REQUIRED)
 target_link_libraries(vmrd_core PUBLIC Threads::Threads PRIVATE pugixml::pugixml)
