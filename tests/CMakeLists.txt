@@ -55,27 +55,44 @@ if(VMRD_BUILD_TESTS)
                                                    nlohmann_json::nlohmann_json)
   gtest_discover_tests(vmrn_metrics_tests DISCOVERY_TIMEOUT 60)
 
-  add_executable(vmrd_converters_tests
-    converters/conversions/coco_test.cpp
-    converters/conversions/labelimg_test.cpp
-    converters/conversions/regrad_test.cpp
-    converters/conversions/scene_graph_test.cpp
-    converters/pictures/render_test.cpp
-    converters/scene/object_model_test.cpp
-    converters/scene/raster_test.cpp
-    converters/scene/synth_test.cpp
-    converters/tensors/tensors_test.cpp)
-  vmrd_target_defaults(vmrd_converters_tests)
+  # The libraries of converters/: one test program each.
   find_package(urdfdom REQUIRED)
   find_package(HDF5 REQUIRED COMPONENTS CXX)  # the tensor tests edit files to be refused
   find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)  # write_png's test reads it back
-  target_link_libraries(vmrd_converters_tests PRIVATE vmrd_test_support vmrd::conversions
-                                                      vmrd::tensors vmrd::pictures vmrd::scene
-                                                      vmrd::validators urdfdom::urdfdom_model
-                                                      opencv_imgcodecs GTest::gtest_main
-                                                      ${HDF5_CXX_LIBRARIES})
-  target_include_directories(vmrd_converters_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
-  gtest_discover_tests(vmrd_converters_tests DISCOVERY_TIMEOUT 60)
+  add_executable(vmrd_conversions_tests
+    converters/conversions/coco_test.cpp
+    converters/conversions/labelimg_test.cpp
+    converters/conversions/regrad_test.cpp
+    converters/conversions/scene_graph_test.cpp)
+  vmrd_target_defaults(vmrd_conversions_tests)
+  # coco_test makes its datasets with vmrd synth and checks them with the validators.
+  target_link_libraries(vmrd_conversions_tests PRIVATE vmrd_test_support vmrd::conversions
+                                                       vmrd::scene vmrd::pictures vmrd::validators
+                                                       nlohmann_json::nlohmann_json
+                                                       GTest::gtest_main)
+  gtest_discover_tests(vmrd_conversions_tests DISCOVERY_TIMEOUT 60)
+
+  add_executable(vmrd_tensors_tests converters/tensors/tensors_test.cpp)
+  vmrd_target_defaults(vmrd_tensors_tests)
+  target_link_libraries(vmrd_tensors_tests PRIVATE vmrd_test_support vmrd::tensors
+                                                   opencv_imgcodecs GTest::gtest_main
+                                                   ${HDF5_CXX_LIBRARIES})
+  target_include_directories(vmrd_tensors_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+  gtest_discover_tests(vmrd_tensors_tests DISCOVERY_TIMEOUT 60)
+
+  add_executable(vmrd_pictures_tests converters/pictures/render_test.cpp)
+  vmrd_target_defaults(vmrd_pictures_tests)
+  target_link_libraries(vmrd_pictures_tests PRIVATE vmrd_test_support vmrd::pictures
+                                                    opencv_imgcodecs GTest::gtest_main)
+  gtest_discover_tests(vmrd_pictures_tests DISCOVERY_TIMEOUT 60)
+
+  add_executable(vmrd_scene_tests converters/scene/object_model_test.cpp
+                                  converters/scene/raster_test.cpp converters/scene/synth_test.cpp)
+  vmrd_target_defaults(vmrd_scene_tests)
+  target_link_libraries(vmrd_scene_tests PRIVATE vmrd_test_support vmrd::scene vmrd::validators
+                                                 urdfdom::urdfdom_model opencv_imgcodecs
+                                                 GTest::gtest_main)
+  gtest_discover_tests(vmrd_scene_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(vmrd_annotator_tests
     annotator/canvas_test.cpp
