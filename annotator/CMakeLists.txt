@@ -1,6 +1,6 @@
 # vmrd::annotator: the annotation session (edits, undo/redo, atomic saves, the recovery journal),
 # script mode and the drawing of the canvas, with no UI. Depends on vmrd::core, vmrd::tensors
-# (export of training tensors) and OpenCV core/imgproc/imgcodecs.
+# (export of training tensors), vmrd::pictures (the palette) and OpenCV core/imgproc/imgcodecs.
 #
 # vmrd::annotator_window: the OpenCV window on top of it (highgui, Qt here); built only with
 # VMRD_WITH_GUI, so that a build without a GUI toolkit still has everything else.
@@ -24,7 +24,7 @@ target_include_directories(vmrd_annotator PUBLIC
 target_include_directories(vmrd_annotator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vmrd_annotator
   PUBLIC vmrd::core opencv_core
-  PRIVATE vmrd::tensors opencv_imgproc opencv_imgcodecs)
+  PRIVATE vmrd::tensors vmrd::pictures opencv_imgproc opencv_imgcodecs)
 
 if(VMRD_WITH_GUI)
   find_package(OpenCV REQUIRED COMPONENTS highgui)

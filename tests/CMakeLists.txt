@@ -56,6 +56,7 @@ if(VMRD_BUILD_TESTS)
     converters/conversions/labelimg_test.cpp
     converters/conversions/regrad_test.cpp
     converters/conversions/scene_graph_test.cpp
+    converters/pictures/pictures_test.cpp
     converters/pictures/render_test.cpp
     converters/scene/object_model_test.cpp
     converters/scene/raster_test.cpp

@@ -17,6 +17,7 @@
 #include "vmrd/annotator/keymap.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/number.hpp"
+#include "vmrd/pictures/palette.hpp"
 #include "vmrd/relation_graph.hpp"
 
 namespace vmrd::annotator {
@@ -39,20 +40,6 @@ const cv::Scalar kUnsaved(0, 165, 255);
 const cv::Scalar kVerified(90, 205, 90);
 const cv::Scalar kError(120, 120, 255);
 const cv::Scalar kUnknownClass(165, 165, 165);
-
-// Distinct colours (BGR) without yellow (selection) and red (cycles).
-const std::array<cv::Scalar, 10> kPalette = {{
-    {180, 119, 31},   // blue
-    {14, 127, 255},   // orange
-    {44, 160, 44},    // green
-    {189, 103, 148},  // purple
-    {207, 190, 23},   // cyan
-    {194, 119, 227},  // pink
-    {34, 189, 188},   // olive
-    {75, 86, 140},    // brown
-    {140, 140, 0},    // teal
-    {200, 60, 200},   // magenta
-}};
 
 bool is_light(const cv::Scalar& c) {
   return 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2] > 140;
@@ -344,7 +331,7 @@ Point clamp_move(const Box& box, double dx, double dy, int image_width, int imag
 cv::Scalar class_colour(const std::vector<std::string>& classes, const std::string& name) {
   const int position = class_position(classes, name);
   if (position < 0) return kUnknownClass;
-  return kPalette[static_cast<std::size_t>(position) % kPalette.size()];
+  return vmrd::scalar(kObjectColors[static_cast<std::size_t>(position) % kObjectColors.size()]);
 }
 
 std::vector<std::pair<int, std::string>> pick_labels(const Annotation& annotation) {

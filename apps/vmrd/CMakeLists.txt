@@ -1,9 +1,9 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs plot)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 add_executable(vmrd main.cpp common.cpp annotate_command.cpp convert_command.cpp copy_command.cpp eval_command.cpp export_tensors_command.cpp fix_command.cpp order_command.cpp render_command.cpp split_command.cpp
-                    stats_command.cpp stats_plot.cpp synth_command.cpp validate_command.cpp)
+                    stats_command.cpp synth_command.cpp validate_command.cpp)
 # Ctrl-C and SIGTERM for the writers of new dataset folders (synth, convert).
 target_sources(vmrd PRIVATE stop_signals.cpp)
 vmrd_target_defaults(vmrd)

@@ -9,8 +9,9 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
-#include "stats_plot.hpp"
 #include "vmrd/classes.hpp"
+#include "vmrd/pictures/plot.hpp"
+#include "vmrd/pictures/png.hpp"
 #include "vmrd/stats.hpp"
 #include "vmrd/utf8.hpp"
 
@@ -25,7 +26,8 @@ int run_stats(const StatsCommand& cmd, std::ostream& out, std::ostream& err) {
     if (!cmd.plot.empty()) {
       // The folder's own name, also for "ds/" or ".".
       const std::string name = std::filesystem::weakly_canonical(cmd.root).filename().string();
-      write_stats_plot(s, name + (cmd.split.empty() ? "" : " (" + cmd.split + ")"), cmd.plot);
+      write_png(cmd.plot,
+                plot_dataset_stats(s, name + (cmd.split.empty() ? "" : " (" + cmd.split + ")")));
     }
     if (cmd.json) {
       ordered_json j;

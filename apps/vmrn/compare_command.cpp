@@ -1,6 +1,5 @@
 // vmrn compare: several runs' training curves in one picture (vmrn/curves.hpp), and a table of
 // their last validations.
-#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -10,7 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "vmrd/pictures/render.hpp"
+#include "vmrd/pictures/png.hpp"
 #include "vmrn/report/curves.hpp"
 
 namespace vmrn::app {
@@ -19,11 +18,7 @@ namespace fs = std::filesystem;
 
 int run_compare(const CompareCommand& cmd, std::ostream& out, std::ostream& err) {
   try {
-    std::string extension = cmd.output.extension().string();
-    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (extension != ".png")
-      throw std::invalid_argument(cmd.output.string() +
-                                  ": the picture is a PNG file: name it FILE.png");
+    vmrd::check_png_name(cmd.output);
     const std::vector<std::string> names = run_names(cmd.runs);
     std::vector<NamedLog> runs;
     for (std::size_t k = 0; k < cmd.runs.size(); ++k) {

@@ -25,6 +25,7 @@
 #include "vmrd/dataset.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
+#include "vmrd/pictures/palette.hpp"
 #include "vmrd/relation_graph.hpp"
 #include "vmrd/xml_io.hpp"
 
@@ -44,18 +45,6 @@ const cv::Scalar kRule(200, 200, 200);
 const cv::Scalar kBelowImage(226, 226, 226);  // under an image less high than the panel
 const cv::Scalar kRed(36, 28, 215);
 const cv::Scalar kUnmatched(165, 165, 165);
-
-// Tableau-like colours (BGR) without red, which marks cycles.
-const std::array<cv::Vec3b, 8> kPalette = {{
-    {180, 119, 31},   // blue
-    {14, 127, 255},   // orange
-    {44, 160, 44},    // green
-    {189, 103, 148},  // purple
-    {207, 190, 23},   // cyan
-    {194, 119, 227},  // pink
-    {34, 189, 188},   // olive
-    {75, 86, 140},    // brown
-}};
 
 cv::Scalar scalar(cv::Vec3b c) {
   return {static_cast<double>(c[0]), static_cast<double>(c[1]), static_cast<double>(c[2])};
@@ -1153,7 +1142,7 @@ std::string class_label(const std::string& name) {
 }  // namespace
 
 cv::Vec3b render_object_color(std::size_t rank) {
-  return kPalette[rank % kPalette.size()];
+  return vec3b(kObjectColors[rank % kAnnotationColors]);
 }
 
 Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
@@ -1365,21 +1354,6 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
     y += b.height;
   }
   return out;
-}
-
-void write_png(const std::filesystem::path& path, const cv::Mat& picture) {
-  std::vector<unsigned char> png;
-  bool encoded = false;
-  try {
-    encoded =
-        !picture.empty() && cv::imencode(".png", picture, png, {cv::IMWRITE_PNG_COMPRESSION, 9});
-  } catch (const cv::Exception&) {
-    encoded = false;  // e.g. a picture too large for PNG
-  }
-  if (!encoded) {
-    throw std::runtime_error(path.string() + ": cannot encode the picture as PNG");
-  }
-  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace vmrd

@@ -20,7 +20,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "vmrd/pictures/render.hpp"
+#include "vmrd/pictures/palette.hpp"
+#include "vmrd/pictures/png.hpp"
 
 namespace vmrn {
 
@@ -82,14 +83,14 @@ const cv::Scalar kGrid(222, 222, 222);
 const cv::Scalar kMinorGrid(241, 241, 241);
 const cv::Scalar kRule(210, 210, 210);
 
-// The Okabe-Ito palette (BGR).
-const cv::Scalar kBlack(0, 0, 0);
-const cv::Scalar kOrange(0, 159, 230);
-const cv::Scalar kGreen(115, 158, 0);
-const cv::Scalar kBlue(178, 114, 0);
-const cv::Scalar kVermillion(0, 94, 213);
-const cv::Scalar kPurple(167, 121, 204);
-const cv::Scalar kSkyBlue(233, 180, 86);
+// The Okabe-Ito palette (vmrd/pictures/palette.hpp).
+const cv::Scalar kBlack = vmrd::scalar(vmrd::okabe_ito::kBlack);
+const cv::Scalar kOrange = vmrd::scalar(vmrd::okabe_ito::kOrange);
+const cv::Scalar kGreen = vmrd::scalar(vmrd::okabe_ito::kGreen);
+const cv::Scalar kBlue = vmrd::scalar(vmrd::okabe_ito::kBlue);
+const cv::Scalar kVermillion = vmrd::scalar(vmrd::okabe_ito::kVermillion);
+const cv::Scalar kPurple = vmrd::scalar(vmrd::okabe_ito::kPurple);
+const cv::Scalar kSkyBlue = vmrd::scalar(vmrd::okabe_ito::kSkyBlue);
 
 cv::Scalar lighten(const cv::Scalar& c, double towards_white) {
   cv::Scalar out;
@@ -494,8 +495,12 @@ void draw_validation(cv::Mat& img, const TrainingLog& log, double x_max) {
 // --- the comparison of runs ---------------------------------------------------------------------
 
 // The runs' colours and markers, in the order the runs are given.
-const std::array<cv::Scalar, kMaxComparedRuns> kRunColours = {kBlue,   kVermillion, kGreen, kOrange,
-                                                              kPurple, kSkyBlue,    kBlack};
+static_assert(vmrd::kRunColors.size() == kMaxComparedRuns);
+const std::array<cv::Scalar, kMaxComparedRuns> kRunColours = [] {
+  std::array<cv::Scalar, kMaxComparedRuns> colours;
+  for (std::size_t r = 0; r < colours.size(); ++r) colours[r] = vmrd::scalar(vmrd::kRunColors[r]);
+  return colours;
+}();
 const std::array<Marker, 5> kRunMarkers = {Marker::circle, Marker::square, Marker::triangle,
                                            Marker::diamond, Marker::down_triangle};
 

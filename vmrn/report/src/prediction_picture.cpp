@@ -106,13 +106,7 @@ RenderFileResult render_to_file(const RenderFileOptions& options) {
     }
   }
 
-  std::string extension = options.output.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (extension != ".png") {
-    throw std::invalid_argument(options.output.string() +
-                                ": the picture is a PNG file: name it FILE.png");
-  }
+  vmrd::check_png_name(options.output);
   if (!fs::exists(image_file, ec)) {
     throw vmrd::ParseError(image_file.string(), 0, 0,
                            "cannot read the image: No such file or directory");

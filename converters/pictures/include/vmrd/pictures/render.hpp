@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "vmrd/pictures/png.hpp"  // write_png, for the users of render_annotation
 #include "vmrd/types.hpp"
 
 namespace vmrd {
@@ -78,11 +79,5 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
 // image's objects in ascending <index> order (file order among equal indices), from 0; colours
 // repeat after 8. Predictions take the colour of the object they match, grey when none.
 cv::Vec3b render_object_color(std::size_t rank);
-
-// Writes an 8-bit picture (1, 3 or 4 channels, BGR) to `path` as a PNG, atomically (the old file
-// or the new one, never half of one). Throws std::runtime_error naming `path` when OpenCV cannot
-// encode the picture or the file cannot be written. Every picture the project writes goes
-// through it (render, stats --plot, training curves, reports).
-void write_png(const std::filesystem::path& path, const cv::Mat& picture);
 
 }  // namespace vmrd

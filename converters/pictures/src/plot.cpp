@@ -1,4 +1,4 @@
-#include "stats_plot.hpp"
+#include "vmrd/pictures/plot.hpp"
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/plot.hpp>
@@ -9,20 +9,15 @@
 #include <stdexcept>
 #include <vector>
 
-#include "vmrd/pictures/render.hpp"
+#include "vmrd/pictures/palette.hpp"
 
-namespace vmrd::app {
+namespace vmrd {
 
 namespace {
 
 const cv::Scalar kInk(40, 40, 40);
-const cv::Scalar kBar(170, 90, 30);  // BGR: a blue
+const cv::Scalar kBar = scalar(kBarColor);  // vmrd/pictures/palette.hpp
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-
-struct Bar {
-  std::string label;
-  double value;
-};
 
 // A round axis maximum above `max` (room for the value over the highest bar) and its number of
 // grid steps.
@@ -63,10 +58,21 @@ void vertical_text(cv::Mat& img, const std::string& s, cv::Point top_center, dou
   }
 }
 
-// One bar chart drawn into `img` at `area`: title, y ticks, the bars (a Plot2d of their outline),
-// the value over each bar and the labels under it.
-void bar_chart(cv::Mat& img, cv::Rect area, const std::string& title, const std::vector<Bar>& bars,
-               bool vertical_labels) {
+std::vector<Bar> histogram(const std::map<std::size_t, std::size_t>& h) {
+  std::vector<Bar> bars;
+  if (h.empty()) return bars;
+  for (std::size_t k = h.begin()->first; k <= h.rbegin()->first; ++k) {
+    auto it = h.find(k);
+    bars.push_back({std::to_string(k), it == h.end() ? 0.0 : double(it->second)});
+  }
+  return bars;
+}
+
+}  // namespace
+
+// The bars are a Plot2d of their outline.
+void draw_bar_chart(cv::Mat& img, cv::Rect area, const std::string& title,
+                    const std::vector<Bar>& bars, bool vertical_labels) {
   const int left = 50, top = 34, bottom = vertical_labels ? 130 : 40, right = 10;
   const cv::Rect plot(area.x + left, area.y + top, area.width - left - right,
                       area.height - top - bottom);
@@ -132,20 +138,7 @@ void bar_chart(cv::Mat& img, cv::Rect area, const std::string& title, const std:
   }
 }
 
-std::vector<Bar> histogram(const std::map<std::size_t, std::size_t>& h) {
-  std::vector<Bar> bars;
-  if (h.empty()) return bars;
-  for (std::size_t k = h.begin()->first; k <= h.rbegin()->first; ++k) {
-    auto it = h.find(k);
-    bars.push_back({std::to_string(k), it == h.end() ? 0.0 : double(it->second)});
-  }
-  return bars;
-}
-
-}  // namespace
-
-void write_stats_plot(const DatasetStats& s, const std::string& title,
-                      const std::filesystem::path& file) {
+cv::Mat plot_dataset_stats(const DatasetStats& s, const std::string& title) {
   const int width = 1400, height = 980;
   cv::Mat img(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   text(img, title, {20, 32}, 0.8, 2);
@@ -156,16 +149,16 @@ void write_stats_plot(const DatasetStats& s, const std::string& title,
 
   std::vector<Bar> classes;
   for (const auto& [name, count] : s.objects_per_class) classes.push_back({name, double(count)});
-  bar_chart(img, {0, 75, width, 470}, "Objects per category", classes, true);
+  draw_bar_chart(img, {0, 75, width, 470}, "Objects per category", classes, true);
   const int third = width / 3;
-  bar_chart(img, {0, 560, third, 400}, "Relations per image", histogram(s.relations_per_image),
-            false);
-  bar_chart(img, {third, 560, third, 400}, "Objects per image", histogram(s.objects_per_image),
-            false);
-  bar_chart(img, {2 * third, 560, third, 400}, "Pick layers per image (depth of the tree)",
-            histogram(s.pick_layers), false);
+  draw_bar_chart(img, {0, 560, third, 400}, "Relations per image", histogram(s.relations_per_image),
+                 false);
+  draw_bar_chart(img, {third, 560, third, 400}, "Objects per image", histogram(s.objects_per_image),
+                 false);
+  draw_bar_chart(img, {2 * third, 560, third, 400}, "Pick layers per image (depth of the tree)",
+                 histogram(s.pick_layers), false);
 
-  write_png(file, img);
+  return img;
 }
 
-}  // namespace vmrd::app
+}  // namespace vmrd
