@@ -401,6 +401,73 @@ cv::Point Canvas::pick_centre(const Box& box) const {
   return {x, y};
 }
 
+namespace {
+
+// The status line under the image, from `top`: where, the id, saved or not, verified, the mode,
+// then the message.
+void draw_status_line(cv::Mat& out, const CanvasState& state, int top, int status_height) {
+  const cv::Size sz = out.size();
+  int baseline = 0;
+  cv::rectangle(out, cv::Rect(0, top, sz.width, status_height), kBand, cv::FILLED);
+  struct Part {
+    std::string text;
+    cv::Scalar colour;
+  };
+  std::vector<Part> parts;
+  std::string where =
+      "image " + std::to_string(state.position + 1) + " of " + std::to_string(state.count);
+  parts.push_back({where, kText});
+  if (!state.id.empty()) parts.push_back({state.id, kText});
+  parts.push_back(state.modified ? Part{"unsaved", kUnsaved} : Part{"saved", kMuted});
+  if (state.verified) parts.push_back({"verified", kVerified});
+  if (!state.mode.empty()) parts.push_back({"mode: " + state.mode, kText});
+  parts.push_back({"h: help", kMuted});
+  int x = 8;
+  const int y = top + kLineHeight;
+  for (const Part& p : parts) {
+    const std::string s = fit_text(p.text, kFontScale, std::max(0, sz.width - x - 8));
+    text(out, s, {x, y}, p.colour);
+    x += cv::getTextSize(s, kFont, kFontScale, 1, &baseline).width + 18;
+    if (x >= sz.width - 8) break;
+  }
+  if (!state.message.empty()) {
+    text(out, fit_text(state.message, kFontScale, sz.width - 16), {8, top + 2 * kLineHeight + 2},
+         state.message_is_error ? kError : kText);
+  }
+}
+
+// The help overlay: the key map (the same table the window dispatches with) and the mouse.
+void draw_help(cv::Mat& out) {
+  const cv::Size sz = out.size();
+  int baseline = 0;
+  std::vector<std::string> lines = {"Keys"};
+  for (const std::string& l : help_lines()) lines.push_back(l);
+  lines.push_back("");
+  lines.push_back("Mouse");
+  lines.push_back("click         select a box or an arrow");
+  lines.push_back("drag a box    move it;  drag a handle: resize it");
+  lines.push_back("Esc           cancel the current mode or prompt; h closes this help");
+  int width = 0;
+  for (const std::string& l : lines) {
+    width = std::max(width, cv::getTextSize(l, kFont, kFontScale, 1, &baseline).width);
+  }
+  const int pad = 12;
+  cv::Rect panel(0, 0, width + 2 * pad, static_cast<int>(lines.size()) * kLineHeight + 2 * pad);
+  panel.x = std::max(0, (sz.width - panel.width) / 2);
+  panel.y = std::max(0, (sz.height - panel.height) / 2);
+  panel &= cv::Rect(0, 0, sz.width, sz.height);
+  cv::Mat roi = out(panel);
+  roi.convertTo(roi, -1, 0.2, 10);
+  cv::rectangle(out, panel, kMuted, 1);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const bool heading = lines[k] == "Keys" || lines[k] == "Mouse";
+    text(out, lines[k], {panel.x + pad, panel.y + pad + static_cast<int>(k + 1) * kLineHeight - 5},
+         heading ? kSelectedColour : kText);
+  }
+}
+
+}  // namespace
+
 void Canvas::draw(const Annotation& annotation, const std::vector<std::string>& classes,
                   const CanvasState& state, cv::Mat& out) const {
   const cv::Size sz = size();
@@ -496,65 +563,9 @@ void Canvas::draw(const Annotation& annotation, const std::vector<std::string>& 
     outlined_rect(image_area, viewport_.to_canvas(*state.rubber_band), kSelectedColour, 1);
   }
 
-  // The status line.
   const int top = std::max(vh, kMinImageHeight);
-  cv::rectangle(out, cv::Rect(0, top, sz.width, status_height()), kBand, cv::FILLED);
-  {
-    struct Part {
-      std::string text;
-      cv::Scalar colour;
-    };
-    std::vector<Part> parts;
-    std::string where =
-        "image " + std::to_string(state.position + 1) + " of " + std::to_string(state.count);
-    parts.push_back({where, kText});
-    if (!state.id.empty()) parts.push_back({state.id, kText});
-    parts.push_back(state.modified ? Part{"unsaved", kUnsaved} : Part{"saved", kMuted});
-    if (state.verified) parts.push_back({"verified", kVerified});
-    if (!state.mode.empty()) parts.push_back({"mode: " + state.mode, kText});
-    parts.push_back({"h: help", kMuted});
-    int x = 8;
-    const int y = top + kLineHeight;
-    for (const Part& p : parts) {
-      const std::string s = fit_text(p.text, kFontScale, std::max(0, sz.width - x - 8));
-      text(out, s, {x, y}, p.colour);
-      x += cv::getTextSize(s, kFont, kFontScale, 1, &baseline).width + 18;
-      if (x >= sz.width - 8) break;
-    }
-    if (!state.message.empty()) {
-      text(out, fit_text(state.message, kFontScale, sz.width - 16), {8, top + 2 * kLineHeight + 2},
-           state.message_is_error ? kError : kText);
-    }
-  }
-
-  // The help overlay: the key map (the same table the window dispatches with) and the mouse.
-  if (state.show_help) {
-    std::vector<std::string> lines = {"Keys"};
-    for (const std::string& l : help_lines()) lines.push_back(l);
-    lines.push_back("");
-    lines.push_back("Mouse");
-    lines.push_back("click         select a box or an arrow");
-    lines.push_back("drag a box    move it;  drag a handle: resize it");
-    lines.push_back("Esc           cancel the current mode or prompt; h closes this help");
-    int width = 0;
-    for (const std::string& l : lines) {
-      width = std::max(width, cv::getTextSize(l, kFont, kFontScale, 1, &baseline).width);
-    }
-    const int pad = 12;
-    cv::Rect panel(0, 0, width + 2 * pad, static_cast<int>(lines.size()) * kLineHeight + 2 * pad);
-    panel.x = std::max(0, (sz.width - panel.width) / 2);
-    panel.y = std::max(0, (sz.height - panel.height) / 2);
-    panel &= cv::Rect(0, 0, sz.width, sz.height);
-    cv::Mat roi = out(panel);
-    roi.convertTo(roi, -1, 0.2, 10);
-    cv::rectangle(out, panel, kMuted, 1);
-    for (std::size_t k = 0; k < lines.size(); ++k) {
-      const bool heading = lines[k] == "Keys" || lines[k] == "Mouse";
-      text(out, lines[k],
-           {panel.x + pad, panel.y + pad + static_cast<int>(k + 1) * kLineHeight - 5},
-           heading ? kSelectedColour : kText);
-    }
-  }
+  draw_status_line(out, state, top, status_height());
+  if (state.show_help) draw_help(out);
 }
 
 }  // namespace vmrd::annotator

@@ -454,16 +454,10 @@ cv::Vec3b render_object_color(std::size_t rank) {
   return vec3b(kObjectColors[rank % kAnnotationColors]);
 }
 
-Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
-                            const RenderOptions& options, const PredictionOverlay* predictions) {
-  if (image.empty()) throw std::invalid_argument("render_annotation: the image is empty");
-  if (annotation.objects.size() > kMaxRenderedObjects) {
-    throw std::invalid_argument(
-        std::to_string(annotation.objects.size()) + " objects: a picture shows at most " +
-        std::to_string(kMaxRenderedObjects) +
-        " (more would be boxes, labels and arrows covering one another); vmrd stats, order and "
-        "validate handle the image");
-  }
+namespace {
+
+// The image as 8-bit BGR, a copy to draw on.
+cv::Mat bgr_copy(const cv::Mat& image) {
   cv::Mat canvas_image;
   if (image.channels() == 1) {
     cv::cvtColor(image, canvas_image, cv::COLOR_GRAY2BGR);
@@ -473,19 +467,11 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
     canvas_image = image.clone();
   }
   if (canvas_image.depth() != CV_8U) canvas_image.convertTo(canvas_image, CV_8U);
-  const cv::Size size = canvas_image.size();
-  const Style st(size);
-  Rendering out;
+  return canvas_image;
+}
 
-  if (annotation.has_size && annotation.size.width > 0 &&
-      (annotation.size.width != size.width || annotation.size.height != size.height)) {
-    out.warnings.push_back("the annotation's <size> is " + std::to_string(annotation.size.width) +
-                           "x" + std::to_string(annotation.size.height) + ", the image is " +
-                           std::to_string(size.width) + "x" + std::to_string(size.height));
-  }
-
-  // Ground truth.
-  // Colours follow the objects in ascending <index> order.
+// The colour of each object (position in annotation.objects): in ascending <index> order.
+std::vector<cv::Scalar> object_colors(const Annotation& annotation) {
   std::vector<std::size_t> by_index(annotation.objects.size());
   for (std::size_t k = 0; k < by_index.size(); ++k) by_index[k] = k;
   std::stable_sort(by_index.begin(), by_index.end(), [&](std::size_t a, std::size_t b) {
@@ -495,6 +481,12 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
   for (std::size_t rank = 0; rank < by_index.size(); ++rank) {
     color_of[by_index[rank]] = scalar(render_object_color(rank));
   }
+  return color_of;
+}
+
+// The ground truth's scene, warning of a cycle.
+Scene ground_truth_scene(const Annotation& annotation, const std::vector<cv::Scalar>& color_of,
+                         const Style& st, std::vector<std::string>& warnings) {
   std::vector<Item> gt_items;
   for (std::size_t k = 0; k < annotation.objects.size(); ++k) {
     const Object& o = annotation.objects[k];
@@ -505,48 +497,52 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
     it.color = color_of[k];
     gt_items.push_back(it);
   }
-  const Scene gt = make_scene(annotation, std::move(gt_items), false, 16 * st.u, st.radius + 4);
+  Scene gt = make_scene(annotation, std::move(gt_items), false, 16 * st.u, st.radius + 4);
   if (!gt.layering.cycle.empty()) {
-    out.warnings.push_back(
+    warnings.push_back(
         "the relations form a cycle (each rests on the next): " + format_cycle(gt.layering.cycle) +
         "; the objects on or under it have no pick layer (\"?\")");
   }
+  return gt;
+}
 
-  // Predictions: the detections drawn, matched to the objects beforehand.
-  std::optional<Scene> pred;
-  std::size_t unmatched = 0;
-  if (predictions != nullptr) {
-    out.warnings.insert(out.warnings.end(), predictions->warnings.begin(),
-                        predictions->warnings.end());
-    std::vector<Item> items;
-    for (const DrawnDetection& d : predictions->drawn) {
-      Item it;
-      it.id = d.position;
-      it.box = pixel_box(d.box);
-      it.label =
-          "d" + std::to_string(d.position) + " " + class_label(d.label) + " " + score_text(d.score);
-      it.color = d.object >= 0 ? color_of[static_cast<std::size_t>(d.object)] : kUnmatched;
-      if (d.object < 0) ++unmatched;
-      items.push_back(it);
-    }
-    if (items.size() > kMaxRenderedObjects) {
-      throw std::invalid_argument(std::to_string(items.size()) + " detections reach the score " +
-                                  score_text(predictions->score_threshold) +
-                                  ": a picture shows at most " +
-                                  std::to_string(kMaxRenderedObjects) + " (raise the threshold)");
-    }
-    pred = make_scene(predictions->relations, std::move(items), true, 16 * st.u, 0);
-    if (!pred->layering.cycle.empty()) {
-      std::string cycle;
-      for (int d : pred->layering.cycle) cycle += "d" + std::to_string(d) + " -> ";
-      cycle += "d" + std::to_string(pred->layering.cycle.front());
-      out.warnings.push_back("the predicted relations form a cycle (each rests on the next): " +
-                             cycle);
-    }
+// The predictions' scene: the detections drawn, matched to the objects beforehand (`unmatched`
+// counts those matching none); the matching's warnings, then a warning of a cycle.
+Scene prediction_scene(const PredictionOverlay& predictions,
+                       const std::vector<cv::Scalar>& color_of, const Style& st,
+                       std::vector<std::string>& warnings, std::size_t& unmatched) {
+  warnings.insert(warnings.end(), predictions.warnings.begin(), predictions.warnings.end());
+  std::vector<Item> items;
+  for (const DrawnDetection& d : predictions.drawn) {
+    Item it;
+    it.id = d.position;
+    it.box = pixel_box(d.box);
+    it.label =
+        "d" + std::to_string(d.position) + " " + class_label(d.label) + " " + score_text(d.score);
+    it.color = d.object >= 0 ? color_of[static_cast<std::size_t>(d.object)] : kUnmatched;
+    if (d.object < 0) ++unmatched;
+    items.push_back(it);
   }
+  if (items.size() > kMaxRenderedObjects) {
+    throw std::invalid_argument(std::to_string(items.size()) + " detections reach the score " +
+                                score_text(predictions.score_threshold) +
+                                ": a picture shows at most " + std::to_string(kMaxRenderedObjects) +
+                                " (raise the threshold)");
+  }
+  Scene pred = make_scene(predictions.relations, std::move(items), true, 16 * st.u, 0);
+  if (!pred.layering.cycle.empty()) {
+    std::string cycle;
+    for (int d : pred.layering.cycle) cycle += "d" + std::to_string(d) + " -> ";
+    cycle += "d" + std::to_string(pred.layering.cycle.front());
+    warnings.push_back("the predicted relations form a cycle (each rests on the next): " + cycle);
+  }
+  return pred;
+}
 
-  // The image: boxes, then arrows, then labels and circles on top, predictions after the ground
-  // truth so that their dashes stay visible.
+// The image: boxes, then arrows, then labels and circles on top, predictions after the ground
+// truth so that their dashes stay visible.
+void draw_scenes(cv::Mat& canvas_image, const Scene& gt, const Scene* pred, const Style& st) {
+  const cv::Size size = canvas_image.size();
   std::vector<Obstacle> obstacles;
   for (const Item& it : gt.items) {
     obstacles.push_back({cv::Rect(circle_centre(it.box, size, st) - cv::Point(st.radius, st.radius),
@@ -568,38 +564,12 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
   if (pred) pred_labels = place_labels(*pred, true, size, st, obstacles);
   for (const Label& l : gt_labels) draw_label(canvas_image, l, false, st);
   for (const Label& l : pred_labels) draw_label(canvas_image, l, true, st);
+}
 
-  // The panel.
-  const int assumed = iround(400 * st.u);
-  const int gap = st.px(10), section_gap = st.px(22);
-  std::vector<Block> blocks;
-  std::string title = options.title;
-  const std::string counts =
-      plural(annotation.objects.size(), "object", "objects") + ", " +
-      (gt.layering.cycle.empty() ? plural(gt.layering.layers.size(), "pick layer", "pick layers")
-                                 : std::string("no pick order (a cycle)"));
-  title += title.empty() ? counts : ": " + counts;
-  blocks.push_back(text_block(title, st.title, st.text + 1, kInk, section_gap));
-  blocks.push_back(
-      text_block("Ground truth: what rests on what", st.heading, st.text + 1, kInk, gap));
-  if (gt.items.empty()) {
-    blocks.push_back(text_block("no objects", st.font, st.text, kMuted, section_gap));
-  } else {
-    blocks.push_back(tree_block(gt.tree, st, assumed, section_gap));
-  }
-  if (pred) {
-    const std::string heading = "Predicted: score >= " + score_text(predictions->score_threshold) +
-                                " (" + std::to_string(pred->items.size()) + " of " +
-                                plural(predictions->detections, "detection", "detections") + ")";
-    blocks.push_back(text_block(heading, st.heading, st.text + 1, kInk, gap));
-    if (pred->items.empty()) {
-      blocks.push_back(
-          text_block("no detection reaches the threshold", st.font, st.text, kMuted, section_gap));
-    } else {
-      blocks.push_back(tree_block(pred->tree, st, assumed, section_gap));
-    }
-  }
-  // The legend.
+// The panel's legend: arrows, circles, boxes, and what of predictions and cycles is shown.
+void add_legend(std::vector<Block>& blocks, const Scene& gt, const Scene* pred,
+                std::size_t unmatched, const Style& st) {
+  const int gap = st.px(10);
   blocks.push_back(text_block("Legend", st.heading, st.text + 1, kInk, gap));
   blocks.push_back(
       legend_line("A -> B: A rests on B; pick A first", st, [st](cv::Mat& img, cv::Rect r) {
@@ -636,13 +606,58 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
       draw_arrow(img, {{r.x + 4.0, y}, {r.x + r.width - 4.0, y}}, kRed, st.line + 1, false, st);
     }));
   }
-  std::vector<std::string> notes = out.warnings;
+}
+
+// The panel's blocks: the title with the counts, the trees, the legend and the notes (the
+// warnings, then options.notes).
+std::vector<Block> panel_blocks(const Annotation& annotation, const RenderOptions& options,
+                                const PredictionOverlay* predictions, const Scene& gt,
+                                const Scene* pred, std::size_t unmatched,
+                                const std::vector<std::string>& warnings, const Style& st) {
+  const int assumed = iround(400 * st.u);
+  const int gap = st.px(10), section_gap = st.px(22);
+  std::vector<Block> blocks;
+  std::string title = options.title;
+  const std::string counts =
+      plural(annotation.objects.size(), "object", "objects") + ", " +
+      (gt.layering.cycle.empty() ? plural(gt.layering.layers.size(), "pick layer", "pick layers")
+                                 : std::string("no pick order (a cycle)"));
+  title += title.empty() ? counts : ": " + counts;
+  blocks.push_back(text_block(title, st.title, st.text + 1, kInk, section_gap));
+  blocks.push_back(
+      text_block("Ground truth: what rests on what", st.heading, st.text + 1, kInk, gap));
+  if (gt.items.empty()) {
+    blocks.push_back(text_block("no objects", st.font, st.text, kMuted, section_gap));
+  } else {
+    blocks.push_back(tree_block(gt.tree, st, assumed, section_gap));
+  }
+  if (pred) {
+    const std::string heading = "Predicted: score >= " + score_text(predictions->score_threshold) +
+                                " (" + std::to_string(pred->items.size()) + " of " +
+                                plural(predictions->detections, "detection", "detections") + ")";
+    blocks.push_back(text_block(heading, st.heading, st.text + 1, kInk, gap));
+    if (pred->items.empty()) {
+      blocks.push_back(
+          text_block("no detection reaches the threshold", st.font, st.text, kMuted, section_gap));
+    } else {
+      blocks.push_back(tree_block(pred->tree, st, assumed, section_gap));
+    }
+  }
+  add_legend(blocks, gt, pred, unmatched, st);
+  std::vector<std::string> notes = warnings;
   notes.insert(notes.end(), options.notes.begin(), options.notes.end());
   if (!notes.empty()) blocks.back().height += gap;
   for (const std::string& n : notes) {
     blocks.push_back(wrapped_block(n, st.font, st.text, kRed, assumed, st.px(4)));
   }
+  return blocks;
+}
 
+// The picture: the drawn image at the top left, the panel of `blocks` to its right.
+void compose(Rendering& out, const cv::Mat& canvas_image, const std::vector<Block>& blocks,
+             const Style& st) {
+  const cv::Size size = canvas_image.size();
+  const int assumed = iround(400 * st.u);
   int content_width = assumed, panel_height = 2 * st.margin;
   for (const Block& b : blocks) {
     content_width = std::max(content_width, b.width);
@@ -662,6 +677,42 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
     b.draw(panel, {st.margin, y});
     y += b.height;
   }
+}
+
+}  // namespace
+
+Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
+                            const RenderOptions& options, const PredictionOverlay* predictions) {
+  if (image.empty()) throw std::invalid_argument("render_annotation: the image is empty");
+  if (annotation.objects.size() > kMaxRenderedObjects) {
+    throw std::invalid_argument(
+        std::to_string(annotation.objects.size()) + " objects: a picture shows at most " +
+        std::to_string(kMaxRenderedObjects) +
+        " (more would be boxes, labels and arrows covering one another); vmrd stats, order and "
+        "validate handle the image");
+  }
+  cv::Mat canvas_image = bgr_copy(image);
+  const cv::Size size = canvas_image.size();
+  const Style st(size);
+  Rendering out;
+  if (annotation.has_size && annotation.size.width > 0 &&
+      (annotation.size.width != size.width || annotation.size.height != size.height)) {
+    out.warnings.push_back("the annotation's <size> is " + std::to_string(annotation.size.width) +
+                           "x" + std::to_string(annotation.size.height) + ", the image is " +
+                           std::to_string(size.width) + "x" + std::to_string(size.height));
+  }
+  const std::vector<cv::Scalar> color_of = object_colors(annotation);
+  const Scene gt = ground_truth_scene(annotation, color_of, st, out.warnings);
+  std::optional<Scene> pred;
+  std::size_t unmatched = 0;
+  if (predictions != nullptr) {
+    pred = prediction_scene(*predictions, color_of, st, out.warnings, unmatched);
+  }
+  const Scene* shown = pred ? &*pred : nullptr;
+  draw_scenes(canvas_image, gt, shown, st);
+  compose(out, canvas_image,
+          panel_blocks(annotation, options, predictions, gt, shown, unmatched, out.warnings, st),
+          st);
   return out;
 }
 

@@ -94,88 +94,116 @@ std::set<std::pair<int, int>> cycle_edges(const std::vector<int>& cycle) {
   return edges;
 }
 
-TreeLayout layout_tree(const Tree& tree, const Style& st, int min_width) {
-  TreeLayout lay;
-  const TextBox probe = measure("Hg", st.font, st.text);
-  lay.node_height = probe.size.height + probe.baseline + 2 * st.pad + st.px(2);
-  lay.row_gap = st.px(34);
-  lay.label_column = 2 * st.radius + st.px(12);
-  const int gap = st.px(16), placeholder = st.px(14);
+namespace {
 
+// One layout_tree call: its inputs, what the steps share, and the steps in the order they run.
+struct TreeLayouter {
+  const Tree& tree;
+  const Style& st;
+  int min_width = 0;
+  TreeLayout lay;
+  TextBox probe;
+  int gap = 0, placeholder = 0;
   std::map<int, int> node_of, row_of;
-  for (std::size_t k = 0; k < tree.nodes.size(); ++k) {
-    node_of[tree.nodes[k].id] = static_cast<int>(k);
-  }
-  std::set<int> related;
-  for (const TreeEdge& e : tree.edges) {
-    related.insert(e.parent);
-    related.insert(e.child);
-  }
-  auto node_width = [&](int n) {
-    return measure(tree.nodes[n].text, st.font, st.text).size.width + 2 * st.pad + st.px(6);
-  };
   std::vector<int> alone;  // node indices, in layer order
-  for (std::size_t r = 0; r < tree.layers.size(); ++r) {
-    for (int id : tree.layers[r]) {
-      const int n = node_of.at(id);
-      if (related.count(id) == 0) {
-        alone.push_back(n);
-        continue;
+  // The neighbours of each slot: the slots next to it on the paths of its edges.
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> neighbours;
+  int nrows = 0;
+  // Slots keep their index in rows[r] as identity; order[r] lists them left to right.
+  std::vector<std::vector<int>> order;
+  std::vector<std::vector<double>> place;  // position of each slot in its row
+  int content = 0;                         // the width of the rows, without the label column
+  int left = 0, right = 0;
+
+  TreeLayouter(const Tree& t, const Style& s, int w) : tree(t), st(s), min_width(w) {
+    probe = measure("Hg", st.font, st.text);
+    lay.node_height = probe.size.height + probe.baseline + 2 * st.pad + st.px(2);
+    lay.row_gap = st.px(34);
+    lay.label_column = 2 * st.radius + st.px(12);
+    gap = st.px(16);
+    placeholder = st.px(14);
+  }
+
+  int node_width(int n) const {
+    return measure(tree.nodes[n].text, st.font, st.text).size.width + 2 * st.pad + st.px(6);
+  }
+  int row_width(const std::vector<Slot>& row) const {
+    int w = 0;
+    for (const Slot& s : row) w += s.width;
+    if (!row.empty()) w += gap * static_cast<int>(row.size() - 1);
+    return w;
+  }
+  Slot node_slot(int n) const {
+    Slot s;
+    s.node = n;
+    s.width = node_width(n);
+    return s;
+  }
+
+  // Related nodes into the row of their layer; the others (`alone`) aside.
+  void fill_rows() {
+    for (std::size_t k = 0; k < tree.nodes.size(); ++k) {
+      node_of[tree.nodes[k].id] = static_cast<int>(k);
+    }
+    std::set<int> related;
+    for (const TreeEdge& e : tree.edges) {
+      related.insert(e.parent);
+      related.insert(e.child);
+    }
+    for (std::size_t r = 0; r < tree.layers.size(); ++r) {
+      for (int id : tree.layers[r]) {
+        const int n = node_of.at(id);
+        if (related.count(id) == 0) {
+          alone.push_back(n);
+          continue;
+        }
+        if (lay.rows.size() <= r) lay.rows.resize(r + 1);
+        lay.rows[r].push_back(node_slot(n));
+        row_of[id] = static_cast<int>(r);
       }
-      if (lay.rows.size() <= r) lay.rows.resize(r + 1);
-      Slot s;
-      s.node = n;
-      s.width = node_width(n);
-      lay.rows[r].push_back(s);
-      row_of[id] = static_cast<int>(r);
     }
   }
-  // Long edges get a placeholder in each layer they cross.
-  auto slot_of = [&](int row, int node) {
+
+  int slot_of(int row, int node) const {
     for (std::size_t k = 0; k < lay.rows[row].size(); ++k) {
       if (lay.rows[row][k].node == node) return static_cast<int>(k);
     }
     return -1;
-  };
-  lay.paths.resize(tree.edges.size());
-  for (std::size_t e = 0; e < tree.edges.size(); ++e) {
-    const TreeEdge& edge = tree.edges[e];
-    if (edge.upward) continue;
-    const int rc = row_of.at(edge.child), rp = row_of.at(edge.parent);
-    lay.paths[e].push_back({rc, slot_of(rc, node_of.at(edge.child))});
-    for (int r = rc + 1; r < rp; ++r) {
-      Slot s;
-      s.width = placeholder;
-      lay.rows[r].push_back(s);
-      lay.paths[e].push_back({r, static_cast<int>(lay.rows[r].size()) - 1});
-    }
-    lay.paths[e].push_back({rp, slot_of(rp, node_of.at(edge.parent))});
   }
-  // The neighbours of each slot: the slots next to it on the paths of its edges.
-  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> neighbours;
-  for (const auto& path : lay.paths) {
-    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-      neighbours[path[k]].push_back(path[k + 1]);
-      neighbours[path[k + 1]].push_back(path[k]);
-    }
-  }
-  const int nrows = static_cast<int>(lay.rows.size());
 
-  // Order each row by the barycentre of its neighbours in the row before (downward sweeps) and
-  // after (upward sweeps); a slot with none keeps its place. Slots keep their index in rows[r]
-  // as identity; order[r] lists them left to right.
-  std::vector<std::vector<int>> order(lay.rows.size());
-  for (std::size_t r = 0; r < lay.rows.size(); ++r) {
-    for (std::size_t k = 0; k < lay.rows[r].size(); ++k) order[r].push_back(static_cast<int>(k));
+  // The edges' paths: long edges get a placeholder in each layer they cross; then the
+  // neighbours of each slot along them.
+  void route_edges() {
+    lay.paths.resize(tree.edges.size());
+    for (std::size_t e = 0; e < tree.edges.size(); ++e) {
+      const TreeEdge& edge = tree.edges[e];
+      if (edge.upward) continue;
+      const int rc = row_of.at(edge.child), rp = row_of.at(edge.parent);
+      lay.paths[e].push_back({rc, slot_of(rc, node_of.at(edge.child))});
+      for (int r = rc + 1; r < rp; ++r) {
+        Slot s;
+        s.width = placeholder;
+        lay.rows[r].push_back(s);
+        lay.paths[e].push_back({r, static_cast<int>(lay.rows[r].size()) - 1});
+      }
+      lay.paths[e].push_back({rp, slot_of(rp, node_of.at(edge.parent))});
+    }
+    for (const auto& path : lay.paths) {
+      for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+        neighbours[path[k]].push_back(path[k + 1]);
+        neighbours[path[k + 1]].push_back(path[k]);
+      }
+    }
+    nrows = static_cast<int>(lay.rows.size());
   }
-  std::vector<std::vector<double>> place(lay.rows.size());  // position of each slot in its row
-  auto refresh = [&](int r) {
+
+  void refresh(int r) {
     place[r].assign(order[r].size(), 0);
     for (std::size_t p = 0; p < order[r].size(); ++p)
       place[r][order[r][p]] = static_cast<double>(p);
-  };
-  for (int r = 0; r < nrows; ++r) refresh(r);
-  auto sweep = [&](int r, int other) {
+  }
+  // Orders row r by the barycentre of its neighbours in row `other`.
+  void sweep(int r, int other) {
     std::vector<std::pair<double, int>> keyed;
     for (std::size_t p = 0; p < order[r].size(); ++p) {
       const int id = order[r][p];
@@ -192,69 +220,61 @@ TreeLayout layout_tree(const Tree& tree, const Style& st, int min_width) {
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     for (std::size_t p = 0; p < keyed.size(); ++p) order[r][p] = keyed[p].second;
     refresh(r);
-  };
-  for (int pass = 0; pass < 4; ++pass) {
-    for (int r = 1; r < nrows; ++r) sweep(r, r - 1);
-    for (int r = nrows - 2; r >= 0; --r) sweep(r, r + 1);
+  }
+  // Orders each row by the barycentre of its neighbours in the row before (downward sweeps)
+  // and after (upward sweeps); a slot with none keeps its place.
+  void order_rows() {
+    order.resize(lay.rows.size());
+    for (std::size_t r = 0; r < lay.rows.size(); ++r) {
+      for (std::size_t k = 0; k < lay.rows[r].size(); ++k) order[r].push_back(static_cast<int>(k));
+    }
+    place.resize(lay.rows.size());
+    for (int r = 0; r < nrows; ++r) refresh(r);
+    for (int pass = 0; pass < 4; ++pass) {
+      for (int r = 1; r < nrows; ++r) sweep(r, r - 1);
+      for (int r = nrows - 2; r >= 0; --r) sweep(r, r + 1);
+    }
   }
 
-  // Widths: the widest row, at least min_width.
-  auto row_width = [&](const std::vector<Slot>& row) {
-    int w = 0;
-    for (const Slot& s : row) w += s.width;
-    if (!row.empty()) w += gap * static_cast<int>(row.size() - 1);
-    return w;
-  };
-  int content = std::max(0, min_width - lay.label_column);
-  for (const auto& row : lay.rows) content = std::max(content, row_width(row));
-  // Objects alone: at the end of the first row if it has room, else in rows of their own.
-  int alone_width = 0;
-  for (int n : alone) alone_width += node_width(n) + gap;
-  if (!lay.rows.empty() && row_width(lay.rows[0]) + alone_width <= std::max(content, min_width)) {
+  // The width (the widest row, at least min_width), and the objects alone: at the end of the
+  // first row if it has room, else in rows of their own.
+  void place_alone() {
+    content = std::max(0, min_width - lay.label_column);
+    for (const auto& row : lay.rows) content = std::max(content, row_width(row));
+    int alone_width = 0;
+    for (int n : alone) alone_width += node_width(n) + gap;
+    if (!lay.rows.empty() && row_width(lay.rows[0]) + alone_width <= std::max(content, min_width)) {
+      for (int n : alone) {
+        lay.rows[0].push_back(node_slot(n));
+        order[0].push_back(static_cast<int>(lay.rows[0].size()) - 1);
+      }
+      alone.clear();
+      content = std::max(content, row_width(lay.rows[0]));
+    }
     for (int n : alone) {
-      Slot s;
-      s.node = n;
-      s.width = node_width(n);
-      lay.rows[0].push_back(s);
-      order[0].push_back(static_cast<int>(lay.rows[0].size()) - 1);
+      const Slot s = node_slot(n);
+      if (lay.alone.empty() ||
+          row_width(lay.alone.back()) + gap + s.width > std::max(content, s.width)) {
+        lay.alone.emplace_back();
+      }
+      lay.alone.back().push_back(s);
     }
-    alone.clear();
-    content = std::max(content, row_width(lay.rows[0]));
-  }
-  for (int n : alone) {
-    Slot s;
-    s.node = n;
-    s.width = node_width(n);
-    if (lay.alone.empty() ||
-        row_width(lay.alone.back()) + gap + s.width > std::max(content, s.width)) {
-      lay.alone.emplace_back();
+    for (auto& row : lay.alone) {
+      int x = lay.label_column;
+      for (Slot& s : row) {
+        s.x = x;
+        x += s.width + gap;
+      }
+      content = std::max(content, row_width(row));
     }
-    lay.alone.back().push_back(s);
-  }
-  for (auto& row : lay.alone) {
-    int x = lay.label_column;
-    for (Slot& s : row) {
-      s.x = x;
-      x += s.width + gap;
+    if (!lay.alone.empty() && !lay.rows.empty()) {
+      lay.caption_height = probe.size.height + probe.baseline + st.px(10);
     }
-    content = std::max(content, row_width(row));
-  }
-  if (!lay.alone.empty() && !lay.rows.empty()) {
-    lay.caption_height = probe.size.height + probe.baseline + st.px(10);
   }
 
-  // x positions: rows start centred; then each slot moves towards the mean x of its neighbours,
-  // keeping the order and the gaps, a few times down and up.
-  const int left = lay.label_column, right = lay.label_column + content;
-  for (int r = 0; r < nrows; ++r) {
-    int x = left + (content - row_width(lay.rows[r])) / 2;
-    for (int id : order[r]) {
-      lay.rows[r][id].x = x;
-      x += lay.rows[r][id].width + gap;
-    }
-  }
-  auto centre = [&](int r, int id) { return lay.rows[r][id].x + lay.rows[r][id].width / 2.0; };
-  auto align = [&](int r) {
+  double centre(int r, int id) const { return lay.rows[r][id].x + lay.rows[r][id].width / 2.0; }
+  // Moves the slots of row r towards the mean x of their neighbours, keeping order and gaps.
+  void align(int r) {
     const std::size_t n = order[r].size();
     std::vector<double> want(n);
     for (std::size_t p = 0; p < n; ++p) {
@@ -281,37 +301,64 @@ TreeLayout layout_tree(const Tree& tree, const Style& st, int min_width) {
       at = x[p] - gap;
     }
     for (std::size_t p = 0; p < n; ++p) lay.rows[r][order[r][p]].x = x[p];
-  };
-  for (int pass = 0; pass < 3; ++pass) {
-    for (int r = 0; r < nrows; ++r) align(r);
-    for (int r = nrows - 1; r >= 0; --r) align(r);
   }
-  // Centre the whole.
-  int lo = right, hi = left;
-  for (const auto& row : lay.rows) {
-    for (const Slot& s : row) {
-      lo = std::min(lo, s.x);
-      hi = std::max(hi, s.x + s.width);
+  // x positions: rows start centred; then each slot moves towards the mean x of its
+  // neighbours, a few times down and up; then the whole is centred.
+  void place_x() {
+    left = lay.label_column;
+    right = lay.label_column + content;
+    for (int r = 0; r < nrows; ++r) {
+      int x = left + (content - row_width(lay.rows[r])) / 2;
+      for (int id : order[r]) {
+        lay.rows[r][id].x = x;
+        x += lay.rows[r][id].width + gap;
+      }
     }
-  }
-  if (lo < hi) {
-    const int shift = left + (content - (hi - lo)) / 2 - lo;
-    for (auto& row : lay.rows) {
-      for (Slot& s : row) s.x += shift;
+    for (int pass = 0; pass < 3; ++pass) {
+      for (int r = 0; r < nrows; ++r) align(r);
+      for (int r = nrows - 1; r >= 0; --r) align(r);
+    }
+    int lo = right, hi = left;
+    for (const auto& row : lay.rows) {
+      for (const Slot& s : row) {
+        lo = std::min(lo, s.x);
+        hi = std::max(hi, s.x + s.width);
+      }
+    }
+    if (lo < hi) {
+      const int shift = left + (content - (hi - lo)) / 2 - lo;
+      for (auto& row : lay.rows) {
+        for (Slot& s : row) s.x += shift;
+      }
     }
   }
 
-  lay.width = lay.label_column + content;
-  // Room for edges drawn upwards (against the layers, to break a cycle) on the right.
-  const auto upward = std::count_if(tree.edges.begin(), tree.edges.end(),
-                                    [](const TreeEdge& e) { return e.upward; });
-  if (upward > 0) lay.width += st.px(12) * static_cast<int>(upward) + st.px(14);
-  if (!lay.alone.empty()) {
-    lay.height = lay.alone_y(static_cast<int>(lay.alone.size()) - 1) + lay.node_height;
-  } else {
-    lay.height = nrows == 0 ? 0 : lay.row_y(nrows - 1) + lay.node_height;
+  // The size, with room on the right for edges drawn upwards (against the layers, to break a
+  // cycle).
+  void measure_size() {
+    lay.width = lay.label_column + content;
+    const auto upward = std::count_if(tree.edges.begin(), tree.edges.end(),
+                                      [](const TreeEdge& e) { return e.upward; });
+    if (upward > 0) lay.width += st.px(12) * static_cast<int>(upward) + st.px(14);
+    if (!lay.alone.empty()) {
+      lay.height = lay.alone_y(static_cast<int>(lay.alone.size()) - 1) + lay.node_height;
+    } else {
+      lay.height = nrows == 0 ? 0 : lay.row_y(nrows - 1) + lay.node_height;
+    }
   }
-  return lay;
+};
+
+}  // namespace
+
+TreeLayout layout_tree(const Tree& tree, const Style& st, int min_width) {
+  TreeLayouter l(tree, st, min_width);
+  l.fill_rows();
+  l.route_edges();
+  l.order_rows();
+  l.place_alone();
+  l.place_x();
+  l.measure_size();
+  return std::move(l.lay);
 }
 
 void draw_node(cv::Mat& img, const TreeNode& n, cv::Rect r, const Style& st) {
@@ -333,14 +380,17 @@ void draw_node(cv::Mat& img, const TreeNode& n, cv::Rect r, const Style& st) {
   if (n.on_cycle) cv::rectangle(img, r - cv::Point(2, 2) + cv::Size(4, 4), kRed, st.px(2.5));
 }
 
-// Draws a laid-out tree with its top-left at `origin` of `img`; `no_layer` nodes get "?".
-void draw_tree(cv::Mat& img, const Tree& tree, const TreeLayout& lay, cv::Point origin,
-               const Style& st) {
-  auto rect_of = [&](int r, int s) {
-    const Slot& slot = lay.rows[r][s];
-    return cv::Rect(origin.x + slot.x, origin.y + lay.row_y(r), slot.width, lay.node_height);
-  };
-  // Row labels: the pick layer, "?" for a row of objects that have none (a cycle).
+namespace {
+
+// Where a slot of a laid-out tree is drawn: rows[r][s] with the tree's top-left at `origin`.
+cv::Rect slot_rect(const TreeLayout& lay, cv::Point origin, int r, int s) {
+  const Slot& slot = lay.rows[r][s];
+  return cv::Rect(origin.x + slot.x, origin.y + lay.row_y(r), slot.width, lay.node_height);
+}
+
+// Row labels: the pick layer, "?" for a row of objects that have none (a cycle).
+void draw_row_labels(cv::Mat& img, const Tree& tree, const TreeLayout& lay, cv::Point origin,
+                     const Style& st) {
   for (std::size_t r = 0; r < lay.rows.size(); ++r) {
     const cv::Point c(origin.x + st.radius + 1,
                       origin.y + lay.row_y(static_cast<int>(r)) + lay.node_height / 2);
@@ -348,8 +398,13 @@ void draw_tree(cv::Mat& img, const Tree& tree, const TreeLayout& lay, cv::Point 
                                      [&](int id) { return tree.no_layer.count(id) > 0; });
     layer_circle(img, c, unknown ? "?" : std::to_string(r + 1), kInk, unknown, st);
   }
-  // Ports: where each edge leaves its child (bottom) and enters its parent (top), spread along
-  // the node's edge in the order of the other end's x.
+}
+
+// Ports: where each edge leaves its child (bottom, `out_x`) and enters its parent (top, `in_x`),
+// spread along the node's edge in the order of the other end's x.
+void port_xs(const TreeLayout& lay, cv::Point origin, const Style& st,
+             std::map<std::size_t, double>& out_x, std::map<std::size_t, double>& in_x) {
+  auto rect_of = [&](int r, int s) { return slot_rect(lay, origin, r, s); };
   std::map<std::pair<int, int>, std::vector<std::pair<double, std::size_t>>> out_ports, in_ports;
   for (std::size_t e = 0; e < lay.paths.size(); ++e) {
     const auto& path = lay.paths[e];
@@ -359,7 +414,6 @@ void draw_tree(cv::Mat& img, const Tree& tree, const TreeLayout& lay, cv::Point 
     out_ports[path.front()].push_back({second.x + second.width / 2.0, e});
     in_ports[path.back()].push_back({before_last.x + before_last.width / 2.0, e});
   }
-  std::map<std::size_t, double> out_x, in_x;
   for (auto* ports : {&out_ports, &in_ports}) {
     for (auto& [slot, list] : *ports) {
       std::stable_sort(list.begin(), list.end(),
@@ -373,7 +427,14 @@ void draw_tree(cv::Mat& img, const Tree& tree, const TreeLayout& lay, cv::Point 
       }
     }
   }
-  // Edges under the nodes; those on a cycle last, in red.
+}
+
+// Edges along the layers, under the nodes; those on a cycle last, in red.
+void draw_down_edges(cv::Mat& img, const Tree& tree, const TreeLayout& lay, cv::Point origin,
+                     const Style& st) {
+  auto rect_of = [&](int r, int s) { return slot_rect(lay, origin, r, s); };
+  std::map<std::size_t, double> out_x, in_x;
+  port_xs(lay, origin, st, out_x, in_x);
   for (int cycle_pass = 0; cycle_pass < 2; ++cycle_pass) {
     for (std::size_t e = 0; e < tree.edges.size(); ++e) {
       const TreeEdge& edge = tree.edges[e];
@@ -394,8 +455,13 @@ void draw_tree(cv::Mat& img, const Tree& tree, const TreeLayout& lay, cv::Point 
                  tree.nodes.front().predicted, st);
     }
   }
-  // Edges against the layers (they break a cycle): out of the child's right side, up, into the
-  // parent's right side, beyond everything in between.
+}
+
+// Edges against the layers (they break a cycle): out of the child's right side, up, into the
+// parent's right side, beyond everything in between.
+void draw_upward_edges(cv::Mat& img, const Tree& tree, const TreeLayout& lay, cv::Point origin,
+                       const Style& st) {
+  auto rect_of = [&](int r, int s) { return slot_rect(lay, origin, r, s); };
   std::map<int, std::pair<int, int>> where;  // node id -> (row, slot)
   for (std::size_t r = 0; r < lay.rows.size(); ++r) {
     for (std::size_t s = 0; s < lay.rows[r].size(); ++s) {
@@ -426,17 +492,12 @@ void draw_tree(cv::Mat& img, const Tree& tree, const TreeLayout& lay, cv::Point 
                 {static_cast<double>(p.x + p.width + 1), yp}},
                edge.on_cycle ? kRed : edge.color, st.line + 1, tree.nodes.front().predicted, st);
   }
-  for (std::size_t r = 0; r < lay.rows.size(); ++r) {
-    for (std::size_t s = 0; s < lay.rows[r].size(); ++s) {
-      const Slot& slot = lay.rows[r][s];
-      if (slot.node >= 0) {
-        draw_node(img, tree.nodes[slot.node], rect_of(static_cast<int>(r), static_cast<int>(s)),
-                  st);
-      }
-    }
-  }
-  // Objects without relations, when they did not fit in the first row.
-  if (lay.alone.empty()) return;
+}
+
+// Objects without relations, when they did not fit in the first row: under a caption, or,
+// when there are no rows, as layer 1.
+void draw_alone(cv::Mat& img, const Tree& tree, const TreeLayout& lay, cv::Point origin,
+                const Style& st) {
   if (lay.rows.empty()) {
     layer_circle(img, {origin.x + st.radius + 1, origin.y + lay.node_height / 2}, "1", kInk, false,
                  st);
@@ -455,6 +516,26 @@ void draw_tree(cv::Mat& img, const Tree& tree, const TreeLayout& lay, cv::Point 
                 st);
     }
   }
+}
+
+}  // namespace
+
+// Draws a laid-out tree with its top-left at `origin` of `img`; `no_layer` nodes get "?".
+void draw_tree(cv::Mat& img, const Tree& tree, const TreeLayout& lay, cv::Point origin,
+               const Style& st) {
+  draw_row_labels(img, tree, lay, origin, st);
+  draw_down_edges(img, tree, lay, origin, st);
+  draw_upward_edges(img, tree, lay, origin, st);
+  for (std::size_t r = 0; r < lay.rows.size(); ++r) {
+    for (std::size_t s = 0; s < lay.rows[r].size(); ++s) {
+      const Slot& slot = lay.rows[r][s];
+      if (slot.node >= 0) {
+        draw_node(img, tree.nodes[slot.node],
+                  slot_rect(lay, origin, static_cast<int>(r), static_cast<int>(s)), st);
+      }
+    }
+  }
+  if (!lay.alone.empty()) draw_alone(img, tree, lay, origin, st);
 }
 
 }  // namespace vmrd::pictures_internal

@@ -131,6 +131,149 @@ std::string model_name(const std::optional<json>& options, const fs::path& run) 
   return name.empty() ? "model" : name;
 }
 
+// The rows of the "Training" table, from RUN/train.json (`options`) and RUN/metrics.jsonl (`log`),
+// added in the table's order by the steps below.
+struct TrainingRows {
+  const std::optional<json>& options;
+  const std::optional<TrainingLog>& log;
+  std::vector<std::pair<std::string, std::string>> rows;
+
+  // An option of train.json as text, when it is there and not null.
+  std::optional<std::string> option(const char* key) const {
+    if (!options) return std::nullopt;
+    const auto it = options->find(key);
+    if (it == options->end() || it->is_null()) return std::nullopt;
+    return value_text(*it);
+  }
+  void add_option(const std::string& name, const char* key) {
+    if (const auto v = option(key)) rows.emplace_back(name, *v);
+  }
+
+  // Iterations, training time and speed, from the log.
+  void add_log() {
+    if (log) {
+      if (log->losses.empty()) {
+        rows.emplace_back("iterations", "0 (metrics.jsonl has no iteration)");
+      } else {
+        rows.emplace_back("iterations", std::to_string(log->losses.back().iteration));
+        rows.emplace_back("training time", hms(log->losses.back().seconds) + " (h:mm:ss)");
+        double sum = 0;
+        for (const LossPoint& p : log->losses) sum += p.images_per_second;
+        rows.emplace_back("images/s",
+                          format("%.2f", sum / static_cast<double>(log->losses.size())) +
+                              " (mean over the " +
+                              plural(log->losses.size(), "iteration", "iterations") + " logged)");
+      }
+    } else {
+      rows.emplace_back("iterations", "n/a (no metrics.jsonl)");
+    }
+  }
+
+  // Batch, augmentation, learning rate, optimiser, weights and losses' options.
+  void add_optimisation() {
+    add_option("batch size", "batch_size");
+    add_option("seed", "seed");
+    add_option("augmentation", "augment");
+    // Runs from before --no-rotate turned their images; without augmentation nothing is turned.
+    // ... and zoomed out up to twice each side.
+    if (option("augment") == std::optional<std::string>("true")) {
+      rows.emplace_back("augmentation: quarter turns", option("rotate").value_or("true"));
+      const std::string expand = option("max_expand").value_or("2");
+      rows.emplace_back(
+          "augmentation: zoom-out",
+          expand == "1" ? "none" : "up to " + expand + "x each side, half the images");
+    }
+    if (const auto lr = option("lr")) {
+      std::string text = *lr;
+      const auto steps = option("lr_steps");
+      const auto gamma = option("gamma");
+      if (steps && *steps != "none" && gamma) text += ", x " + *gamma + " at iterations " + *steps;
+      const auto fractions = option("lr_decay_at");
+      if (fractions && *fractions != "none" && gamma)
+        text += ", x " + *gamma + " at fractions " + *fractions + " of the run";
+      if (log && !log->losses.empty()) text += "; last " + format("%g", log->losses.back().lr);
+      rows.emplace_back("learning rate", text);
+    }
+    // Runs from before --optimizer used SGD.
+    const bool adam = option("optimizer") == std::optional<std::string>("adam");
+    if (options && options->contains("lr"))
+      rows.emplace_back("optimiser", adam ? "AdamW (decoupled weight decay)" : "SGD (Nesterov)");
+    add_option(adam ? "beta1 (beta2 0.999)" : "momentum (Nesterov)", "momentum");
+    add_option("weight decay", "weight_decay");
+    // Runs from before --ema kept no average of the weights.
+    if (options && options->contains("lr")) {
+      const std::string ema = option("ema").value_or("0");
+      rows.emplace_back("weights: moving average",
+                        ema == "0" ? "none" : "decay " + ema + " (validation and predict use it)");
+    }
+    if (const auto warmup = option("warmup")) {
+      rows.emplace_back("detector-only warm-up", *warmup + " iterations");
+    }
+    add_option("rel_data", "rel_data");
+    // The relation loss's weights, where it has both kinds of data; runs from before --lambda had
+    // 0.5.
+    if (options && options->contains("lr") && option("rel_data").value_or("both") == "both") {
+      rows.emplace_back("relation loss: online weight (lambda)",
+                        option("lambda_by_pairs") == std::optional<std::string>("true")
+                            ? "by pairs (each batch's share of online pairs)"
+                            : option("lambda").value_or("0.5"));
+    }
+    add_option("relation_grad", "relation_grad");
+  }
+
+  // The model's options: detector, backbone, default boxes, relation head.
+  void add_model() {
+    add_option("top-down path", "top_down");
+    add_option("detector: class head (second look)", "class_head");
+    if (option("config") == std::optional<std::string>("compact")) {
+      // Runs from before --stem and --stride8-channels: 3x3 convolutions, 64 channels.
+      rows.emplace_back("backbone: stem", option("patch_stem") == std::optional<std::string>("true")
+                                              ? "one 4x4 convolution of stride 4"
+                                              : "3x3 convolutions of stride 2");
+      rows.emplace_back("backbone: channels at stride 8",
+                        option("stride8_channels").value_or("64"));
+      add_option("backbone: convolutions after the stride-4 one", "stride4_convs");
+      add_option("backbone: convolutions after the stride-8 one", "stride8_convs");
+      add_option("backbone: convolutions after the stride-16 one", "stride16_convs");
+    }
+    add_option("default boxes: positive from IoU", "match_iou");
+    add_option("default boxes: negatives below IoU", "negative_iou");
+    // Runs from before --negatives-per-positive and --mu mined 3 and weighed the losses by halves.
+    if (options && options->contains("lr")) {
+      rows.emplace_back("default boxes: hard negatives per positive",
+                        option("negatives_per_positive").value_or("3"));
+      rows.emplace_back("loss: detection weight (mu)", option("mu").value_or("0.5"));
+    }
+    add_option("relation head: spatial masks", "masks");
+    add_option("relation head: pair geometry", "geometry");
+    add_option("relation head: rate x", "relation_lr_scale");
+  }
+
+  // The final losses and the last validation, from the log.
+  void add_results() {
+    if (log && !log->losses.empty()) {
+      const FinalLosses f = final_losses(*log);
+      const auto loss = [](std::optional<double> v) { return v ? format("%.4g", *v) : "n/a"; };
+      rows.emplace_back("final loss: total", loss(f.loss));
+      rows.emplace_back("final loss: detection", loss(f.detection));
+      rows.emplace_back("final loss: online relation", loss(f.online));
+      rows.emplace_back("final loss: offline relation", loss(f.offline));
+      if (f.cls) rows.emplace_back("final loss: class head", loss(f.cls));
+    }
+    if (log && !log->validation.empty()) {
+      const ValPoint& v = log->validation.back();
+      rows.emplace_back("last validation",
+                        "iteration " + std::to_string(v.iteration) + " (epoch " +
+                            std::to_string(v.epoch) + ", " +
+                            plural(static_cast<std::size_t>(std::max<std::int64_t>(v.images, 0)),
+                                   "image", "images") +
+                            "): mAP " + percent(v.map) + "%, Rel. " + percent(v.rel) +
+                            "%, Obj. Rec. " + percent(v.obj_recall) + "%, Obj. Prec. " +
+                            percent(v.obj_precision) + "%, Img. " + percent(v.img) + "%");
+    }
+  }
+};
+
 void training_section(std::ostringstream& md, const std::optional<json>& options,
                       const std::optional<TrainingLog>& log, const fs::path& run) {
   md << "## Training\n\n";
@@ -139,124 +282,14 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
        << " exists: nothing to say about the training.\n\n";
     return;
   }
-  std::vector<std::pair<std::string, std::string>> rows;
-  const auto option = [&](const char* key) -> std::optional<std::string> {
-    if (!options) return std::nullopt;
-    const auto it = options->find(key);
-    if (it == options->end() || it->is_null()) return std::nullopt;
-    return value_text(*it);
-  };
-  const auto add_option = [&](const std::string& name, const char* key) {
-    if (const auto v = option(key)) rows.emplace_back(name, *v);
-  };
-  add_option("config", "config");
-  add_option("training data", "data");
-  if (log) {
-    if (log->losses.empty()) {
-      rows.emplace_back("iterations", "0 (metrics.jsonl has no iteration)");
-    } else {
-      rows.emplace_back("iterations", std::to_string(log->losses.back().iteration));
-      rows.emplace_back("training time", hms(log->losses.back().seconds) + " (h:mm:ss)");
-      double sum = 0;
-      for (const LossPoint& p : log->losses) sum += p.images_per_second;
-      rows.emplace_back("images/s", format("%.2f", sum / static_cast<double>(log->losses.size())) +
-                                        " (mean over the " +
-                                        plural(log->losses.size(), "iteration", "iterations") +
-                                        " logged)");
-    }
-  } else {
-    rows.emplace_back("iterations", "n/a (no metrics.jsonl)");
-  }
-  add_option("batch size", "batch_size");
-  add_option("seed", "seed");
-  add_option("augmentation", "augment");
-  // Runs from before --no-rotate turned their images; without augmentation nothing is turned.
-  // ... and zoomed out up to twice each side.
-  if (option("augment") == std::optional<std::string>("true")) {
-    rows.emplace_back("augmentation: quarter turns", option("rotate").value_or("true"));
-    const std::string expand = option("max_expand").value_or("2");
-    rows.emplace_back("augmentation: zoom-out",
-                      expand == "1" ? "none" : "up to " + expand + "x each side, half the images");
-  }
-  if (const auto lr = option("lr")) {
-    std::string text = *lr;
-    const auto steps = option("lr_steps");
-    const auto gamma = option("gamma");
-    if (steps && *steps != "none" && gamma) text += ", x " + *gamma + " at iterations " + *steps;
-    const auto fractions = option("lr_decay_at");
-    if (fractions && *fractions != "none" && gamma)
-      text += ", x " + *gamma + " at fractions " + *fractions + " of the run";
-    if (log && !log->losses.empty()) text += "; last " + format("%g", log->losses.back().lr);
-    rows.emplace_back("learning rate", text);
-  }
-  // Runs from before --optimizer used SGD.
-  const bool adam = option("optimizer") == std::optional<std::string>("adam");
-  if (options && options->contains("lr"))
-    rows.emplace_back("optimiser", adam ? "AdamW (decoupled weight decay)" : "SGD (Nesterov)");
-  add_option(adam ? "beta1 (beta2 0.999)" : "momentum (Nesterov)", "momentum");
-  add_option("weight decay", "weight_decay");
-  // Runs from before --ema kept no average of the weights.
-  if (options && options->contains("lr")) {
-    const std::string ema = option("ema").value_or("0");
-    rows.emplace_back("weights: moving average",
-                      ema == "0" ? "none" : "decay " + ema + " (validation and predict use it)");
-  }
-  if (const auto warmup = option("warmup")) {
-    rows.emplace_back("detector-only warm-up", *warmup + " iterations");
-  }
-  add_option("rel_data", "rel_data");
-  // The relation loss's weights, where it has both kinds of data; runs from before --lambda had
-  // 0.5.
-  if (options && options->contains("lr") && option("rel_data").value_or("both") == "both") {
-    rows.emplace_back("relation loss: online weight (lambda)",
-                      option("lambda_by_pairs") == std::optional<std::string>("true")
-                          ? "by pairs (each batch's share of online pairs)"
-                          : option("lambda").value_or("0.5"));
-  }
-  add_option("relation_grad", "relation_grad");
-  add_option("top-down path", "top_down");
-  add_option("detector: class head (second look)", "class_head");
-  if (option("config") == std::optional<std::string>("compact")) {
-    // Runs from before --stem and --stride8-channels: 3x3 convolutions, 64 channels.
-    rows.emplace_back("backbone: stem", option("patch_stem") == std::optional<std::string>("true")
-                                            ? "one 4x4 convolution of stride 4"
-                                            : "3x3 convolutions of stride 2");
-    rows.emplace_back("backbone: channels at stride 8", option("stride8_channels").value_or("64"));
-    add_option("backbone: convolutions after the stride-4 one", "stride4_convs");
-    add_option("backbone: convolutions after the stride-8 one", "stride8_convs");
-    add_option("backbone: convolutions after the stride-16 one", "stride16_convs");
-  }
-  add_option("default boxes: positive from IoU", "match_iou");
-  add_option("default boxes: negatives below IoU", "negative_iou");
-  // Runs from before --negatives-per-positive and --mu mined 3 and weighed the losses by halves.
-  if (options && options->contains("lr")) {
-    rows.emplace_back("default boxes: hard negatives per positive",
-                      option("negatives_per_positive").value_or("3"));
-    rows.emplace_back("loss: detection weight (mu)", option("mu").value_or("0.5"));
-  }
-  add_option("relation head: spatial masks", "masks");
-  add_option("relation head: pair geometry", "geometry");
-  add_option("relation head: rate x", "relation_lr_scale");
-  if (log && !log->losses.empty()) {
-    const FinalLosses f = final_losses(*log);
-    const auto loss = [](std::optional<double> v) { return v ? format("%.4g", *v) : "n/a"; };
-    rows.emplace_back("final loss: total", loss(f.loss));
-    rows.emplace_back("final loss: detection", loss(f.detection));
-    rows.emplace_back("final loss: online relation", loss(f.online));
-    rows.emplace_back("final loss: offline relation", loss(f.offline));
-    if (f.cls) rows.emplace_back("final loss: class head", loss(f.cls));
-  }
-  if (log && !log->validation.empty()) {
-    const ValPoint& v = log->validation.back();
-    rows.emplace_back("last validation",
-                      "iteration " + std::to_string(v.iteration) + " (epoch " +
-                          std::to_string(v.epoch) + ", " +
-                          plural(static_cast<std::size_t>(std::max<std::int64_t>(v.images, 0)),
-                                 "image", "images") +
-                          "): mAP " + percent(v.map) + "%, Rel. " + percent(v.rel) +
-                          "%, Obj. Rec. " + percent(v.obj_recall) + "%, Obj. Prec. " +
-                          percent(v.obj_precision) + "%, Img. " + percent(v.img) + "%");
-  }
+  TrainingRows t{options, log, {}};
+  t.add_option("config", "config");
+  t.add_option("training data", "data");
+  t.add_log();
+  t.add_optimisation();
+  t.add_model();
+  t.add_results();
+  const auto& rows = t.rows;
   md << "| | |\n| --- | --- |\n";
   for (const auto& [name, value] : rows) md << "| " << cell(name) << " | " << cell(value) << " |\n";
   md << "\n";
