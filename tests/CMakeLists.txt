@@ -80,7 +80,8 @@ if(VMRD_BUILD_TESTS)
   target_include_directories(vmrd_tensors_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
   gtest_discover_tests(vmrd_tensors_tests DISCOVERY_TIMEOUT 60)
 
-  add_executable(vmrd_pictures_tests converters/pictures/render_test.cpp)
+  add_executable(vmrd_pictures_tests converters/pictures/pictures_test.cpp
+                                     converters/pictures/render_test.cpp)
   vmrd_target_defaults(vmrd_pictures_tests)
   target_link_libraries(vmrd_pictures_tests PRIVATE vmrd_test_support vmrd::pictures
                                                     opencv_imgcodecs GTest::gtest_main)

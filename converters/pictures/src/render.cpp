@@ -21,222 +21,23 @@
 #include <stdexcept>
 #include <utility>
 
+#include "drawing.hpp"
+#include "tree_layout.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/dataset.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
+#include "vmrd/pictures/palette.hpp"
 #include "vmrd/relation_graph.hpp"
 #include "vmrd/xml_io.hpp"
 
 namespace vmrd {
 
+using namespace pictures_internal;
+
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-const cv::Scalar kInk(35, 35, 35);
-const cv::Scalar kOutline(20, 20, 20);
-const cv::Scalar kWhite(255, 255, 255);
-const cv::Scalar kPanel(247, 245, 243);
-const cv::Scalar kMuted(105, 105, 105);
-const cv::Scalar kRule(200, 200, 200);
-const cv::Scalar kBelowImage(226, 226, 226);  // under an image less high than the panel
-const cv::Scalar kRed(36, 28, 215);
-const cv::Scalar kUnmatched(165, 165, 165);
-
-// Tableau-like colours (BGR) without red, which marks cycles.
-const std::array<cv::Vec3b, 8> kPalette = {{
-    {180, 119, 31},   // blue
-    {14, 127, 255},   // orange
-    {44, 160, 44},    // green
-    {189, 103, 148},  // purple
-    {207, 190, 23},   // cyan
-    {194, 119, 227},  // pink
-    {34, 189, 188},   // olive
-    {75, 86, 140},    // brown
-}};
-
-cv::Scalar scalar(cv::Vec3b c) {
-  return {static_cast<double>(c[0]), static_cast<double>(c[1]), static_cast<double>(c[2])};
-}
-
-bool is_light(const cv::Scalar& c) {
-  return 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2] > 150;
-}
-
-// Sizes, in pixels, for an image: everything scales with one unit.
-struct Style {
-  double u = 1;
-  double font = 0.5;      // labels and panel text
-  double heading = 0.58;  // panel headings
-  double title = 0.7;     // the panel's title
-  int text = 1;           // text thickness
-  int box = 2;            // box outline
-  int line = 2;           // arrows and edges
-  int pad = 4;            // inside labels and nodes
-  int radius = 9;         // pick-layer circles
-  int margin = 16;        // panel margins
-  explicit Style(cv::Size image) {
-    u = std::clamp(std::min(image.width, image.height) / 480.0, 1.0, 4.0);
-    font = 0.5 * u;
-    heading = 0.58 * u;
-    title = 0.7 * u;
-    text = std::max(1, iround(u * 0.9));
-    box = std::max(2, iround(2 * u));
-    line = std::max(2, iround(2 * u));
-    pad = std::max(3, iround(4 * u));
-    radius = std::max(8, iround(10 * u));
-    margin = iround(16 * u);
-  }
-  int px(double v) const { return std::max(1, iround(v * u)); }
-};
-
-// The width of the dark outline drawn under a line of width `t`.
-int halo(int t) {
-  return t + 2 * std::max(1, t / 2);
-}
-
-// --- text --------------------------------------------------------------------------------------
-
-struct TextBox {
-  cv::Size size;  // width, and height above the baseline
-  int baseline = 0;
-};
-
-TextBox measure(const std::string& s, double scale, int thickness) {
-  TextBox t;
-  t.size = cv::getTextSize(s, kFont, scale, thickness, &t.baseline);
-  return t;
-}
-
-// Text with a dark outline, so that it reads on any background.
-void outlined_text(cv::Mat& img, const std::string& s, cv::Point org, double scale,
-                   const cv::Scalar& color, int thickness, const cv::Scalar& outline = kOutline) {
-  cv::putText(img, s, org, kFont, scale, outline, thickness + 2, cv::LINE_AA);
-  cv::putText(img, s, org, kFont, scale, color, thickness, cv::LINE_AA);
-}
-
-void plain_text(cv::Mat& img, const std::string& s, cv::Point org, double scale,
-                const cv::Scalar& color, int thickness) {
-  cv::putText(img, s, org, kFont, scale, color, thickness, cv::LINE_AA);
-}
-
-// Greedy word wrap to `width` pixels.
-std::vector<std::string> wrap(const std::string& s, double scale, int thickness, int width) {
-  std::vector<std::string> lines;
-  std::string line;
-  std::size_t at = 0;
-  while (at < s.size()) {
-    std::size_t end = s.find(' ', at);
-    if (end == std::string::npos) end = s.size();
-    const std::string word = s.substr(at, end - at);
-    const std::string candidate = line.empty() ? word : line + " " + word;
-    if (!line.empty() && measure(candidate, scale, thickness).size.width > width) {
-      lines.push_back(line);
-      line = word;
-    } else {
-      line = candidate;
-    }
-    at = end + 1;
-  }
-  if (!line.empty() || lines.empty()) lines.push_back(line);
-  return lines;
-}
-
-std::string score_text(double score) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", score);
-  return buf;
-}
-
-// --- lines, arrows, boxes -----------------------------------------------------------------------
-
-cv::Point to_point(cv::Point2d p) {
-  return {iround(p.x), iround(p.y)};
-}
-
-// Calls segment(a, b) for the dashes of a -> b.
-void for_each_dash(cv::Point2d a, cv::Point2d b, double dash, double gap,
-                   const std::function<void(cv::Point2d, cv::Point2d)>& segment) {
-  const double len = std::hypot(b.x - a.x, b.y - a.y);
-  if (len < 0.5) return;
-  const cv::Point2d dir = (b - a) / len;
-  for (double t = 0; t < len; t += dash + gap) {
-    segment(a + dir * t, a + dir * std::min(len, t + dash));
-  }
-}
-
-// The arrowhead triangle with its tip at `tip`, pointing along `dir` (unit).
-std::array<cv::Point, 3> head_points(cv::Point2d tip, cv::Point2d dir, double length) {
-  const cv::Point2d perp(-dir.y, dir.x);
-  const cv::Point2d base = tip - dir * length;
-  return {to_point(tip), to_point(base + perp * (length * 0.5)),
-          to_point(base - perp * (length * 0.5))};
-}
-
-void draw_head(cv::Mat& img, cv::Point2d tip, cv::Point2d dir, double length,
-               const cv::Scalar& color, int thickness) {
-  const auto pts = head_points(tip, dir, length);
-  cv::polylines(img, std::vector<cv::Point>(pts.begin(), pts.end()), true, kOutline,
-                std::max(3, thickness), cv::LINE_AA);
-  cv::fillConvexPoly(img, pts.data(), 3, color, cv::LINE_AA);
-}
-
-// A polyline arrow through `points` (at least two), its head at the last point.
-void draw_arrow(cv::Mat& img, const std::vector<cv::Point2d>& points, const cv::Scalar& color,
-                int thickness, bool dashed, const Style& st) {
-  const cv::Point2d tip = points.back(), before = points[points.size() - 2];
-  const double last = std::hypot(tip.x - before.x, tip.y - before.y);
-  if (last < 1) return;
-  const cv::Point2d dir = (tip - before) / last;
-  const double head = std::min(13 * st.u, last * 0.7);
-  std::vector<cv::Point2d> shaft = points;
-  shaft.back() = tip - dir * (head * 0.8);
-  for (int pass = 0; pass < 2; ++pass) {
-    for (std::size_t k = 0; k + 1 < shaft.size(); ++k) {
-      const cv::Scalar& c = pass == 0 ? kOutline : color;
-      const int t = pass == 0 ? halo(thickness) : thickness;
-      if (dashed) {
-        for_each_dash(shaft[k], shaft[k + 1], 9 * st.u, 6 * st.u,
-                      [&](cv::Point2d p, cv::Point2d q) {
-                        cv::line(img, to_point(p), to_point(q), c, t, cv::LINE_AA);
-                      });
-      } else {
-        cv::line(img, to_point(shaft[k]), to_point(shaft[k + 1]), c, t, cv::LINE_AA);
-      }
-    }
-  }
-  draw_head(img, tip, dir, head, color, thickness);
-}
-
-void dashed_rect(cv::Mat& img, cv::Rect r, const cv::Scalar& color, int thickness, const Style& st,
-                 bool outline) {
-  const cv::Point2d a(r.x, r.y), b(r.x + r.width - 1, r.y),
-      c(r.x + r.width - 1, r.y + r.height - 1), d(r.x, r.y + r.height - 1);
-  const double dash = 9 * st.u, gap = 5 * st.u;
-  for (int pass = outline ? 0 : 1; pass < 2; ++pass) {
-    const cv::Scalar& col = pass == 0 ? kOutline : color;
-    const int t = pass == 0 ? halo(thickness) : thickness;
-    for (auto [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{d, c}, std::pair{a, d}}) {
-      for_each_dash(p, q, dash, gap, [&](cv::Point2d s, cv::Point2d e) {
-        cv::line(img, to_point(s), to_point(e), col, t, cv::LINE_8);
-      });
-    }
-  }
-}
-
-// A pick-layer circle: a number (or "?") in a filled circle ringed in `ring`.
-void layer_circle(cv::Mat& img, cv::Point centre, const std::string& label, const cv::Scalar& ring,
-                  bool unknown, const Style& st) {
-  cv::circle(img, centre, st.radius + 1, kOutline, cv::FILLED, cv::LINE_AA);
-  cv::circle(img, centre, st.radius, unknown ? kRed : ring, cv::FILLED, cv::LINE_AA);
-  cv::circle(img, centre, st.radius - st.px(2.5), unknown ? kRed : kInk, cv::FILLED, cv::LINE_AA);
-  const double scale = st.font * (label.size() > 1 ? 0.8 : 0.95);
-  const TextBox t = measure(label, scale, st.text);
-  plain_text(img, label, {centre.x - t.size.width / 2 - 1, centre.y + t.size.height / 2}, scale,
-             kWhite, st.text);
-}
 
 // --- boxes in image pixels ----------------------------------------------------------------------
 
@@ -303,509 +104,6 @@ cv::Rect place(cv::Size size, const std::vector<cv::Point>& candidates, cv::Size
     }
   }
   return best;
-}
-
-// --- graphs and layers --------------------------------------------------------------------------
-
-// A relation graph to lay out: nodes (with node ids, as Object::index) and support edges.
-struct Layering {
-  std::vector<std::vector<int>> layers;  // node ids, layer 1 first
-  std::vector<int> cycle;                // a cycle (each rests on the next), or empty
-  std::set<std::pair<int, int>> upward;  // (parent, child) edges left out to break cycles
-  std::set<int> no_layer;                // nodes without a pick layer (on or under a cycle)
-};
-
-Layering layer_graph(const Annotation& graph) {
-  Layering out;
-  try {
-    out.layers = pick_layers(graph);
-    return out;
-  } catch (const CycleError& e) {
-    out.cycle = e.cycle();
-  }
-  // Longest-path layers once the DFS back edges are left out: the same layers as pick_layers
-  // where it has an answer. The search keeps its own stack: a chain of 100,000 stacked objects
-  // must not take one call frame each.
-  std::set<int> nodes;
-  for (const Object& o : graph.objects) nodes.insert(o.index);
-  std::map<int, std::vector<int>> resting_on;  // node -> the nodes resting on it
-  std::map<int, std::vector<int>> supports;    // node -> the nodes it rests on (one per edge)
-  for (const auto& [parent, child] : support_edges(graph)) {
-    resting_on[parent].push_back(child);
-    supports[child].push_back(parent);
-  }
-  std::map<int, int> state, layer;
-  std::vector<std::pair<int, std::size_t>> stack;  // node, next of its resting_on to visit
-  for (int root : nodes) {
-    if (state[root] != 0) continue;
-    state[root] = 1;
-    layer[root] = 0;
-    stack.emplace_back(root, 0);
-    while (!stack.empty()) {
-      const int v = stack.back().first;
-      const std::vector<int>& above = resting_on[v];
-      if (stack.back().second < above.size()) {
-        const int c = above[stack.back().second++];
-        if (state[c] == 1) {
-          out.upward.insert({v, c});
-        } else if (state[c] == 0) {
-          state[c] = 1;
-          layer[c] = 0;
-          stack.emplace_back(c, 0);
-        } else {
-          layer[v] = std::max(layer[v], layer[c] + 1);
-        }
-        continue;
-      }
-      state[v] = 2;
-      stack.pop_back();
-      if (!stack.empty()) {
-        int& below = layer[stack.back().first];
-        below = std::max(below, layer[v] + 1);
-      }
-    }
-  }
-  for (int v : nodes) {
-    const auto l = static_cast<std::size_t>(layer[v]);
-    if (out.layers.size() <= l) out.layers.resize(l + 1);
-    out.layers[l].push_back(v);
-  }
-  // Peel what can be picked (a node goes once nothing is left resting on it); what remains has
-  // no pick layer. Counting what is left above each node makes it one pass over the edges.
-  std::map<int, std::size_t> left_above;
-  std::vector<int> free;
-  for (int v : nodes) {
-    left_above[v] = resting_on[v].size();
-    if (left_above[v] == 0) free.push_back(v);
-  }
-  std::set<int> left = nodes;
-  while (!free.empty()) {
-    const int v = free.back();
-    free.pop_back();
-    left.erase(v);
-    for (int below : supports[v]) {
-      if (--left_above[below] == 0) free.push_back(below);
-    }
-  }
-  out.no_layer = left;
-  return out;
-}
-
-std::set<std::pair<int, int>> cycle_edges(const std::vector<int>& cycle) {
-  std::set<std::pair<int, int>> edges;  // (parent, child)
-  for (std::size_t k = 0; k < cycle.size(); ++k) {
-    edges.insert({cycle[(k + 1) % cycle.size()], cycle[k]});
-  }
-  return edges;
-}
-
-// --- the tree panel -----------------------------------------------------------------------------
-
-struct TreeNode {
-  int id = 0;  // node id (Object::index, or detection position)
-  std::string text;
-  cv::Scalar color;
-  bool predicted = false;  // dashed border, white fill
-  bool on_cycle = false;
-};
-
-struct TreeEdge {
-  int parent = 0, child = 0;  // node ids: child rests on parent
-  cv::Scalar color;
-  bool on_cycle = false;
-  bool upward = false;
-};
-
-struct Tree {
-  std::vector<TreeNode> nodes;
-  std::vector<TreeEdge> edges;
-  std::vector<std::vector<int>> layers;  // node ids
-  std::set<int> no_layer;                // node ids without a pick layer (a cycle)
-};
-
-struct Slot {
-  int node = -1;  // index into Tree::nodes, or -1 for a placeholder of a long edge
-  int width = 0;
-  int x = 0;  // left, in section coordinates
-};
-
-// A laid-out tree: rows of slots and, per edge, the slots it passes through; objects with no
-// relation at all at the end of the first row, or, when that would make it too wide, in rows of
-// their own under the tree (`alone`).
-struct TreeLayout {
-  std::vector<std::vector<Slot>> rows;
-  std::vector<std::vector<std::pair<int, int>>> paths;  // per edge: (row, slot) from child down
-  std::vector<std::vector<Slot>> alone;
-  int node_height = 0, row_gap = 0, label_column = 0, width = 0, height = 0;
-  int caption_height = 0;  // of the line over `alone` (when there are rows above it)
-  int row_y(int r) const { return r * (node_height + row_gap); }
-  int alone_y(int k) const {
-    const int top = rows.empty() ? 0 : row_y(static_cast<int>(rows.size())) + caption_height;
-    return top + k * (node_height + row_gap / 3);
-  }
-};
-
-TreeLayout layout_tree(const Tree& tree, const Style& st, int min_width) {
-  TreeLayout lay;
-  const TextBox probe = measure("Hg", st.font, st.text);
-  lay.node_height = probe.size.height + probe.baseline + 2 * st.pad + st.px(2);
-  lay.row_gap = st.px(34);
-  lay.label_column = 2 * st.radius + st.px(12);
-  const int gap = st.px(16), placeholder = st.px(14);
-
-  std::map<int, int> node_of, row_of;
-  for (std::size_t k = 0; k < tree.nodes.size(); ++k) {
-    node_of[tree.nodes[k].id] = static_cast<int>(k);
-  }
-  std::set<int> related;
-  for (const TreeEdge& e : tree.edges) {
-    related.insert(e.parent);
-    related.insert(e.child);
-  }
-  auto node_width = [&](int n) {
-    return measure(tree.nodes[n].text, st.font, st.text).size.width + 2 * st.pad + st.px(6);
-  };
-  std::vector<int> alone;  // node indices, in layer order
-  for (std::size_t r = 0; r < tree.layers.size(); ++r) {
-    for (int id : tree.layers[r]) {
-      const int n = node_of.at(id);
-      if (related.count(id) == 0) {
-        alone.push_back(n);
-        continue;
-      }
-      if (lay.rows.size() <= r) lay.rows.resize(r + 1);
-      Slot s;
-      s.node = n;
-      s.width = node_width(n);
-      lay.rows[r].push_back(s);
-      row_of[id] = static_cast<int>(r);
-    }
-  }
-  // Long edges get a placeholder in each layer they cross.
-  auto slot_of = [&](int row, int node) {
-    for (std::size_t k = 0; k < lay.rows[row].size(); ++k) {
-      if (lay.rows[row][k].node == node) return static_cast<int>(k);
-    }
-    return -1;
-  };
-  lay.paths.resize(tree.edges.size());
-  for (std::size_t e = 0; e < tree.edges.size(); ++e) {
-    const TreeEdge& edge = tree.edges[e];
-    if (edge.upward) continue;
-    const int rc = row_of.at(edge.child), rp = row_of.at(edge.parent);
-    lay.paths[e].push_back({rc, slot_of(rc, node_of.at(edge.child))});
-    for (int r = rc + 1; r < rp; ++r) {
-      Slot s;
-      s.width = placeholder;
-      lay.rows[r].push_back(s);
-      lay.paths[e].push_back({r, static_cast<int>(lay.rows[r].size()) - 1});
-    }
-    lay.paths[e].push_back({rp, slot_of(rp, node_of.at(edge.parent))});
-  }
-  // The neighbours of each slot: the slots next to it on the paths of its edges.
-  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> neighbours;
-  for (const auto& path : lay.paths) {
-    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-      neighbours[path[k]].push_back(path[k + 1]);
-      neighbours[path[k + 1]].push_back(path[k]);
-    }
-  }
-  const int nrows = static_cast<int>(lay.rows.size());
-
-  // Order each row by the barycentre of its neighbours in the row before (downward sweeps) and
-  // after (upward sweeps); a slot with none keeps its place. Slots keep their index in rows[r]
-  // as identity; order[r] lists them left to right.
-  std::vector<std::vector<int>> order(lay.rows.size());
-  for (std::size_t r = 0; r < lay.rows.size(); ++r) {
-    for (std::size_t k = 0; k < lay.rows[r].size(); ++k) order[r].push_back(static_cast<int>(k));
-  }
-  std::vector<std::vector<double>> place(lay.rows.size());  // position of each slot in its row
-  auto refresh = [&](int r) {
-    place[r].assign(order[r].size(), 0);
-    for (std::size_t p = 0; p < order[r].size(); ++p)
-      place[r][order[r][p]] = static_cast<double>(p);
-  };
-  for (int r = 0; r < nrows; ++r) refresh(r);
-  auto sweep = [&](int r, int other) {
-    std::vector<std::pair<double, int>> keyed;
-    for (std::size_t p = 0; p < order[r].size(); ++p) {
-      const int id = order[r][p];
-      double sum = 0;
-      int count = 0;
-      for (const auto& [nr, ns] : neighbours[{r, id}]) {
-        if (nr != other) continue;
-        sum += place[nr][ns];
-        ++count;
-      }
-      keyed.push_back({count > 0 ? sum / count : static_cast<double>(p), id});
-    }
-    std::stable_sort(keyed.begin(), keyed.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (std::size_t p = 0; p < keyed.size(); ++p) order[r][p] = keyed[p].second;
-    refresh(r);
-  };
-  for (int pass = 0; pass < 4; ++pass) {
-    for (int r = 1; r < nrows; ++r) sweep(r, r - 1);
-    for (int r = nrows - 2; r >= 0; --r) sweep(r, r + 1);
-  }
-
-  // Widths: the widest row, at least min_width.
-  auto row_width = [&](const std::vector<Slot>& row) {
-    int w = 0;
-    for (const Slot& s : row) w += s.width;
-    if (!row.empty()) w += gap * static_cast<int>(row.size() - 1);
-    return w;
-  };
-  int content = std::max(0, min_width - lay.label_column);
-  for (const auto& row : lay.rows) content = std::max(content, row_width(row));
-  // Objects alone: at the end of the first row if it has room, else in rows of their own.
-  int alone_width = 0;
-  for (int n : alone) alone_width += node_width(n) + gap;
-  if (!lay.rows.empty() && row_width(lay.rows[0]) + alone_width <= std::max(content, min_width)) {
-    for (int n : alone) {
-      Slot s;
-      s.node = n;
-      s.width = node_width(n);
-      lay.rows[0].push_back(s);
-      order[0].push_back(static_cast<int>(lay.rows[0].size()) - 1);
-    }
-    alone.clear();
-    content = std::max(content, row_width(lay.rows[0]));
-  }
-  for (int n : alone) {
-    Slot s;
-    s.node = n;
-    s.width = node_width(n);
-    if (lay.alone.empty() ||
-        row_width(lay.alone.back()) + gap + s.width > std::max(content, s.width)) {
-      lay.alone.emplace_back();
-    }
-    lay.alone.back().push_back(s);
-  }
-  for (auto& row : lay.alone) {
-    int x = lay.label_column;
-    for (Slot& s : row) {
-      s.x = x;
-      x += s.width + gap;
-    }
-    content = std::max(content, row_width(row));
-  }
-  if (!lay.alone.empty() && !lay.rows.empty()) {
-    lay.caption_height = probe.size.height + probe.baseline + st.px(10);
-  }
-
-  // x positions: rows start centred; then each slot moves towards the mean x of its neighbours,
-  // keeping the order and the gaps, a few times down and up.
-  const int left = lay.label_column, right = lay.label_column + content;
-  for (int r = 0; r < nrows; ++r) {
-    int x = left + (content - row_width(lay.rows[r])) / 2;
-    for (int id : order[r]) {
-      lay.rows[r][id].x = x;
-      x += lay.rows[r][id].width + gap;
-    }
-  }
-  auto centre = [&](int r, int id) { return lay.rows[r][id].x + lay.rows[r][id].width / 2.0; };
-  auto align = [&](int r) {
-    const std::size_t n = order[r].size();
-    std::vector<double> want(n);
-    for (std::size_t p = 0; p < n; ++p) {
-      const int id = order[r][p];
-      double sum = 0;
-      int count = 0;
-      for (const auto& [nr, ns] : neighbours[{r, id}]) {
-        sum += centre(nr, ns);
-        ++count;
-      }
-      want[p] = (count > 0 ? sum / count : centre(r, id)) - lay.rows[r][id].width / 2.0;
-    }
-    // Left to right without overlap, then back from the right edge.
-    std::vector<int> x(n);
-    int at = left;
-    for (std::size_t p = 0; p < n; ++p) {
-      x[p] = std::max(at, iround(want[p]));
-      at = x[p] + lay.rows[r][order[r][p]].width + gap;
-    }
-    at = right;
-    for (std::size_t p = n; p-- > 0;) {
-      const int w = lay.rows[r][order[r][p]].width;
-      x[p] = std::min(x[p], at - w);
-      at = x[p] - gap;
-    }
-    for (std::size_t p = 0; p < n; ++p) lay.rows[r][order[r][p]].x = x[p];
-  };
-  for (int pass = 0; pass < 3; ++pass) {
-    for (int r = 0; r < nrows; ++r) align(r);
-    for (int r = nrows - 1; r >= 0; --r) align(r);
-  }
-  // Centre the whole.
-  int lo = right, hi = left;
-  for (const auto& row : lay.rows) {
-    for (const Slot& s : row) {
-      lo = std::min(lo, s.x);
-      hi = std::max(hi, s.x + s.width);
-    }
-  }
-  if (lo < hi) {
-    const int shift = left + (content - (hi - lo)) / 2 - lo;
-    for (auto& row : lay.rows) {
-      for (Slot& s : row) s.x += shift;
-    }
-  }
-
-  lay.width = lay.label_column + content;
-  // Room for edges drawn upwards (against the layers, to break a cycle) on the right.
-  const auto upward = std::count_if(tree.edges.begin(), tree.edges.end(),
-                                    [](const TreeEdge& e) { return e.upward; });
-  if (upward > 0) lay.width += st.px(12) * static_cast<int>(upward) + st.px(14);
-  if (!lay.alone.empty()) {
-    lay.height = lay.alone_y(static_cast<int>(lay.alone.size()) - 1) + lay.node_height;
-  } else {
-    lay.height = nrows == 0 ? 0 : lay.row_y(nrows - 1) + lay.node_height;
-  }
-  return lay;
-}
-
-void draw_node(cv::Mat& img, const TreeNode& n, cv::Rect r, const Style& st) {
-  if (n.predicted) {
-    cv::rectangle(img, r, kWhite, cv::FILLED);
-    dashed_rect(img, r, n.color, st.px(2.5), st, false);
-    plain_text(img, n.text, {r.x + st.pad + st.px(3), r.y + r.height - st.pad - st.px(5)}, st.font,
-               kInk, st.text);
-  } else {
-    cv::rectangle(img, r, n.color, cv::FILLED);
-    cv::rectangle(img, r, kOutline, 1);
-    const cv::Point org(r.x + st.pad + st.px(3), r.y + r.height - st.pad - st.px(5));
-    if (is_light(n.color)) {
-      plain_text(img, n.text, org, st.font, kInk, st.text);
-    } else {
-      outlined_text(img, n.text, org, st.font, kWhite, st.text);
-    }
-  }
-  if (n.on_cycle) cv::rectangle(img, r - cv::Point(2, 2) + cv::Size(4, 4), kRed, st.px(2.5));
-}
-
-// Draws a laid-out tree with its top-left at `origin` of `img`; `no_layer` nodes get "?".
-void draw_tree(cv::Mat& img, const Tree& tree, const TreeLayout& lay, cv::Point origin,
-               const Style& st) {
-  auto rect_of = [&](int r, int s) {
-    const Slot& slot = lay.rows[r][s];
-    return cv::Rect(origin.x + slot.x, origin.y + lay.row_y(r), slot.width, lay.node_height);
-  };
-  // Row labels: the pick layer, "?" for a row of objects that have none (a cycle).
-  for (std::size_t r = 0; r < lay.rows.size(); ++r) {
-    const cv::Point c(origin.x + st.radius + 1,
-                      origin.y + lay.row_y(static_cast<int>(r)) + lay.node_height / 2);
-    const bool unknown = std::any_of(tree.layers[r].begin(), tree.layers[r].end(),
-                                     [&](int id) { return tree.no_layer.count(id) > 0; });
-    layer_circle(img, c, unknown ? "?" : std::to_string(r + 1), kInk, unknown, st);
-  }
-  // Ports: where each edge leaves its child (bottom) and enters its parent (top), spread along
-  // the node's edge in the order of the other end's x.
-  std::map<std::pair<int, int>, std::vector<std::pair<double, std::size_t>>> out_ports, in_ports;
-  for (std::size_t e = 0; e < lay.paths.size(); ++e) {
-    const auto& path = lay.paths[e];
-    if (path.empty()) continue;
-    const cv::Rect second = rect_of(path[1].first, path[1].second);
-    const cv::Rect before_last = rect_of(path[path.size() - 2].first, path[path.size() - 2].second);
-    out_ports[path.front()].push_back({second.x + second.width / 2.0, e});
-    in_ports[path.back()].push_back({before_last.x + before_last.width / 2.0, e});
-  }
-  std::map<std::size_t, double> out_x, in_x;
-  for (auto* ports : {&out_ports, &in_ports}) {
-    for (auto& [slot, list] : *ports) {
-      std::stable_sort(list.begin(), list.end(),
-                       [](const auto& a, const auto& b) { return a.first < b.first; });
-      const cv::Rect r = rect_of(slot.first, slot.second);
-      const double spread = std::min<double>(r.width * 0.6, st.px(18) * (list.size() - 1.0));
-      for (std::size_t k = 0; k < list.size(); ++k) {
-        const double x = r.x + r.width / 2.0 +
-                         (list.size() > 1 ? spread * (k / (list.size() - 1.0) - 0.5) : 0.0);
-        (ports == &out_ports ? out_x : in_x)[list[k].second] = x;
-      }
-    }
-  }
-  // Edges under the nodes; those on a cycle last, in red.
-  for (int cycle_pass = 0; cycle_pass < 2; ++cycle_pass) {
-    for (std::size_t e = 0; e < tree.edges.size(); ++e) {
-      const TreeEdge& edge = tree.edges[e];
-      if (edge.on_cycle != (cycle_pass == 1) || edge.upward) continue;
-      const auto& path = lay.paths[e];
-      std::vector<cv::Point2d> pts;
-      const cv::Rect first = rect_of(path.front().first, path.front().second);
-      pts.push_back({out_x[e], static_cast<double>(first.y + first.height)});
-      for (std::size_t k = 1; k + 1 < path.size(); ++k) {
-        const cv::Rect p = rect_of(path[k].first, path[k].second);
-        pts.push_back({p.x + p.width / 2.0, static_cast<double>(p.y)});
-        pts.push_back({p.x + p.width / 2.0, static_cast<double>(p.y + p.height)});
-      }
-      const cv::Rect last = rect_of(path.back().first, path.back().second);
-      pts.push_back({in_x[e], static_cast<double>(last.y - 1)});
-      const cv::Scalar color = edge.on_cycle ? kRed : edge.color;
-      draw_arrow(img, pts, color, edge.on_cycle ? st.line + 1 : st.line,
-                 tree.nodes.front().predicted, st);
-    }
-  }
-  // Edges against the layers (they break a cycle): out of the child's right side, up, into the
-  // parent's right side, beyond everything in between.
-  std::map<int, std::pair<int, int>> where;  // node id -> (row, slot)
-  for (std::size_t r = 0; r < lay.rows.size(); ++r) {
-    for (std::size_t s = 0; s < lay.rows[r].size(); ++s) {
-      if (lay.rows[r][s].node >= 0) {
-        where[tree.nodes[lay.rows[r][s].node].id] = {static_cast<int>(r), static_cast<int>(s)};
-      }
-    }
-  }
-  int lane = 0;
-  for (const TreeEdge& edge : tree.edges) {
-    if (!edge.upward) continue;
-    const auto [rc, sc] = where.at(edge.child);
-    const auto [rp, sp] = where.at(edge.parent);
-    int right = 0;
-    for (int r = std::min(rc, rp); r <= std::max(rc, rp); ++r) {
-      for (std::size_t s = 0; s < lay.rows[r].size(); ++s) {
-        const cv::Rect b = rect_of(r, static_cast<int>(s));
-        right = std::max(right, b.x + b.width);
-      }
-    }
-    const double x = right + st.px(14) + st.px(12) * lane++;
-    const cv::Rect c = rect_of(rc, sc), p = rect_of(rp, sp);
-    const double yc = c.y + c.height / 2.0 + st.px(3), yp = p.y + p.height / 2.0 - st.px(3);
-    draw_arrow(img,
-               {{static_cast<double>(c.x + c.width), yc},
-                {x, yc},
-                {x, yp},
-                {static_cast<double>(p.x + p.width + 1), yp}},
-               edge.on_cycle ? kRed : edge.color, st.line + 1, tree.nodes.front().predicted, st);
-  }
-  for (std::size_t r = 0; r < lay.rows.size(); ++r) {
-    for (std::size_t s = 0; s < lay.rows[r].size(); ++s) {
-      const Slot& slot = lay.rows[r][s];
-      if (slot.node >= 0) {
-        draw_node(img, tree.nodes[slot.node], rect_of(static_cast<int>(r), static_cast<int>(s)),
-                  st);
-      }
-    }
-  }
-  // Objects without relations, when they did not fit in the first row.
-  if (lay.alone.empty()) return;
-  if (lay.rows.empty()) {
-    layer_circle(img, {origin.x + st.radius + 1, origin.y + lay.node_height / 2}, "1", kInk, false,
-                 st);
-  } else {
-    const TextBox t = measure("Hg", st.font, st.text);
-    plain_text(img, "no relation, free to pick now:",
-               {origin.x + lay.label_column,
-                origin.y + lay.alone_y(0) - lay.caption_height + t.size.height},
-               st.font, kMuted, st.text);
-  }
-  for (std::size_t k = 0; k < lay.alone.size(); ++k) {
-    for (const Slot& slot : lay.alone[k]) {
-      draw_node(img, tree.nodes[slot.node],
-                cv::Rect(origin.x + slot.x, origin.y + lay.alone_y(static_cast<int>(k)), slot.width,
-                         lay.node_height),
-                st);
-    }
-  }
 }
 
 // --- what is drawn ------------------------------------------------------------------------------
@@ -1153,19 +451,13 @@ std::string class_label(const std::string& name) {
 }  // namespace
 
 cv::Vec3b render_object_color(std::size_t rank) {
-  return kPalette[rank % kPalette.size()];
+  return vec3b(kObjectColors[rank % kAnnotationColors]);
 }
 
-Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
-                            const RenderOptions& options, const PredictionOverlay* predictions) {
-  if (image.empty()) throw std::invalid_argument("render_annotation: the image is empty");
-  if (annotation.objects.size() > kMaxRenderedObjects) {
-    throw std::invalid_argument(
-        std::to_string(annotation.objects.size()) + " objects: a picture shows at most " +
-        std::to_string(kMaxRenderedObjects) +
-        " (more would be boxes, labels and arrows covering one another); vmrd stats, order and "
-        "validate handle the image");
-  }
+namespace {
+
+// The image as 8-bit BGR, a copy to draw on.
+cv::Mat bgr_copy(const cv::Mat& image) {
   cv::Mat canvas_image;
   if (image.channels() == 1) {
     cv::cvtColor(image, canvas_image, cv::COLOR_GRAY2BGR);
@@ -1175,19 +467,11 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
     canvas_image = image.clone();
   }
   if (canvas_image.depth() != CV_8U) canvas_image.convertTo(canvas_image, CV_8U);
-  const cv::Size size = canvas_image.size();
-  const Style st(size);
-  Rendering out;
+  return canvas_image;
+}
 
-  if (annotation.has_size && annotation.size.width > 0 &&
-      (annotation.size.width != size.width || annotation.size.height != size.height)) {
-    out.warnings.push_back("the annotation's <size> is " + std::to_string(annotation.size.width) +
-                           "x" + std::to_string(annotation.size.height) + ", the image is " +
-                           std::to_string(size.width) + "x" + std::to_string(size.height));
-  }
-
-  // Ground truth.
-  // Colours follow the objects in ascending <index> order.
+// The colour of each object (position in annotation.objects): in ascending <index> order.
+std::vector<cv::Scalar> object_colors(const Annotation& annotation) {
   std::vector<std::size_t> by_index(annotation.objects.size());
   for (std::size_t k = 0; k < by_index.size(); ++k) by_index[k] = k;
   std::stable_sort(by_index.begin(), by_index.end(), [&](std::size_t a, std::size_t b) {
@@ -1197,6 +481,12 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
   for (std::size_t rank = 0; rank < by_index.size(); ++rank) {
     color_of[by_index[rank]] = scalar(render_object_color(rank));
   }
+  return color_of;
+}
+
+// The ground truth's scene, warning of a cycle.
+Scene ground_truth_scene(const Annotation& annotation, const std::vector<cv::Scalar>& color_of,
+                         const Style& st, std::vector<std::string>& warnings) {
   std::vector<Item> gt_items;
   for (std::size_t k = 0; k < annotation.objects.size(); ++k) {
     const Object& o = annotation.objects[k];
@@ -1207,48 +497,52 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
     it.color = color_of[k];
     gt_items.push_back(it);
   }
-  const Scene gt = make_scene(annotation, std::move(gt_items), false, 16 * st.u, st.radius + 4);
+  Scene gt = make_scene(annotation, std::move(gt_items), false, 16 * st.u, st.radius + 4);
   if (!gt.layering.cycle.empty()) {
-    out.warnings.push_back(
+    warnings.push_back(
         "the relations form a cycle (each rests on the next): " + format_cycle(gt.layering.cycle) +
         "; the objects on or under it have no pick layer (\"?\")");
   }
+  return gt;
+}
 
-  // Predictions: the detections drawn, matched to the objects beforehand.
-  std::optional<Scene> pred;
-  std::size_t unmatched = 0;
-  if (predictions != nullptr) {
-    out.warnings.insert(out.warnings.end(), predictions->warnings.begin(),
-                        predictions->warnings.end());
-    std::vector<Item> items;
-    for (const DrawnDetection& d : predictions->drawn) {
-      Item it;
-      it.id = d.position;
-      it.box = pixel_box(d.box);
-      it.label =
-          "d" + std::to_string(d.position) + " " + class_label(d.label) + " " + score_text(d.score);
-      it.color = d.object >= 0 ? color_of[static_cast<std::size_t>(d.object)] : kUnmatched;
-      if (d.object < 0) ++unmatched;
-      items.push_back(it);
-    }
-    if (items.size() > kMaxRenderedObjects) {
-      throw std::invalid_argument(std::to_string(items.size()) + " detections reach the score " +
-                                  score_text(predictions->score_threshold) +
-                                  ": a picture shows at most " +
-                                  std::to_string(kMaxRenderedObjects) + " (raise the threshold)");
-    }
-    pred = make_scene(predictions->relations, std::move(items), true, 16 * st.u, 0);
-    if (!pred->layering.cycle.empty()) {
-      std::string cycle;
-      for (int d : pred->layering.cycle) cycle += "d" + std::to_string(d) + " -> ";
-      cycle += "d" + std::to_string(pred->layering.cycle.front());
-      out.warnings.push_back("the predicted relations form a cycle (each rests on the next): " +
-                             cycle);
-    }
+// The predictions' scene: the detections drawn, matched to the objects beforehand (`unmatched`
+// counts those matching none); the matching's warnings, then a warning of a cycle.
+Scene prediction_scene(const PredictionOverlay& predictions,
+                       const std::vector<cv::Scalar>& color_of, const Style& st,
+                       std::vector<std::string>& warnings, std::size_t& unmatched) {
+  warnings.insert(warnings.end(), predictions.warnings.begin(), predictions.warnings.end());
+  std::vector<Item> items;
+  for (const DrawnDetection& d : predictions.drawn) {
+    Item it;
+    it.id = d.position;
+    it.box = pixel_box(d.box);
+    it.label =
+        "d" + std::to_string(d.position) + " " + class_label(d.label) + " " + score_text(d.score);
+    it.color = d.object >= 0 ? color_of[static_cast<std::size_t>(d.object)] : kUnmatched;
+    if (d.object < 0) ++unmatched;
+    items.push_back(it);
   }
+  if (items.size() > kMaxRenderedObjects) {
+    throw std::invalid_argument(std::to_string(items.size()) + " detections reach the score " +
+                                score_text(predictions.score_threshold) +
+                                ": a picture shows at most " + std::to_string(kMaxRenderedObjects) +
+                                " (raise the threshold)");
+  }
+  Scene pred = make_scene(predictions.relations, std::move(items), true, 16 * st.u, 0);
+  if (!pred.layering.cycle.empty()) {
+    std::string cycle;
+    for (int d : pred.layering.cycle) cycle += "d" + std::to_string(d) + " -> ";
+    cycle += "d" + std::to_string(pred.layering.cycle.front());
+    warnings.push_back("the predicted relations form a cycle (each rests on the next): " + cycle);
+  }
+  return pred;
+}
 
-  // The image: boxes, then arrows, then labels and circles on top, predictions after the ground
-  // truth so that their dashes stay visible.
+// The image: boxes, then arrows, then labels and circles on top, predictions after the ground
+// truth so that their dashes stay visible.
+void draw_scenes(cv::Mat& canvas_image, const Scene& gt, const Scene* pred, const Style& st) {
+  const cv::Size size = canvas_image.size();
   std::vector<Obstacle> obstacles;
   for (const Item& it : gt.items) {
     obstacles.push_back({cv::Rect(circle_centre(it.box, size, st) - cv::Point(st.radius, st.radius),
@@ -1270,38 +564,12 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
   if (pred) pred_labels = place_labels(*pred, true, size, st, obstacles);
   for (const Label& l : gt_labels) draw_label(canvas_image, l, false, st);
   for (const Label& l : pred_labels) draw_label(canvas_image, l, true, st);
+}
 
-  // The panel.
-  const int assumed = iround(400 * st.u);
-  const int gap = st.px(10), section_gap = st.px(22);
-  std::vector<Block> blocks;
-  std::string title = options.title;
-  const std::string counts =
-      plural(annotation.objects.size(), "object", "objects") + ", " +
-      (gt.layering.cycle.empty() ? plural(gt.layering.layers.size(), "pick layer", "pick layers")
-                                 : std::string("no pick order (a cycle)"));
-  title += title.empty() ? counts : ": " + counts;
-  blocks.push_back(text_block(title, st.title, st.text + 1, kInk, section_gap));
-  blocks.push_back(
-      text_block("Ground truth: what rests on what", st.heading, st.text + 1, kInk, gap));
-  if (gt.items.empty()) {
-    blocks.push_back(text_block("no objects", st.font, st.text, kMuted, section_gap));
-  } else {
-    blocks.push_back(tree_block(gt.tree, st, assumed, section_gap));
-  }
-  if (pred) {
-    const std::string heading = "Predicted: score >= " + score_text(predictions->score_threshold) +
-                                " (" + std::to_string(pred->items.size()) + " of " +
-                                plural(predictions->detections, "detection", "detections") + ")";
-    blocks.push_back(text_block(heading, st.heading, st.text + 1, kInk, gap));
-    if (pred->items.empty()) {
-      blocks.push_back(
-          text_block("no detection reaches the threshold", st.font, st.text, kMuted, section_gap));
-    } else {
-      blocks.push_back(tree_block(pred->tree, st, assumed, section_gap));
-    }
-  }
-  // The legend.
+// The panel's legend: arrows, circles, boxes, and what of predictions and cycles is shown.
+void add_legend(std::vector<Block>& blocks, const Scene& gt, const Scene* pred,
+                std::size_t unmatched, const Style& st) {
+  const int gap = st.px(10);
   blocks.push_back(text_block("Legend", st.heading, st.text + 1, kInk, gap));
   blocks.push_back(
       legend_line("A -> B: A rests on B; pick A first", st, [st](cv::Mat& img, cv::Rect r) {
@@ -1338,13 +606,58 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
       draw_arrow(img, {{r.x + 4.0, y}, {r.x + r.width - 4.0, y}}, kRed, st.line + 1, false, st);
     }));
   }
-  std::vector<std::string> notes = out.warnings;
+}
+
+// The panel's blocks: the title with the counts, the trees, the legend and the notes (the
+// warnings, then options.notes).
+std::vector<Block> panel_blocks(const Annotation& annotation, const RenderOptions& options,
+                                const PredictionOverlay* predictions, const Scene& gt,
+                                const Scene* pred, std::size_t unmatched,
+                                const std::vector<std::string>& warnings, const Style& st) {
+  const int assumed = iround(400 * st.u);
+  const int gap = st.px(10), section_gap = st.px(22);
+  std::vector<Block> blocks;
+  std::string title = options.title;
+  const std::string counts =
+      plural(annotation.objects.size(), "object", "objects") + ", " +
+      (gt.layering.cycle.empty() ? plural(gt.layering.layers.size(), "pick layer", "pick layers")
+                                 : std::string("no pick order (a cycle)"));
+  title += title.empty() ? counts : ": " + counts;
+  blocks.push_back(text_block(title, st.title, st.text + 1, kInk, section_gap));
+  blocks.push_back(
+      text_block("Ground truth: what rests on what", st.heading, st.text + 1, kInk, gap));
+  if (gt.items.empty()) {
+    blocks.push_back(text_block("no objects", st.font, st.text, kMuted, section_gap));
+  } else {
+    blocks.push_back(tree_block(gt.tree, st, assumed, section_gap));
+  }
+  if (pred) {
+    const std::string heading = "Predicted: score >= " + score_text(predictions->score_threshold) +
+                                " (" + std::to_string(pred->items.size()) + " of " +
+                                plural(predictions->detections, "detection", "detections") + ")";
+    blocks.push_back(text_block(heading, st.heading, st.text + 1, kInk, gap));
+    if (pred->items.empty()) {
+      blocks.push_back(
+          text_block("no detection reaches the threshold", st.font, st.text, kMuted, section_gap));
+    } else {
+      blocks.push_back(tree_block(pred->tree, st, assumed, section_gap));
+    }
+  }
+  add_legend(blocks, gt, pred, unmatched, st);
+  std::vector<std::string> notes = warnings;
   notes.insert(notes.end(), options.notes.begin(), options.notes.end());
   if (!notes.empty()) blocks.back().height += gap;
   for (const std::string& n : notes) {
     blocks.push_back(wrapped_block(n, st.font, st.text, kRed, assumed, st.px(4)));
   }
+  return blocks;
+}
 
+// The picture: the drawn image at the top left, the panel of `blocks` to its right.
+void compose(Rendering& out, const cv::Mat& canvas_image, const std::vector<Block>& blocks,
+             const Style& st) {
+  const cv::Size size = canvas_image.size();
+  const int assumed = iround(400 * st.u);
   int content_width = assumed, panel_height = 2 * st.margin;
   for (const Block& b : blocks) {
     content_width = std::max(content_width, b.width);
@@ -1364,22 +677,43 @@ Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
     b.draw(panel, {st.margin, y});
     y += b.height;
   }
-  return out;
 }
 
-void write_png(const std::filesystem::path& path, const cv::Mat& picture) {
-  std::vector<unsigned char> png;
-  bool encoded = false;
-  try {
-    encoded =
-        !picture.empty() && cv::imencode(".png", picture, png, {cv::IMWRITE_PNG_COMPRESSION, 9});
-  } catch (const cv::Exception&) {
-    encoded = false;  // e.g. a picture too large for PNG
+}  // namespace
+
+Rendering render_annotation(const cv::Mat& image, const Annotation& annotation,
+                            const RenderOptions& options, const PredictionOverlay* predictions) {
+  if (image.empty()) throw std::invalid_argument("render_annotation: the image is empty");
+  if (annotation.objects.size() > kMaxRenderedObjects) {
+    throw std::invalid_argument(
+        std::to_string(annotation.objects.size()) + " objects: a picture shows at most " +
+        std::to_string(kMaxRenderedObjects) +
+        " (more would be boxes, labels and arrows covering one another); vmrd stats, order and "
+        "validate handle the image");
   }
-  if (!encoded) {
-    throw std::runtime_error(path.string() + ": cannot encode the picture as PNG");
+  cv::Mat canvas_image = bgr_copy(image);
+  const cv::Size size = canvas_image.size();
+  const Style st(size);
+  Rendering out;
+  if (annotation.has_size && annotation.size.width > 0 &&
+      (annotation.size.width != size.width || annotation.size.height != size.height)) {
+    out.warnings.push_back("the annotation's <size> is " + std::to_string(annotation.size.width) +
+                           "x" + std::to_string(annotation.size.height) + ", the image is " +
+                           std::to_string(size.width) + "x" + std::to_string(size.height));
   }
-  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  const std::vector<cv::Scalar> color_of = object_colors(annotation);
+  const Scene gt = ground_truth_scene(annotation, color_of, st, out.warnings);
+  std::optional<Scene> pred;
+  std::size_t unmatched = 0;
+  if (predictions != nullptr) {
+    pred = prediction_scene(*predictions, color_of, st, out.warnings, unmatched);
+  }
+  const Scene* shown = pred ? &*pred : nullptr;
+  draw_scenes(canvas_image, gt, shown, st);
+  compose(out, canvas_image,
+          panel_blocks(annotation, options, predictions, gt, shown, unmatched, out.warnings, st),
+          st);
+  return out;
 }
 
 }  // namespace vmrd
