@@ -233,6 +233,9 @@ if(VMRD_BUILD_TESTS)
                      $<TARGET_FILE:vmrd> ${CMAKE_CURRENT_SOURCE_DIR}/data/sample)
   endif()
 
+  # The sources stay readable: no file outside tests over 900 lines, no function over 120.
+  add_test(NAME source_sizes COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/sizes.py)
+
   # scripts/relation_confusion.py: Rel. as the golden fixture's, and a hand-made case's tables.
   add_test(NAME python_relation_confusion
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_relation_confusion.py
