@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -190,138 +191,166 @@ json validation_json(const ValidationResult& v) {
           {"img_accuracy", v.img},      {"weights", v.averaged ? "averaged" : "trained"}};
 }
 
-}  // namespace
-
-TrainSummary train(const TrainOptions& given) {
-  if (!(given.minutes >= 0 && std::isfinite(given.minutes)))  // nan would never stop the run
-    throw std::invalid_argument("train: --minutes is a positive number (or 0: no bound), not " +
-                                fraction_text(given.minutes));
-  if (given.iterations <= 0 && given.minutes <= 0)
-    throw std::invalid_argument("train: give a number of iterations or of minutes");
-  const auto start = Clock::now();
-  const std::filesystem::path out = given.out;
-  const std::filesystem::path options_path = out / "train.json",
-                              checkpoint_path = out / "checkpoint.pt",
-                              log_path = out / "metrics.jsonl", val_path = out / "val.jsonl";
-  TrainOptions o = given;
-  if (given.resume) {
-    if (!std::filesystem::exists(checkpoint_path) || !std::filesystem::exists(options_path))
-      throw std::runtime_error(out.string() +
-                               ": no run to resume (no checkpoint.pt or train.json)");
-    std::ifstream in(options_path);
-    try {
-      o = options_from_json(json::parse(in), given);
-    } catch (const json::exception& e) {  // a torn or hand-edited file: say which
-      throw std::runtime_error(options_path.string() + ": " + e.what());
-    }
-    if (!(o.max_expand >= 1 && o.max_expand <= 4))  // hand-edited: the augmentation needs [1, 4]
-      throw std::runtime_error(options_path.string() + ": max_expand is in [1, 4], not " +
-                               fraction_text(o.max_expand));
-    if (!(o.ema >= 0 && o.ema < 1))
-      throw std::runtime_error(options_path.string() + ": ema is in [0, 1), not " +
-                               fraction_text(o.ema));
-    if (!(o.lambda >= 0 && o.lambda <= 1))
-      throw std::runtime_error(options_path.string() + ": lambda is in [0, 1], not " +
-                               fraction_text(o.lambda));
-    if (!(o.mu >= 0 && o.mu <= 1))
-      throw std::runtime_error(options_path.string() + ": mu is in [0, 1], not " +
-                               fraction_text(o.mu));
-    if (*o.negatives_per_positive < 1)
-      throw std::runtime_error(options_path.string() + ": negatives_per_positive is at least 1, " +
-                               "not " + std::to_string(*o.negatives_per_positive));
-    if (!is_positive(o.lr))
-      throw std::runtime_error(options_path.string() + ": lr is a positive number, not " +
-                               fraction_text(o.lr));
-    if (!is_positive(o.relation_lr_scale))
-      throw std::runtime_error(options_path.string() +
-                               ": relation_lr_scale is a positive number, not " +
-                               fraction_text(o.relation_lr_scale));
-  } else {
-    if (std::filesystem::exists(options_path) || std::filesystem::exists(checkpoint_path))
-      throw std::runtime_error(out.string() +
-                               ": holds a run already (use --resume, or another folder)");
-    if (o.batch_size == 0) throw std::invalid_argument("train: batch size 0");
-    for (double at : o.lr_decay_at)
-      if (!(at > 0 && at < 1))
-        throw std::invalid_argument("train: --lr-decay-at fractions are in (0, 1), not " +
-                                    fraction_text(at));
-    if (o.optimizer != "sgd" && o.optimizer != "adam")
-      throw std::invalid_argument("train: the optimiser is sgd or adam, not '" + o.optimizer + "'");
-    if (!(o.max_expand >= 1 && o.max_expand <= 4))
-      throw std::invalid_argument("train: --max-expand is in [1, 4], not " +
-                                  fraction_text(o.max_expand));
-    if (!(o.ema >= 0 && o.ema < 1))
-      throw std::invalid_argument("train: --ema is in [0, 1), not " + fraction_text(o.ema));
-    if (!(o.lambda >= 0 && o.lambda <= 1))
-      throw std::invalid_argument("train: --lambda is in [0, 1] (or pairs), not " +
-                                  fraction_text(o.lambda));
-    if (!(o.mu >= 0 && o.mu <= 1))
-      throw std::invalid_argument("train: --mu is in [0, 1], not " + fraction_text(o.mu));
-    if (!is_positive(o.lr))
-      throw std::invalid_argument("train: --lr is a positive number, not " + fraction_text(o.lr));
-    if (!is_positive(o.relation_lr_scale))
-      throw std::invalid_argument("train: --relation-lr is a positive number, not " +
-                                  fraction_text(o.relation_lr_scale));
-    if (!o.lr_decay_at.empty() && !o.lr_steps.empty())
-      throw std::invalid_argument("train: --lr-steps and --lr-decay-at do not go together");
-    if (o.rel_data != "online" && o.rel_data != "offline" && o.rel_data != "both")
-      throw std::invalid_argument("train: rel_data is online, offline or both, not '" + o.rel_data +
-                                  "'");
-    // Resolved here, so that train.json holds the values and a resume keeps them.
-    const NetConfig defaults = make_config(o.config, 1);
-    if (!o.match_iou) o.match_iou = defaults.match_iou;
-    if (!o.negative_iou) o.negative_iou = o.match_iou;
-    if (!o.negatives_per_positive) o.negatives_per_positive = defaults.negatives_per_positive;
-    if (*o.negatives_per_positive < 1)
-      throw std::invalid_argument("train: --negatives-per-positive is at least 1, not " +
-                                  std::to_string(*o.negatives_per_positive));
-    if (!o.class_score) o.class_score = defaults.class_score;
-    if (!o.class_max_detections) o.class_max_detections = defaults.class_max_detections;
-    if (!(*o.class_score >= 0 && *o.class_score <= 1))
-      throw std::invalid_argument("train: class_score is in [0, 1], not " +
-                                  fraction_text(*o.class_score));
-    if (*o.class_max_detections < 1)
-      throw std::invalid_argument("train: class_max_detections is at least 1, not " +
-                                  std::to_string(*o.class_max_detections));
-    if (!(*o.match_iou > 0 && *o.match_iou <= 1))
-      throw std::invalid_argument("train: --match-iou is in (0, 1], not " +
-                                  fraction_text(*o.match_iou));
-    if (!(*o.negative_iou >= 0 && *o.negative_iou <= *o.match_iou))
-      throw std::invalid_argument("train: --negative-iou is in [0, " + fraction_text(*o.match_iou) +
-                                  "] (--match-iou), not " + fraction_text(*o.negative_iou));
-    const auto compact_only = [&](bool set, const char* flag) {
-      if (set && o.config != "compact")
-        throw std::invalid_argument(std::string("train: ") + flag + " is for compact (" + o.config +
-                                    " has its own layers)");
-    };
-    for (auto [flag, value, fallback] :
-         {std::tuple{"--stride4-convs", &o.stride4_convs, defaults.stride4_convs},
-          {"--stride8-convs", &o.stride8_convs, defaults.stride8_convs},
-          {"--stride16-convs", &o.stride16_convs, defaults.stride16_convs}}) {
-      compact_only(value->has_value(), flag);
-      if (!*value) *value = fallback;
-      if (**value < 0 || **value > 16)
-        throw std::invalid_argument(std::string("train: ") + flag + " is in [0, 16], not " +
-                                    std::to_string(**value));
-    }
-    compact_only(o.patch_stem.has_value(), "--stem");
-    if (!o.patch_stem) o.patch_stem = defaults.patch_stem;
-    compact_only(o.stride8_channels.has_value(), "--stride8-channels");
-    if (!o.stride8_channels) {
-      o.stride8_channels = defaults.stride8_channels;
-    } else if (*o.stride8_channels < 1 || *o.stride8_channels > 512) {
-      throw std::invalid_argument("train: --stride8-channels is in [1, 512], not " +
-                                  std::to_string(*o.stride8_channels));
-    }
-    // Absolute, so that --resume works from any working directory.
-    o.data = std::filesystem::absolute(o.data);
-    if (!o.val.empty()) o.val = std::filesystem::absolute(o.val);
-    std::filesystem::create_directories(out);
-    vmrd::write_file_atomic(options_path, options_json(o).dump(2) + "\n");
+// Where options come from, for their refusals: as given (the command line's flags, "train: --ema
+// ...", std::invalid_argument) or as read back from a run's train.json (its keys, "<path>: ema
+// ...", std::runtime_error).
+struct Source {
+  std::string prefix;
+  bool stored = false;
+  // The option's name: the flag, or train.json's key.
+  std::string name(const char* flag, const char* key) const { return stored ? key : flag; }
+  [[noreturn]] void refuse(const std::string& what) const {
+    if (stored) throw std::runtime_error(prefix + what);
+    throw std::invalid_argument(prefix + what);
   }
-  set_threads(o.threads);
-  const c10::Device device = resolve_device(o.device);
+};
 
+// The stopping criteria: the options that a resume takes from the call, not from train.json.
+void check_bounds(const TrainOptions& o) {
+  if (!(o.minutes >= 0 && std::isfinite(o.minutes)))  // nan would never stop the run
+    throw std::invalid_argument("train: --minutes is a positive number (or 0: no bound), not " +
+                                fraction_text(o.minutes));
+  if (o.iterations <= 0 && o.minutes <= 0)
+    throw std::invalid_argument("train: give a number of iterations or of minutes");
+}
+
+// The optimiser, its rates and schedule, the augmentation's zoom-out, the average of the weights
+// and the losses' weights.
+void check_training(const TrainOptions& o, const Source& s) {
+  for (double at : o.lr_decay_at)
+    if (!(at > 0 && at < 1))
+      s.refuse(s.name("--lr-decay-at", "lr_decay_at") + " fractions are in (0, 1), not " +
+               fraction_text(at));
+  if (o.optimizer != "sgd" && o.optimizer != "adam")
+    s.refuse("the optimiser is sgd or adam, not '" + o.optimizer + "'");
+  if (!(o.max_expand >= 1 && o.max_expand <= 4))
+    s.refuse(s.name("--max-expand", "max_expand") + " is in [1, 4], not " +
+             fraction_text(o.max_expand));
+  if (!(o.ema >= 0 && o.ema < 1))
+    s.refuse(s.name("--ema", "ema") + " is in [0, 1), not " + fraction_text(o.ema));
+  if (!(o.lambda >= 0 && o.lambda <= 1))
+    s.refuse(s.name("--lambda", "lambda") + " is in [0, 1]" + (s.stored ? "" : " (or pairs)") +
+             ", not " + fraction_text(o.lambda));
+  if (!(o.mu >= 0 && o.mu <= 1))
+    s.refuse(s.name("--mu", "mu") + " is in [0, 1], not " + fraction_text(o.mu));
+  if (!is_positive(o.lr))
+    s.refuse(s.name("--lr", "lr") + " is a positive number, not " + fraction_text(o.lr));
+  if (!is_positive(o.relation_lr_scale))
+    s.refuse(s.name("--relation-lr", "relation_lr_scale") + " is a positive number, not " +
+             fraction_text(o.relation_lr_scale));
+  if (!o.lr_decay_at.empty() && !o.lr_steps.empty())
+    s.refuse(s.name("--lr-steps and --lr-decay-at", "lr_steps and lr_decay_at") +
+             " do not go together");
+}
+
+// The matching, the hard negatives and the class head's detections (those given: the rest are
+// the config's `defaults`).
+void check_losses(const TrainOptions& o, const NetConfig& defaults, const Source& s) {
+  if (o.negatives_per_positive && *o.negatives_per_positive < 1)
+    s.refuse(s.name("--negatives-per-positive", "negatives_per_positive") + " is at least 1, not " +
+             std::to_string(*o.negatives_per_positive));
+  if (o.class_score && !(*o.class_score >= 0 && *o.class_score <= 1))
+    s.refuse("class_score is in [0, 1], not " + fraction_text(*o.class_score));
+  if (o.class_max_detections && *o.class_max_detections < 1)
+    s.refuse("class_max_detections is at least 1, not " + std::to_string(*o.class_max_detections));
+  const double match_iou = o.match_iou.value_or(defaults.match_iou);
+  if (!(match_iou > 0 && match_iou <= 1))
+    s.refuse(s.name("--match-iou", "match_iou") + " is in (0, 1], not " + fraction_text(match_iou));
+  if (o.negative_iou && !(*o.negative_iou >= 0 && *o.negative_iou <= match_iou))
+    s.refuse(s.name("--negative-iou", "negative_iou") + " is in [0, " + fraction_text(match_iou) +
+             "] (" + s.name("--match-iou", "match_iou") + "), not " +
+             fraction_text(*o.negative_iou));
+}
+
+// compact's backbone: each option in its range, and none given to vgg16 (whose run folders hold
+// the values resolved for it, which are its own layers').
+void check_backbone(const TrainOptions& o, const Source& s) {
+  const bool compact = o.config == "compact";
+  const auto compact_only = [&](bool set, const char* flag) {
+    if (set && !compact && !s.stored)
+      s.refuse(std::string(flag) + " is for compact (" + o.config + " has its own layers)");
+  };
+  for (auto [flag, key, value] : {std::tuple{"--stride4-convs", "stride4_convs", &o.stride4_convs},
+                                  {"--stride8-convs", "stride8_convs", &o.stride8_convs},
+                                  {"--stride16-convs", "stride16_convs", &o.stride16_convs}}) {
+    compact_only(value->has_value(), flag);
+    if (compact && *value && (**value < 0 || **value > 16))
+      s.refuse(s.name(flag, key) + " is in [0, 16], not " + std::to_string(**value));
+  }
+  compact_only(o.patch_stem.has_value(), "--stem");
+  compact_only(o.stride8_channels.has_value(), "--stride8-channels");
+  if (compact && o.stride8_channels && (*o.stride8_channels < 1 || *o.stride8_channels > 512))
+    s.refuse(s.name("--stride8-channels", "stride8_channels") + " is in [1, 512], not " +
+             std::to_string(*o.stride8_channels));
+}
+
+// Every option of a run but the stopping criteria (check_bounds), in one place.
+void check_run(const TrainOptions& o, const Source& s) {
+  if (o.batch_size == 0) s.refuse("batch size 0");
+  check_training(o, s);
+  if (o.rel_data != "online" && o.rel_data != "offline" && o.rel_data != "both")
+    s.refuse("rel_data is online, offline or both, not '" + o.rel_data + "'");
+  const NetConfig defaults = make_config(o.config, 1);  // throws for an unknown config
+  check_losses(o, defaults, s);
+  check_backbone(o, s);
+}
+
+// The files of a run folder.
+struct RunPaths {
+  std::filesystem::path out, options, checkpoint, log, val;
+  explicit RunPaths(const std::filesystem::path& folder)
+      : out(folder),
+        options(folder / "train.json"),
+        checkpoint(folder / "checkpoint.pt"),
+        log(folder / "metrics.jsonl"),
+        val(folder / "val.jsonl") {}
+};
+
+// A resumed run's options: train.json's, checked, with the call's stopping criteria.
+TrainOptions resumed_options(const TrainOptions& given, const RunPaths& paths) {
+  if (!std::filesystem::exists(paths.checkpoint) || !std::filesystem::exists(paths.options))
+    throw std::runtime_error(paths.out.string() +
+                             ": no run to resume (no checkpoint.pt or train.json)");
+  std::ifstream in(paths.options);
+  TrainOptions o;
+  try {
+    o = options_from_json(json::parse(in), given);
+  } catch (const json::exception& e) {  // a torn or hand-edited file: say which
+    throw std::runtime_error(paths.options.string() + ": " + e.what());
+  }
+  check_run(o, Source{paths.options.string() + ": ", true});  // hand-edited: say which file
+  return o;
+}
+
+// A new run's options: checked, the config's defaults resolved (so that train.json holds the
+// values and a resume keeps them), written to train.json in a new run folder.
+TrainOptions fresh_options(const TrainOptions& given, const RunPaths& paths) {
+  if (std::filesystem::exists(paths.options) || std::filesystem::exists(paths.checkpoint))
+    throw std::runtime_error(paths.out.string() +
+                             ": holds a run already (use --resume, or another folder)");
+  check(given);
+  TrainOptions o = given;
+  const NetConfig defaults = make_config(o.config, 1);
+  if (!o.match_iou) o.match_iou = defaults.match_iou;
+  if (!o.negative_iou) o.negative_iou = o.match_iou;
+  if (!o.negatives_per_positive) o.negatives_per_positive = defaults.negatives_per_positive;
+  if (!o.class_score) o.class_score = defaults.class_score;
+  if (!o.class_max_detections) o.class_max_detections = defaults.class_max_detections;
+  if (!o.stride4_convs) o.stride4_convs = defaults.stride4_convs;
+  if (!o.stride8_convs) o.stride8_convs = defaults.stride8_convs;
+  if (!o.stride16_convs) o.stride16_convs = defaults.stride16_convs;
+  if (!o.patch_stem) o.patch_stem = defaults.patch_stem;
+  if (!o.stride8_channels) o.stride8_channels = defaults.stride8_channels;
+  // Absolute, so that --resume works from any working directory.
+  o.data = std::filesystem::absolute(o.data);
+  if (!o.val.empty()) o.val = std::filesystem::absolute(o.val);
+  std::filesystem::create_directories(paths.out);
+  vmrd::write_file_atomic(paths.options, options_json(o).dump(2) + "\n");
+  return o;
+}
+
+// The data loader's options: batches, augmentation, seed and prefetching.
+DataLoaderOptions loader_options(const TrainOptions& o, const c10::Device& device) {
   DataLoaderOptions data;
   data.batch_size = o.batch_size;
   data.augment = o.augment;
@@ -332,9 +361,14 @@ TrainSummary train(const TrainOptions& given) {
   // thread overlaps it. On the CPU the thread takes the cores from the step: 5-10% slower on 2
   // cores (docs/results.md).
   data.prefetch = device.is_cuda();
-  DataLoader loader(o.data, data);
-  NetConfig config = make_config(o.config, static_cast<int>(loader.file().classes().size()),
-                                 loader.file().image_size());
+  return data;
+}
+
+// The network's config: the named one for the training file's classes and image size, with the
+// run's options.
+NetConfig net_config(const TrainOptions& o, const vmrd::TensorFile& file) {
+  NetConfig config =
+      make_config(o.config, static_cast<int>(file.classes().size()), file.image_size());
   config.relation_grad = o.relation_grad;
   config.relation_masks = o.masks;
   config.relation_geometry = o.geometry;
@@ -355,17 +389,31 @@ TrainSummary train(const TrainOptions& given) {
   config.lambda_by_pairs = o.lambda_by_pairs;
   config.online = o.rel_data != "offline";
   config.offline = o.rel_data != "online";
+  return config;
+}
 
+// The validation tensors (none without a validation file), of the training file's classes.
+std::optional<vmrd::TensorFile> open_validation(const TrainOptions& o,
+                                                const vmrd::TensorFile& training) {
   std::optional<vmrd::TensorFile> val;
   if (!o.val.empty()) {
     val.emplace(o.val);
-    if (val->classes() != loader.file().classes())
+    if (val->classes() != training.classes())
       throw std::invalid_argument("train: " + o.val.string() +
                                   " has another class list than the training tensors");
   }
+  return val;
+}
 
-  // The average of the weights (--ema), made before the seed is set, so that the trained network
-  // starts from the same weights with and without it; it starts as a copy of them.
+// The trained network and, with --ema, the average of its weights.
+struct Networks {
+  std::optional<Vmrn> averaged;
+  Vmrn net;
+};
+
+// The networks on the device. The average (--ema) is made before the seed is set, so that the
+// trained network starts from the same weights with and without it; it starts as a copy of them.
+Networks make_networks(const NetConfig& config, const TrainOptions& o, const c10::Device& device) {
   std::optional<Vmrn> averaged;
   if (o.ema > 0) {
     averaged.emplace(config);
@@ -377,9 +425,18 @@ TrainSummary train(const TrainOptions& given) {
   // Moved before the optimiser is made and the checkpoint loaded, so that both are on the device.
   net->to(device);
   if (averaged) copy_weights(**averaged, *net);
-  VmrnImpl* const averaged_net = averaged ? averaged->get() : nullptr;
-  // The options of every parameter group: SGD with Nesterov momentum, or AdamW (decoupled
-  // weight decay; momentum is its beta1).
+  return Networks{std::move(averaged), std::move(net)};
+}
+
+// The optimiser and the rate of each of its parameter groups as a multiple of the schedule's.
+struct Optimiser {
+  std::unique_ptr<torch::optim::Optimizer> owner;
+  std::vector<double> scales;
+};
+
+// SGD with Nesterov momentum, or AdamW (decoupled weight decay; momentum is its beta1), over one
+// parameter group, or two when the relation head has its own rate (the rest first).
+Optimiser make_optimiser(const TrainOptions& o, Vmrn& net) {
   const auto sgd = torch::optim::SGDOptions(o.lr)
                        .momentum(o.momentum)
                        .nesterov(true)
@@ -391,13 +448,11 @@ TrainSummary train(const TrainOptions& given) {
   const torch::optim::OptimizerOptions& chosen =
       adam ? static_cast<const torch::optim::OptimizerOptions&>(adamw) : sgd;
   const auto group_options = [&] { return chosen.clone(); };
-  // One parameter group, or two when the relation head has its own rate (the rest first); the
-  // rate of group k is the schedule's times scales[k].
   std::vector<torch::optim::OptimizerParamGroup> groups;
-  std::vector<double> scales;
+  Optimiser result;
   if (o.relation_lr_scale == 1) {
     groups.emplace_back(net->parameters(), group_options());
-    scales = {1.0};
+    result.scales = {1.0};
   } else {
     std::set<const void*> head;
     for (const at::Tensor& p : net->relation_head()->parameters())
@@ -407,40 +462,156 @@ TrainSummary train(const TrainOptions& given) {
       (head.count(p.unsafeGetTensorImpl()) ? relation : rest).push_back(p);
     groups.emplace_back(rest, group_options());
     groups.emplace_back(relation, group_options());
-    scales = {1.0, o.relation_lr_scale};
+    result.scales = {1.0, o.relation_lr_scale};
   }
-  std::unique_ptr<torch::optim::Optimizer> optimiser_owner;
   if (adam)
-    optimiser_owner = std::make_unique<torch::optim::AdamW>(std::move(groups), adamw);
+    result.owner = std::make_unique<torch::optim::AdamW>(std::move(groups), adamw);
   else
-    optimiser_owner = std::make_unique<torch::optim::SGD>(std::move(groups), sgd);
-  torch::optim::Optimizer& optimiser = *optimiser_owner;
-  TrainState state;
-  state.seed = o.seed;
-  if (given.resume) {
-    state = load_checkpoint(checkpoint_path, *net, optimiser, averaged_net);
-    loader.seek(state.epoch, state.position);
-    truncate_log(log_path, state.iteration);
-    if (std::filesystem::exists(val_path)) truncate_log(val_path, state.iteration);
+    result.owner = std::make_unique<torch::optim::SGD>(std::move(groups), sgd);
+  return result;
+}
+
+// The training seconds of earlier calls, from the last line of the log (0 when empty).
+double seconds_before(const std::filesystem::path& log_path) {
+  std::ifstream in(log_path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last.empty() ? 0 : json::parse(last).at("seconds").get<double>();
+}
+
+// The JSON line of metrics.jsonl.
+json metrics_json(const TrainProgress& p, const VmrnLoss& loss, double seconds_before,
+                  bool class_head) {
+  json line{{"iteration", p.iteration},
+            {"lr", p.lr},
+            {"loss", p.loss},
+            {"detection", p.detection},
+            {"loc", loss.loc.item<double>()},
+            {"conf", loss.conf.item<double>()},
+            {"online", p.online},
+            {"offline", p.offline},
+            {"online_pairs", loss.online_pairs},
+            {"offline_pairs", loss.offline_pairs},
+            {"seconds", seconds_before + p.seconds},
+            {"images_per_second", p.images_per_second}};
+  if (class_head) {
+    line["class"] = loss.cls.item<double>();
+    line["class_boxes"] = loss.class_boxes;
   }
-  double seconds_before = 0;  // of earlier calls, from the log
-  if (given.resume) {
-    std::ifstream in(log_path);
-    std::string line, last;
-    while (std::getline(in, line))
-      if (!line.empty()) last = line;
-    if (!last.empty()) seconds_before = json::parse(last).at("seconds").get<double>();
+  return line;
+}
+
+// One call of train(): the run's parts and the loop over its steps.
+class Run {
+ public:
+  Run(const TrainOptions& o, const RunPaths& paths, bool resume, Clock::time_point start)
+      : o_(o),
+        paths_(paths),
+        start_(start),
+        device_((set_threads(o.threads), resolve_device(o.device))),
+        loader_(o.data, loader_options(o, device_)),
+        config_(net_config(o, loader_.file())),
+        val_(open_validation(o, loader_.file())),
+        networks_(make_networks(config_, o, device_)),
+        averaged_(networks_.averaged ? networks_.averaged->get() : nullptr),
+        optimiser_(make_optimiser(o, networks_.net)) {
+    state_.seed = o.seed;
+    if (resume) {
+      state_ = load_checkpoint(paths.checkpoint, *networks_.net, *optimiser_.owner, averaged_);
+      loader_.seek(state_.epoch, state_.position);
+      truncate_log(paths.log, state_.iteration);
+      if (std::filesystem::exists(paths.val)) truncate_log(paths.val, state_.iteration);
+      seconds_before_ = seconds_before(paths.log);
+    }
   }
-  std::ofstream log(log_path, std::ios::app);
-  std::int64_t validated_at = -1;  // the iteration of the latest validation of this call
-  const auto validate = [&] {
+
+  // Steps until a bound is reached, validating every epoch and at the end, checkpointing every
+  // checkpoint_every iterations and at the end.
+  TrainSummary run() {
+    log_.open(paths_.log, std::ios::app);
+    networks_.net->train();
+    while ((o_.iterations <= 0 || state_.iteration < o_.iterations) &&
+           (o_.minutes <= 0 || elapsed() < o_.minutes * 60)) {
+      step();
+      if (o_.checkpoint_every > 0 && state_.iteration % o_.checkpoint_every == 0) {
+        save();
+        if (!val_) write_training_curves(paths_.out);
+      }
+      if (val_ && loader_.position() == loader_.batches_per_epoch()) validate();
+    }
+    if (val_ && validated_at_ != state_.iteration) validate();
+    save();
+    write_training_curves(paths_.out);
+    TrainSummary summary;
+    summary.iterations = state_.iteration;
+    summary.seconds = elapsed();
+    summary.checkpoint = paths_.checkpoint;
+    return summary;
+  }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  // The fraction of the run done (lr_decay_at): of the iterations, or of the training seconds.
+  double fraction_done() const {
+    return o_.iterations > 0
+               ? static_cast<double>(state_.iteration) / static_cast<double>(o_.iterations)
+               : (seconds_before_ + elapsed()) / (seconds_before_ + o_.minutes * 60);
+  }
+
+  // One step on the next batch, its line in metrics.jsonl and the progress callback.
+  void step() {
+    const auto t0 = Clock::now();
+    const double lr = learning_rate(o_, state_.iteration, fraction_done());
+    torch::optim::Optimizer& optimiser = *optimiser_.owner;
+    for (std::size_t k = 0; k < optimiser_.scales.size(); ++k)
+      optimiser.param_groups()[k].options().set_lr(lr * optimiser_.scales[k]);
+    const Batch batch = to_device(loader_.next(), device_);
+    optimiser.zero_grad();
+    const VmrnLoss loss = networks_.net->loss(batch, state_.iteration >= o_.warmup);
+    loss.total.backward();
+    optimiser.step();
+    if (averaged_ != nullptr)  // one update a step, so a resume's count is the iteration
+      update_average(*averaged_, *networks_.net, average_decay(o_.ema, state_.iteration));
+    ++state_.iteration;
+    const double step_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    const TrainProgress p = progress(loss, lr, batch.size(), step_seconds);
+    log_ << metrics_json(p, loss, seconds_before_, o_.class_head).dump() << "\n" << std::flush;
+    if (o_.progress) o_.progress(p);
+  }
+
+  // The progress after a step of `step_seconds` on `images` images.
+  TrainProgress progress(const VmrnLoss& loss, double lr, std::size_t images,
+                         double step_seconds) const {
+    TrainProgress p;
+    p.iteration = state_.iteration;
+    p.iterations = o_.iterations;
+    p.loss = loss.total.item<double>();
+    p.detection = loss.detection.item<double>();
+    p.online = loss.online.item<double>();
+    p.offline = loss.offline.item<double>();
+    p.lr = lr;
+    p.images_per_second = static_cast<double>(images) / std::max(step_seconds, 1e-9);
+    p.seconds = elapsed();
+    if (o_.iterations > 0)
+      p.seconds_left = step_seconds * static_cast<double>(o_.iterations - state_.iteration);
+    if (o_.minutes > 0)
+      p.seconds_left = p.seconds_left < 0 ? o_.minutes * 60 - p.seconds
+                                          : std::min(p.seconds_left, o_.minutes * 60 - p.seconds);
+    return p;
+  }
+
+  // Evaluates the weights that predict uses (the average when the run keeps one) on the
+  // validation tensors: a line in val.jsonl, the curves redrawn, the callback.
+  void validate() {
     const auto t = Clock::now();
-    // The weights that predict uses: the average when the run keeps one.
-    const Metrics m = evaluate_on(averaged_net != nullptr ? *averaged_net : *net, *val);
-    net->train();
+    const Metrics m = evaluate_on(averaged_ != nullptr ? *averaged_ : *networks_.net, *val_);
+    networks_.net->train();
     ValidationResult v;
-    v.iteration = state.iteration;
-    v.epoch = loader.position() == loader.batches_per_epoch() ? loader.epoch() + 1 : loader.epoch();
+    v.iteration = state_.iteration;
+    v.epoch =
+        loader_.position() == loader_.batches_per_epoch() ? loader_.epoch() + 1 : loader_.epoch();
     v.seconds = std::chrono::duration<double>(Clock::now() - t).count();
     v.images = m.images;
     v.map = m.map;
@@ -448,86 +619,49 @@ TrainSummary train(const TrainOptions& given) {
     v.obj_recall = m.obj_recall;
     v.obj_precision = m.obj_precision;
     v.img = m.img_accuracy;
-    v.averaged = averaged_net != nullptr;
-    std::ofstream(val_path, std::ios::app) << validation_json(v).dump() << "\n" << std::flush;
-    validated_at = state.iteration;
-    write_training_curves(out);
-    if (o.validated) o.validated(v);
-  };
-
-  const auto save = [&] {
-    state.epoch = loader.epoch();
-    state.position = loader.position();
-    save_checkpoint(checkpoint_path, *net, optimiser, state, averaged_net);
-  };
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  net->train();
-  while ((o.iterations <= 0 || state.iteration < o.iterations) &&
-         (o.minutes <= 0 || elapsed() < o.minutes * 60)) {
-    const auto t0 = Clock::now();
-    const double done =
-        o.iterations > 0 ? static_cast<double>(state.iteration) / static_cast<double>(o.iterations)
-                         : (seconds_before + elapsed()) / (seconds_before + o.minutes * 60);
-    const double lr = learning_rate(o, state.iteration, done);
-    for (std::size_t k = 0; k < scales.size(); ++k)
-      optimiser.param_groups()[k].options().set_lr(lr * scales[k]);
-    const Batch batch = to_device(loader.next(), device);
-    optimiser.zero_grad();
-    const VmrnLoss loss = net->loss(batch, state.iteration >= o.warmup);
-    loss.total.backward();
-    optimiser.step();
-    if (averaged_net != nullptr)  // one update a step, so a resume's count is the iteration
-      update_average(*averaged_net, *net, average_decay(o.ema, state.iteration));
-    ++state.iteration;
-    const double step_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-
-    TrainProgress p;
-    p.iteration = state.iteration;
-    p.iterations = o.iterations;
-    p.loss = loss.total.item<double>();
-    p.detection = loss.detection.item<double>();
-    p.online = loss.online.item<double>();
-    p.offline = loss.offline.item<double>();
-    p.lr = lr;
-    p.images_per_second = static_cast<double>(batch.size()) / std::max(step_seconds, 1e-9);
-    p.seconds = elapsed();
-    if (o.iterations > 0)
-      p.seconds_left = step_seconds * static_cast<double>(o.iterations - state.iteration);
-    if (o.minutes > 0)
-      p.seconds_left = p.seconds_left < 0 ? o.minutes * 60 - p.seconds
-                                          : std::min(p.seconds_left, o.minutes * 60 - p.seconds);
-    json line{{"iteration", p.iteration},
-              {"lr", lr},
-              {"loss", p.loss},
-              {"detection", p.detection},
-              {"loc", loss.loc.item<double>()},
-              {"conf", loss.conf.item<double>()},
-              {"online", p.online},
-              {"offline", p.offline},
-              {"online_pairs", loss.online_pairs},
-              {"offline_pairs", loss.offline_pairs},
-              {"seconds", seconds_before + p.seconds},
-              {"images_per_second", p.images_per_second}};
-    if (o.class_head) {
-      line["class"] = loss.cls.item<double>();
-      line["class_boxes"] = loss.class_boxes;
-    }
-    log << line.dump() << "\n" << std::flush;
-    if (o.progress) o.progress(p);
-    if (o.checkpoint_every > 0 && state.iteration % o.checkpoint_every == 0) {
-      save();
-      if (!val) write_training_curves(out);
-    }
-    if (val && loader.position() == loader.batches_per_epoch()) validate();
+    v.averaged = averaged_ != nullptr;
+    std::ofstream(paths_.val, std::ios::app) << validation_json(v).dump() << "\n" << std::flush;
+    validated_at_ = state_.iteration;
+    write_training_curves(paths_.out);
+    if (o_.validated) o_.validated(v);
   }
-  if (val && validated_at != state.iteration) validate();
-  save();
-  write_training_curves(out);
-  TrainSummary summary;
-  summary.iterations = state.iteration;
-  summary.seconds = elapsed();
-  summary.checkpoint = checkpoint_path;
-  return summary;
+
+  // The checkpoint: the weights, the optimiser, the position in the data.
+  void save() {
+    state_.epoch = loader_.epoch();
+    state_.position = loader_.position();
+    save_checkpoint(paths_.checkpoint, *networks_.net, *optimiser_.owner, state_, averaged_);
+  }
+
+  const TrainOptions& o_;
+  const RunPaths& paths_;
+  const Clock::time_point start_;
+  const c10::Device device_;
+  DataLoader loader_;
+  const NetConfig config_;
+  const std::optional<vmrd::TensorFile> val_;
+  Networks networks_;
+  VmrnImpl* const averaged_;
+  Optimiser optimiser_;
+  TrainState state_;
+  double seconds_before_ = 0;  // of earlier calls, from the log
+  std::ofstream log_;
+  std::int64_t validated_at_ = -1;  // the iteration of the latest validation of this call
+};
+
+}  // namespace
+
+void check(const TrainOptions& o) {
+  check_bounds(o);
+  check_run(o, Source{"train: ", false});
+}
+
+TrainSummary train(const TrainOptions& given) {
+  check_bounds(given);  // first: the only options a resume takes from the call
+  const auto start = Clock::now();
+  const RunPaths paths(given.out);
+  const TrainOptions o = given.resume ? resumed_options(given, paths) : fresh_options(given, paths);
+  return Run(o, paths, given.resume, start).run();
 }
 
 }  // namespace vmrn

@@ -135,17 +135,25 @@ struct TrainSummary {
   std::filesystem::path checkpoint;
 };
 
-// Trains (or resumes) a run. Throws std::invalid_argument for options that make no sense (no
-// bound at all, a batch size of 0, an unknown config, optimiser, rel_data or device, lr_decay_at
-// fractions outside (0, 1) or given with lr_steps, a max_expand outside [1, 4], an ema outside
-// [0, 1), a lambda outside [0, 1], a match_iou outside (0, 1] or a negative_iou outside
-// [0, match_iou], a class_score outside [0, 1] or a class_max_detections below 1, stride4_convs,
-// stride8_convs or stride16_convs outside [0, 16] or given to vgg16, patch_stem given to vgg16,
-// stride8_channels outside [1, 512] or given to vgg16, a validation file with another class list
-// than the training file's), std::runtime_error when `out` holds a run and `resume` is off, or
-// `resume` is on and `out` has no checkpoint, when a resumed run's train.json does not parse or
-// holds a max_expand, an ema or a lambda out of range (naming the file), and what the tensor
-// file reader and the checkpoint throw.
+// Checks a run's options, the one list of the checks of train() and `vmrn train`: throws
+// std::invalid_argument naming the option's flag ("train: --ema is in [0, 1), not 1") for no bound
+// at all, a negative or nan minutes, a batch size of 0, an unknown config, optimiser or rel_data,
+// lr_decay_at fractions outside (0, 1) or given with lr_steps, a max_expand outside [1, 4], an
+// ema outside [0, 1), a lambda or mu outside [0, 1], an lr or relation_lr_scale not positive, a
+// match_iou outside (0, 1] or a negative_iou outside [0, match_iou] (the config's when unset),
+// negatives_per_positive or class_max_detections below 1, a class_score outside [0, 1],
+// stride4_convs, stride8_convs or stride16_convs outside [0, 16] or given to vgg16, patch_stem
+// given to vgg16, stride8_channels outside [1, 512] or given to vgg16. The options as train.json
+// holds them (trainer.cpp's reader and writer) are checked by the same list on resume.
+void check(const TrainOptions& options);
+
+// Trains (or resumes) a run. Throws std::invalid_argument for options that check() refuses, an
+// unknown device or a validation file with another class list than the training file's,
+// std::runtime_error when `out` holds a run and `resume` is off, or `resume` is on and `out` has
+// no checkpoint, when a resumed run's train.json does not parse or holds a value that check()
+// would refuse (naming the file and the key: "<path>: ema is in [0, 1), not 1"; the backbone
+// options are not refused for vgg16 there, as train.json holds the values used), and what the
+// tensor file reader and the checkpoint throw.
 TrainSummary train(const TrainOptions& options);
 
 }  // namespace vmrn
