@@ -64,6 +64,28 @@ CLI::Validator number_between(double lo, double hi) {
       "NUMBER in " + range);
 }
 
+CLI::Validator number_at_least_below(double lo, double hi) {
+  const std::string range = "[" + shown(lo) + ", " + shown(hi) + ")";
+  return CLI::Validator(
+      [lo, hi, range](std::string& v) -> std::string {
+        const std::optional<double> x = parse_number(v);
+        if (x && *x >= lo && *x < hi) return "";
+        return "a number in " + range + ", not '" + v + "'";
+      },
+      "NUMBER in " + range);
+}
+
+CLI::Validator number_above_at_most(double lo, double hi) {
+  const std::string range = "(" + shown(lo) + ", " + shown(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& v) -> std::string {
+        const std::optional<double> x = parse_number(v);
+        if (x && *x > lo && *x <= hi) return "";
+        return "a number in " + range + ", not '" + v + "'";
+      },
+      "NUMBER in " + range);
+}
+
 CLI::Validator positive_number() {
   return CLI::Validator(
       [](std::string& v) -> std::string {

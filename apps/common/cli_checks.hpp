@@ -24,6 +24,10 @@ std::optional<std::uint64_t> parse_unsigned_whole_number(const std::string& text
 CLI::Validator number_in(double lo, double hi);
 // A number strictly between lo and hi: "a number in (0, 1), not '1'". Help: "NUMBER in (0, 1)".
 CLI::Validator number_between(double lo, double hi);
+// A number in [lo, hi): "a number in [0, 1), not '1'". Help: "NUMBER in [0, 1)".
+CLI::Validator number_at_least_below(double lo, double hi);
+// A number in (lo, hi]: "a number in (0, 1], not '0'". Help: "NUMBER in (0, 1]".
+CLI::Validator number_above_at_most(double lo, double hi);
 // A number above 0: "a positive number, not '0'". Help: "NUMBER > 0".
 CLI::Validator positive_number();
 // A whole number in [lo, hi]: "a whole number in [0, 16], not '17'". Help: "INTEGER in [0, 16]".

@@ -75,139 +75,157 @@ int run_train(TrainOptions options, std::ostream& out, std::ostream& err) {
   }
 }
 
-}  // namespace
+// What `vmrn train` parses: the options, and the flags and texts that become options.
+struct TrainFlags {
+  TrainOptions options;
+  bool no_augment = false, no_rotate = false, no_rel_grad = false, no_masks = false,
+       no_geometry = false, no_top_down = false;
+  std::string stem, lambda;
+};
 
-CLI::App* add_train_command(CLI::App& app, Runner& run) {
-  auto o = std::make_shared<TrainOptions>();
-  auto no_augment = std::make_shared<bool>(false);
-  auto no_rotate = std::make_shared<bool>(false);
-  auto no_rel_grad = std::make_shared<bool>(false);
-  auto no_masks = std::make_shared<bool>(false);
-  auto no_geometry = std::make_shared<bool>(false);
-  auto no_top_down = std::make_shared<bool>(false);
-  auto stem = std::make_shared<std::string>();
-  auto lambda = std::make_shared<std::string>();
-  CLI::App* sub = app.add_subcommand("train", "Train (or resume) VMRN on training tensors");
-  sub->add_option("--data", o->data, "Training tensors (vmrd export-tensors)")
+// The run: its data, folder, device, config, bounds, seed, threads, resumption and batch size.
+void add_run_options(CLI::App& sub, TrainFlags& f) {
+  sub.add_option("--data", f.options.data, "Training tensors (vmrd export-tensors)")
       ->required()
       ->check(CLI::ExistingFile);
-  sub->add_option("--val", o->val,
-                  "Validation tensors: the metrics after every epoch, in val.jsonl and curves.png")
+  sub.add_option("--val", f.options.val,
+                 "Validation tensors: the metrics after every epoch, in val.jsonl and curves.png")
       ->check(CLI::ExistingFile);
-  sub->add_option("--device", o->device, device_help());
-  sub->add_option("--out", o->out, "Run folder: train.json, checkpoint.pt, metrics.jsonl")
+  sub.add_option("--device", f.options.device, device_help());
+  sub.add_option("--out", f.options.out, "Run folder: train.json, checkpoint.pt, metrics.jsonl")
       ->required();
-  sub->add_option("--config", o->config, "Network: compact or vgg16 (default compact)")
+  sub.add_option("--config", f.options.config, "Network: compact or vgg16 (default compact)")
       ->check(CLI::IsMember(config_names()));
-  auto* iters = sub->add_option("--iters", o->iterations, "Stop at this iteration")
+  auto* iters = sub.add_option("--iters", f.options.iterations, "Stop at this iteration")
                     ->check(cli::whole_number_at_least(1));
-  auto* minutes = sub->add_option("--minutes", o->minutes, "Stop after this many minutes")
+  auto* minutes = sub.add_option("--minutes", f.options.minutes, "Stop after this many minutes")
                       ->check(cli::positive_number());
   iters->excludes(minutes);
-  sub->add_option("--seed", o->seed, "Seed of the initial weights, the order and augmentation")
+  sub.add_option("--seed", f.options.seed,
+                 "Seed of the initial weights, the order and augmentation")
       ->check(cli::seed_number());
-  sub->add_option("--threads", o->threads, "libtorch threads (default: all cores)")
+  sub.add_option("--threads", f.options.threads, "libtorch threads (default: all cores)")
       ->check(cli::whole_number_at_least(1));
-  sub->add_flag("--resume", o->resume, "Continue the run in --out from its checkpoint");
-  sub->add_option("--batch", o->batch_size, "Images per batch (default 8)")
+  sub.add_flag("--resume", f.options.resume, "Continue the run in --out from its checkpoint");
+  sub.add_option("--batch", f.options.batch_size, "Images per batch (default 8)")
       ->check(cli::whole_number_at_least(1));
-  sub->add_option("--optimizer", o->optimizer,
-                  "sgd (Nesterov momentum 0.9, weight decay 5e-4; the paper's, the default) or "
-                  "adam (AdamW, weight decay 0.01; trains compact faster, docs/results.md)")
+}
+
+// The optimiser, its rate and schedule, the warm-up and the checkpoints.
+void add_schedule_options(CLI::App& sub, TrainFlags& f) {
+  sub.add_option("--optimizer", f.options.optimizer,
+                 "sgd (Nesterov momentum 0.9, weight decay 5e-4; the paper's, the default) or "
+                 "adam (AdamW, weight decay 0.01; trains compact faster, docs/results.md)")
       ->check(CLI::IsMember({"sgd", "adam"}));
-  sub->add_option("--lr", o->lr, "Learning rate (default 0.01 with sgd, 0.001 with adam)")
+  sub.add_option("--lr", f.options.lr, "Learning rate (default 0.01 with sgd, 0.001 with adam)")
       ->check(cli::positive_number());
-  auto* steps = sub->add_option("--lr-steps", o->lr_steps,
-                                "Iterations at which the rate is multiplied by 0.1")
+  auto* steps = sub.add_option("--lr-steps", f.options.lr_steps,
+                               "Iterations at which the rate is multiplied by 0.1")
                     ->delimiter(',');
-  auto* decay = sub->add_option("--lr-decay-at", o->lr_decay_at,
-                                "Fractions of the run (of --iters or of --minutes) at which the "
-                                "rate is multiplied by 0.1 (default 0.7,0.9; none with --lr-steps)")
+  auto* decay = sub.add_option("--lr-decay-at", f.options.lr_decay_at,
+                               "Fractions of the run (of --iters or of --minutes) at which the "
+                               "rate is multiplied by 0.1 (default 0.7,0.9; none with --lr-steps)")
                     ->delimiter(',');
   steps->excludes(decay);
-  sub->add_option("--relation-lr", o->relation_lr_scale,
-                  "The relation head's rate as a multiple of --lr (default 1)")
+  sub.add_option("--relation-lr", f.options.relation_lr_scale,
+                 "The relation head's rate as a multiple of --lr (default 1)")
       ->check(cli::positive_number());
-  sub->add_option("--warmup", o->warmup, "Detector-only iterations at the start (default 0)")
+  sub.add_option("--warmup", f.options.warmup, "Detector-only iterations at the start (default 0)")
       ->check(cli::whole_number_at_least(0));
-  sub->add_option("--checkpoint-every", o->checkpoint_every,
-                  "Iterations between checkpoints (default 500)")
+  sub.add_option("--checkpoint-every", f.options.checkpoint_every,
+                 "Iterations between checkpoints (default 500)")
       ->check(cli::whole_number_at_least(1));
-  auto* augment_off = sub->add_flag("--no-augment", *no_augment, "Train on the images as they are");
-  sub->add_flag("--no-rotate", *no_rotate,
-                "Augment without quarter turns (the images keep their up)")
+}
+
+// The augmentation.
+void add_augmentation_options(CLI::App& sub, TrainFlags& f) {
+  CLI::Option* augment_off =
+      sub.add_flag("--no-augment", f.no_augment, "Train on the images as they are");
+  sub.add_flag("--no-rotate", f.no_rotate,
+               "Augment without quarter turns (the images keep their up)")
       ->excludes(augment_off);
-  sub->add_option("--max-expand", o->max_expand,
-                  "Zoom-out: half of the images go on a canvas up to this many times each side "
-                  "(1: none; default 2)")
+  sub.add_option("--max-expand", f.options.max_expand,
+                 "Zoom-out: half of the images go on a canvas up to this many times each side "
+                 "(1: none; default 2)")
       ->check(cli::number_in(1, 4))
       ->excludes(augment_off);
-  sub->add_flag("--no-rel-grad", *no_rel_grad,
-                "The relation loss does not reach the shared features");
-  sub->add_flag("--no-masks", *no_masks,
-                "The paper's relation head: no spatial masks of the pair in the union branch");
-  sub->add_flag("--no-geometry", *no_geometry,
-                "No pair geometry (the two boxes as numbers) in the relation head");
-  sub->add_flag("--no-top-down", *no_top_down,
-                "compact without the top-down path into the shared map (vgg16 has none)");
+}
+
+// The network: the relation head, the class head and compact's backbone.
+void add_network_options(CLI::App& sub, TrainFlags& f) {
+  sub.add_flag("--no-rel-grad", f.no_rel_grad,
+               "The relation loss does not reach the shared features");
+  sub.add_flag("--no-masks", f.no_masks,
+               "The paper's relation head: no spatial masks of the pair in the union branch");
+  sub.add_flag("--no-geometry", f.no_geometry,
+               "No pair geometry (the two boxes as numbers) in the relation head");
+  sub.add_flag("--no-top-down", f.no_top_down,
+               "compact without the top-down path into the shared map (vgg16 has none)");
   auto* class_head =
-      sub->add_flag("--class-head", o->class_head,
-                    "A second look at each detection's class from its ROI-aligned features, its "
-                    "score the geometric mean of the two classifiers'");
+      sub.add_flag("--class-head", f.options.class_head,
+                   "A second look at each detection's class from its ROI-aligned features, its "
+                   "score the geometric mean of the two classifiers'");
   // compact's backbone depth and the class head's boxes; the help gives the config's defaults.
   const NetConfig compact = make_config("compact", 1);
-  sub->add_option("--class-score", o->class_score,
-                  "The class head trains on the detections of at least this score (default " +
-                      short_number(compact.class_score) + ")")
+  sub.add_option("--class-score", f.options.class_score,
+                 "The class head trains on the detections of at least this score (default " +
+                     short_number(compact.class_score) + ")")
       ->check(cli::number_in(0, 1))
       ->needs(class_head);
-  sub->add_option("--class-max-detections", o->class_max_detections,
-                  "The class head trains on at most this many detections an image, best first "
-                  "(default " +
-                      std::to_string(compact.class_max_detections) + ")")
+  sub.add_option("--class-max-detections", f.options.class_max_detections,
+                 "The class head trains on at most this many detections an image, best first "
+                 "(default " +
+                     std::to_string(compact.class_max_detections) + ")")
       ->check(cli::whole_number_at_least(1))
       ->needs(class_head);
   for (const auto& [flag, value, fallback, what] :
-       {std::tuple{"--stride4-convs", &o->stride4_convs, compact.stride4_convs,
+       {std::tuple{"--stride4-convs", &f.options.stride4_convs, compact.stride4_convs,
                    "32 channels at stride 4 after the downsampling one"},
-        {"--stride8-convs", &o->stride8_convs, compact.stride8_convs,
+        {"--stride8-convs", &f.options.stride8_convs, compact.stride8_convs,
          "--stride8-channels channels at stride 8 after the downsampling one, the last giving "
          "the shared map"},
-        {"--stride16-convs", &o->stride16_convs, compact.stride16_convs,
+        {"--stride16-convs", &f.options.stride16_convs, compact.stride16_convs,
          "128 channels at stride 16 after the downsampling one, the last giving the second "
          "source map and the top-down path's input"}})
-    sub->add_option(flag, *value,
-                    std::string("compact: 3x3 convolutions of ") + what + " (default " +
-                        std::to_string(fallback) + ")")
+    sub.add_option(flag, *value,
+                   std::string("compact: 3x3 convolutions of ") + what + " (default " +
+                       std::to_string(fallback) + ")")
         ->check(cli::whole_number_in(0, 16));
-  sub->add_option(
-         "--stem", *stem,
+  sub.add_option(
+         "--stem", f.stem,
          std::string("compact: patch (one 4x4 convolution of stride 4 to 32 channels) or "
                      "convs (3x3 convolutions of stride 2 to 16, then 32 channels) (default ") +
              (compact.patch_stem ? "patch" : "convs") + ")")
       ->check(CLI::IsMember({"patch", "convs"}));
-  sub->add_option("--stride8-channels", o->stride8_channels,
-                  "compact: channels at stride 8, and so of the shared map (default " +
-                      std::to_string(compact.stride8_channels) + ")")
+  sub.add_option("--stride8-channels", f.options.stride8_channels,
+                 "compact: channels at stride 8, and so of the shared map (default " +
+                     std::to_string(compact.stride8_channels) + ")")
       ->check(cli::whole_number_in(1, 512));
-  sub->add_option("--match-iou", o->match_iou,
-                  "IoU with a ground truth from which a default box is positive (default 0.5, as "
-                  "in SSD)")
+}
+
+// The losses: matching, hard negatives, the relation data and weights, and the average of the
+// weights.
+void add_loss_options(CLI::App& sub, TrainFlags& f) {
+  const NetConfig compact = make_config("compact", 1);  // the help gives its defaults
+  sub.add_option("--match-iou", f.options.match_iou,
+                 "IoU with a ground truth from which a default box is positive (default 0.5, as "
+                 "in SSD)")
+      ->check(cli::number_above_at_most(0, 1));
+  sub.add_option("--negative-iou", f.options.negative_iou,
+                 "Default boxes whose IoU is in [this, --match-iou) are not mined as negatives "
+                 "(default: --match-iou, none)")
       ->check(cli::number_in(0, 1));
-  sub->add_option("--negative-iou", o->negative_iou,
-                  "Default boxes whose IoU is in [this, --match-iou) are not mined as negatives "
-                  "(default: --match-iou, none)")
-      ->check(cli::number_in(0, 1));
-  sub->add_option("--negatives-per-positive", o->negatives_per_positive,
-                  "The hard negative mining's background boxes per positive one (default " +
-                      std::to_string(compact.negatives_per_positive) + ", as in SSD)")
+  sub.add_option("--negatives-per-positive", f.options.negatives_per_positive,
+                 "The hard negative mining's background boxes per positive one (default " +
+                     std::to_string(compact.negatives_per_positive) + ", as in SSD)")
       ->check(cli::whole_number_at_least(1));
-  sub->add_option("--rel-data", o->rel_data, "Relation data: online, offline or both (default)")
+  sub.add_option("--rel-data", f.options.rel_data,
+                 "Relation data: online, offline or both (default)")
       ->check(CLI::IsMember({"online", "offline", "both"}));
-  sub->add_option("--lambda", *lambda,
-                  "The online relation data's weight in the relation loss, the offline data's "
-                  "being 1 - this: a number in [0, 1] (default 0.5, the paper's) or pairs (each "
-                  "batch's share of online pairs: the mean over all its pairs)")
+  sub.add_option("--lambda", f.lambda,
+                 "The online relation data's weight in the relation loss, the offline data's "
+                 "being 1 - this: a number in [0, 1] (default 0.5, the paper's) or pairs (each "
+                 "batch's share of online pairs: the mean over all its pairs)")
       ->check(
           [](const std::string& v) -> std::string {
             const std::optional<double> x = cli::parse_number(v);
@@ -215,41 +233,55 @@ CLI::App* add_train_command(CLI::App& app, Runner& run) {
             return "a number in [0, 1] or pairs, not '" + v + "'";
           },
           "NUMBER in [0, 1] or pairs");
-  sub->add_option("--mu", o->mu,
-                  "The detection loss's weight, the relation loss's being 1 - this (default 0.5, "
-                  "the paper's)")
+  sub.add_option("--mu", f.options.mu,
+                 "The detection loss's weight, the relation loss's being 1 - this (default 0.5, "
+                 "the paper's)")
       ->check(cli::number_in(0, 1));
-  sub->add_option("--ema", o->ema,
-                  "Keep a moving average of the weights with this decay (0.999: about the last "
-                  "1,000 steps), which validation and predict use (0: none; default 0)")
-      ->check(cli::number_in(0, 1));
+  sub.add_option("--ema", f.options.ema,
+                 "Keep a moving average of the weights with this decay (0.999: about the last "
+                 "1,000 steps), which validation and predict use (0: none; default 0)")
+      ->check(cli::number_at_least_below(0, 1));
+}
+
+// The options that the parsed flags give, with the defaults that depend on other flags.
+TrainOptions options_of(const TrainFlags& f, const CLI::App& sub) {
+  TrainOptions options = f.options;
+  if (sub.count("--stem") > 0) options.patch_stem = f.stem == "patch";
+  if (f.lambda == "pairs") {
+    options.lambda_by_pairs = true;
+  } else if (!f.lambda.empty()) {
+    options.lambda = std::stod(f.lambda);
+  }
+  options.augment = !f.no_augment;
+  options.rotate = !f.no_rotate;
+  options.relation_grad = !f.no_rel_grad;
+  options.masks = !f.no_masks;
+  options.geometry = !f.no_geometry;
+  options.top_down = !f.no_top_down;
+  if (sub.count("--lr-steps") == 0 && sub.count("--lr-decay-at") == 0)
+    options.lr_decay_at = {0.7, 0.9};
+  if (options.optimizer == "adam") {
+    if (sub.count("--lr") == 0) options.lr = 0.001;
+    options.weight_decay = 0.01;
+  }
+  return options;
+}
+
+}  // namespace
+
+CLI::App* add_train_command(CLI::App& app, Runner& run) {
+  auto flags = std::make_shared<TrainFlags>();
+  CLI::App* sub = app.add_subcommand("train", "Train (or resume) VMRN on training tensors");
+  add_run_options(*sub, *flags);
+  add_schedule_options(*sub, *flags);
+  add_augmentation_options(*sub, *flags);
+  add_network_options(*sub, *flags);
+  add_loss_options(*sub, *flags);
   sub->callback([sub] {
     if (sub->count("--iters") == 0 && sub->count("--minutes") == 0)
       throw CLI::ValidationError("--iters or --minutes is required");
   });
-  run = [o, no_augment, no_rotate, no_rel_grad, no_masks, no_geometry, no_top_down, stem, lambda,
-         sub] {
-    TrainOptions options = *o;
-    if (sub->count("--stem") > 0) options.patch_stem = *stem == "patch";
-    if (*lambda == "pairs") {
-      options.lambda_by_pairs = true;
-    } else if (!lambda->empty()) {
-      options.lambda = std::stod(*lambda);
-    }
-    options.augment = !*no_augment;
-    options.rotate = !*no_rotate;
-    options.relation_grad = !*no_rel_grad;
-    options.masks = !*no_masks;
-    options.geometry = !*no_geometry;
-    options.top_down = !*no_top_down;
-    if (sub->count("--lr-steps") == 0 && sub->count("--lr-decay-at") == 0)
-      options.lr_decay_at = {0.7, 0.9};
-    if (options.optimizer == "adam") {
-      if (sub->count("--lr") == 0) options.lr = 0.001;
-      options.weight_decay = 0.01;
-    }
-    return run_train(options, std::cout, std::cerr);
-  };
+  run = [flags, sub] { return run_train(options_of(*flags, *sub), std::cout, std::cerr); };
   return sub;
 }
 
