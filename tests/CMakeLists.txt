@@ -115,10 +115,13 @@ if(VMRD_BUILD_TESTS)
                                                  GTest::gtest_main)
     gtest_discover_tests(vmrn_net_tests DISCOVERY_TIMEOUT 120
                          PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+    # A precompiled <torch/torch.h> for the tests that include libtorch (vmrn/net/CMakeLists.txt).
+    target_precompile_headers(vmrn_net_tests PRIVATE <torch/torch.h>)
+    set_source_files_properties(vmrn/net/augment_test.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
     if(VMRD_BUILD_APPS)
       add_executable(vmrn_cli_tests apps/vmrn_cli_test.cpp)
       vmrd_target_defaults(vmrn_cli_tests)
-      target_link_libraries(vmrn_cli_tests PRIVATE vmrd_test_support vmrd::scene
+      target_link_libraries(vmrn_cli_tests PRIVATE vmrd_test_support vmrd::scene vmrd::tensors
                                                    GTest::gtest_main)
       target_compile_definitions(vmrn_cli_tests PRIVATE VMRN_EXE="$<TARGET_FILE:vmrn>"
                                                         VMRD_EXE="$<TARGET_FILE:vmrd>")

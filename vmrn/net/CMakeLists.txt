@@ -6,7 +6,10 @@
 # Every file that includes libtorch takes tens of seconds to compile, so the libtorch sources are
 # few and grouped by part (ssd.cpp, op2l.cpp, vmrn_model.cpp, data_loader.cpp, checkpoint.cpp,
 # trainer.cpp, predictor.cpp, bench.cpp, device.cpp, weight_average.cpp); net_config.cpp and
-# augment.cpp do not include libtorch.
+# augment.cpp do not include libtorch. The libtorch sources share a precompiled <torch/torch.h>
+# (the two without libtorch skip it, so that they stay without it); vmrn_net_tests has its own
+# (tests/CMakeLists.txt): an executable's flags differ from a library's -fPIC, so it cannot
+# reuse this one.
 find_package(Torch REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json REQUIRED)
@@ -26,3 +29,6 @@ vmrd_library(vmrn_net vmrn net
 target_link_libraries(vmrn_net PUBLIC vmrd::tensors vmrn::metrics vmrn::report opencv_core
                                       ${TORCH_LIBRARIES}
                                PRIVATE opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
+target_precompile_headers(vmrn_net PRIVATE <torch/torch.h>)
+set_source_files_properties(src/augment.cpp src/net_config.cpp PROPERTIES
+                            SKIP_PRECOMPILE_HEADERS ON)
