@@ -217,9 +217,17 @@ TEST(VmrnCli, TrainMatchingThresholds) {
   EXPECT_EQ(j.at("negative_iou"), 0.3);
   EXPECT_EQ(refused(dir, "above", " --negative-iou 0.6"),
             "train: --negative-iou is in [0, 0.5] (--match-iou), not 0.6\n");
-  for (const std::string flag : {"--match-iou", "--negative-iou"}) {
-    const std::string err = refused(dir, "range", " " + flag + " 1.5");
-    EXPECT_EQ(err.rfind("vmrn train: " + flag + ": a number in [0, 1], not '1.5'\n", 0), 0u) << err;
+  // The ranges of the trainer's check(): --match-iou is in (0, 1], --negative-iou in [0, 1] (and
+  // at most --match-iou, above).
+  for (const auto& [flag, value, range] : {std::tuple{"--match-iou", "1.5", "(0, 1]"},
+                                           {"--match-iou", "0", "(0, 1]"},
+                                           {"--negative-iou", "1.5", "[0, 1]"}}) {
+    const std::string err = refused(dir, "range", std::string(" ") + flag + " " + value);
+    EXPECT_EQ(err.rfind(std::string("vmrn train: ") + flag + ": a number in " + range + ", not '" +
+                            value + "'\n",
+                        0),
+              0u)
+        << err;
   }
 }
 
@@ -324,9 +332,12 @@ TEST(VmrnCli, TrainEma) {
   EXPECT_EQ(trained_options(dir, "default", "").at("ema"), 0.0);
   EXPECT_EQ(trained_options(dir, "ema", " --ema 0.999").at("ema"), 0.999);
   // 1 passes the command's check; train() refuses it (the average would never move).
-  EXPECT_EQ(refused(dir, "one", " --ema 1"), "train: --ema is in [0, 1), not 1\n");
-  const std::string err = refused(dir, "range", " --ema 1.5");
-  EXPECT_EQ(err.rfind("vmrn train: --ema: a number in [0, 1], not '1.5'\n", 0), 0u) << err;
+  // [0, 1), as the trainer's check(): 1 is refused by the command line itself.
+  for (const std::string value : {"1", "1.5"}) {
+    const std::string err = refused(dir, "range", " --ema " + value);
+    EXPECT_EQ(err.rfind("vmrn train: --ema: a number in [0, 1), not '" + value + "'\n", 0), 0u)
+        << err;
+  }
 }
 
 // --class-head: off by default; on, train.json and the run's metrics say so.

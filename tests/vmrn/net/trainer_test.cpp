@@ -1031,4 +1031,92 @@ TEST(Trainer, RefusesRunsWithoutBoundOrToResumeNothing) {
 }
 
 }  // namespace
+// check(): the one list of the options' checks; each bad value alone is refused with its message.
+TEST(TrainerCheck, RefusesEachBadValueWithItsMessage) {
+  TrainOptions good;
+  good.iterations = 1;
+  EXPECT_NO_THROW(check(good));
+  const double nan = std::nan("");
+  using Set = std::function<void(TrainOptions&)>;
+  const std::vector<std::pair<Set, std::string>> cases{
+      {[](TrainOptions& o) { o.iterations = 0; }, "give a number of iterations or of minutes"},
+      {[&](TrainOptions& o) { o.minutes = nan; },
+       "--minutes is a positive number (or 0: no bound), not nan"},
+      {[](TrainOptions& o) { o.batch_size = 0; }, "batch size 0"},
+      {[](TrainOptions& o) {
+         o.lr_decay_at = {0.5, 1};
+       },
+       "--lr-decay-at fractions are in (0, 1), not 1"},
+      {[](TrainOptions& o) { o.optimizer = "rmsprop"; },
+       "the optimiser is sgd or adam, not 'rmsprop'"},
+      {[](TrainOptions& o) { o.max_expand = 0.5; }, "--max-expand is in [1, 4], not 0.5"},
+      {[](TrainOptions& o) { o.ema = 1; }, "--ema is in [0, 1), not 1"},
+      {[](TrainOptions& o) { o.ema = -0.5; }, "--ema is in [0, 1), not -0.5"},
+      {[](TrainOptions& o) { o.lambda = 1.5; }, "--lambda is in [0, 1] (or pairs), not 1.5"},
+      {[](TrainOptions& o) { o.mu = -0.25; }, "--mu is in [0, 1], not -0.25"},
+      {[](TrainOptions& o) { o.lr = 0; }, "--lr is a positive number, not 0"},
+      {[](TrainOptions& o) { o.relation_lr_scale = -1; },
+       "--relation-lr is a positive number, not -1"},
+      {[](TrainOptions& o) {
+         o.lr_steps = {2};
+         o.lr_decay_at = {0.5};
+       },
+       "--lr-steps and --lr-decay-at do not go together"},
+      {[](TrainOptions& o) { o.rel_data = "sometimes"; },
+       "rel_data is online, offline or both, not 'sometimes'"},
+      {[](TrainOptions& o) { o.negatives_per_positive = 0; },
+       "--negatives-per-positive is at least 1, not 0"},
+      {[](TrainOptions& o) { o.class_score = 1.5; }, "class_score is in [0, 1], not 1.5"},
+      {[](TrainOptions& o) { o.class_max_detections = 0; },
+       "class_max_detections is at least 1, not 0"},
+      {[](TrainOptions& o) { o.match_iou = 0; }, "--match-iou is in (0, 1], not 0"},
+      {[](TrainOptions& o) { o.match_iou = 1.5; }, "--match-iou is in (0, 1], not 1.5"},
+      {[](TrainOptions& o) { o.negative_iou = 0.6; },
+       "--negative-iou is in [0, 0.5] (--match-iou), not 0.6"},
+      {[](TrainOptions& o) {
+         o.match_iou = 0.4;
+         o.negative_iou = 0.45;
+       },
+       "--negative-iou is in [0, 0.4] (--match-iou), not 0.45"},
+      {[](TrainOptions& o) { o.negative_iou = -0.1; },
+       "--negative-iou is in [0, 0.5] (--match-iou), not -0.1"},
+      {[](TrainOptions& o) { o.stride4_convs = 17; }, "--stride4-convs is in [0, 16], not 17"},
+      {[](TrainOptions& o) { o.stride8_convs = -1; }, "--stride8-convs is in [0, 16], not -1"},
+      {[](TrainOptions& o) { o.stride16_convs = 17; }, "--stride16-convs is in [0, 16], not 17"},
+      {[](TrainOptions& o) { o.stride8_channels = 0; }, "--stride8-channels is in [1, 512], not 0"},
+      {[](TrainOptions& o) {
+         o.config = "vgg16";
+         o.stride4_convs = 1;
+       },
+       "--stride4-convs is for compact (vgg16 has its own layers)"},
+      {[](TrainOptions& o) {
+         o.config = "vgg16";
+         o.patch_stem = false;
+       },
+       "--stem is for compact (vgg16 has its own layers)"},
+      {[](TrainOptions& o) {
+         o.config = "vgg16";
+         o.stride8_channels = 64;
+       },
+       "--stride8-channels is for compact (vgg16 has its own layers)"}};
+  for (const auto& [set, message] : cases) {
+    TrainOptions bad = good;
+    set(bad);
+    try {
+      check(bad);
+      ADD_FAILURE() << "no error: " << message;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(e.what(), "train: " + message);
+    }
+  }
+  // The edges that are in range.
+  for (const Set& set : std::vector<Set>{
+           [](TrainOptions& o) { o.ema = 0.999; }, [](TrainOptions& o) { o.match_iou = 1; },
+           [](TrainOptions& o) { o.negative_iou = 0.5; }, [](TrainOptions& o) { o.minutes = 1; }}) {
+    TrainOptions edge = good;
+    set(edge);
+    EXPECT_NO_THROW(check(edge));
+  }
+}
+
 }  // namespace vmrn
