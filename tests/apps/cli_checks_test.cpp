@@ -50,6 +50,19 @@ TEST(Checks, NumberIn) {
   EXPECT_EQ(number_in(0.05, 2.5).get_description(), "NUMBER in [0.05, 2.5]");
 }
 
+TEST(Checks, HalfOpenRanges) {
+  const CLI::Validator ema = number_at_least_below(0, 1);
+  for (const std::string good : {"0", "0.5", "0.999"}) EXPECT_EQ(verdict(ema, good), "") << good;
+  EXPECT_EQ(verdict(ema, "1"), "a number in [0, 1), not '1'");
+  EXPECT_EQ(verdict(ema, "-0.1"), "a number in [0, 1), not '-0.1'");
+  EXPECT_EQ(ema.get_description(), "NUMBER in [0, 1)");
+  const CLI::Validator iou = number_above_at_most(0, 1);
+  for (const std::string good : {"1", "0.5", "1e-3"}) EXPECT_EQ(verdict(iou, good), "") << good;
+  EXPECT_EQ(verdict(iou, "0"), "a number in (0, 1], not '0'");
+  EXPECT_EQ(verdict(iou, "nan"), "a number in (0, 1], not 'nan'");
+  EXPECT_EQ(iou.get_description(), "NUMBER in (0, 1]");
+}
+
 TEST(Checks, PositiveNumber) {
   const CLI::Validator check = positive_number();
   for (const std::string good : {"1", "0.001", "1e-9", "90"})
