@@ -9,6 +9,7 @@
 #include <map>
 #include <random>
 
+#include "support/objects.hpp"
 #include "support/random_annotation.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/classes.hpp"
@@ -32,16 +33,7 @@ using testing::folder_bytes;
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-Object object(const char* name, int index, Box box, std::vector<int> parents = {},
-              std::vector<int> children = {}) {
-  Object o;
-  o.name = name;
-  o.index = index;
-  o.box = box;
-  o.parents = std::move(parents);
-  o.children = std::move(children);
-  return o;
-}
+using testing::object;
 
 Dataset one_image(std::vector<Object> objects) {
   Dataset d;

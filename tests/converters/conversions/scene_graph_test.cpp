@@ -1,6 +1,7 @@
 // Scene graphs: boxes as COCO's, "on" pointing from the object on top to its support, ids unique
 // over the file, and what is not carried.
 #include "vmrd/conversions/scene_graph.hpp"
+#include "support/objects.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -12,16 +13,7 @@ namespace {
 
 using json = nlohmann::json;
 
-Object object(const char* name, int index, Box box, std::vector<int> parents = {},
-              std::vector<int> children = {}) {
-  Object o;
-  o.name = name;
-  o.index = index;
-  o.box = box;
-  o.parents = std::move(parents);
-  o.children = std::move(children);
-  return o;
-}
+using testing::object;
 
 TEST(SceneGraph, OnPointsFromTheObjectOnTopToItsSupport) {
   Dataset d;

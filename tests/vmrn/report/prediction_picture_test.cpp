@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "support/picture_scene.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
@@ -21,32 +22,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const cv::Vec3b kGrey(128, 128, 128);
+using testing::grey_image;
+using testing::kGrey;
+using testing::object;
 
-cv::Mat grey_image(int width = 640, int height = 480) {
-  return cv::Mat(height, width, CV_8UC3, cv::Scalar(kGrey[0], kGrey[1], kGrey[2]));
-}
-
-Object object(const std::string& name, int index, Box box, std::vector<int> parents = {},
-              std::vector<int> children = {}) {
-  Object o;
-  o.name = name;
-  o.index = index;
-  o.box = box;
-  o.parents = std::move(parents);
-  o.children = std::move(children);
-  return o;
-}
-
-// A pen (index 2) on a notebook (index 1), a cup (index 3) apart; the notebook is listed last, so
-// that colours follow <index>, not the file.
 Annotation scene() {
-  Annotation a;
-  a.size = {640, 480, 3};
-  a.objects.push_back(object("pen", 2, {150, 240, 330, 260}, {1}, {}));
-  a.objects.push_back(object("cup", 3, {481, 101, 580, 200}));
-  a.objects.push_back(object("notebook", 1, {101, 201, 400, 420}, {}, {2}));
-  return a;
+  return testing::picture_scene();
 }
 
 vmrn::ImagePredictions predictions() {
