@@ -2,7 +2,7 @@
 """Why Obj. Rec., Obj. Prec. and Img. are what they are: the detections and pairs behind them.
 
 Reads a VMRD folder, the name of one of its splits and a predictions file
-(../shared/docs/metrics.md), keeps the detections at or above the relation threshold and
+(docs/evaluation.md), keeps the detections at or above the relation threshold and
 matches them to the ground truth exactly as `vmrd eval` does for the relation metrics (by the
 class list's order, then descending score, then file position; each takes the free ground truth
 of its class with the largest IoU above 0.5, falling back to the next). Then it sorts:

@@ -2,7 +2,7 @@
 """Which relations a model gets wrong on ground-truth boxes: the confusion behind Rel.
 
 Reads a VMRD folder, the name of one of its splits and a predictions file
-(../shared/docs/metrics.md), and counts every unordered pair of ground-truth objects (i, j) of
+(docs/evaluation.md), and counts every unordered pair of ground-truth objects (i, j) of
 the split's images, i before j in the annotation, by its true label and its predicted one,
 exactly as `vmrd eval` does for Rel.: entries in either direction, averaged, the largest
 component (parent, child, none on ties), none where a pair has no entry (also in an image the
