@@ -1,9 +1,10 @@
 # vmrd::scene: the synthetic scene engine (docs/synthetic-data.md): object models from URDF
-# (urdfdom), scene composition (Eigen), the software rasterizer (OpenCV images), URDF scene export
-# and the dataset generator behind `vmrd synth`. Depends on vmrd::core, Eigen and OpenCV core
-# (public), urdfdom, pugixml and OpenCV imgproc/imgcodecs (private).
+# (urdfdom), scene physics (Bullet) and composition (Eigen), the software rasterizer (OpenCV
+# images), URDF scene export and the dataset generator behind `vmrd synth`. Depends on vmrd::core,
+# Eigen and OpenCV core (public), urdfdom, Bullet, pugixml and OpenCV imgproc/imgcodecs (private).
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
+find_package(Bullet REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 # The builtin object models (objects/*.urdf) are compiled into the library, so that `vmrd synth`
@@ -21,8 +22,9 @@ add_custom_command(
   VERBATIM)
 
 vmrd_library(vmrd_scene vmrd scene
-  src/object_model.cpp src/raster.cpp src/scene.cpp src/scene_urdf.cpp src/synth.cpp
+  src/object_model.cpp src/physics.cpp src/raster.cpp src/scene.cpp src/scene_urdf.cpp src/synth.cpp
   ${builtin_source})
 target_link_libraries(vmrd_scene PUBLIC vmrd::core Eigen3::Eigen opencv_core
                                  PRIVATE opencv_imgproc opencv_imgcodecs urdfdom::urdfdom_model
-                                         pugixml::pugixml)
+                                         pugixml::pugixml ${BULLET_LIBRARIES})
+target_include_directories(vmrd_scene SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})

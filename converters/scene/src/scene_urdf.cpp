@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "vmrd/number.hpp"
+#include "vmrd/scene/physics.hpp"
 #include "vmrd/xml_io.hpp"
 
 namespace vmrd {
@@ -33,6 +34,21 @@ void origin(pugi::xml_node parent, const Eigen::Isometry3d& t) {
   o.append_attribute("rpy") = vec(rpy(t.linear())).c_str();
 }
 
+// A part's shape as URDF <geometry>.
+void geometry(pugi::xml_node parent, const Part& part) {
+  pugi::xml_node geometry = parent.append_child("geometry");
+  if (part.shape == Shape::box) {
+    geometry.append_child("box").append_attribute("size") = vec(part.size).c_str();
+  } else if (part.shape == Shape::cylinder) {
+    pugi::xml_node c = geometry.append_child("cylinder");
+    c.append_attribute("radius") = format_decimals6(part.size.x()).c_str();
+    c.append_attribute("length") = format_decimals6(part.size.z()).c_str();
+  } else {
+    geometry.append_child("sphere").append_attribute("radius") =
+        format_decimals6(part.size.x()).c_str();
+  }
+}
+
 }  // namespace
 
 std::string format_scene_urdf(const std::string& id, const SynthImage& image,
@@ -40,7 +56,8 @@ std::string format_scene_urdf(const std::string& id, const SynthImage& image,
   pugi::xml_document doc;
   doc.append_child(pugi::node_comment)
       .set_value((" VMRD synthetic scene " + id +
-                  ": the table top is z = 0; each object is placed by a fixed joint from world ")
+                  ": the table top is z = 0; each object is placed by a fixed joint from world; "
+                  "a simulator makes each object link a free body there ")
                      .c_str());
   pugi::xml_node robot = doc.append_child("robot");
   robot.append_attribute("name") = ("scene_" + id).c_str();
@@ -59,36 +76,33 @@ std::string format_scene_urdf(const std::string& id, const SynthImage& image,
       pugi::xml_node visual = link.append_child("visual");
       visual.append_attribute("name") = (part.link + "_" + std::to_string(p)).c_str();
       origin(visual, part.pose);
-      pugi::xml_node geometry = visual.append_child("geometry");
-      if (part.shape == Shape::box) {
-        geometry.append_child("box").append_attribute("size") = vec(part.size).c_str();
-      } else if (part.shape == Shape::cylinder) {
-        pugi::xml_node c = geometry.append_child("cylinder");
-        c.append_attribute("radius") = format_decimals6(part.size.x()).c_str();
-        c.append_attribute("length") = format_decimals6(part.size.z()).c_str();
-      } else {
-        geometry.append_child("sphere").append_attribute("radius") =
-            format_decimals6(part.size.x()).c_str();
-      }
+      geometry(visual, part);
       pugi::xml_node material = visual.append_child("material");
       material.append_attribute("name") = (link_name + "_" + std::to_string(p)).c_str();
       material.append_child("color").append_attribute("rgba") = (vec(part.color) + " 1").c_str();
+    }
+    // The contact geometry: the visuals' shapes (what the scene was simulated with).
+    for (std::size_t p = 0; p < model.parts.size(); ++p) {
+      const Part& part = model.parts[p];
+      pugi::xml_node collision = link.append_child("collision");
+      collision.append_attribute("name") = (part.link + "_" + std::to_string(p)).c_str();
+      origin(collision, part.pose);
+      geometry(collision, part);
     }
     pugi::xml_node inertial = link.append_child("inertial");
     Eigen::Isometry3d com = Eigen::Isometry3d::Identity();
     com.translation() = model.com;
     origin(inertial, com);
     inertial.append_child("mass").append_attribute("value") = format_decimals6(model.mass).c_str();
-    // A solid box of the object's bounds: a rough inertia, enough for a simulator to start.
-    const Eigen::Vector3d e = model.bounds.sizes();
-    const double m = model.mass / 12;
+    // The parts filled uniformly, about the centre of mass (vmrd/scene/physics.hpp).
+    const Eigen::Matrix3d i = model_inertia(model);
     pugi::xml_node inertia = inertial.append_child("inertia");
-    inertia.append_attribute("ixx") = format_decimals6(m * (e.y() * e.y() + e.z() * e.z())).c_str();
-    inertia.append_attribute("ixy") = "0";
-    inertia.append_attribute("ixz") = "0";
-    inertia.append_attribute("iyy") = format_decimals6(m * (e.x() * e.x() + e.z() * e.z())).c_str();
-    inertia.append_attribute("iyz") = "0";
-    inertia.append_attribute("izz") = format_decimals6(m * (e.x() * e.x() + e.y() * e.y())).c_str();
+    const char* names[3][3] = {{"ixx", "ixy", "ixz"}, {"", "iyy", "iyz"}, {"", "", "izz"}};
+    for (int r = 0; r < 3; ++r) {
+      for (int c = r; c < 3; ++c) {
+        inertia.append_attribute(names[r][c]) = format_decimals(i(r, c), 9).c_str();
+      }
+    }
     pugi::xml_node joint = robot.append_child("joint");
     joint.append_attribute("name") = ("world_to_" + link_name).c_str();
     joint.append_attribute("type") = "fixed";

@@ -10,7 +10,9 @@
 namespace vmrd {
 
 // A robot "scene_<id>": a link `world`; a link `object_<index>` per object with its parts as
-// visuals and its inertial, placed by a fixed joint from `world`; a link `camera_optical` (z
+// visuals and as collisions (the shapes it was simulated with) and its inertial (mass, centre of
+// mass, the inertia of model_inertia), placed by a fixed joint from `world` (a simulator makes
+// each object link a free body there); a link `camera_optical` (z
 // forward, x right, y down, as OpenCV) placed by a fixed joint. What URDF has no element for
 // (classes, the relations, the intrinsics) is in a <vmrd_scene> element, which URDF parsers
 // ignore.

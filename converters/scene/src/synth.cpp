@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -34,6 +35,7 @@ constexpr double kMinVisible = 0.08;  // an object less visible than this: redra
 constexpr double kDifficult = 0.25;   // an object less visible than this is `difficult`
 constexpr int kMinPixels = 40;        // nor may an object show fewer pixels than this
 constexpr int kMaxRedraws = 40;
+constexpr int kCameras = 4;      // cameras tried on one scene before it is drawn again
 
 std::mt19937_64 image_rng(std::uint64_t seed, std::size_t number) {
   std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
@@ -372,28 +374,17 @@ bool add_grasps(std::mt19937_64& rng, const std::vector<ObjectModel>& library, S
   return !ungraspable;
 }
 
-}  // namespace
-
-SynthImage synthesize_image(const SceneComposer& composer, const SynthOptions& options,
-                            std::size_t number) {
-  std::mt19937_64 rng = image_rng(options.seed, number);
-  const std::vector<ObjectModel>& library = composer.library();
-  SynthImage image;
-  for (int attempt = 0;; ++attempt) {
-    if (attempt > kMaxRedraws) {
-      throw std::runtime_error("synth: image " + std::to_string(number + 1) +
-                               ": no scene with every object visible after " +
-                               std::to_string(kMaxRedraws) + " tries");
-    }
-    image.scene = composer.compose(rng, options.scene);
-    const auto n = static_cast<int>(image.scene.objects.size());
-    if (n < std::max(1, options.scene.min_objects)) continue;
+// Views the scene from up to kCameras cameras: the first whose picture frames every object,
+// shows each enough and gives each a grasp makes the image (picture, annotation, grasps).
+bool view_scene(std::mt19937_64& rng, const std::vector<ObjectModel>& library,
+                const SynthOptions& options, SynthImage& image) {
+  const auto n = static_cast<int>(image.scene.objects.size());
+  const std::vector<Mesh> meshes = scene_meshes(rng, image.scene, library);
+  const Table table = random_table(rng);
+  const Lighting light = random_lighting(rng);
+  for (int view = 0; view < kCameras; ++view) {
     image.camera = choose_camera(rng, image.scene, options);
     if (!framed(image.scene, library, image.camera, options)) continue;
-
-    const std::vector<Mesh> meshes = scene_meshes(rng, image.scene, library);
-    const Table table = random_table(rng);
-    const Lighting light = random_lighting(rng);
     const Frame frame = render(table, meshes, image.camera, light);
     const std::vector<int> alone = unoccluded_pixel_counts(meshes, image.camera, n);
     const VisibleBoxes boxes = visible_boxes(frame, n, options);
@@ -404,12 +395,54 @@ SynthImage synthesize_image(const SceneComposer& composer, const SynthOptions& o
       if (boxes.count[k] < kMinPixels || image.visible_fraction[k] < kMinVisible) hidden = true;
     }
     if (hidden) continue;
-
-    encode_picture(rng, frame.bgr, image.jpeg);
     image.annotation = scene_annotation(image, library, boxes, options);
     if (!add_grasps(rng, library, image)) continue;
-    image.redraws = attempt;
-    return image;
+    encode_picture(rng, frame.bgr, image.jpeg);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+SynthImage synthesize_image(const SceneComposer& composer, const SynthOptions& options,
+                            std::size_t number) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
+  std::mt19937_64 rng = image_rng(options.seed, number);
+  const std::vector<ObjectModel>& library = composer.library();
+  SynthImage image;
+  // The count is drawn once: a scene drawn again keeps it, so every count stays as likely.
+  const int count = std::uniform_int_distribution<int>(
+      std::max(1, options.scene.min_objects),
+      std::max(options.scene.min_objects, options.scene.max_objects))(rng);
+  for (int attempt = 0;; ++attempt) {
+    if (attempt > kMaxRedraws) {
+      throw std::runtime_error("synth: image " + std::to_string(number + 1) + ": no scene of " +
+                               std::to_string(count) + " objects with every object visible after " +
+                               std::to_string(kMaxRedraws) + " tries");
+    }
+    auto t = Clock::now();
+    const Composed composed = composer.compose(rng, count, options.scene);
+    image.timing.physics_steps += composed.settle_steps + composed.relation_steps;
+    // The support test's share of the time, by its share of the simulated steps.
+    const double physics = seconds_since(t);
+    const double steps = static_cast<double>(composed.settle_steps + composed.relation_steps);
+    const double relation_share = steps > 0 ? composed.relation_steps / steps : 0;
+    image.timing.relations += physics * relation_share;
+    image.timing.settling += physics * (1 - relation_share);
+    if (composed.status != ComposeStatus::ok) {
+      ++(composed.status == ComposeStatus::unsettled ? image.unsettled : image.fell_off);
+      continue;
+    }
+    image.scene = composed.scene;
+    t = Clock::now();
+    const bool made = view_scene(rng, library, options, image);
+    image.timing.rendering += seconds_since(t);
+    if (made) return image;
+    ++image.redraws;
   }
 }
 
@@ -434,7 +467,8 @@ SynthSummary synthesize_dataset(const std::filesystem::path& out, const SynthOpt
   std::vector<std::string> ids(total);
   for (std::size_t k = 0; k < total; ++k) ids[k] = synth_id(k, total);
   struct Counts {
-    std::size_t objects = 0, relations = 0, difficult = 0, grasps = 0, redrawn = 0;
+    std::size_t objects = 0, relations = 0, difficult = 0, grasps = 0, redrawn = 0, unsettled = 0,
+                fell_off = 0;
   };
   std::vector<Counts> counts(total);
   std::mutex error_mutex;
@@ -474,6 +508,8 @@ SynthSummary synthesize_dataset(const std::filesystem::path& out, const SynthOpt
           }
           c.grasps = image.grasps.size();
           c.redrawn = static_cast<std::size_t>(image.redraws);
+          c.unsettled = static_cast<std::size_t>(image.unsettled);
+          c.fell_off = static_cast<std::size_t>(image.fell_off);
         } catch (...) {
           std::lock_guard<std::mutex> lock(error_mutex);
           if (k < error_at.load()) {
@@ -504,6 +540,8 @@ SynthSummary synthesize_dataset(const std::filesystem::path& out, const SynthOpt
     summary.difficult += c.difficult;
     summary.grasps += c.grasps;
     summary.redrawn += c.redrawn;
+    summary.unsettled += c.unsettled;
+    summary.fell_off += c.fell_off;
   }
   summary.notes = staged.notes();
   return summary;

@@ -24,6 +24,7 @@
 #include "vmrd/file_io.hpp"
 #include "vmrd/image_sets.hpp"
 #include "vmrd/relation_graph.hpp"
+#include "vmrd/scene/physics.hpp"
 #include "vmrd/scene/scene.hpp"
 #include "vmrd/staged_folder.hpp"
 #include "vmrd/validators/validate.hpp"
@@ -111,82 +112,63 @@ void expect_small_dataset(const fs::path& out) {
   EXPECT_EQ(hex(folder_hash(files)), hex(kSmallHash));
 }
 
-TEST(SynthGeometry, PolygonHelpers) {
-  const std::vector<Eigen::Vector2d> a = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
-  const std::vector<Eigen::Vector2d> b = {{1, 1}, {3, 1}, {3, 3}, {1, 3}};
-  EXPECT_DOUBLE_EQ(polygon_area(a), 4.0);
-  EXPECT_DOUBLE_EQ(std::abs(polygon_area(convex_intersection(a, b))), 1.0);
-  const std::vector<Eigen::Vector2d> c = {{2, 0}, {4, 0}, {4, 2}, {2, 2}};  // touches a
-  EXPECT_NEAR(polygon_area(convex_intersection(a, c)), 0.0, 1e-12);
-  const auto hull = convex_hull({{0, 0}, {1, 0.2}, {2, 0}, {1, 1}, {1, 3}, {0.5, 0.5}});
-  EXPECT_EQ(hull.size(), 3u);  // (0, 0), (2, 0), (1, 3): the rest lie inside
-  EXPECT_TRUE(inside_convex(a, {1, 1}));
-  EXPECT_TRUE(inside_convex(a, {0, 1}));  // on the boundary
-  EXPECT_FALSE(inside_convex(a, {0, 1}, 0.01));
-  EXPECT_FALSE(inside_convex(a, {3, 1}));
+// The pairs (upper, lower) of a scene in contact from above, in a simulation of its poses.
+std::vector<std::pair<int, int>> contacts_of(const Scene& scene) {
+  Simulation sim;
+  for (const PlacedObject& o : scene.objects) {
+    sim.add(composer().library()[static_cast<std::size_t>(o.model)], o.pose());
+  }
+  return sim.contacts_from_above();
 }
 
-TEST(SynthScenes, RelationsArePhysicallyTrueAndNothingElseIs) {
+TEST(SynthScenes, PilesSettleAndTheirRelationsAreThePhysicalSupports) {
   const SceneComposer& sc = composer();
   std::mt19937_64 rng(11);
-  SceneOptions options;
-  options.max_objects = 7;
-  int stacked = 0, bridged = 0, touching = 0;
-  for (int round = 0; round < 400; ++round) {
-    const Scene scene = sc.compose(rng, options);
-    const auto n = static_cast<int>(scene.objects.size());
-    ASSERT_LE(n, options.max_objects);
-    for (int a = 0; a < n; ++a) {
+  const SceneOptions options;
+  int stacked = 0, two_parents = 0, ok = 0;
+  for (int round = 0; round < 40; ++round) {
+    const int count = 2 + round % 5;
+    const Composed c = sc.compose(rng, count, options);
+    if (c.status != ComposeStatus::ok) continue;
+    ++ok;
+    const Scene& scene = c.scene;
+    ASSERT_EQ(static_cast<int>(scene.objects.size()), count);
+    EXPECT_GT(c.settle_steps, 0);
+    const auto contacts = contacts_of(scene);
+    for (int a = 0; a < count; ++a) {
       const PlacedObject& o = scene.objects[a];
-      const ObjectModel& m = sc.library()[o.model];
-      if (o.supports.size() == 2) ++bridged;
+      // Resting: on the table or on others, never floating nor sunk into the table.
+      const Eigen::AlignedBox3d b = [&] {
+        Simulation sim;
+        sim.add(sc.library()[o.model], o.pose());
+        return sim.bounds(0);
+      }();
+      EXPECT_GT(b.min().z(), -0.002) << "scene " << round << " object " << a;
+      if (o.supports.size() >= 2) ++two_parents;
       if (!o.supports.empty()) ++stacked;
-      for (int b = 0; b < n; ++b) {
-        if (a == b) continue;
-        const bool support = std::count(o.supports.begin(), o.supports.end(), b) == 1;
-        // A support is exactly below: the child's base at the height of the support's top.
-        if (support) {
-          const PlacedObject& s = scene.objects[b];
-          const double top = s.position.z() + sc.library()[s.model].bounds.max().z();
-          EXPECT_NEAR(o.position.z() + m.bounds.min().z(), top, 1e-9);
-          EXPECT_LT(b, a);  // supports are placed first
-        }
-        EXPECT_EQ(sc.rests_on(scene, a, b), support)
-            << "scene " << round << ": " << a << " on " << b;
-        EXPECT_FALSE(sc.overlap(scene, a, b)) << "scene " << round << ": " << a << ", " << b;
-      }
-      // Standing on the table, or resting on others: never floating.
-      if (o.supports.empty()) {
-        EXPECT_EQ(o.position.z(), 0.0);
+      // Every support touches it from below.
+      for (int s : o.supports) {
+        EXPECT_NE(std::find(contacts.begin(), contacts.end(), std::make_pair(a, s)),
+                  contacts.end())
+            << "scene " << round << ": " << a << " on " << s;
       }
     }
-    // Touching side by side without a relation: footprints that meet but do not overlap.
-    for (int a = 0; a < n; ++a) {
-      for (int b = a + 1; b < n; ++b) {
-        const PlacedObject& x = scene.objects[a];
-        const PlacedObject& y = scene.objects[b];
-        if (!x.supports.empty() || !y.supports.empty()) continue;
-        auto fp = [&](const PlacedObject& o, double grow) {
-          const ModelGeometry& g = sc.geometry(o.model);
-          std::vector<Eigen::Vector2d> p;
-          const double c = std::cos(o.yaw), s = std::sin(o.yaw);
-          for (const Eigen::Vector2d& q : g.footprint) {
-            const Eigen::Vector2d r = q * grow;
-            p.emplace_back(c * r.x() - s * r.y() + o.position.x(),
-                           s * r.x() + c * r.y() + o.position.y());
-          }
-          return p;
-        };
-        if (std::abs(polygon_area(convex_intersection(fp(x, 1.0), fp(y, 1.0)))) < 1e-9 &&
-            std::abs(polygon_area(convex_intersection(fp(x, 1.01), fp(y, 1.01)))) > 0) {
-          ++touching;
-        }
-      }
-    }
+    // The relations are what the support test says of the settled poses, again.
+    const SupportTest again = sc.supports(scene, options.physics);
+    for (int a = 0; a < count; ++a) EXPECT_EQ(again.supports[a], scene.objects[a].supports);
   }
-  EXPECT_GT(stacked, 100);
-  EXPECT_GT(bridged, 10);
-  EXPECT_GT(touching, 20);
+  EXPECT_GE(ok, 36);  // most piles settle at the first draw
+  EXPECT_GT(stacked, 40);
+  EXPECT_GT(two_parents, 0);
+}
+
+TEST(SynthScenes, ComposingIsDeterministic) {
+  std::mt19937_64 a(5), b(5);
+  const Composed x = composer().compose(a, 5, SceneOptions{});
+  const Composed y = composer().compose(b, 5, SceneOptions{});
+  EXPECT_EQ(x.scene, y.scene);
+  EXPECT_EQ(x.settle_steps, y.settle_steps);
+  EXPECT_EQ(a(), b());
 }
 
 TEST(SynthImages, InvariantsOverManyImages) {
@@ -194,7 +176,7 @@ TEST(SynthImages, InvariantsOverManyImages) {
   options.seed = 5;
   options.scene.max_objects = 6;
   int image_only_overlaps = 0, difficult = 0, two_parents = 0;
-  for (std::size_t k = 0; k < 200; ++k) {
+  for (std::size_t k = 0; k < 60; ++k) {
     const SynthImage im = synthesize_image(composer(), options, k);
     const Annotation& a = im.annotation;
     ASSERT_EQ(a.objects.size(), im.scene.objects.size());
@@ -220,7 +202,8 @@ TEST(SynthImages, InvariantsOverManyImages) {
         const Object* parent = a.find(p);
         ASSERT_NE(parent, nullptr);
         EXPECT_EQ(std::count(parent->children.begin(), parent->children.end(), o.index), 1);
-        EXPECT_TRUE(composer().rests_on(im.scene, static_cast<int>(i), p - 1));
+        const auto& supports = im.scene.objects[i].supports;
+        EXPECT_NE(std::find(supports.begin(), supports.end(), p - 1), supports.end());
       }
       for (int c : o.children) {
         const Object* child = a.find(c);

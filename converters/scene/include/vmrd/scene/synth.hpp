@@ -41,7 +41,16 @@ struct SynthImage {
   Annotation annotation;  // object k of the scene is annotation.objects[k], <index> k + 1
   std::vector<Grasp> grasps;
   std::vector<double> visible_fraction;  // per object: visible pixels / pixels if alone
-  int redraws = 0;  // scenes composed and thrown away first (an object almost hidden, or cut)
+  // Scenes composed and thrown away first: no camera showed every object well enough (one almost
+  // hidden, or cut by the frame, or without a grasp); the pile did not come to rest in time (or
+  // moved when left alone); an object fell off the table.
+  int redraws = 0, unsettled = 0, fell_off = 0;
+  // Where the time went (seconds; not part of the output): dropping and settling, the support
+  // test, and rendering with the view checks. physics_steps: time steps simulated in all.
+  struct Timing {
+    double settling = 0, relations = 0, rendering = 0;
+    long long physics_steps = 0;
+  } timing;
 };
 
 // Makes image number `number` (0-based) of a dataset: deterministic in (options.seed, number),
@@ -58,7 +67,9 @@ std::string synth_id(std::size_t number, std::size_t images);
 
 struct SynthSummary {
   std::size_t images = 0, objects = 0, relations = 0, difficult = 0, grasps = 0;
-  std::size_t redrawn = 0;         // scenes composed again because an object was almost hidden
+  // Scenes composed again (SynthImage): not shown well from any camera, did not settle, an object
+  // fell off the table.
+  std::size_t redrawn = 0, unsettled = 0, fell_off = 0;
   std::vector<std::string> notes;  // a temporary of an earlier run removed, or left (StagedFolder)
 };
 
