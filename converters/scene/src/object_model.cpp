@@ -242,34 +242,6 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   return t;
 }
 
-// The tight bounds of a part in the object frame: a box's rotated half extents are
-// sum_j |R_ij| h_j; a cylinder (axis a = R e_z, radius r, half length h) reaches
-// |a_i| h + r sqrt(1 - a_i^2) along axis i; a sphere reaches r along every axis.
-Eigen::AlignedBox3d part_bounds(const Part& part) {
-  const Eigen::Matrix3d rotation = part.pose.linear();
-  Eigen::Vector3d reach = Eigen::Vector3d::Zero();
-  switch (part.shape) {
-    case Shape::box:
-      reach = rotation.cwiseAbs() * (part.size / 2);
-      break;
-    case Shape::cylinder: {
-      const Eigen::Vector3d axis = rotation.col(2);
-      for (int i = 0; i < 3; ++i) {
-        // sqrt(1 - a_i^2) as the length of the axis' other two coordinates: no cancellation
-        // when the axis is almost along i.
-        reach[i] = std::abs(axis[i]) * part.size.z() / 2 +
-                   part.size.x() * std::hypot(axis[(i + 1) % 3], axis[(i + 2) % 3]);
-      }
-      break;
-    }
-    case Shape::sphere:
-      reach = part.size;
-      break;
-  }
-  const Eigen::Vector3d centre = part.pose.translation();
-  return Eigen::AlignedBox3d(centre - reach, centre + reach);
-}
-
 void check_size(double value, const std::string& source, const std::string& prefix,
                 const std::string& what) {
   if (!(value > 0)) fail(source, prefix + what + " must be positive");
@@ -368,13 +340,30 @@ std::vector<std::pair<urdf::LinkConstSharedPtr, Eigen::Isometry3d>> link_poses(
   return out;
 }
 
-ObjectModel build_model(const urdf::ModelInterface& urdf_model, const std::string& source,
-                        const std::vector<std::string>& classes) {
-  const int position = class_position(classes, urdf_model.getName());
-  if (position < 0) {
-    fail(source,
-         "robot name " + in_quotes(urdf_model.getName()) + " is not a class of the class list");
+// The class of a model: its robot name as `classes` spells it; with `new_class`, a name not in
+// `classes` is a class of its own (trimmed), when it can be written in classes.txt.
+std::string model_class(const std::string& name, const std::string& source,
+                        const std::vector<std::string>& classes, bool new_class) {
+  const int position = class_position(classes, name);
+  if (position >= 0) return classes[static_cast<std::size_t>(position)];
+  if (!new_class) {
+    fail(source, "robot name " + in_quotes(name) + " is not a class of the class list");
   }
+  const std::string key = class_key(name);
+  const bool control = std::any_of(name.begin(), name.end(), [](char c) {
+    return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+  });
+  if (key.empty() || control) {
+    fail(source, "robot name " + in_quotes(name) +
+                     " is not a class name: it must not be blank nor hold a control character");
+  }
+  const std::size_t first = name.find_first_not_of(' ');
+  return name.substr(first, name.find_last_not_of(' ') - first + 1);
+}
+
+ObjectModel build_model(const urdf::ModelInterface& urdf_model, const std::string& source,
+                        const std::vector<std::string>& classes, bool new_class) {
+  const std::string class_name = model_class(urdf_model.getName(), source, classes, new_class);
   for (const auto& [name, joint] : urdf_model.joints_) {
     if (joint->type != urdf::Joint::FIXED) {
       fail(source, "joint " + in_quotes(name) + " is " + joint_type_name(joint->type) +
@@ -383,7 +372,7 @@ ObjectModel build_model(const urdf::ModelInterface& urdf_model, const std::strin
   }
 
   ObjectModel model;
-  model.class_name = classes[static_cast<std::size_t>(position)];
+  model.class_name = class_name;
   model.source = source;
   bool marked = false;  // some link is named grasp*
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
@@ -420,18 +409,14 @@ ObjectModel build_model(const urdf::ModelInterface& urdf_model, const std::strin
   }
   model.com = weighted / model.mass;
 
-  // The object frame: resting on z = 0, bounds centred on x = y = 0.
   Eigen::AlignedBox3d bounds;
   for (const Part& part : model.parts) bounds.extend(part_bounds(part));
-  const Eigen::Vector3d shift(-(bounds.min().x() + bounds.max().x()) / 2,
-                              -(bounds.min().y() + bounds.max().y()) / 2, -bounds.min().z());
-  if (!bounds.min().allFinite() || !bounds.max().allFinite() || !shift.allFinite() ||
-      !model.com.allFinite() || !std::isfinite(model.mass)) {
+  if (!bounds.min().allFinite() || !bounds.max().allFinite() ||
+      !(bounds.min() + bounds.max()).allFinite() || !model.com.allFinite() ||
+      !std::isfinite(model.mass)) {
     fail(source, "the model's coordinates are too large to compute with");
   }
-  for (Part& part : model.parts) part.pose.pretranslate(shift);
-  model.com += shift;
-  model.bounds = bounds.translate(shift);
+  normalise_frame(model);
   return model;
 }
 
@@ -485,10 +470,8 @@ void check_link_tree(std::string_view text, const std::string& source) {
   }
 }
 
-}  // namespace
-
-ObjectModel parse_object_model(std::string_view text, const std::string& source,
-                               const std::vector<std::string>& classes) {
+ObjectModel parse_model(std::string_view text, const std::string& source,
+                        const std::vector<std::string>& classes, bool new_class) {
   check_link_tree(text, source);
   urdf::ModelInterfaceSharedPtr urdf_model;
   try {
@@ -498,7 +481,51 @@ ObjectModel parse_object_model(std::string_view text, const std::string& source,
   }
   if (!urdf_model) fail(source, "not a URDF robot (urdfdom could not parse it)");
   check_xml(text, source, *urdf_model);
-  return build_model(*urdf_model, source, classes);
+  return build_model(*urdf_model, source, classes, new_class);
+}
+
+}  // namespace
+
+// A box's rotated half extents are sum_j |R_ij| h_j; a cylinder (axis a = R e_z, radius r, half
+// length h) reaches |a_i| h + r sqrt(1 - a_i^2) along axis i; a sphere reaches r along every axis.
+Eigen::AlignedBox3d part_bounds(const Part& part) {
+  const Eigen::Matrix3d rotation = part.pose.linear();
+  Eigen::Vector3d reach = Eigen::Vector3d::Zero();
+  switch (part.shape) {
+    case Shape::box:
+      reach = rotation.cwiseAbs() * (part.size / 2);
+      break;
+    case Shape::cylinder: {
+      const Eigen::Vector3d axis = rotation.col(2);
+      for (int i = 0; i < 3; ++i) {
+        // sqrt(1 - a_i^2) as the length of the axis' other two coordinates: no cancellation
+        // when the axis is almost along i.
+        reach[i] = std::abs(axis[i]) * part.size.z() / 2 +
+                   part.size.x() * std::hypot(axis[(i + 1) % 3], axis[(i + 2) % 3]);
+      }
+      break;
+    }
+    case Shape::sphere:
+      reach = part.size;
+      break;
+  }
+  const Eigen::Vector3d centre = part.pose.translation();
+  return Eigen::AlignedBox3d(centre - reach, centre + reach);
+}
+
+void normalise_frame(ObjectModel& model) {
+  Eigen::AlignedBox3d bounds;
+  for (const Part& part : model.parts) bounds.extend(part_bounds(part));
+  const Eigen::Vector3d shift(-(bounds.min().x() + bounds.max().x()) / 2,
+                              -(bounds.min().y() + bounds.max().y()) / 2, -bounds.min().z());
+  for (Part& part : model.parts) part.pose.pretranslate(shift);
+  model.com += shift;
+  model.bounds = bounds.translate(shift);
+}
+
+ObjectModel parse_object_model(std::string_view text, const std::string& source,
+                               const std::vector<std::string>& classes) {
+  return parse_model(text, source, classes, false);
 }
 
 ObjectModel load_object_model(const std::filesystem::path& path,
@@ -518,7 +545,8 @@ const std::vector<ObjectModel>& builtin_object_models() {
 }
 
 std::vector<ObjectModel> load_object_library(const std::filesystem::path& dir,
-                                             const std::vector<std::string>& classes) {
+                                             const std::vector<std::string>& classes,
+                                             ObjectsMode mode) {
   std::vector<ObjectModel> user;
   if (!dir.empty()) {
     std::error_code ec;
@@ -538,12 +566,21 @@ std::vector<ObjectModel> load_object_library(const std::filesystem::path& dir,
               [](const std::filesystem::path& a, const std::filesystem::path& b) {
                 return a.filename().string() < b.filename().string();
               });
-    for (const std::filesystem::path& file : files)
-      user.push_back(load_object_model(file, classes));
+    // A new class is spelt as its first file spells it: each file is read with the class list
+    // grown by the new classes of the files before it.
+    std::vector<std::string> known = classes;
+    for (const std::filesystem::path& file : files) {
+      user.push_back(parse_model(read_file(file), file.string(), known, true));
+      if (class_position(known, user.back().class_name) < 0) {
+        known.push_back(user.back().class_name);
+      }
+    }
   }
 
   std::set<std::string> replaced;
-  for (const ObjectModel& model : user) replaced.insert(class_key(model.class_name));
+  if (mode == ObjectsMode::replace) {
+    for (const ObjectModel& model : user) replaced.insert(class_key(model.class_name));
+  }
   std::vector<ObjectModel> out;
   for (const ObjectModel& model : builtin_object_models()) {
     const int position = class_position(classes, model.class_name);
@@ -552,6 +589,15 @@ std::vector<ObjectModel> load_object_library(const std::filesystem::path& dir,
     out.back().class_name = classes[static_cast<std::size_t>(position)];  // the list's spelling
   }
   for (ObjectModel& model : user) out.push_back(std::move(model));
+  return out;
+}
+
+std::vector<std::string> library_classes(const std::vector<std::string>& classes,
+                                         const std::vector<ObjectModel>& models) {
+  std::vector<std::string> out = classes;
+  for (const ObjectModel& model : models) {
+    if (class_position(out, model.class_name) < 0) out.push_back(model.class_name);
+  }
   return out;
 }
 

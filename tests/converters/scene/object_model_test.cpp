@@ -156,15 +156,33 @@ std::string file_name_of(const std::string& class_name) {
 
 // ---- The builtin library -------------------------------------------------------------------
 
-TEST(ObjectModelBuiltin, OneModelPerVmrdClassNamedAfterIt) {
+// The file name of a builtin model without "builtin:" and ".urdf".
+std::string builtin_stem(const ObjectModel& m) {
+  const std::string name = m.source.substr(std::string("builtin:").size());
+  return name.substr(0, name.size() - 5);
+}
+
+TEST(ObjectModelBuiltin, ThreeDesignsPerVmrdClassNamedAfterIt) {
   const std::vector<ObjectModel>& models = builtin_object_models();
-  std::set<std::string> classes;
+  std::map<std::string, int> designs;
   for (const ObjectModel& m : models) {
-    EXPECT_EQ(m.source, "builtin:" + file_name_of(m.class_name));
-    classes.insert(m.class_name);
+    // builtin:<class>.urdf or builtin:<class>_<design>.urdf, the class's spaces as '_'.
+    const std::string stem =
+        file_name_of(m.class_name).substr(0, file_name_of(m.class_name).size() - 5);
+    EXPECT_EQ(m.source.rfind("builtin:", 0), 0u) << m.source;
+    EXPECT_TRUE(builtin_stem(m) == stem || builtin_stem(m).rfind(stem + "_", 0) == 0) << m.source;
+    EXPECT_EQ(m.source.substr(m.source.size() - 5), ".urdf");
+    ++designs[m.class_name];
   }
-  EXPECT_EQ(models.size(), vmrd_classes().size());
-  EXPECT_EQ(classes, std::set<std::string>(vmrd_classes().begin(), vmrd_classes().end()));
+  ASSERT_EQ(designs.size(), vmrd_classes().size());
+  for (const std::string& c : vmrd_classes()) {
+    // An apple is round whatever its kind: two designs, and the variants vary its size and colour.
+    EXPECT_GE(designs[c], c == "apple" ? 2 : 3) << c;
+  }
+  EXPECT_EQ(models.size(), 95u);
+  EXPECT_TRUE(std::is_sorted(
+      models.begin(), models.end(),
+      [](const ObjectModel& a, const ObjectModel& b) { return a.source < b.source; }));
   EXPECT_EQ(&builtin_object_models(), &models);  // parsed once
 }
 
@@ -256,25 +274,55 @@ TEST(ObjectModelBuiltin, PartsAreWellFormed) {
 }
 
 TEST(ObjectModelBuiltin, GraspLinksMarkTheGraspableParts) {
-  // The models with a link named grasp*: only those links' parts are graspable.
+  // The models with a link named grasp* (by file name): only those links' parts are graspable.
+  const std::set<std::string> body = {"grasp_body"}, handle = {"grasp_handle"},
+                              shaft = {"grasp_shaft"}, band = {"grasp_band"},
+                              two = {"grasp_handle_a", "grasp_handle_b"};
   const std::map<std::string, std::set<std::string>> marked = {
-      {"bottle", {"grasp_body"}},
-      {"cans", {"grasp_body"}},
-      {"cup", {"grasp_body"}},
-      {"headset", {"grasp_band"}},
-      {"knife", {"grasp_handle"}},
-      {"pliers", {"grasp_handle_a", "grasp_handle_b"}},
-      {"screwdriver", {"grasp_handle"}},
-      {"shaver", {"grasp_body"}},
-      {"toothbrush", {"grasp_handle"}},
+      {"bottle", body},
+      {"bottle_short", body},
+      {"bottle_sport", body},
+      {"bottle_wine", body},
+      {"cans", body},
+      {"cans_food", body},
+      {"cans_tall", body},
+      {"cup", body},
+      {"cup_espresso", body},
+      {"cup_paper", body},
+      {"cup_tumbler", body},
+      {"headset", band},
+      {"headset_gaming", band},
+      {"headset_onear", band},
+      {"knife", handle},
+      {"knife_butter", handle},
+      {"knife_paring", handle},
+      {"pliers", two},
+      {"pliers_cutter", two},
+      {"pliers_needle", two},
+      {"screwdriver", handle},
+      {"screwdriver_precision", handle},
+      {"screwdriver_stubby", handle},
+      {"shaver", body},
+      {"shaver_razor", handle},
+      {"shaver_rotary", body},
+      {"toothbrush", handle},
+      {"toothbrush_electric", handle},
+      {"toothbrush_kids", handle},
       {"toothpaste", {"grasp_tube"}},
-      {"umbrella", {"grasp_handle"}},
-      {"wrench", {"grasp_shaft"}},
-      {"wrist developer", {"grasp_handle_a", "grasp_handle_b"}},
+      {"toothpaste_standing", {"grasp_tube"}},
+      {"toothpaste_travel", {"grasp_tube"}},
+      {"umbrella", handle},
+      {"umbrella_compact", handle},
+      {"umbrella_long", handle},
+      {"wrench", shaft},
+      {"wrench_adjustable", shaft},
+      {"wrench_double", shaft},
+      {"wrist_developer", two},
+      {"wrist_developer_foam", two},
   };
   for (const ObjectModel& m : builtin_object_models()) {
     SCOPED_TRACE(m.source);
-    const auto it = marked.find(m.class_name);
+    const auto it = marked.find(builtin_stem(m));
     std::set<std::string> graspable, links;
     for (const Part& part : m.parts) {
       links.insert(part.link);
@@ -298,7 +346,7 @@ TEST(ObjectModelCheckUrdf, EveryBuiltinFilePassesCheckUrdf) {
     ASSERT_NE(status, -1);
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << entry.path();
   }
-  EXPECT_EQ(files, vmrd_classes().size());
+  EXPECT_EQ(files, builtin_object_models().size());
 }
 
 // ---- Geometry of one model -----------------------------------------------------------------
@@ -651,19 +699,43 @@ TEST(ObjectModelLibrary, WithoutAFolderItIsTheBuiltinModelsOfTheClassList) {
     EXPECT_EQ(all[i].source, builtin_object_models()[i].source);
   }
   const std::vector<ObjectModel> two = load_object_library({}, {"Cup", "apple"});
-  ASSERT_EQ(two.size(), 2u);
+  ASSERT_EQ(two.size(), 6u);
   EXPECT_EQ(two[0].class_name, "apple");
-  EXPECT_EQ(two[1].class_name, "Cup");  // the class list's spelling
-  EXPECT_EQ(two[1].source, "builtin:cup.urdf");
+  EXPECT_EQ(two[1].class_name, "apple");
+  EXPECT_EQ(two[2].class_name, "Cup");  // the class list's spelling
+  EXPECT_EQ(two[2].source, "builtin:cup.urdf");
+  EXPECT_EQ(two[5].source, "builtin:cup_tumbler.urdf");
 }
 
-TEST(ObjectModelLibrary, AUserModelReplacesTheBuiltinOnesOfItsClass) {
+std::size_t count_class(const std::vector<ObjectModel>& library, const std::string& name) {
+  return static_cast<std::size_t>(std::count_if(
+      library.begin(), library.end(), [&](const ObjectModel& m) { return m.class_name == name; }));
+}
+
+TEST(ObjectModelLibrary, AUserModelJoinsTheBuiltinOnesOfItsClassByDefault) {
   TempDir dir;
   write_text(dir / "my_cup.urdf", kUserCup);
   write_text(dir / "notes.txt", "not a model");
   std::filesystem::create_directory(dir / "old.urdf");  // a folder, not a model
+  const std::vector<ObjectModel> builtin = load_object_library({}, vmrd_classes());
   const std::vector<ObjectModel> library = load_object_library(dir.path(), vmrd_classes());
-  ASSERT_EQ(library.size(), vmrd_classes().size());
+  ASSERT_EQ(library.size(), builtin.size() + 1);
+  for (std::size_t i = 0; i < builtin.size(); ++i) EXPECT_EQ(library[i].source, builtin[i].source);
+  EXPECT_EQ(library.back().source, (dir / "my_cup.urdf").string());
+  EXPECT_EQ(library.back().class_name, "cup");
+  EXPECT_EQ(count_class(library, "cup"), count_class(builtin, "cup") + 1);
+  EXPECT_EQ(load_object_library(dir.path(), vmrd_classes(), ObjectsMode::add).size(),
+            library.size());
+  EXPECT_EQ(library_classes(vmrd_classes(), library), vmrd_classes());
+}
+
+TEST(ObjectModelLibrary, ReplaceModeReplacesTheBuiltinOnesOfItsClass) {
+  TempDir dir;
+  write_text(dir / "my_cup.urdf", kUserCup);
+  const std::vector<ObjectModel> builtin = load_object_library({}, vmrd_classes());
+  const std::vector<ObjectModel> library =
+      load_object_library(dir.path(), vmrd_classes(), ObjectsMode::replace);
+  ASSERT_EQ(library.size(), builtin.size() - count_class(builtin, "cup") + 1);
   std::size_t cups = 0;
   for (const ObjectModel& m : library) {
     if (m.class_name == "cup") {
@@ -671,10 +743,11 @@ TEST(ObjectModelLibrary, AUserModelReplacesTheBuiltinOnesOfItsClass) {
       EXPECT_EQ(m.source, (dir / "my_cup.urdf").string());
       EXPECT_NEAR(m.mass, 0.4, kExact);
     } else {
-      EXPECT_EQ(m.source, "builtin:" + file_name_of(m.class_name));
+      EXPECT_EQ(m.source.rfind("builtin:", 0), 0u) << m.source;
     }
   }
   EXPECT_EQ(cups, 1u);
+  EXPECT_EQ(count_class(library, "bottle"), count_class(builtin, "bottle"));
 }
 
 TEST(ObjectModelLibrary, SeveralUserModelsOfAClassAreKeptInFileNameOrder) {
@@ -684,13 +757,44 @@ TEST(ObjectModelLibrary, SeveralUserModelsOfAClassAreKeptInFileNameOrder) {
   write_text(
       dir / "spoon.urdf",
       robot("Spoon", link("bowl", visual(R"(<box size="0.15 0.03 0.01"/>)") + inertial("0.03"))));
-  const std::vector<ObjectModel> library = load_object_library(dir.path(), {"cup", "spoon", "box"});
-  ASSERT_EQ(library.size(), 4u);
+  const std::vector<ObjectModel> library =
+      load_object_library(dir.path(), {"cup", "spoon", "box"}, ObjectsMode::replace);
+  ASSERT_EQ(library.size(), 7u);
   EXPECT_EQ(library[0].source, "builtin:box.urdf");
-  EXPECT_EQ(library[1].source, (dir / "a_cup.urdf").string());
-  EXPECT_EQ(library[2].source, (dir / "b_cup.urdf").string());
-  EXPECT_EQ(library[3].source, (dir / "spoon.urdf").string());
-  EXPECT_EQ(library[3].class_name, "spoon");
+  EXPECT_EQ(library[1].source, "builtin:box_cube.urdf");
+  EXPECT_EQ(library[3].source, "builtin:box_tall.urdf");
+  EXPECT_EQ(library[4].source, (dir / "a_cup.urdf").string());
+  EXPECT_EQ(library[5].source, (dir / "b_cup.urdf").string());
+  EXPECT_EQ(library[6].source, (dir / "spoon.urdf").string());
+  EXPECT_EQ(library[6].class_name, "spoon");
+}
+
+TEST(ObjectModelLibrary, AModelOfAnotherClassAddsThatClass) {
+  TempDir dir;
+  const std::string bowl =
+      link("bowl", visual(R"(<box size="0.15 0.03 0.01"/>)") + inertial("0.03"));
+  write_text(dir / "b_spoon.urdf", robot(" Spoon ", bowl));
+  write_text(dir / "c_spoon.urdf", robot("SPOON", bowl));  // the same class, spelt as b_spoon
+  write_text(dir / "a_fork.urdf", robot("fork", bowl));
+  write_text(dir / "d_cup.urdf", robot("Cup", bowl));  // a VMRD class, spelt as VMRD spells it
+  for (const ObjectsMode mode : {ObjectsMode::add, ObjectsMode::replace}) {
+    const std::vector<ObjectModel> library = load_object_library(dir.path(), vmrd_classes(), mode);
+    const std::size_t n = library.size();
+    ASSERT_GE(n, 4u);
+    EXPECT_EQ(library[n - 4].class_name, "fork");
+    EXPECT_EQ(library[n - 3].class_name, "Spoon");
+    EXPECT_EQ(library[n - 2].class_name, "Spoon");
+    EXPECT_EQ(library[n - 1].class_name, "cup");
+    std::vector<std::string> expected = vmrd_classes();
+    expected.push_back("fork");
+    expected.push_back("Spoon");
+    EXPECT_EQ(library_classes(vmrd_classes(), library), expected);
+  }
+  // A class list that has the class already: the list's spelling, nothing new.
+  const std::vector<ObjectModel> listed = load_object_library(dir.path(), {"spoon", "fork", "cup"});
+  EXPECT_EQ(library_classes({"spoon", "fork", "cup"}, listed),
+            (std::vector<std::string>{"spoon", "fork", "cup"}));
+  EXPECT_EQ(count_class(listed, "spoon"), 2u);
 }
 
 TEST(ObjectModelLibrary, ErrorsNameTheFileOrTheFolder) {
@@ -699,11 +803,21 @@ TEST(ObjectModelLibrary, ErrorsNameTheFileOrTheFolder) {
   EXPECT_EQ(error_of([&] { load_object_library(dir.path(), vmrd_classes()); }),
             (dir / "broken.urdf").string() + ": not a URDF robot (urdfdom could not parse it)");
 
+  // A new class must be a name classes.txt can hold.
+  const std::string bowl = link("bowl", visual(kBox) + inertial("0.03"));
   TempDir other;
-  write_text(other / "spoon.urdf", robot("spoon", link("bowl", visual(kBox) + inertial("0.03"))));
+  write_text(other / "blank.urdf", robot("  ", bowl));
+  EXPECT_EQ(error_of([&] { load_object_library(other.path(), vmrd_classes()); }),
+            (other / "blank.urdf").string() +
+                ": robot name \"  \" is not a class name: it must not be blank nor hold a "
+                "control character");
+  TempDir third;
+  write_text(third / "tab.urdf", robot("big&#9;spoon", bowl));
   EXPECT_EQ(
-      error_of([&] { load_object_library(other.path(), vmrd_classes()); }),
-      (other / "spoon.urdf").string() + ": robot name \"spoon\" is not a class of the class list");
+      error_of([&] { load_object_library(third.path(), vmrd_classes(), ObjectsMode::replace); }),
+      (third / "tab.urdf").string() +
+          ": robot name \"big\tspoon\" is not a class name: it must not be blank nor hold a "
+          "control character");
 
   EXPECT_EQ(error_of([&] { load_object_library(dir / "missing", vmrd_classes()); }),
             (dir / "missing").string() + ": no such folder");

@@ -41,6 +41,13 @@ struct ObjectModel {
   Eigen::AlignedBox3d bounds;                     // tight bounds of the parts, object frame
 };
 
+// The tight bounds of a part in the object frame.
+Eigen::AlignedBox3d part_bounds(const Part& part);
+
+// Recomputes `model.bounds` from its parts and moves the object frame (parts, centre of mass and
+// bounds) so that the model rests on z = 0 with its bounds centred on x = y = 0.
+void normalise_frame(ObjectModel& model);
+
 // Parses one model. `text` is URDF; `source` names it in errors. Throws vmrd::ParseError naming
 // the source (and, where it can, the link) for anything that is not a usable model: not URDF,
 // no links, a joint that is not fixed, a visual that is not a box, cylinder or sphere, a
@@ -50,14 +57,30 @@ ObjectModel parse_object_model(std::string_view text, const std::string& source,
 ObjectModel load_object_model(const std::filesystem::path& path,
                               const std::vector<std::string>& classes);
 
-// The models compiled into the library: at least one per VMRD class.
+// The models compiled into the library (converters/scene/objects/*.urdf, file-name order): at
+// least three designs per VMRD class, two for "apple".
 const std::vector<ObjectModel>& builtin_object_models();
 
+// What the models of a folder do to the builtin ones (`vmrd synth --objects-mode`).
+enum class ObjectsMode {
+  add,      // the folder's models are used beside the builtin ones of their class
+  replace,  // a model of the folder replaces the builtin ones of its class
+};
+
 // The builtin models of the classes in `classes` (file-name order), with the *.urdf files of
-// `dir` (when not empty; file-name order) after them; a model of `dir` replaces the builtin ones
-// of its class. A model's class must be in `classes`; class_name takes the list's spelling.
+// `dir` (when not empty; file-name order) after them, beside the builtin models of their class
+// or, with ObjectsMode::replace, instead of them. A model whose class is in `classes` takes the
+// list's spelling; one whose class is not (a robot name that is not blank and has no control
+// character) is of a new class, spelt as the first file of that class (class_key) spells it.
 // Errors name the file.
 std::vector<ObjectModel> load_object_library(const std::filesystem::path& dir,
-                                             const std::vector<std::string>& classes);
+                                             const std::vector<std::string>& classes,
+                                             ObjectsMode mode = ObjectsMode::add);
+
+// The class list of a library: `classes`, then the classes of `models` that are not in it, in
+// the order the models first name them (for load_object_library's result: the new classes in
+// file-name order).
+std::vector<std::string> library_classes(const std::vector<std::string>& classes,
+                                         const std::vector<ObjectModel>& models);
 
 }  // namespace vmrd
