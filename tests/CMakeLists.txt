@@ -88,6 +88,7 @@ if(VMRD_BUILD_TESTS)
   gtest_discover_tests(vmrd_pictures_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(vmrd_scene_tests converters/scene/object_model_test.cpp
+                                  converters/scene/object_variants_test.cpp
                                   converters/scene/raster_test.cpp converters/scene/synth_test.cpp)
   vmrd_target_defaults(vmrd_scene_tests)
   target_link_libraries(vmrd_scene_tests PRIVATE vmrd_test_support vmrd::scene vmrd::validators
