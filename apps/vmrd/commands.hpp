@@ -119,6 +119,7 @@ struct SynthCommand {
   int images = 0;
   std::uint64_t seed = 0;
   std::filesystem::path objects;
+  std::string objects_mode = "add";  // add, replace
   int min_objects = 2;
   int max_objects = 5;
   std::string size = "640x480";

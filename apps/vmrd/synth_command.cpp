@@ -19,6 +19,7 @@ int run_synth(const SynthCommand& cmd, std::ostream& out, std::ostream& err) {
     options.images = cmd.images;
     options.seed = cmd.seed;
     options.objects = cmd.objects;
+    options.objects_mode = cmd.objects_mode == "replace" ? ObjectsMode::replace : ObjectsMode::add;
     options.scene.min_objects = cmd.min_objects;
     options.scene.max_objects = cmd.max_objects;
     const std::regex size_pattern("([0-9]{2,5})x([0-9]{2,5})");
@@ -55,6 +56,13 @@ int run_synth(const SynthCommand& cmd, std::ostream& out, std::ostream& err) {
         << " difficult), " << plural(s.relations, "relation", "relations") << ", "
         << plural(s.grasps, "grasp", "grasps") << (cmd.urdf ? ", and a URDF scene per image" : "")
         << "\n";
+    if (!s.new_classes.empty()) {
+      out << "classes.txt: the 31 VMRD classes and " << s.new_classes.size() << " more:";
+      for (std::size_t k = 0; k < s.new_classes.size(); ++k) {
+        out << (k == 0 ? " " : ", ") << '"' << s.new_classes[k] << '"';
+      }
+      out << "\n";
+    }
     for (const std::string& note : s.notes) out << note << "\n";
     out.flush();
     if (stop.received() != 0) return stop.end_as_signalled();  // came after the last image
@@ -73,9 +81,16 @@ CLI::App* add_synth_command(CLI::App& app, Runner& run) {
   sub->add_option("--seed", cmd->seed, "Random seed: equal options give identical output")
       ->required()
       ->check(cli::seed_number());
-  sub->add_option("--objects", cmd->objects,
-                  "A folder of URDF object models that add to or replace the builtin ones")
-      ->check(CLI::ExistingDirectory);
+  CLI::Option* objects =
+      sub->add_option("--objects", cmd->objects,
+                      "A folder of URDF object models, beside or instead of the builtin ones; a "
+                      "model of a class VMRD does not have adds that class")
+          ->check(CLI::ExistingDirectory);
+  sub->add_option("--objects-mode", cmd->objects_mode,
+                  "add: the models of --objects join the builtin ones of their class; replace: "
+                  "they replace them (default add)")
+      ->check(CLI::IsMember({"add", "replace"}))
+      ->needs(objects);
   sub->add_option("--min-objects", cmd->min_objects, "Fewest objects per image (default 2)")
       ->check(cli::whole_number_in(1, 30));
   sub->add_option("--max-objects", cmd->max_objects, "Most objects per image (default 5)")

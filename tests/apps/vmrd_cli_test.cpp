@@ -4,6 +4,8 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "program.hpp"
@@ -571,35 +573,83 @@ TEST(VmrdCli, SynthWritesAValidDatasetAndRefusesToOverwrite) {
   EXPECT_EQ(read_image_header(dir / "v" / "JPEGImages" / "00002.jpg").width, 320);
 }
 
-TEST(VmrdCli, SynthWithUserObjects) {
-  testing::TempDir dir;
-  // A cup of one's own: a plain red cylinder. Every cup in the output is then this one.
-  testing::write_text(dir / "objects" / "red_cup.urdf",
-                      "<robot name=\"cup\"><link name=\"grasp_body\"><visual><geometry>"
-                      "<cylinder radius=\"0.04\" length=\"0.1\"/></geometry><material "
-                      "name=\"red\"><color rgba=\"0.9 0.1 0.1 1\"/></material></visual><inertial>"
-                      "<mass value=\"0.2\"/><inertia ixx=\"1e-4\" ixy=\"0\" ixz=\"0\" iyy=\"1e-4\" "
-                      "iyz=\"0\" izz=\"1e-4\"/></inertial></link></robot>\n");
-  Result r = vmrd("synth " + q(dir / "s") + " --images 30 --seed 2 --urdf --objects " +
-                  q(dir / "objects"));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  int cups = 0;
-  for (const auto& e : fs::directory_iterator(dir / "s" / "Scenes")) {
+// The models of the classes in the scenes of a synthetic dataset (its --urdf output): class ->
+// the model sources seen.
+std::map<std::string, std::set<std::string>> scene_models(const fs::path& root) {
+  std::map<std::string, std::set<std::string>> out;
+  for (const auto& e : fs::directory_iterator(root / "Scenes")) {
     if (e.path().extension() != ".urdf") continue;
     const std::string text = read_file(e.path());
-    for (std::size_t at = text.find("class=\"cup\""); at != std::string::npos;
-         at = text.find("class=\"cup\"", at + 1)) {
-      ++cups;
-      EXPECT_NE(text.find((dir / "objects" / "red_cup.urdf").string(), at), std::string::npos);
+    for (std::size_t at = text.find(" class=\""); at != std::string::npos;
+         at = text.find(" class=\"", at + 1)) {
+      const std::size_t from = at + 8, to = text.find('"', from);
+      const std::size_t source = text.find("source=\"", to) + 8;
+      out[text.substr(from, to - from)].insert(
+          text.substr(source, text.find('"', source) - source));
     }
   }
-  EXPECT_GT(cups, 0);
+  return out;
+}
+
+TEST(VmrdCli, SynthWithUserObjects) {
+  testing::TempDir dir;
+  // A cup of one's own: a plain red cylinder; and a spoon, a class VMRD does not have.
+  const std::string body =
+      "<visual><geometry><cylinder radius=\"0.04\" length=\"0.1\"/></geometry><material "
+      "name=\"red\"><color rgba=\"0.9 0.1 0.1 1\"/></material></visual><inertial>"
+      "<mass value=\"0.2\"/><inertia ixx=\"1e-4\" ixy=\"0\" ixz=\"0\" iyy=\"1e-4\" "
+      "iyz=\"0\" izz=\"1e-4\"/></inertial>";
+  testing::write_text(
+      dir / "objects" / "red_cup.urdf",
+      "<robot name=\"cup\"><link name=\"grasp_body\">" + body + "</link></robot>\n");
+  const fs::path cup = dir / "objects" / "red_cup.urdf";
+
+  // replace: every cup in the output is this one.
+  Result r = vmrd("synth " + q(dir / "s") + " --images 30 --seed 2 --urdf --objects " +
+                  q(dir / "objects") + " --objects-mode replace");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("classes.txt"), std::string::npos) << r.out;  // no new class
+  std::map<std::string, std::set<std::string>> seen = scene_models(dir / "s");
+  EXPECT_EQ(seen["cup"], std::set<std::string>{cup.string()});
+  EXPECT_EQ(read_file(dir / "s" / "classes.txt").size(), 246u);  // the 31 classes
+
+  // add (the default): the builtin cups and their variants stay beside it.
+  testing::write_text(dir / "objects" / "spoon.urdf",
+                      "<robot name=\"spoon\"><link name=\"bowl\">" + body + "</link></robot>\n");
+  r = vmrd("synth " + q(dir / "a") + " --images 60 --seed 2 --urdf --objects " +
+           q(dir / "objects"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\nclasses.txt: the 31 VMRD classes and 1 more: \"spoon\"\n"),
+            std::string::npos)
+      << r.out;
+  seen = scene_models(dir / "a");
+  EXPECT_GE(seen["cup"].size(), 2u);
+  for (const std::string& source : seen["cup"]) {
+    EXPECT_TRUE(source == cup.string() || source.rfind("builtin:cup", 0) == 0) << source;
+  }
+  EXPECT_GT(seen["cup"].size(), seen["cup"].count(cup.string()));  // builtin cups too
+  EXPECT_EQ(seen["spoon"], std::set<std::string>{(dir / "objects" / "spoon.urdf").string()});
+  const std::string classes = read_file(dir / "a" / "classes.txt");
+  EXPECT_EQ(classes.substr(classes.size() - 12), "watch\nspoon\n");
+  r = vmrd("validate " + q(dir / "a"));
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(r.out, "60 annotations checked: no findings\n");
+
   // A model that is not one: exit 2 naming the file.
   testing::write_text(dir / "bad" / "spoon.urdf",
                       "<robot name=\"spoon\"><link name=\"a\"/></robot>");
   r = vmrd("synth " + q(dir / "t") + " --images 2 --seed 2 --objects " + q(dir / "bad"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err.rfind((dir / "bad" / "spoon.urdf").string() + ": ", 0), 0u) << r.err;
+  // The mode: add or replace, and only with --objects.
+  r = vmrd("synth " + q(dir / "t") + " --images 2 --seed 2 --objects " + q(dir / "objects") +
+           " --objects-mode merge");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--objects-mode"), std::string::npos) << r.err;
+  r = vmrd("synth " + q(dir / "t") + " --images 2 --seed 2 --objects-mode replace");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--objects"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "t"));
 }
 
 TEST(VmrdCli, ExportTensorsWritesRefusesToOverwriteAndNamesAMissingImage) {

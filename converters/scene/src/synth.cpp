@@ -413,6 +413,12 @@ SynthImage synthesize_image(const SceneComposer& composer, const SynthOptions& o
   }
 }
 
+std::vector<ObjectModel> synth_library(const SynthOptions& options) {
+  if (options.variants < 0) throw std::invalid_argument("synth: variants must not be negative");
+  return with_variants(load_object_library(options.objects, vmrd_classes(), options.objects_mode),
+                       options.variants);
+}
+
 SynthSummary synthesize_dataset(const std::filesystem::path& out, const SynthOptions& options) {
   if (options.images < 1) throw std::invalid_argument("synth: --images must be at least 1");
   if (options.width < 64 || options.height < 64) {
@@ -421,8 +427,8 @@ SynthSummary synthesize_dataset(const std::filesystem::path& out, const SynthOpt
   if (options.scene.min_objects < 1 || options.scene.max_objects < options.scene.min_objects) {
     throw std::invalid_argument("synth: need 1 <= --min-objects <= --max-objects");
   }
-  const std::vector<std::string>& classes = vmrd_classes();
-  SceneComposer composer(load_object_library(options.objects, classes));
+  SceneComposer composer(synth_library(options));
+  const std::vector<std::string> classes = library_classes(vmrd_classes(), composer.library());
   StagedFolder staged(out, options.objects, options.force, "synth");
   const std::filesystem::path& dir = staged.path();
   for (const char* sub : {"Annotations", "JPEGImages", "ImageSets/Main", "Grasps"}) {
@@ -505,6 +511,8 @@ SynthSummary synthesize_dataset(const std::filesystem::path& out, const SynthOpt
     summary.grasps += c.grasps;
     summary.redrawn += c.redrawn;
   }
+  summary.new_classes.assign(classes.begin() + static_cast<std::ptrdiff_t>(vmrd_classes().size()),
+                             classes.end());
   summary.notes = staged.notes();
   return summary;
 }

@@ -37,7 +37,7 @@ using testing::names_in;
 namespace fs = std::filesystem;
 
 const SceneComposer& composer() {
-  static const SceneComposer c(load_object_library({}, vmrd_classes()));
+  static const SceneComposer c(synth_library(SynthOptions{}));
   return c;
 }
 
@@ -78,7 +78,8 @@ mode_t mode_of(const fs::path& p) {
 }
 
 // The small dataset whose bytes the writer made before it wrote through a temporary folder
-// (hash and sizes taken from that writer's output).
+// (hash and sizes taken from that writer's output, made again when the builtin models gained
+// their designs and variants).
 SynthOptions small_options() {
   SynthOptions options;
   options.images = 3;
@@ -91,20 +92,20 @@ SynthOptions small_options() {
   options.threads = 2;
   return options;
 }
-constexpr std::uint64_t kSmallHash = 0x8c6e8fcd2061764fu;
+constexpr std::uint64_t kSmallHash = 0x5adcfdef06122ae0u;
 
 void expect_small_dataset(const fs::path& out) {
   const auto files = folder_bytes(out);
   const std::map<std::string, std::size_t> sizes = {
-      {"Annotations/00001.xml", 449}, {"Annotations/00002.xml", 1024},
+      {"Annotations/00001.xml", 449}, {"Annotations/00002.xml", 450},
       {"Annotations/00003.xml", 448}, {"Grasps/00001.txt", 76},
-      {"Grasps/00002.txt", 697},      {"Grasps/00003.txt", 196},
+      {"Grasps/00002.txt", 238},      {"Grasps/00003.txt", 124},
       {"ImageSets/Main/test.txt", 0}, {"ImageSets/Main/trainval.txt", 18},
-      {"JPEGImages/00001.jpg", 3805}, {"JPEGImages/00002.jpg", 3799},
-      {"JPEGImages/00003.jpg", 2187}, {"Scenes/00001.camera.json", 467},
-      {"Scenes/00001.urdf", 3088},    {"Scenes/00002.camera.json", 468},
-      {"Scenes/00002.urdf", 6409},    {"Scenes/00003.camera.json", 473},
-      {"Scenes/00003.urdf", 2425},    {"classes.txt", 246}};
+      {"JPEGImages/00001.jpg", 3805}, {"JPEGImages/00002.jpg", 4230},
+      {"JPEGImages/00003.jpg", 5273}, {"Scenes/00001.camera.json", 467},
+      {"Scenes/00001.urdf", 3088},    {"Scenes/00002.camera.json", 473},
+      {"Scenes/00002.urdf", 3239},    {"Scenes/00003.camera.json", 473},
+      {"Scenes/00003.urdf", 2824},    {"classes.txt", 246}};
   std::map<std::string, std::size_t> got;
   for (const auto& [name, bytes] : files) got[name] = bytes.size();
   EXPECT_EQ(got, sizes);
@@ -312,6 +313,34 @@ TEST(SynthDataset, ByteIdenticalWhateverTheThreadsAndValid) {
       EXPECT_EQ(std::system(cmd.c_str()), 0) << urdf;
     }
   }
+}
+
+TEST(SynthDataset, ANewClassOfObjectsIsInClassesTxtAndValidates) {
+  testing::TempDir dir;
+  testing::write_text(
+      dir / "objects" / "spoon.urdf",
+      "<robot name=\"Spoon\"><link name=\"bowl\"><visual><geometry><box size=\"0.15 0.04 "
+      "0.02\"/></geometry><material name=\"steel\"><color rgba=\"0.7 0.7 0.7 1\"/></material>"
+      "</visual><inertial><mass value=\"0.05\"/><inertia ixx=\"1e-5\" ixy=\"0\" ixz=\"0\" "
+      "iyy=\"1e-5\" iyz=\"0\" izz=\"1e-5\"/></inertial></link></robot>");
+  SynthOptions options;
+  options.images = 40;
+  options.seed = 5;
+  options.objects = dir / "objects";
+  const SynthSummary summary = synthesize_dataset(dir / "out", options);
+  EXPECT_EQ(summary.new_classes, std::vector<std::string>{"Spoon"});
+  std::vector<std::string> expected = vmrd_classes();
+  expected.push_back("Spoon");
+  EXPECT_EQ(read_class_file(dir / "out" / "classes.txt"), expected);
+  const Dataset ds = load_dataset(dir / "out");
+  std::size_t spoons = 0;
+  for (const Annotation& a : ds.annotations) {
+    for (const Object& o : a.objects) spoons += o.name == "Spoon" ? 1 : 0;
+  }
+  EXPECT_GT(spoons, 0u);
+  const validators::ValidationReport report = validators::validate_dataset(dir / "out", {});
+  for (const auto& f : report.findings) ADD_FAILURE() << validators::format_finding(f);
+  EXPECT_EQ(report.annotations, 40u);
 }
 
 TEST(SynthDataset, RefusesBadOptionsAndNonEmptyFolders) {

@@ -10,16 +10,24 @@
 #include <vector>
 
 #include "vmrd/scene/object_model.hpp"
+#include "vmrd/scene/object_variants.hpp"
 #include "vmrd/scene/raster.hpp"
 #include "vmrd/scene/scene.hpp"
 #include "vmrd/types.hpp"
 
 namespace vmrd {
 
+// Variants per builtin model that `vmrd synth` uses.
+inline constexpr int kSynthVariants = 3;
+
 struct SynthOptions {
   int images = 100;
   std::uint64_t seed = 0;
   std::filesystem::path objects;  // extra or replacing URDF models (empty: the builtin ones)
+  ObjectsMode objects_mode = ObjectsMode::add;  // what the models of `objects` do
+  // Variants of each builtin model beside it (object_variants.hpp, with kVariantSeed); the
+  // models of `objects` are used as they are.
+  int variants = kSynthVariants;
   SceneOptions scene;
   int width = 640, height = 480;
   unsigned threads = 0;  // 0: one per core
@@ -58,12 +66,18 @@ std::string synth_id(std::size_t number, std::size_t images);
 
 struct SynthSummary {
   std::size_t images = 0, objects = 0, relations = 0, difficult = 0, grasps = 0;
-  std::size_t redrawn = 0;         // scenes composed again because an object was almost hidden
+  std::size_t redrawn = 0;  // scenes composed again because an object was almost hidden
+  std::vector<std::string> new_classes;  // classes of `objects` beyond VMRD's 31, as in classes.txt
   std::vector<std::string> notes;  // a temporary of an earlier run removed, or left (StagedFolder)
 };
 
+// The models a dataset is made from: load_object_library(options.objects, vmrd_classes(),
+// options.objects_mode), with options.variants variants of each builtin model.
+std::vector<ObjectModel> synth_library(const SynthOptions& options);
+
 // Writes a complete dataset under `out`: Annotations/, JPEGImages/, ImageSets/Main/{trainval,
-// test}.txt (9:1), Grasps/, classes.txt, and with options.urdf Scenes/. Refuses a non-empty `out`
+// test}.txt (9:1), Grasps/, classes.txt (VMRD's 31 classes, then the new classes of
+// options.objects in file-name order), and with options.urdf Scenes/. Refuses a non-empty `out`
 // unless options.force. Byte-identical output for equal options, whatever options.threads.
 // Whole or nothing: the dataset is written into a temporary folder beside `out`
 // (`.OUT.synth-tmp.XXXXXX`) and moved into place once complete (StagedFolder); a failure, an
