@@ -1,4 +1,4 @@
-<!-- charger: a laptop power brick lying flat, 10 x 5 x 3 cm, a cable stub and an LED; 315 g -->
+<!-- charger: a laptop power brick lying flat, 10 x 5 x 3 cm, a cable stub and an LED at the other end; 315 g -->
 <robot name="charger">
   <link name="body">
     <visual>
@@ -26,14 +26,14 @@
   </link>
   <link name="led">
     <visual>
-      <origin xyz="0.035 0 0.03025" rpy="0 0 0"/>
-      <geometry><box size="0.004 0.004 0.0005"/></geometry>
+      <origin xyz="-0.0502 0 0.015" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.004 0.004"/></geometry>
       <material name="led_green"><color rgba="0.2 0.9 0.3 1"/></material>
     </visual>
     <inertial>
-      <origin xyz="0.035 0 0.03025" rpy="0 0 0"/>
+      <origin xyz="-0.0502 0 0.015" rpy="0 0 0"/>
       <mass value="0.0002"/>
-      <inertia ixx="2.70833e-10" ixy="0" ixz="0" iyy="2.70833e-10" iyz="0" izz="5.33333e-10"/>
+      <inertia ixx="5.33333e-10" ixy="0" ixz="0" iyy="2.72667e-10" iyz="0" izz="2.72667e-10"/>
     </inertial>
   </link>
   <joint name="body_to_cable" type="fixed">

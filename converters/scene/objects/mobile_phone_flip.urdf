@@ -1,4 +1,4 @@
-<!-- mobile phone: a folded flip phone lying flat, 10.5 x 5.3 x 1.9 cm, hinge and outer screen; 122 g -->
+<!-- mobile phone: a folded flip phone lying flat, 10.5 x 5.3 x 1.9 cm, hinge, a small screen on its end; 122 g -->
 <robot name="mobile phone">
   <link name="lower">
     <visual>
@@ -38,14 +38,14 @@
   </link>
   <link name="outer_screen">
     <visual>
-      <origin xyz="0.015 0 0.01925" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.025 0.0005"/></geometry>
+      <origin xyz="0.0527 0 0.014" rpy="0 0 0"/>
+      <geometry><box size="0.0006 0.03 0.005"/></geometry>
       <material name="black"><color rgba="0.08 0.08 0.09 1"/></material>
     </visual>
     <inertial>
-      <origin xyz="0.015 0 0.01925" rpy="0 0 0"/>
+      <origin xyz="0.0527 0 0.014" rpy="0 0 0"/>
       <mass value="0.002"/>
-      <inertia ixx="1.04208e-07" ixy="0" ixz="0" iyy="1.50042e-07" iyz="0" izz="2.54167e-07"/>
+      <inertia ixx="1.54167e-07" ixy="0" ixz="0" iyy="4.22667e-09" iyz="0" izz="1.5006e-07"/>
     </inertial>
   </link>
   <joint name="lower_to_upper" type="fixed">

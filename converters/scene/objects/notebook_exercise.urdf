@@ -1,4 +1,4 @@
-<!-- notebook: a thin A4 exercise book lying flat, 29.7 x 21 x 0.5 cm, stapled spine; 170 g -->
+<!-- notebook: a thin A4 exercise book lying flat, 29.7 x 21 x 0.5 cm, staples showing on its spine; 170 g -->
 <robot name="notebook">
   <link name="pages">
     <visual>
@@ -31,19 +31,19 @@
   </link>
   <link name="staples">
     <visual>
-      <origin xyz="-0.142 -0.05 0.0051" rpy="0 0 0"/>
-      <geometry><box size="0.001 0.015 0.0002"/></geometry>
+      <origin xyz="-0.14865 -0.05 0.0025" rpy="0 0 0"/>
+      <geometry><box size="0.0004 0.015 0.002"/></geometry>
       <material name="steel"><color rgba="0.72 0.73 0.75 1"/></material>
     </visual>
     <visual>
-      <origin xyz="-0.142 0.05 0.0051" rpy="0 0 0"/>
-      <geometry><box size="0.001 0.015 0.0002"/></geometry>
+      <origin xyz="-0.14865 0.05 0.0025" rpy="0 0 0"/>
+      <geometry><box size="0.0004 0.015 0.002"/></geometry>
       <material name="steel"><color rgba="0.72 0.73 0.75 1"/></material>
     </visual>
     <inertial>
-      <origin xyz="-0.142 0 0.0051" rpy="0 0 0"/>
+      <origin xyz="-0.14865 0 0.0025" rpy="0 0 0"/>
       <mass value="0.0005"/>
-      <inertia ixx="1.25938e-06" ixy="0" ixz="0" iyy="4.33333e-11" iyz="0" izz="1.25942e-06"/>
+      <inertia ixx="1.25954e-06" ixy="0" ixz="0" iyy="1.73333e-10" iyz="0" izz="1.25938e-06"/>
     </inertial>
   </link>
   <joint name="pages_to_covers" type="fixed">

@@ -26,14 +26,14 @@
   </link>
   <link name="worm">
     <visual>
-      <origin xyz="0.08 -0.012 0.006" rpy="0 1.5708 0"/>
-      <geometry><cylinder radius="0.006" length="0.016"/></geometry>
+      <origin xyz="0.08 -0.012 0.005" rpy="0 1.5708 0"/>
+      <geometry><cylinder radius="0.0045" length="0.016"/></geometry>
       <material name="worm_dark"><color rgba="0.35 0.35 0.38 1"/></material>
     </visual>
     <inertial>
-      <origin xyz="0.08 -0.012 0.006" rpy="0 0 0"/>
+      <origin xyz="0.08 -0.012 0.005" rpy="0 0 0"/>
       <mass value="0.005"/>
-      <inertia ixx="9e-08" ixy="0" ixz="-3.77599e-24" iyy="1.51667e-07" iyz="0" izz="1.51667e-07"/>
+      <inertia ixx="5.0625e-08" ixy="0" ixz="-4.98151e-24" iyy="1.31979e-07" iyz="0" izz="1.31979e-07"/>
     </inertial>
   </link>
   <joint name="grasp_shaft_to_head" type="fixed">
