@@ -21,7 +21,7 @@ add_custom_command(
   VERBATIM)
 
 vmrd_library(vmrd_scene vmrd scene
-  src/object_model.cpp src/raster.cpp src/scene.cpp src/scene_urdf.cpp src/synth.cpp
+  src/object_model.cpp src/raster.cpp src/shadow.cpp src/scene.cpp src/scene_urdf.cpp src/synth.cpp
   ${builtin_source})
 target_link_libraries(vmrd_scene PUBLIC vmrd::core Eigen3::Eigen opencv_core
                                  PRIVATE opencv_imgproc opencv_imgcodecs urdfdom::urdfdom_model

@@ -6,14 +6,21 @@
 // top-left rule then gives every pixel centre on that edge to exactly one of them. Floating-point
 // edge functions cannot promise that. Everything else (depth, normals, shading) is float.
 //
-// The same code (`for_each_front_triangle` and `rasterize`) decides coverage for `render` and
-// for `unoccluded_pixel_counts`, so the pixels of an object in a frame are always a subset of
-// the ones counted for it alone.
+// The same code (`for_each_front_triangle` and `rasterize`, coverage.hpp) decides coverage for
+// `render` and for `unoccluded_pixel_counts`, so the pixels of an object in a frame are always a
+// subset of the ones counted for it alone. Lighting and shadows only change colours: they are
+// computed after a pixel has passed the depth test, from its position and normal.
+//
+// Shadows (shadow.hpp): each light that casts them gets a shadow map of the meshes, drawn with
+// the same exact coverage, before anything else; a lit pixel looks itself up in it (the table in
+// a precomputed map of the table's lit fraction). Looked-up shares scale that light's diffuse
+// and specular terms; ambient light and the other light are untouched.
 //
 // Conventions the header leaves open: triangles are counter-clockwise seen from outside (their
 // front), and only fronts are drawn; triangles are clipped at 1 cm in front of the camera (and
 // far outside the image, to bound the integers); the table is matte (ambient and Lambert, no
-// highlight); the specular exponent is 32. The camera's fx and fy must be positive.
+// highlight); the specular exponent is 32, and highlights have the light's colour. The camera's
+// fx and fy must be positive.
 //
 // Speed (a 640x480 frame of 30 parts): the table is one ray-plane intersection per pixel in
 // float with a bilinear, fixed-point texture look-up; triangles are set up once and drawn as
@@ -32,6 +39,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "coverage.hpp"
+#include "shadow.hpp"
 
 namespace vmrd {
 
@@ -350,6 +358,61 @@ class BufferCache {
 };
 
 // ---------------------------------------------------------------------------------------------
+// Lights
+
+// A light as a frame draws it.
+struct FrameLight {
+  Eigen::Vector3d world;           // towards the light, world frame, unit
+  Eigen::Vector3f camera;          // the same in the camera frame
+  Eigen::Vector3f rgb;             // its colour
+  const ShadowMap* map = nullptr;  // null: unshadowed
+  // From the camera frame to the map's light space: a point p goes to position p + offset, a
+  // normal n to rotation n.
+  Eigen::Matrix3f position, rotation;
+  Eigen::Vector3f offset;
+};
+
+struct FrameLighting {
+  std::array<FrameLight, 2> lights;
+  int count = 0;
+  Eigen::Vector3f ambient;
+  float specular = 0;
+};
+
+// The lights that shine (a colour above 0 and a direction), key first, with the shadow maps of
+// those that cast shadows drawn into `maps`.
+FrameLighting frame_lighting(const Lighting& lighting, const std::vector<Mesh>& meshes,
+                             const Camera& camera, std::array<ShadowMap, 2>& maps) {
+  FrameLighting out;
+  out.ambient = lighting.ambient.cast<float>().cwiseMax(0.0f);
+  out.specular = static_cast<float>(std::max(0.0, lighting.specular));
+  const Eigen::Matrix3d to_camera = camera.world_to_camera.linear();
+  const Eigen::Matrix3f to_world = to_camera.transpose().cast<float>();
+  const Eigen::Vector3f centre = camera.world_to_camera.inverse().translation().cast<float>();
+  for (const DirectionalLight* source : {&lighting.key, &lighting.fill}) {
+    const double norm = source->direction.norm();
+    if (!(norm > 0) || !std::isfinite(norm) || !(source->color.maxCoeff() > 0)) continue;
+    FrameLight& l = out.lights[out.count];
+    l.world = source->direction / norm;
+    l.camera = (to_camera * l.world).cast<float>();
+    l.rgb = source->color.cast<float>().cwiseMax(0.0f);
+    l.map = nullptr;
+    if (source->shadows) {
+      ShadowMap& map = maps[out.count];
+      map.build(meshes, l.world, lighting.shadow_softness, lighting.shadow_map_size);
+      if (!map.empty()) {
+        l.map = &map;
+        l.rotation = map.rotation() * to_world;
+        const float s = map.texels_per_metre();
+        l.position = Eigen::Vector3f(s, s, 1).asDiagonal() * l.rotation;
+        l.offset = map.to_light(centre);
+      }
+    }
+    ++out.count;
+  }
+  return out;
+}
+
 // The table
 
 // Texel indices of the repeating texture, k mod n for k >= 0, by look-up where the table allows.
@@ -369,8 +432,79 @@ class Wrap {
   std::vector<int> lut_;
 };
 
-void draw_table(const Table& table, const Camera& camera, const Lighting& lighting,
-                const Eigen::Vector3d& light, Frame& frame) {
+// The table's lighting: matte, its normal +z. Per channel, in 1/2^32: ambient plus the share of
+// each light that reaches a point (1 where nothing shadows it).
+class TableShade {
+ public:
+  TableShade(const Lighting& lighting, const FrameLighting& lights) {
+    const Eigen::Vector3d ambient = lighting.ambient.cwiseMax(0.0);
+    for (int c = 0; c < 3; ++c) ambient_[c] = ambient[c];
+    for (int i = 0; i < lights.count; ++i) {
+      const FrameLight& l = lights.lights[i];
+      const double lambert = std::max(0.0, l.world.z());
+      if (lambert == 0) continue;
+      Light& t = lights_[count_++];
+      // Colours in double, as given, for an unshadowed table to be exactly ambient + Lambert.
+      const Eigen::Vector3d rgb = (i == 0 ? lighting.key.color : lighting.fill.color).cwiseMax(0.0);
+      for (int c = 0; c < 3; ++c) {
+        t.rgb[c] = rgb[c] * lambert;
+        t.q[c] = static_cast<std::uint64_t>(std::llround(std::clamp(t.rgb[c], 0.0, 32.0) * 0x1p32));
+      }
+      t.map = l.map;
+      if (t.map != nullptr) {
+        const Eigen::Vector3f origin = t.map->to_light(Eigen::Vector3f::Zero());
+        t.origin = origin.head<2>();
+        t.dx = (t.map->to_light(Eigen::Vector3f::UnitX()) - origin).head<2>();
+        t.dy = (t.map->to_light(Eigen::Vector3f::UnitY()) - origin).head<2>();
+      }
+    }
+    for (int c = 0; c < 3; ++c) {
+      double shade = ambient_[c];
+      for (int i = 0; i < count_; ++i) shade += lights_[i].rgb[c];
+      lit_[c] = static_cast<std::uint64_t>(std::llround(std::clamp(shade, 0.0, 64.0) * 0x1p32));
+      ambient_q_[c] =
+          static_cast<std::uint64_t>(std::llround(std::clamp(ambient_[c], 0.0, 32.0) * 0x1p32));
+    }
+  }
+  // Blue, green, red of the point (x, y), in 1/2^32.
+  void at(float x, float y, std::uint64_t* bgr) const {
+    float share[2] = {1, 1};
+    bool lit = true;
+    for (int i = 0; i < count_; ++i) {
+      const Light& t = lights_[i];
+      if (t.map == nullptr) continue;
+      const Eigen::Vector2f q = t.origin + x * t.dx + y * t.dy;
+      share[i] = t.map->table_visibility(q.x(), q.y());
+      lit = lit && share[i] == 1;
+    }
+    if (lit) {
+      for (int c = 0; c < 3; ++c) bgr[c] = lit_[2 - c];
+      return;
+    }
+    // Shares in 1/2^16.
+    std::uint64_t q[2];
+    for (int i = 0; i < 2; ++i) q[i] = static_cast<std::uint64_t>(share[i] * 65536.0f + 0.5f);
+    for (int c = 0; c < 3; ++c) {
+      std::uint64_t shade = ambient_q_[2 - c];
+      for (int i = 0; i < count_; ++i) shade += (lights_[i].q[2 - c] * q[i]) >> 16;
+      bgr[c] = shade;
+    }
+  }
+
+ private:
+  struct Light {
+    double rgb[3] = {0, 0, 0};       // colour times Lambert
+    std::uint64_t q[3] = {0, 0, 0};  // the same in 1/2^32
+    const ShadowMap* map = nullptr;
+    Eigen::Vector2f origin, dx, dy;  // map coordinates of the table's origin, +x, +y
+  };
+  double ambient_[3];
+  Light lights_[2];
+  int count_ = 0;
+  std::uint64_t lit_[3], ambient_q_[3];  // red, green, blue
+};
+
+void draw_table(const Table& table, const Camera& camera, const TableShade& shade, Frame& frame) {
   const Eigen::Isometry3d to_world = camera.world_to_camera.inverse();
   const Eigen::Matrix3d r = to_world.linear();
   const Eigen::Vector3d centre = to_world.translation();
@@ -394,10 +528,6 @@ void draw_table(const Table& table, const Camera& camera, const Lighting& lighti
   }
   const int tex_w = texture.cols, tex_h = texture.rows;
   const std::uint8_t* texels = texture.ptr<std::uint8_t>();
-  // Matte: Lambert and ambient with the normal +z, the same for every pixel, in 1/2^32.
-  const double shade = lighting.ambient + lighting.diffuse * std::max(0.0, light.z());
-  const auto shade_q =
-      static_cast<std::uint64_t>(std::llround(std::max(0.0, shade) * 4294967296.0));
 
   // Texel coordinates of the table point (x, y), made positive: s = (x + half) * to_texel +
   // n - 0.5 (texel centres at half-integers, one period added), in 1/256 of a texel.
@@ -438,11 +568,13 @@ void draw_table(const Table& table, const Camera& camera, const Lighting& lighti
       const std::uint8_t* t01 = texels + r0 + c1;
       const std::uint8_t* t10 = texels + r1 + c0;
       const std::uint8_t* t11 = texels + r1 + c1;
+      std::uint64_t shade_q[3];
+      shade.at(x, y, shade_q);
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t top = t00[k] * (256 - ax) + t01[k] * ax;
         const std::uint32_t bottom = t10[k] * (256 - ax) + t11[k] * ax;
         const std::uint64_t value = top * (256 - ay) + bottom * ay;  // texel * 2^16
-        const std::uint64_t shaded = (value * shade_q + (std::uint64_t{1} << 47)) >> 48;
+        const std::uint64_t shaded = (value * shade_q[k] + (std::uint64_t{1} << 47)) >> 48;
         bgr[3 * u + k] = static_cast<std::uint8_t>(std::min<std::uint64_t>(255, shaded));
       }
       depth[u] = t;
@@ -450,41 +582,53 @@ void draw_table(const Table& table, const Camera& camera, const Lighting& lighti
   }
 }
 
-}  // namespace
-
 // ---------------------------------------------------------------------------------------------
+// The meshes
 
-Frame render(const Table& table, const std::vector<Mesh>& meshes, const Camera& camera,
-             const Lighting& lighting) {
-  thread_local BufferCache bgr_cache, depth_cache, ids_cache;
-  Frame frame;
-  if (camera.width <= 0 || camera.height <= 0) {
-    frame.bgr = cv::Mat(0, 0, CV_8UC3);
-    frame.depth = cv::Mat(0, 0, CV_32F);
-    frame.ids = cv::Mat(0, 0, CV_32S);
-    return frame;
+// The colour of a pixel of meshes[mesh] (BGR into `bgr`): albedo `rgb` (0 to 255), camera-frame
+// position `p`, unit normal `n`, unit vector `e` towards the eye. Lambert and Blinn-Phong
+// (exponent 32) per light, the share of the light that reaches p from its shadow map.
+inline void shade_object(const FrameLighting& lights, int mesh, const Eigen::Vector3f& rgb,
+                         const Eigen::Vector3f& p, const Eigen::Vector3f& n,
+                         const Eigen::Vector3f& e, std::uint8_t* bgr) {
+  Eigen::Vector3f diffuse = lights.ambient, highlight = Eigen::Vector3f::Zero();
+  for (int i = 0; i < lights.count; ++i) {
+    const FrameLight& l = lights.lights[i];
+    const float lambert = n.dot(l.camera);
+    if (!(lambert > 0)) continue;
+    float share = 1;
+    if (l.map != nullptr) {
+      const Eigen::Vector3f q = l.position.lazyProduct(p) + l.offset;
+      if (!l.map->clear(q, mesh)) {
+        share = l.map->visibility(q, l.rotation.lazyProduct(n), mesh);
+        if (!(share > 0)) continue;
+      }
+    }
+    const Eigen::Vector3f h = l.camera + e;
+    const float hh = h.squaredNorm();
+    float s = hh > 0 ? std::max(0.0f, n.dot(h) / std::sqrt(hh)) : 0.0f;
+    s *= s;  // s^32
+    s *= s;
+    s *= s;
+    s *= s;
+    s *= s;
+    diffuse += (lambert * share) * l.rgb;
+    highlight += (lights.specular * s * share * 255.0f) * l.rgb;
   }
-  frame.bgr = bgr_cache.get(camera.height, camera.width, CV_8UC3);
-  frame.depth = depth_cache.get(camera.height, camera.width, CV_32F);
-  frame.ids = ids_cache.get(camera.height, camera.width, CV_32S);
-  frame.bgr.setTo(cv::Scalar(table.background[0], table.background[1], table.background[2]));
-  frame.depth.setTo(cv::Scalar(std::numeric_limits<float>::infinity()));
-  frame.ids.setTo(cv::Scalar(-1));
+  const Eigen::Vector3f c = rgb.cwiseProduct(diffuse) + highlight;
+  bgr[0] = static_cast<std::uint8_t>(std::min(255.0f, c.z()) + 0.5f);
+  bgr[1] = static_cast<std::uint8_t>(std::min(255.0f, c.y()) + 0.5f);
+  bgr[2] = static_cast<std::uint8_t>(std::min(255.0f, c.x()) + 0.5f);
+}
 
-  assert(camera.fx > 0 && camera.fy > 0);
-  const View view(camera);
-  const Eigen::Vector3d light_world = lighting.direction.normalized();
-  draw_table(table, camera, lighting, light_world, frame);
-
-  const Eigen::Vector3f light = (view.rotation * light_world).cast<float>();
-  const float ambient = static_cast<float>(lighting.ambient);
-  const float diffuse = static_cast<float>(lighting.diffuse);
-  const float specular = static_cast<float>(lighting.specular);
+void draw_meshes(const std::vector<Mesh>& meshes, const Camera& camera, const View& view,
+                 const FrameLighting& lights, Frame& frame) {
   const float ifx = static_cast<float>(1 / camera.fx), ify = static_cast<float>(1 / camera.fy);
   const float cx = static_cast<float>(camera.cx), cy = static_cast<float>(camera.cy);
-
   PreparedMesh prepared;
-  for (const Mesh& mesh : meshes) {
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const Mesh& mesh = meshes[m];
+    const int index = static_cast<int>(m);
     const Eigen::Vector3f rgb = mesh.color.cwiseMax(0.0f) * 255.0f;
     const int id = mesh.id;
     prepare(mesh, view, prepared);
@@ -528,34 +672,44 @@ Frame render(const Table& table, const std::vector<Mesh>& meshes, const Camera& 
               depth[u] = z;
               ids[u] = id;
               // Normal / depth is affine in the image, and has the direction of the normal.
-              const float nx = rnx + pnx.gx * dx, ny = rny + pny.gx * dx, nz = rnz + pnz.gx * dx;
-              const float nn = nx * nx + ny * ny + nz * nz;
-              const float lambert_n = nx * light.x() + ny * light.y() + nz * light.z();
-              float shade = ambient;
-              if (lambert_n > 0 && nn > 0) {
-                const float inv_n = 1 / std::sqrt(nn);
-                // Blinn-Phong: towards the viewer e = -ray / |ray|, half vector h = l + e.
-                const float rx = (static_cast<float>(u) + 0.5f - cx) * ifx;
-                const float inv_ray = 1 / std::sqrt(rx * rx + ray_y * ray_y + 1);
-                const float hx = light.x() - rx * inv_ray, hy = light.y() - ray_y * inv_ray;
-                const float hz = light.z() - inv_ray;
-                const float hh = hx * hx + hy * hy + hz * hz;
-                float s = hh > 0 ? (nx * hx + ny * hy + nz * hz) * inv_n / std::sqrt(hh) : 0.0f;
-                s = std::max(0.0f, s);
-                s *= s;  // s^32
-                s *= s;
-                s *= s;
-                s *= s;
-                s *= s;
-                shade += diffuse * lambert_n * inv_n + specular * s;
-              }
-              bgr[3 * u] = static_cast<std::uint8_t>(std::min(255.0f, rgb.z() * shade) + 0.5f);
-              bgr[3 * u + 1] = static_cast<std::uint8_t>(std::min(255.0f, rgb.y() * shade) + 0.5f);
-              bgr[3 * u + 2] = static_cast<std::uint8_t>(std::min(255.0f, rgb.x() * shade) + 0.5f);
+              const Eigen::Vector3f nw(rnx + pnx.gx * dx, rny + pny.gx * dx, rnz + pnz.gx * dx);
+              const float nn = nw.squaredNorm();
+              const Eigen::Vector3f n = nn > 0 ? Eigen::Vector3f(nw / std::sqrt(nn)) : nw;
+              const Eigen::Vector3f ray((static_cast<float>(u) + 0.5f - cx) * ifx, ray_y, 1);
+              shade_object(lights, index, rgb, z * ray, n, -ray / ray.norm(), bgr + 3 * u);
             }
           });
         });
   }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+Frame render(const Table& table, const std::vector<Mesh>& meshes, const Camera& camera,
+             const Lighting& lighting) {
+  thread_local BufferCache bgr_cache, depth_cache, ids_cache;
+  thread_local std::array<ShadowMap, 2> shadow_maps;
+  Frame frame;
+  if (camera.width <= 0 || camera.height <= 0) {
+    frame.bgr = cv::Mat(0, 0, CV_8UC3);
+    frame.depth = cv::Mat(0, 0, CV_32F);
+    frame.ids = cv::Mat(0, 0, CV_32S);
+    return frame;
+  }
+  frame.bgr = bgr_cache.get(camera.height, camera.width, CV_8UC3);
+  frame.depth = depth_cache.get(camera.height, camera.width, CV_32F);
+  frame.ids = ids_cache.get(camera.height, camera.width, CV_32S);
+  frame.bgr.setTo(cv::Scalar(table.background[0], table.background[1], table.background[2]));
+  frame.depth.setTo(cv::Scalar(std::numeric_limits<float>::infinity()));
+  frame.ids.setTo(cv::Scalar(-1));
+
+  assert(camera.fx > 0 && camera.fy > 0);
+  const View view(camera);
+  const FrameLighting lights = frame_lighting(lighting, meshes, camera, shadow_maps);
+  draw_table(table, camera, TableShade(lighting, lights), frame);
+  draw_meshes(meshes, camera, view, lights, frame);
   return frame;
 }
 

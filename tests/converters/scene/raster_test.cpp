@@ -382,7 +382,8 @@ TEST(RasterTable, PixelsHaveIdMinusOneAndTheAnalyticDepth) {
   const Lighting lighting;
   const Frame frame = render(table, {}, camera, lighting);
   const Eigen::Isometry3d to_world = camera.world_to_camera.inverse();
-  const double shade = lighting.ambient + lighting.diffuse * lighting.direction.normalized().z();
+  const double shade =
+      lighting.ambient.x() + lighting.key.color.x() * lighting.key.direction.normalized().z();
   const auto grey = static_cast<std::uint8_t>(std::lround(150 * shade));
   int on_table = 0, off_table = 0;
   for (int v = 0; v < camera.height; ++v) {
@@ -490,7 +491,7 @@ TEST(RasterShading, FaceTowardsTheLightIsBrighter) {
   camera.fx = camera.fy = 550;
   camera.world_to_camera = look_at({0, -0.5, 0.5}, {0, 0, 0.05});
   Lighting lighting;
-  lighting.direction = Eigen::Vector3d(0, 0.5, 1).normalized();
+  lighting.key.direction = Eigen::Vector3d(0, 0.5, 1).normalized();
   const std::vector<Mesh> meshes = {box_mesh({0.1, 0.1, 0.1}, {0, 0, 0.05}, 0)};
   const Frame frame = render(Table{}, meshes, camera, lighting);
   const Eigen::Vector2d top = camera.project({0, 0, 0.1});
@@ -506,14 +507,245 @@ TEST(RasterShading, FaceTowardsTheLightIsBrighter) {
   EXPECT_GT(lit[0], 150);
   EXPECT_GT(lit[0], dark[0]);
 
-  // Colour is RGB in, BGR out.
+  // Colour is RGB in, BGR out; the highlight has the light's colour (white here), not the
+  // object's.
   std::vector<Mesh> red = meshes;
   red[0].color = {1, 0, 0};
-  const cv::Vec3b r = render(Table{}, red, camera, lighting)
-                          .bgr.at<cv::Vec3b>(static_cast<int>(top.y()), static_cast<int>(top.x()));
+  const auto top_of = [&](const Lighting& l) {
+    return render(Table{}, red, camera, l)
+        .bgr.at<cv::Vec3b>(static_cast<int>(top.y()), static_cast<int>(top.x()));
+  };
+  const cv::Vec3b shiny = top_of(lighting);
+  Lighting matte = lighting;
+  matte.specular = 0;
+  const cv::Vec3b r = top_of(matte);
   EXPECT_EQ(r[0], 0);
   EXPECT_EQ(r[1], 0);
   EXPECT_GT(r[2], 150);
+  EXPECT_GT(shiny[0], 0);
+  EXPECT_EQ(shiny[0], shiny[1]);
+  EXPECT_GE(shiny[2], r[2]);
+
+  // Light colours are per channel: a blue light on a white top gives blue.
+  Lighting blue = matte;
+  blue.key.color = {0, 0, 0.65};
+  blue.ambient = {0, 0, 0};
+  const cv::Vec3b b = render(Table{}, meshes, camera, blue)
+                          .bgr.at<cv::Vec3b>(static_cast<int>(top.y()), static_cast<int>(top.x()));
+  EXPECT_EQ(b[1], 0);
+  EXPECT_EQ(b[2], 0);
+  EXPECT_GT(b[0], 90);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Shadows. A camera 1 m above a plain grey (150) table, fx = 550: the table point (x, y) is at
+// pixel (320 + 550 x, 240 - 550 y), 1.8 mm per pixel. No highlights, so that equal surfaces
+// under equal light have equal colours wherever they are.
+
+cv::Vec3b table_pixel(const Frame& frame, double x, double y) {
+  return frame.bgr.at<cv::Vec3b>(static_cast<int>(std::floor(240 - 550 * y)),
+                                 static_cast<int>(std::floor(320 + 550 * x)));
+}
+
+Lighting slanted_light() {
+  Lighting lighting;
+  lighting.key.direction = {1, 0, 1};  // 45 degrees up, from +x: shadows fall towards -x
+  lighting.specular = 0;
+  return lighting;
+}
+
+std::uint8_t grey(double shade) {
+  return static_cast<std::uint8_t>(std::lround(150 * shade));
+}
+
+TEST(RasterShadows, BoxShadowsTheTableWhereTheGeometrySays) {
+  // A 10 cm cube on the table: its top edge x = -0.05 casts the shadow's far edge at x = -0.15,
+  // so the visible shadow is [-0.15, -0.05] x [-0.05, 0.05] on the table.
+  const Camera camera = camera_above(1.0);
+  const Lighting lighting = slanted_light();
+  const std::vector<Mesh> box = {box_mesh({0.1, 0.1, 0.1}, {0, 0, 0.05}, 0)};
+  const Frame with = render(Table{}, box, camera, lighting);
+  const Frame without = render(Table{}, {}, camera, lighting);
+  const std::uint8_t lit = grey(0.35 + 0.65 * std::sqrt(0.5)), dark = grey(0.35);
+  EXPECT_EQ(table_pixel(without, -0.1, 0), cv::Vec3b(lit, lit, lit));
+  EXPECT_EQ(table_pixel(with, -0.1, 0), cv::Vec3b(dark, dark, dark));  // ambient only
+  EXPECT_EQ(table_pixel(with, -0.14, 0.04), cv::Vec3b(dark, dark, dark));
+  // Beside the shadow and on the lit side, the table is as it is without the box.
+  for (const Eigen::Vector2d& p :
+       {Eigen::Vector2d(-0.1, 0.07), Eigen::Vector2d(-0.1, -0.07), Eigen::Vector2d(-0.17, 0),
+        Eigen::Vector2d(0.07, 0), Eigen::Vector2d(0.3, 0.2), Eigen::Vector2d(-0.4, -0.3)}) {
+    EXPECT_EQ(table_pixel(with, p.x(), p.y()), cv::Vec3b(lit, lit, lit)) << p.transpose();
+  }
+  // Away from the box and its shadow, every pixel is exactly as without the box.
+  int compared = 0;
+  for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) {
+      const double x = (u + 0.5 - 320) / 550, y = (240 - v - 0.5) / 550;
+      if (x > -0.17 && x < 0.07 && std::abs(y) < 0.07) continue;
+      ASSERT_EQ(with.bgr.at<cv::Vec3b>(v, u), without.bgr.at<cv::Vec3b>(v, u)) << u << "," << v;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 250000);
+
+  // A fill light from the other side, which the box does not shadow, still reaches the shadow.
+  Lighting filled = lighting;
+  filled.fill = {{-1, 0, 1}, {0.2, 0.2, 0.2}, false};
+  const Frame fill = render(Table{}, box, camera, filled);
+  const std::uint8_t filled_dark = grey(0.35 + 0.2 * std::sqrt(0.5));
+  EXPECT_EQ(table_pixel(fill, -0.1, 0), cv::Vec3b(filled_dark, filled_dark, filled_dark));
+  // With shadows from the fill light too, its side gets a shadow of its own.
+  filled.fill.shadows = true;
+  const Frame both = render(Table{}, box, camera, filled);
+  const std::uint8_t fill_only_dark = grey(0.35 + 0.65 * std::sqrt(0.5));
+  EXPECT_EQ(table_pixel(both, 0.1, 0), cv::Vec3b(fill_only_dark, fill_only_dark, fill_only_dark));
+  EXPECT_EQ(table_pixel(both, -0.1, 0), cv::Vec3b(filled_dark, filled_dark, filled_dark));
+}
+
+TEST(RasterShadows, PenumbraIsSoft) {
+  // Across the shadow's far edge (x = -0.15) the table goes from lit to dark through
+  // intermediate shades, never getting lighter on the way in, over about shadow_softness.
+  const Camera camera = camera_above(1.0);
+  const Lighting lighting = slanted_light();
+  const Frame frame =
+      render(Table{}, {box_mesh({0.1, 0.1, 0.1}, {0, 0, 0.05}, 0)}, camera, lighting);
+  const int v = 240;
+  const std::uint8_t lit = grey(0.35 + 0.65 * std::sqrt(0.5)), dark = grey(0.35);
+  int previous = 255, intermediate = 0;
+  double first_dark = 0, last_lit = 0;
+  for (int u = 320 - static_cast<int>(0.18 * 550); u <= 320 - static_cast<int>(0.12 * 550); ++u) {
+    const int value = frame.bgr.at<cv::Vec3b>(v, u)[0];
+    const double x = (u + 0.5 - 320) / 550;
+    ASSERT_LE(value, previous) << u;
+    ASSERT_GE(value, dark);
+    ASSERT_LE(value, lit);
+    previous = value;
+    if (value > dark && value < lit) ++intermediate;
+    if (value == lit) last_lit = x;
+    if (value == dark && first_dark == 0) first_dark = x;
+  }
+  EXPECT_GE(intermediate, 3);
+  EXPECT_EQ(previous, dark);
+  // The ramp lies around the edge and is about as wide as the filter.
+  EXPECT_LT(last_lit, -0.15);
+  EXPECT_GT(first_dark, -0.15);
+  EXPECT_LT(first_dark - last_lit, 2.5 * lighting.shadow_softness);
+  EXPECT_GT(first_dark - last_lit, 0.5 * lighting.shadow_softness);
+
+  // Harder shadows with a smaller filter: fewer intermediate shades.
+  Lighting hard = lighting;
+  hard.shadow_softness = 0.002;
+  const Frame sharp = render(Table{}, {box_mesh({0.1, 0.1, 0.1}, {0, 0, 0.05}, 0)}, camera, hard);
+  int sharp_intermediate = 0;
+  for (int u = 320 - static_cast<int>(0.18 * 550); u <= 320 - static_cast<int>(0.12 * 550); ++u) {
+    const int value = sharp.bgr.at<cv::Vec3b>(v, u)[0];
+    sharp_intermediate += value > dark && value < lit;
+  }
+  EXPECT_LT(sharp_intermediate, intermediate);
+}
+
+TEST(RasterShadows, LightStraightAboveHidesTheShadowUnderTheBox) {
+  // The shadow is the box's footprint, which its top (nearer the camera, so larger) hides: the
+  // table shows no shadow, every pixel of it as without the box.
+  const Camera camera = camera_above(1.0);
+  Lighting lighting = slanted_light();
+  lighting.key.direction = {0, 0, 1};
+  const std::vector<Mesh> box = {box_mesh({0.1, 0.1, 0.1}, {0, 0, 0.05}, 0)};
+  const Frame with = render(Table{}, box, camera, lighting);
+  const Frame without = render(Table{}, {}, camera, lighting);
+  int table = 0;
+  for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) {
+      if (with.ids.at<std::int32_t>(v, u) != -1) continue;
+      ASSERT_EQ(with.bgr.at<cv::Vec3b>(v, u), without.bgr.at<cv::Vec3b>(v, u)) << u << "," << v;
+      ++table;
+    }
+  }
+  EXPECT_GT(table, 250000);
+  // The top is lit in full: ambient + light, 0.8 * 255.
+  const cv::Vec3b top = with.bgr.at<cv::Vec3b>(240, 320);
+  EXPECT_EQ(top, cv::Vec3b(204, 204, 204));
+
+  // Seen from the side (the camera 45 degrees over -x), the footprint's shadow still does not
+  // show: the table right beside the box is lit.
+  Camera side;
+  side.fx = side.fy = 550;
+  side.world_to_camera = look_at({-0.7, 0, 0.7}, {0, 0, 0});
+  const Frame from_side = render(Table{}, box, side, lighting);
+  const Frame bare = render(Table{}, {}, side, lighting);
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(-0.06, 0, 0), Eigen::Vector3d(0, -0.06, 0), Eigen::Vector3d(0, 0.06, 0)}) {
+    const Eigen::Vector2d q = side.project(p);
+    const int u = static_cast<int>(q.x()), v = static_cast<int>(q.y());
+    ASSERT_EQ(from_side.ids.at<std::int32_t>(v, u), -1) << p.transpose();
+    EXPECT_EQ(from_side.bgr.at<cv::Vec3b>(v, u), bare.bgr.at<cv::Vec3b>(v, u)) << p.transpose();
+  }
+}
+
+TEST(RasterShadows, UpperObjectShadowsTheLowerOne) {
+  // A 4 x 4 x 6 cm box on a 20 x 20 x 5 cm slab, lit from 45 degrees over +x: its shadow on the
+  // slab's top is [-0.08, -0.02] x [-0.02, 0.02]. The slab's top is 0.95 m from the camera:
+  // the point (x, y) of it is at pixel (320 + 578.9 x, 240 - 578.9 y).
+  const Camera camera = camera_above(1.0);
+  const Lighting lighting = slanted_light();
+  const std::vector<Mesh> lower = {box_mesh({0.2, 0.2, 0.05}, {0, 0, 0.025}, 0)};
+  std::vector<Mesh> both = lower;
+  both.push_back(box_mesh({0.04, 0.04, 0.06}, {0, 0, 0.08}, 1));
+  const Frame frame = render(Table{}, both, camera, lighting);
+  const Frame alone = render(Table{}, lower, camera, lighting);
+  const auto at = [&](const Frame& f, double x, double y) {
+    const Eigen::Vector2d p = camera.project({x, y, 0.05});
+    const int u = static_cast<int>(p.x()), v = static_cast<int>(p.y());
+    EXPECT_EQ(f.ids.at<std::int32_t>(v, u), 0) << x << "," << y;
+    return f.bgr.at<cv::Vec3b>(v, u);
+  };
+  const auto lit = static_cast<std::uint8_t>(0.8 * 255 * (0.35 + 0.65 * std::sqrt(0.5)) + 0.5);
+  const auto dark = static_cast<std::uint8_t>(0.8 * 255 * 0.35 + 0.5);
+  EXPECT_EQ(at(frame, -0.05, 0), cv::Vec3b(dark, dark, dark));
+  EXPECT_EQ(at(frame, -0.07, 0.01), cv::Vec3b(dark, dark, dark));
+  EXPECT_EQ(at(alone, -0.05, 0), cv::Vec3b(lit, lit, lit));
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(-0.05, 0.04), Eigen::Vector2d(-0.095, 0),
+                                   Eigen::Vector2d(0.05, 0), Eigen::Vector2d(0.03, 0.03)}) {
+    EXPECT_EQ(at(frame, p.x(), p.y()), cv::Vec3b(lit, lit, lit)) << p.transpose();
+  }
+  // The slab's shadow on the table, beyond its -x side, is the slab's alone there: the upper
+  // box's shadow falls on the slab, not beyond it.
+  EXPECT_EQ(table_pixel(frame, -0.13, 0), table_pixel(alone, -0.13, 0));
+  EXPECT_EQ(table_pixel(frame, -0.13, 0), cv::Vec3b(grey(0.35), grey(0.35), grey(0.35)));
+}
+
+TEST(RasterShadows, IdsAndDepthDoNotDependOnShadows) {
+  const Scene scene = typical_scene();
+  Lighting off = scene.lighting;
+  off.key.shadows = false;
+  Lighting twice = scene.lighting;
+  twice.fill = {{-0.5, 0.4, 0.8}, {0.2, 0.18, 0.15}, true};
+  const Frame a = render(scene.table, scene.meshes, scene.camera, off);
+  const Frame b = render(scene.table, scene.meshes, scene.camera, scene.lighting);
+  const Frame c = render(scene.table, scene.meshes, scene.camera, twice);
+  const auto same = [](const cv::Mat& x, const cv::Mat& y) {
+    return x.type() == y.type() && x.size() == y.size() &&
+           std::memcmp(x.data, y.data, x.total() * x.elemSize()) == 0;
+  };
+  EXPECT_TRUE(same(a.ids, b.ids));
+  EXPECT_TRUE(same(a.depth, b.depth));
+  EXPECT_TRUE(same(a.ids, c.ids));
+  EXPECT_TRUE(same(a.depth, c.depth));
+  // Shadows darken, never lighten: every pixel of b is at most a's, and many are less.
+  int darker = 0;
+  for (int v = 0; v < a.bgr.rows; ++v) {
+    for (int u = 0; u < a.bgr.cols; ++u) {
+      const cv::Vec3b p = a.bgr.at<cv::Vec3b>(v, u), q = b.bgr.at<cv::Vec3b>(v, u);
+      for (int k = 0; k < 3; ++k) ASSERT_LE(q[k], p[k]) << u << "," << v;
+      darker += q != p;
+    }
+  }
+  EXPECT_GT(darker, 2000);
+  const std::vector<int> counts = unoccluded_pixel_counts(scene.meshes, scene.camera, 6);
+  for (int id = 0; id < 6; ++id) EXPECT_GE(counts[id], count_id(b.ids, id));
+  // And the same input gives the same bytes, with two shadow maps too.
+  const Frame d = render(scene.table, scene.meshes, scene.camera, twice);
+  EXPECT_TRUE(same(c.bgr, d.bgr));
 }
 
 TEST(RasterScene, UnoccludedCountsBoundTheVisiblePixels) {
