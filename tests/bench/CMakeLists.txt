@@ -58,3 +58,9 @@ vmrd_add_benchmark(vmrd_tensors_bench tensors_bench.cpp vmrd::tensors vmrd::scen
 # annotator_bench.cpp.
 vmrd_add_benchmark(vmrd_annotator_bench annotator_bench.cpp vmrd::annotator opencv_imgcodecs
                    opencv_imgproc)
+
+# vmrd_render_bench: the software renderer with and without shadows. Usage at the top of
+# render_bench.cpp.
+add_executable(vmrd_render_bench render_bench.cpp)
+vmrd_target_defaults(vmrd_render_bench)
+target_link_libraries(vmrd_render_bench PRIVATE vmrd::scene opencv_imgcodecs)
