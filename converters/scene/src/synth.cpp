@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
@@ -211,17 +212,58 @@ std::string synth_id(std::size_t number, std::size_t images) {
 
 namespace {
 
-// The camera: 0.35 to 0.7 m away, up to 35 degrees from the vertical, from any side, aimed at the
-// objects' mean position on the table.
-Camera choose_camera(std::mt19937_64& rng, const Scene& scene, const SynthOptions& options) {
-  const auto n = static_cast<int>(scene.objects.size());
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();
-  for (const PlacedObject& o : scene.objects) target += o.position;
-  target /= n;
-  target.z() = 0;
+// The corners of the objects' bounding boxes, in the world.
+std::vector<Eigen::Vector3d> object_corners(const Scene& scene,
+                                            const std::vector<ObjectModel>& library) {
+  std::vector<Eigen::Vector3d> corners;
+  for (const PlacedObject& o : scene.objects) {
+    const Eigen::AlignedBox3d& b = library[o.model].bounds;
+    const Eigen::Isometry3d pose = o.pose();
+    for (int c = 0; c < 8; ++c)
+      corners.push_back(pose * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  }
+  return corners;
+}
+
+// The camera, as VMRD's photographs were taken: from above, tilted up to 45 degrees from the
+// vertical, from any side, aimed at the centre of the objects' bounding box, at the distance
+// (0.3 to 1.2 m) where the objects span 35 to 75% of the image's shorter side; a focal length of
+// 0.85 to 1 times the image width.
+Camera choose_camera(std::mt19937_64& rng, const Scene& scene,
+                     const std::vector<ObjectModel>& library, const SynthOptions& options) {
+  const std::vector<Eigen::Vector3d> corners = object_corners(scene, library);
+  Eigen::AlignedBox3d all;
+  for (const Eigen::Vector3d& c : corners) all.extend(c);
+  const Eigen::Vector3d target = all.center();
   const double focal = uniform(rng, 0.85, 1.0) * options.width;
-  return look_at(target, uniform(rng, 0.35, 0.7), uniform(rng, 0, 35 * std::numbers::pi / 180),
-                 uniform(rng, 0, 2 * std::numbers::pi), focal, options.width, options.height);
+  const double tilt = uniform(rng, 0, 45 * std::numbers::pi / 180);
+  const double azimuth = uniform(rng, 0, 2 * std::numbers::pi);
+  const double wanted = uniform(rng, 0.35, 0.75) * std::min(options.width, options.height);
+  const auto camera = [&](double distance) {
+    return look_at(target, distance, tilt, azimuth, focal, options.width, options.height);
+  };
+  // The larger side of the box of the corners in the image; infinite when one is not in front.
+  const auto span = [&](double distance) {
+    const Camera cam = camera(distance);
+    Eigen::AlignedBox2d box;
+    for (const Eigen::Vector3d& c : corners) {
+      double depth = 0;
+      const Eigen::Vector2d p = cam.project(c, &depth);
+      if (!(depth > 0.05)) return std::numeric_limits<double>::infinity();
+      box.extend(p);
+    }
+    return box.sizes().maxCoeff();
+  };
+  // The span shrinks about as 1 / distance: a few rounds of scaling the distance settle it.
+  constexpr double kNearest = 0.3, kFarthest = 1.2;
+  double distance = std::clamp(focal * all.sizes().norm() / wanted, kNearest, kFarthest);
+  for (int round = 0; round < 4; ++round) {
+    const double s = span(distance);
+    if (!(s > 0)) break;
+    distance =
+        std::clamp(std::isfinite(s) ? distance * s / wanted : 2 * distance, kNearest, kFarthest);
+  }
+  return camera(distance);
 }
 
 // Whether every object lies inside the picture, with a margin.
@@ -274,13 +316,56 @@ Table random_table(std::mt19937_64& rng) {
   return table;
 }
 
-// A random light: its direction from above, and the ambient and diffuse shares.
+// The colour of a light of `kelvin` (3000 to 7000) as a camera whose white balance corrects
+// half of it records it: warm to cool white, RGB of luminance 1.
+Eigen::Vector3d light_tint(double kelvin) {
+  // sRGB of black bodies at 3000, 4000, ..., 7000 K.
+  static constexpr double kBlackBody[5][3] = {{1.0, 0.706, 0.420},
+                                              {1.0, 0.820, 0.639},
+                                              {1.0, 0.894, 0.808},
+                                              {1.0, 0.953, 0.937},
+                                              {0.961, 0.953, 1.0}};
+  const double t = std::clamp((kelvin - 3000) / 1000, 0.0, 4.0);
+  const int i = std::min(3, static_cast<int>(t));
+  Eigen::Vector3d rgb;
+  for (int c = 0; c < 3; ++c)
+    rgb[c] = kBlackBody[i][c] + (t - i) * (kBlackBody[i + 1][c] - kBlackBody[i][c]);
+  rgb = 0.5 * rgb + 0.5 * Eigen::Vector3d::Ones();
+  return rgb / (0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]);
+}
+
+// A light from `elevation` above the table, from the side `azimuth`.
+Eigen::Vector3d from_above(double elevation, double azimuth) {
+  return {std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+          std::sin(elevation)};
+}
+
+// Random lighting: a key light 35 to 80 degrees above the table from any side, 3000 to 7000 K,
+// casting shadows with penumbrae of 6 to 15 mm; ambient 0.2 to 0.4, tinted halfway to the key
+// light's colour; one time in three a weak fill light from the other side, without shadows.
 Lighting random_lighting(std::mt19937_64& rng) {
+  constexpr double kDegree = std::numbers::pi / 180;
   Lighting light;
-  light.direction =
-      Eigen::Vector3d(uniform(rng, -0.6, 0.6), uniform(rng, -0.6, 0.6), 1).normalized();
-  light.ambient = uniform(rng, 0.25, 0.45);
-  light.diffuse = 1 - light.ambient;
+  const double azimuth = uniform(rng, 0, 2 * std::numbers::pi);
+  light.key.direction = from_above(uniform(rng, 35, 80) * kDegree, azimuth);
+  const Eigen::Vector3d tint = light_tint(uniform(rng, 3000, 7000));
+  light.key.color = uniform(rng, 0.5, 0.8) * tint;
+  light.key.shadows = true;
+  light.ambient = uniform(rng, 0.2, 0.4) * (0.5 * tint + 0.5 * Eigen::Vector3d::Ones());
+  light.specular = uniform(rng, 0.15, 0.4);
+  light.shadow_softness = uniform(rng, 0.006, 0.015);
+  // The fill light's draws are made whether it shines or not (one draw per statement: the
+  // order of a call's arguments is the compiler's).
+  const bool fill = uniform(rng, 0, 1) < 1.0 / 3;
+  const double fill_elevation = uniform(rng, 20, 60) * kDegree;
+  const double fill_azimuth = azimuth + std::numbers::pi + uniform(rng, -1, 1);
+  const double fill_strength = uniform(rng, 0.08, 0.2);
+  const Eigen::Vector3d fill_tint = light_tint(uniform(rng, 4000, 7000));
+  if (fill) {
+    light.fill.direction = from_above(fill_elevation, fill_azimuth);
+    light.fill.color = fill_strength * fill_tint;
+    light.fill.shadows = false;
+  }
   return light;
 }
 
@@ -388,7 +473,7 @@ SynthImage synthesize_image(const SceneComposer& composer, const SynthOptions& o
     image.scene = composer.compose(rng, options.scene);
     const auto n = static_cast<int>(image.scene.objects.size());
     if (n < std::max(1, options.scene.min_objects)) continue;
-    image.camera = choose_camera(rng, image.scene, options);
+    image.camera = choose_camera(rng, image.scene, library, options);
     if (!framed(image.scene, library, image.camera, options)) continue;
 
     const std::vector<Mesh> meshes = scene_meshes(rng, image.scene, library);

@@ -91,20 +91,20 @@ SynthOptions small_options() {
   options.threads = 2;
   return options;
 }
-constexpr std::uint64_t kSmallHash = 0x8c6e8fcd2061764fu;
+constexpr std::uint64_t kSmallHash = 0xa0eb8f3a75516f74u;
 
 void expect_small_dataset(const fs::path& out) {
   const auto files = folder_bytes(out);
   const std::map<std::string, std::size_t> sizes = {
-      {"Annotations/00001.xml", 449}, {"Annotations/00002.xml", 1024},
-      {"Annotations/00003.xml", 448}, {"Grasps/00001.txt", 76},
-      {"Grasps/00002.txt", 697},      {"Grasps/00003.txt", 196},
+      {"Annotations/00001.xml", 450}, {"Annotations/00002.xml", 1023},
+      {"Annotations/00003.xml", 448}, {"Grasps/00001.txt", 80},
+      {"Grasps/00002.txt", 608},      {"Grasps/00003.txt", 84},
       {"ImageSets/Main/test.txt", 0}, {"ImageSets/Main/trainval.txt", 18},
-      {"JPEGImages/00001.jpg", 3805}, {"JPEGImages/00002.jpg", 3799},
-      {"JPEGImages/00003.jpg", 2187}, {"Scenes/00001.camera.json", 467},
-      {"Scenes/00001.urdf", 3088},    {"Scenes/00002.camera.json", 468},
-      {"Scenes/00002.urdf", 6409},    {"Scenes/00003.camera.json", 473},
-      {"Scenes/00003.urdf", 2425},    {"classes.txt", 246}};
+      {"JPEGImages/00001.jpg", 2745}, {"JPEGImages/00002.jpg", 5560},
+      {"JPEGImages/00003.jpg", 3794}, {"Scenes/00001.camera.json", 475},
+      {"Scenes/00001.urdf", 3079},    {"Scenes/00002.camera.json", 470},
+      {"Scenes/00002.urdf", 6407},    {"Scenes/00003.camera.json", 469},
+      {"Scenes/00003.urdf", 2431},    {"classes.txt", 246}};
   std::map<std::string, std::size_t> got;
   for (const auto& [name, bytes] : files) got[name] = bytes.size();
   EXPECT_EQ(got, sizes);
