@@ -63,6 +63,12 @@ int run_synth(const SynthCommand& cmd, std::ostream& out, std::ostream& err) {
       }
       out << "\n";
     }
+    const std::size_t redrawn = s.redrawn + s.unsettled + s.fell_off;
+    if (redrawn > 0) {
+      out << plural(redrawn, "scene", "scenes") << " drawn again: " << s.unsettled
+          << " did not settle, " << s.fell_off << " lost an object off the table, " << s.redrawn
+          << " showed an object too little from every camera\n";
+    }
     for (const std::string& note : s.notes) out << note << "\n";
     out.flush();
     if (stop.received() != 0) return stop.end_as_signalled();  // came after the last image

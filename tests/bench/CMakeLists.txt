@@ -47,7 +47,7 @@ vmrd_add_benchmark(vmrn_eval_bench eval_bench.cpp vmrn::metrics)
 # Usage at the top of synth_bench.cpp.
 add_executable(vmrd_synth_bench synth_bench.cpp)
 vmrd_target_defaults(vmrd_synth_bench)
-target_link_libraries(vmrd_synth_bench PRIVATE vmrd::scene opencv_imgcodecs)
+target_link_libraries(vmrd_synth_bench PRIVATE vmrd::scene opencv_imgcodecs opencv_imgproc)
 
 # vmrd_tensors_bench: the time and peak memory of `vmrd export-tensors` on 20,000 generated images.
 # Usage at the top of tensors_bench.cpp.

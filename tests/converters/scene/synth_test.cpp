@@ -113,6 +113,27 @@ void expect_small_dataset(const fs::path& out) {
   EXPECT_EQ(hex(folder_hash(files)), hex(kSmallHash));
 }
 
+// The lowest point of a model's parts at `pose` (world z).
+double lowest_point(const ObjectModel& model, const Eigen::Isometry3d& pose) {
+  double low = 1e9;
+  for (const Part& p : model.parts) {
+    const Eigen::Isometry3d w = pose * p.pose;
+    const Eigen::Vector3d c = w.translation();
+    const Eigen::Matrix3d r = w.linear();
+    double reach = 0;  // how far the part reaches below its centre
+    if (p.shape == Shape::box) {
+      for (int k = 0; k < 3; ++k) reach += std::abs(r(2, k)) * p.size[k] / 2;
+    } else if (p.shape == Shape::cylinder) {
+      const double az = std::abs(r(2, 2));
+      reach = az * p.size.z() / 2 + std::sqrt(std::max(0.0, 1 - az * az)) * p.size.x();
+    } else {
+      reach = p.size.x();
+    }
+    low = std::min(low, c.z() - reach);
+  }
+  return low;
+}
+
 // The pairs (upper, lower) of a scene in contact from above, in a simulation of its poses.
 std::vector<std::pair<int, int>> contacts_of(const Scene& scene) {
   Simulation sim;
@@ -138,13 +159,9 @@ TEST(SynthScenes, PilesSettleAndTheirRelationsAreThePhysicalSupports) {
     const auto contacts = contacts_of(scene);
     for (int a = 0; a < count; ++a) {
       const PlacedObject& o = scene.objects[a];
-      // Resting: on the table or on others, never floating nor sunk into the table.
-      const Eigen::AlignedBox3d b = [&] {
-        Simulation sim;
-        sim.add(sc.library()[o.model], o.pose());
-        return sim.bounds(0);
-      }();
-      EXPECT_GT(b.min().z(), -0.002) << "scene " << round << " object " << a;
+      // Never sunk into the table (by more than the contact margins).
+      EXPECT_GT(lowest_point(sc.library()[o.model], o.pose()), -0.002)
+          << "scene " << round << " object " << a;
       if (o.supports.size() >= 2) ++two_parents;
       if (!o.supports.empty()) ++stacked;
       // Every support touches it from below.
@@ -245,6 +262,34 @@ TEST(SynthImages, InvariantsOverManyImages) {
   EXPECT_GT(difficult, 0);
 }
 
+TEST(SynthImages, EveryObjectCountIsAsLikelyAndLargeScenesSucceed) {
+  SynthOptions options;
+  options.seed = 8;
+  options.width = 320;
+  options.height = 240;
+  std::map<std::size_t, int> per_count;
+  const int images = 120;
+  for (int k = 0; k < images; ++k) {
+    ++per_count[synthesize_image(composer(), options, static_cast<std::size_t>(k))
+                    .annotation.objects.size()];
+  }
+  // 2 to 5 objects, each about a quarter of the images (a redrawn scene keeps its count).
+  ASSERT_EQ(per_count.size(), 4u);
+  for (const auto& [count, n] : per_count) {
+    EXPECT_GE(count, 2u);
+    EXPECT_LE(count, 5u);
+    EXPECT_NEAR(static_cast<double>(n) / images, 0.25, 0.12) << count << " objects";
+  }
+  options.scene.min_objects = options.scene.max_objects = 15;
+  options.width = 640;
+  options.height = 480;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const SynthImage im = synthesize_image(composer(), options, k);
+    EXPECT_EQ(im.annotation.objects.size(), 15u);
+    EXPECT_EQ(im.scene.objects.size(), 15u);
+  }
+}
+
 TEST(SynthImages, DeterministicPerImage) {
   SynthOptions options;
   options.seed = 99;
@@ -258,6 +303,90 @@ TEST(SynthImages, DeterministicPerImage) {
   EXPECT_EQ(synth_id(0, 10), "00001");
   EXPECT_EQ(synth_id(99999, 100000), "100000");
   EXPECT_EQ(synth_id(0, 100000), "000001");
+}
+
+// A scene URDF read back with urdfdom: each object link as a model (its collisions, its
+// inertial) at its joint's origin.
+struct UrdfBody {
+  ObjectModel model;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+Eigen::Isometry3d urdf_pose(const urdf::Pose& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return t;
+}
+
+std::vector<UrdfBody> bodies_of_scene_urdf(const std::string& text) {
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(text);
+  std::vector<UrdfBody> out;
+  if (!urdf) return out;
+  for (const auto& [name, joint] : urdf->joints_) {
+    if (joint->child_link_name.rfind("object_", 0) != 0) continue;
+    const urdf::LinkConstSharedPtr link = urdf->getLink(joint->child_link_name);
+    UrdfBody b;
+    b.pose = urdf_pose(joint->parent_to_joint_origin_transform);
+    b.model.class_name = name;
+    b.model.source = name;
+    b.model.mass = link->inertial->mass;
+    b.model.com = urdf_pose(link->inertial->origin).translation();
+    for (const urdf::CollisionSharedPtr& c : link->collision_array) {
+      Part p;
+      p.pose = urdf_pose(c->origin);
+      double reach = 0;
+      if (c->geometry->type == urdf::Geometry::BOX) {
+        const auto& d = std::static_pointer_cast<urdf::Box>(c->geometry)->dim;
+        p.shape = Shape::box;
+        p.size = Eigen::Vector3d(d.x, d.y, d.z);
+        reach = p.size.norm() / 2;
+      } else if (c->geometry->type == urdf::Geometry::CYLINDER) {
+        const auto g = std::static_pointer_cast<urdf::Cylinder>(c->geometry);
+        p.shape = Shape::cylinder;
+        p.size = Eigen::Vector3d(g->radius, g->radius, g->length);
+        reach = std::hypot(g->radius, g->length / 2);
+      } else {
+        const auto g = std::static_pointer_cast<urdf::Sphere>(c->geometry);
+        p.shape = Shape::sphere;
+        p.size = Eigen::Vector3d::Constant(g->radius);
+        reach = g->radius;
+      }
+      b.model.bounds.extend(p.pose.translation() - Eigen::Vector3d::Constant(reach));
+      b.model.bounds.extend(p.pose.translation() + Eigen::Vector3d::Constant(reach));
+      b.model.parts.push_back(p);
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+TEST(SynthDataset, AnExportedSceneStaysPutInASimulatorBuiltFromItsUrdf) {
+  testing::TempDir dir;
+  SynthOptions options;
+  options.images = 8;
+  options.seed = 21;
+  options.urdf = true;
+  synthesize_dataset(dir / "ds", options);
+  const Dataset ds = load_dataset(dir / "ds");
+  for (const std::string& id : ds.ids) {
+    const std::vector<UrdfBody> bodies =
+        bodies_of_scene_urdf(read_file(dir / "ds" / "Scenes" / (id + ".urdf")));
+    const Annotation a = read_annotation(annotation_path(dir / "ds", id));
+    ASSERT_EQ(bodies.size(), a.objects.size()) << id;
+    Simulation sim;
+    for (const UrdfBody& b : bodies) {
+      ASSERT_FALSE(b.model.parts.empty()) << id;  // collisions are there
+      sim.add(b.model, b.pose);
+    }
+    sim.run(1.0);
+    for (int k = 0; k < sim.size(); ++k) {
+      const Motion m = motion_between(bodies[k].model, bodies[k].pose, sim.pose(k));
+      EXPECT_LE(m.distance, 0.005) << id << " " << bodies[k].model.class_name;
+    }
+  }
 }
 
 TEST(SynthDataset, ByteIdenticalWhateverTheThreadsAndValid) {
