@@ -28,6 +28,7 @@
 #include "vmrd/scene/scene.hpp"
 #include "vmrd/staged_folder.hpp"
 #include "vmrd/validators/validate.hpp"
+#include "vmrd/xml_io.hpp"
 
 namespace vmrd {
 namespace {
