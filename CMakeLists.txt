@@ -10,6 +10,9 @@ option(VMRD_BUILD_DOCS_EXAMPLES "Build the examples in docs/" ON)
 option(VMRD_WITH_TORCH "Build the network (vmrn::net) and its tests on libtorch" ON)
 option(VMRD_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 set(VMRD_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+option(VMRD_UNITY_BUILD "Compile each target's sources in batches (unity build): a clean build in
+       a third of the time; OFF compiles file by file (faster edits, and missing includes show)" ON)
+set(CMAKE_UNITY_BUILD ${VMRD_UNITY_BUILD})
 
 include(GNUInstallDirs)
 include(cmake/vmrd_target.cmake)

@@ -23,6 +23,17 @@ namespace vmrd::annotator {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+// One undo (or redo) step: what turns the annotation back into what it was. An edit touches a
+// few objects, so a step keeps the annotation without its objects, and only the objects between
+// the longest common head and tail of the two object lists: undo costs memory in proportion to
+// what changed, not to the size of the image (an image of 100,000 objects is 30 MB).
+struct Change {
+  Annotation header;            // the annotation's other fields, objects empty
+  std::size_t head = 0;         // objects [0, head) are the same before and after
+  std::size_t tail = 0;         // and so are the last `tail`
+  std::vector<Object> objects;  // what stood between them
+};
+
 namespace {
 
 std::string box_text(const Box& b) {
@@ -75,17 +86,6 @@ Annotation without_objects(Annotation& a) {
   a.objects = std::move(objects);
   return header;
 }
-
-// One undo (or redo) step: what turns the annotation back into what it was. An edit touches a
-// few objects, so a step keeps the annotation without its objects, and only the objects between
-// the longest common head and tail of the two object lists: undo costs memory in proportion to
-// what changed, not to the size of the image (an image of 100,000 objects is 30 MB).
-struct Change {
-  Annotation header;            // the annotation's other fields, objects empty
-  std::size_t head = 0;         // objects [0, head) are the same before and after
-  std::size_t tail = 0;         // and so are the last `tail`
-  std::vector<Object> objects;  // what stood between them
-};
 
 template <typename It>
 std::vector<Object> take(It first, It last) {

@@ -9,6 +9,7 @@
 
 #include <chrono>
 
+#include "annotator/session_support.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/annotator/canvas.hpp"
 #include "vmrd/annotator/session.hpp"
@@ -20,6 +21,7 @@ namespace vmrd::annotator {
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::refusal;
 
 // n objects (at most 160,000) on a 4000x4000 image, index k (1..n) an 8x8 box in cell k - 1 of a
 // grid of 400 x 400 cells of 10 pixels, row by row; k rests on k + 1.
@@ -41,15 +43,6 @@ Annotation chain(int n) {
     a.objects.push_back(std::move(o));
   }
   return a;
-}
-
-std::string refusal(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Refused& e) {
-    return e.what();
-  }
-  return "not refused";
 }
 
 // A cycle of more than 8 objects is named by its ends (a whole file of them would make a message

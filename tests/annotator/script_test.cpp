@@ -5,6 +5,7 @@
 
 #include <sstream>
 
+#include "annotator/session_support.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/dataset.hpp"
 #include "vmrd/error.hpp"
@@ -14,6 +15,7 @@ namespace vmrd::annotator {
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::copy_sample;
 
 std::string parse_error(const std::string& text) {
   try {
@@ -77,12 +79,6 @@ ScriptRun run(Session& s, const std::string& text, bool keep_going = false) {
   o.keep_going = keep_going;
   const int status = run_script(s, parse_script(text, "s.txt"), "s.txt", o, out, err);
   return {status, out.str(), err.str()};
-}
-
-fs::path copy_sample(const testing::TempDir& dir) {
-  const fs::path root = dir / "ds";
-  fs::copy(testing::test_data_dir() / "sample", root, fs::copy_options::recursive);
-  return root;
 }
 
 TEST(Script, RunsCommandsAndPrintsNewIndices) {

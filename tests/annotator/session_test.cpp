@@ -11,6 +11,7 @@
 #include <random>
 #include <thread>
 
+#include "annotator/session_support.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/dataset.hpp"
@@ -24,22 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using std::chrono::milliseconds;
-
-// 00001 of the sample: 3 pen [150 220 360 245] on 1 notebook [120 140 380 330]; 2 apple.
-fs::path copy_sample(const testing::TempDir& dir) {
-  const fs::path root = dir / "ds";
-  fs::copy(testing::test_data_dir() / "sample", root, fs::copy_options::recursive);
-  return root;
-}
-
-std::string refusal(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Refused& e) {
-    return e.what();
-  }
-  return "not refused";
-}
+using test_support::copy_sample;
+using test_support::refusal;
 
 // Every file under `root` and its bytes.
 std::map<fs::path, std::string> files(const fs::path& root) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_data.hpp"
 #include "json_output.hpp"
 #include "program.hpp"
 #include "support/run_command.hpp"
@@ -27,7 +28,7 @@ namespace fs = std::filesystem;
 using Result = testing::CommandResult;
 using json = nlohmann::json;
 
-const fs::path kSample = testing::test_data_dir() / "sample";
+using testing::kSample;
 
 // The sample (8 images; test.txt holds 00008, trainval.txt the others), copied.
 fs::path sample_copy(const testing::TempDir& dir) {

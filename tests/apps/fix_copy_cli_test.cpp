@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "apps/cli_data.hpp"
 #include "program.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 
 using Result = testing::CommandResult;
 
-const fs::path kSample = testing::test_data_dir() / "sample";
+using testing::kSample;
 
 void replace_once(std::string& text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);

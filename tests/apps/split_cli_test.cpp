@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "apps/cli_data.hpp"
 #include "program.hpp"
 #include "support/random_annotation.hpp"
 #include "support/run_command.hpp"
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 
 using Result = testing::CommandResult;
 
-const fs::path kSmall = testing::fixtures_dir() / "vmrd-small";
+using testing::kSmall;
 
 // Every file under `dir` (relative path -> content), to show that a refusal wrote nothing.
 std::map<std::string, std::string> files_under(const fs::path& dir) {

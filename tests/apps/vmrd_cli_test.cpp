@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "apps/cli_data.hpp"
 #include "program.hpp"
 #include "support/json_near.hpp"
 #include "support/random_annotation.hpp"
@@ -28,8 +29,8 @@ namespace fs = std::filesystem;
 
 using Result = testing::CommandResult;
 
-const fs::path kSample = testing::test_data_dir() / "sample";
-const fs::path kSmall = testing::fixtures_dir() / "vmrd-small";
+using testing::kSample;
+using testing::kSmall;
 
 TEST(VmrdCli, StatsJson) {
   const Result r = vmrd("stats " + q(kSmall) + " --json");

@@ -47,4 +47,8 @@ inline std::string annotation(const std::string& objects,
          objects + "</annotation>\n";
 }
 
+// Pen 1 resting on box 2: the objects of a clean image.
+inline const std::string kPen = object(1, "pen", box(10, 10, 50, 50), "<num>2</num>", "");
+inline const std::string kBox = object(2, "box", box(5, 5, 200, 200), "", "<num>1</num>");
+
 }  // namespace vmrd::testing

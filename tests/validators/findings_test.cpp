@@ -33,8 +33,8 @@ using testing::box;
 using testing::object;
 
 // Pen 1 rests on box 2, each with a grasp: a clean image.
-const std::string kPen = object(1, "pen", box(10, 10, 50, 50), "<num>2</num>", "");
-const std::string kBox = object(2, "box", box(5, 5, 200, 200), "", "<num>1</num>");
+using testing::kBox;
+using testing::kPen;
 const std::string kCleanXml = annotation(kPen + kBox);
 const std::string kGrasps = "1 2 3 4 5 6 7 8 1\n1 2 3 4 5 6 7 8 2\n";
 

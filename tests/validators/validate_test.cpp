@@ -23,8 +23,8 @@ using testing::annotation;
 using testing::box;
 using testing::object;
 
-const std::string kPen = object(1, "pen", box(10, 10, 50, 50), "<num>2</num>", "");
-const std::string kBox = object(2, "box", box(5, 5, 200, 200), "", "<num>1</num>");
+using testing::kBox;
+using testing::kPen;
 
 class Validate : public ::testing::Test {
  protected:

@@ -18,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string error_of(const fs::path& root, const LoadOptions& options = {}) {
+std::string load_error_of(const fs::path& root, const LoadOptions& options = {}) {
   try {
     load_dataset(root, options);
   } catch (const ParseError& e) {
@@ -95,7 +95,7 @@ TEST(Dataset, ReportsTheFirstUnreadableFileInIdOrder) {
   for (unsigned threads : {1u, 2u, 4u}) {
     LoadOptions options;
     options.threads = threads;
-    EXPECT_EQ(error_of(dir.path(), options),
+    EXPECT_EQ(load_error_of(dir.path(), options),
               (dir / "Annotations/00123.xml").string() + ":3:3: <object> has no <name>");
   }
 }
@@ -117,9 +117,9 @@ TEST(Dataset, LoadsAndCopiesAChainOf100000Objects) {
 
 TEST(Dataset, NotADataset) {
   testing::TempDir dir;
-  EXPECT_EQ(error_of(dir / "missing"),
+  EXPECT_EQ(load_error_of(dir / "missing"),
             (dir / "missing").string() + ": not a dataset: no such folder");
-  EXPECT_EQ(error_of(dir.path()),
+  EXPECT_EQ(load_error_of(dir.path()),
             dir.path().string() + ": not a VMRD dataset: it has no Annotations folder");
 }
 
@@ -128,12 +128,13 @@ TEST(Dataset, SplitErrors) {
   testing::write_random_dataset(dir.path(), 5, 1);
   LoadOptions options;
   options.split = "val";
-  EXPECT_EQ(error_of(dir.path(), options), (dir / "ImageSets/Main/val.txt").string() +
-                                               ": no split named 'val' (the file does not exist)");
+  EXPECT_EQ(load_error_of(dir.path(), options),
+            (dir / "ImageSets/Main/val.txt").string() +
+                ": no split named 'val' (the file does not exist)");
   testing::write_text(dir / "ImageSets/Main/val.txt", "00001\n\n00009\n");
-  EXPECT_EQ(error_of(dir.path(), options), (dir / "ImageSets/Main/val.txt").string() +
-                                               ":3:1: image '00009' has no annotation (" +
-                                               (dir / "Annotations/00009.xml").string() + ")");
+  EXPECT_EQ(load_error_of(dir.path(), options), (dir / "ImageSets/Main/val.txt").string() +
+                                                    ":3:1: image '00009' has no annotation (" +
+                                                    (dir / "Annotations/00009.xml").string() + ")");
 }
 
 TEST(Dataset, ClassFile) {

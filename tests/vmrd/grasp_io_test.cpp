@@ -11,7 +11,7 @@
 namespace vmrd {
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string grasp_error_of(const std::string& text) {
   try {
     parse_grasps(text, "g.txt");
   } catch (const ParseError& e) {
@@ -39,17 +39,17 @@ TEST(GraspIo, TrailingNewlineOptionalAndCrLfAccepted) {
 }
 
 TEST(GraspIo, Errors) {
-  EXPECT_EQ(error_of("1 2 3 4 5 6 7 8 1\n1 2 3 4 5 6 7 8\n"),
+  EXPECT_EQ(grasp_error_of("1 2 3 4 5 6 7 8 1\n1 2 3 4 5 6 7 8\n"),
             "g.txt:2:1: grasp line has 8 fields, expected 9 (x1 y1 x2 y2 x3 y3 x4 y4 index)");
-  EXPECT_EQ(error_of("1 2 3 4 5 6 7 8 1 9\n"),
+  EXPECT_EQ(grasp_error_of("1 2 3 4 5 6 7 8 1 9\n"),
             "g.txt:1:1: grasp line has 10 fields, expected 9 (x1 y1 x2 y2 x3 y3 x4 y4 index)");
-  EXPECT_EQ(error_of("1 2 3 4 5 6 7 8 1\n\n1 2 3 4 5 6 7 8 1\n"),
+  EXPECT_EQ(grasp_error_of("1 2 3 4 5 6 7 8 1\n\n1 2 3 4 5 6 7 8 1\n"),
             "g.txt:2:1: blank line in grasp file");
-  EXPECT_EQ(error_of("1 2 3 x 5 6 7 8 1\n"),
+  EXPECT_EQ(grasp_error_of("1 2 3 x 5 6 7 8 1\n"),
             "g.txt:1:7: grasp coordinate is not a finite number: 'x'");
-  EXPECT_EQ(error_of("10 20 30 40 nan 6 7 8 1\n"),
+  EXPECT_EQ(grasp_error_of("10 20 30 40 nan 6 7 8 1\n"),
             "g.txt:1:13: grasp coordinate is not a finite number: 'nan'");
-  EXPECT_EQ(error_of("1 2 3 4 5 6 7 8 1.5\n"),
+  EXPECT_EQ(grasp_error_of("1 2 3 4 5 6 7 8 1.5\n"),
             "g.txt:1:17: grasp object index is not an integer: '1.5'");
 }
 
@@ -76,7 +76,7 @@ TEST(GraspIo, DetailedParseRecordsEveryBadLineAndKeepsTheGoodOnes) {
                 {4, 1, "blank line in grasp file", std::nullopt},
                 {6, 17, "grasp object index is not an integer: 'a'", std::nullopt}}));
   // The strict parse stops at the first.
-  EXPECT_EQ(error_of(text),
+  EXPECT_EQ(grasp_error_of(text),
             "g.txt:2:1: grasp line has 8 fields, expected 9 (x1 y1 x2 y2 x3 y3 x4 y4 index)");
   // A good file: no problems, and the same grasps as the strict parse.
   const std::string good = "1 2 3 4 5 6 7 8 1\n9 8 7 6 5 4 3 2 2\n";

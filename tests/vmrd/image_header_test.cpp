@@ -29,7 +29,7 @@ std::string jpeg(int width, int height, std::size_t app_size) {
   return s;
 }
 
-std::string error_of(const std::string& data) {
+std::string header_error_of(const std::string& data) {
   try {
     parse_image_header(data, "i.jpg");
   } catch (const ParseError& e) {
@@ -58,16 +58,18 @@ TEST(ImageHeader, Png) {
   const std::string png = bytes({0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0,    13, 'I',
                                  'H',  'D', 'R', 0,   0,    2,    0x80, 0,    0, 1, 0xE0, 8,  2});
   EXPECT_EQ(parse_image_header(png, "a.png"), (ImageHeader{"png", 640, 480, 3}));
-  EXPECT_EQ(error_of(png.substr(0, 20)), "i.jpg: truncated PNG: no IHDR");
+  EXPECT_EQ(header_error_of(png.substr(0, 20)), "i.jpg: truncated PNG: no IHDR");
 }
 
 TEST(ImageHeader, Errors) {
-  EXPECT_EQ(error_of(""), "i.jpg: image file is empty");
-  EXPECT_EQ(error_of("GIF89a..."), "i.jpg: not a JPEG or PNG image");
-  EXPECT_EQ(error_of(jpeg(640, 480, 100).substr(0, 50)), "i.jpg: truncated JPEG: no frame header");
-  EXPECT_EQ(error_of(bytes({0xFF, 0xD8, 0xFF, 0xE0, 0x00, 0x04, 0, 0, 0x12, 0x34, 0x56, 0x78})),
-            "i.jpg: JPEG is corrupt: marker expected at byte 8");
-  EXPECT_EQ(error_of(jpeg(0, 480, 10)), "i.jpg: JPEG frame header has a zero size");
+  EXPECT_EQ(header_error_of(""), "i.jpg: image file is empty");
+  EXPECT_EQ(header_error_of("GIF89a..."), "i.jpg: not a JPEG or PNG image");
+  EXPECT_EQ(header_error_of(jpeg(640, 480, 100).substr(0, 50)),
+            "i.jpg: truncated JPEG: no frame header");
+  EXPECT_EQ(
+      header_error_of(bytes({0xFF, 0xD8, 0xFF, 0xE0, 0x00, 0x04, 0, 0, 0x12, 0x34, 0x56, 0x78})),
+      "i.jpg: JPEG is corrupt: marker expected at byte 8");
+  EXPECT_EQ(header_error_of(jpeg(0, 480, 10)), "i.jpg: JPEG frame header has a zero size");
   try {
     read_image_header("/nonexistent.jpg");
     FAIL();

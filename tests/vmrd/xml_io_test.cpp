@@ -16,7 +16,7 @@
 namespace vmrd {
 namespace {
 
-std::string error_of(const std::string& xml) {
+std::string xml_error_of(const std::string& xml) {
   try {
     parse_annotation(xml, "a.xml");
   } catch (const ParseError& e) {
@@ -93,58 +93,63 @@ TEST(XmlIo, QuirksOfRealFiles) {
 }
 
 TEST(XmlIo, NotWellFormedGivesLineAndColumn) {
-  EXPECT_EQ(error_of("<annotation>\n  <object>\n  </objet>\n</annotation>"),
+  EXPECT_EQ(xml_error_of("<annotation>\n  <object>\n  </objet>\n</annotation>"),
             "a.xml:3:5: XML is not well formed: Start-end tags mismatch");
-  EXPECT_EQ(error_of(""), "a.xml:1:1: XML is not well formed: No document element found");
-  EXPECT_EQ(error_of("<annotation>\n<size unit=px/></annotation>"),
+  EXPECT_EQ(xml_error_of(""), "a.xml:1:1: XML is not well formed: No document element found");
+  EXPECT_EQ(xml_error_of("<annotation>\n<size unit=px/></annotation>"),
             "a.xml:2:12: XML is not well formed: Error parsing element attribute");
 }
 
 TEST(XmlIo, WhatPugixmlAcceptsButXmlDoesNotIsRefused) {
   // Found by the fuzzer: a second root element was silently dropped (and the writer, which keeps
   // what follows the root, has no place for it).
-  EXPECT_EQ(error_of("<annotation/>\n<annotation><object/></annotation>"),
+  EXPECT_EQ(xml_error_of("<annotation/>\n<annotation><object/></annotation>"),
             "a.xml:2:1: XML is not well formed: a second root element <annotation> after "
             "<annotation>");
-  EXPECT_EQ(error_of("<annotation/>\n  <!DOCTYPE annotation>"),
+  EXPECT_EQ(xml_error_of("<annotation/>\n  <!DOCTYPE annotation>"),
             "a.xml:2:3: XML is not well formed: a DOCTYPE after the root element");
-  EXPECT_EQ(error_of("<annotation/><?xml version=\"1.0\"?>"),
+  EXPECT_EQ(xml_error_of("<annotation/><?xml version=\"1.0\"?>"),
             "a.xml:1:14: XML is not well formed: an XML declaration after the root element");
   // Text and CDATA outside the root: pugixml dropped the text without a word, and kept the CDATA.
-  EXPECT_EQ(error_of("Annotation of 00001:\n<annotation/>"),
+  EXPECT_EQ(xml_error_of("Annotation of 00001:\n<annotation/>"),
             "a.xml:1:1: XML is not well formed: text outside the root element");
-  EXPECT_EQ(error_of("<annotation/>\n\n  trailing words\n"),
+  EXPECT_EQ(xml_error_of("<annotation/>\n\n  trailing words\n"),
             "a.xml:3:3: XML is not well formed: text outside the root element");
-  EXPECT_EQ(error_of("<!-- c --> <![CDATA[x]]><annotation/>"),
+  EXPECT_EQ(xml_error_of("<!-- c --> <![CDATA[x]]><annotation/>"),
             "a.xml:1:12: XML is not well formed: a CDATA section outside the root element");
   EXPECT_NO_THROW(parse_annotation("  \n<annotation/>\n\n", "a.xml"));
 }
 
 TEST(XmlIo, WrongRootElement) {
-  EXPECT_EQ(error_of("\n\n  <annotations/>"),
+  EXPECT_EQ(xml_error_of("\n\n  <annotations/>"),
             "a.xml:3:3: root element is <annotations>, expected <annotation>");
 }
 
 TEST(XmlIo, MissingRequiredElements) {
   // The position is the '<' of the element that lacks the child.
-  EXPECT_EQ(error_of(object_xml("<bndbox><xmin>1</xmin><ymin>2</ymin><xmax>3</xmax><ymax>4</ymax>"
-                                "</bndbox>\n<index>1</index><father/><children/>\n")),
-            "a.xml:2:1: <object> has no <name>");
-  EXPECT_EQ(error_of(object_xml("<name>pen</name><index>1</index><father/><children/>\n")),
+  EXPECT_EQ(
+      xml_error_of(object_xml("<bndbox><xmin>1</xmin><ymin>2</ymin><xmax>3</xmax><ymax>4</ymax>"
+                              "</bndbox>\n<index>1</index><father/><children/>\n")),
+      "a.xml:2:1: <object> has no <name>");
+  EXPECT_EQ(xml_error_of(object_xml("<name>pen</name><index>1</index><father/><children/>\n")),
             "a.xml:2:1: <object> has no <bndbox>");
-  EXPECT_EQ(error_of(object_xml("<name>pen</name>\n  <bndbox><xmin>1</xmin><ymin>2</ymin>"
-                                "<ymax>4</ymax></bndbox>\n<index>1</index><father/><children/>\n")),
-            "a.xml:4:3: <bndbox> has no <xmax>");
-  EXPECT_EQ(error_of(object_xml("<name>pen</name><bndbox><xmin>1</xmin><ymin>2</ymin><xmax>3</xmax>"
-                                "<ymax>4</ymax></bndbox><father/><children/>\n")),
-            "a.xml:2:1: <object> has no <index>");
-  EXPECT_EQ(error_of(object_xml("<name>pen</name><bndbox><xmin>1</xmin><ymin>2</ymin><xmax>3</xmax>"
-                                "<ymax>4</ymax></bndbox><index>1</index><children/>\n")),
-            "a.xml:2:1: <object> has no <father>");
-  EXPECT_EQ(error_of(object_xml("<name>pen</name><bndbox><xmin>1</xmin><ymin>2</ymin><xmax>3</xmax>"
-                                "<ymax>4</ymax></bndbox><index>1</index><father/>\n")),
-            "a.xml:2:1: <object> has no <children>");
-  EXPECT_EQ(error_of("<annotation>\n <size><height>4</height></size></annotation>"),
+  EXPECT_EQ(
+      xml_error_of(object_xml("<name>pen</name>\n  <bndbox><xmin>1</xmin><ymin>2</ymin>"
+                              "<ymax>4</ymax></bndbox>\n<index>1</index><father/><children/>\n")),
+      "a.xml:4:3: <bndbox> has no <xmax>");
+  EXPECT_EQ(
+      xml_error_of(object_xml("<name>pen</name><bndbox><xmin>1</xmin><ymin>2</ymin><xmax>3</xmax>"
+                              "<ymax>4</ymax></bndbox><father/><children/>\n")),
+      "a.xml:2:1: <object> has no <index>");
+  EXPECT_EQ(
+      xml_error_of(object_xml("<name>pen</name><bndbox><xmin>1</xmin><ymin>2</ymin><xmax>3</xmax>"
+                              "<ymax>4</ymax></bndbox><index>1</index><children/>\n")),
+      "a.xml:2:1: <object> has no <father>");
+  EXPECT_EQ(
+      xml_error_of(object_xml("<name>pen</name><bndbox><xmin>1</xmin><ymin>2</ymin><xmax>3</xmax>"
+                              "<ymax>4</ymax></bndbox><index>1</index><father/>\n")),
+      "a.xml:2:1: <object> has no <children>");
+  EXPECT_EQ(xml_error_of("<annotation>\n <size><height>4</height></size></annotation>"),
             "a.xml:2:2: <size> has no <width>");
 }
 
@@ -153,7 +158,7 @@ TEST(XmlIo, BadNumbers) {
   auto with = [&](const std::string& from, const std::string& to) {
     std::string b = body;
     b.replace(b.find(from), from.size(), to);
-    return error_of(object_xml(b));
+    return xml_error_of(object_xml(b));
   };
   EXPECT_EQ(with("<xmin>1</xmin>", "<xmin>abc</xmin>"),
             "a.xml:4:9: <xmin> is not a finite number: 'abc'");
@@ -187,13 +192,13 @@ TEST(XmlIo, AcceptsSignsAndExponents) {
   EXPECT_EQ(parse_annotation(object_xml(b), "a.xml").objects[0].box.xmin, 15);
   b = kFullObject;
   b.replace(b.find("<xmin>1</xmin>"), 14, "<xmin>+-1</xmin>");
-  EXPECT_EQ(error_of(object_xml(b)), "a.xml:4:9: <xmin> is not a finite number: '+-1'");
+  EXPECT_EQ(xml_error_of(object_xml(b)), "a.xml:4:9: <xmin> is not a finite number: '+-1'");
 }
 
 TEST(XmlIo, KnownElementTwiceIsAnError) {
-  EXPECT_EQ(error_of(object_xml(std::string(kFullObject) + "<index>2</index>\n")),
+  EXPECT_EQ(xml_error_of(object_xml(std::string(kFullObject) + "<index>2</index>\n")),
             "a.xml:8:1: <index> given twice in <object>");
-  EXPECT_EQ(error_of("<annotation><filename>a</filename>\n<filename>b</filename></annotation>"),
+  EXPECT_EQ(xml_error_of("<annotation><filename>a</filename>\n<filename>b</filename></annotation>"),
             "a.xml:2:1: <filename> given twice in <annotation>");
 }
 
@@ -383,7 +388,7 @@ TEST(XmlIo, DeeplyNestedUnknownElementsAreRefusedNotAStackOverflow) {
   for (int k = 0; k < 30000; ++k) xml += "<x>";
   for (int k = 0; k < 30000; ++k) xml += "</x>";
   xml += "</annotation>";
-  EXPECT_EQ(error_of(xml), "a.xml:2:301: elements nested more than 100 deep");
+  EXPECT_EQ(xml_error_of(xml), "a.xml:2:301: elements nested more than 100 deep");
   std::string ok = "<annotation>";
   for (int k = 0; k < 99; ++k) ok += "<x>";
   for (int k = 0; k < 99; ++k) ok += "</x>";
@@ -464,7 +469,7 @@ TEST(XmlIo, DetailedParsingCollectsEveryProblemAndPosition) {
   EXPECT_EQ(details.objects[1].children, (ElementPosition{12, 30}));
   EXPECT_EQ(details.filename, (ElementPosition{2, 3}));
   // The strict reader stops at the first of them.
-  EXPECT_EQ(error_of(xml), "a.xml:5:13: <xmin> is not a finite number: 'x'");
+  EXPECT_EQ(xml_error_of(xml), "a.xml:5:13: <xmin> is not a finite number: 'x'");
 }
 
 TEST(XmlIo, DetailedParsingSaysWhichFieldsWereReadWell) {
@@ -901,7 +906,7 @@ TEST(XmlIoEncoding, Utf16AndUtf32AreRefusedAt1_1WithWhatTheyAre) {
       {utf32(xml, true), "UTF-32 big-endian (no byte-order mark)" + then + "UTF-32BE -t UTF-8"},
   };
   for (const auto& [bytes, what] : cases) {
-    EXPECT_EQ(error_of(bytes), "a.xml:1:1: the file is " + what);
+    EXPECT_EQ(xml_error_of(bytes), "a.xml:1:1: the file is " + what);
     AnnotationDetails details;
     parse_annotation_detailed(bytes, "a.xml", details);
     ASSERT_EQ(details.problems.size(), 1u);
@@ -918,13 +923,13 @@ TEST(XmlIoEncoding, ADeclarationOfAnotherEncodingIsRefused) {
   const std::string then =
       ": vmrd reads UTF-8; convert the file, e.g. iconv -f ISO-8859-1 -t UTF-8, and write "
       "encoding=\"UTF-8\" in its declaration";
-  EXPECT_EQ(error_of("<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n<annotation/>"),
+  EXPECT_EQ(xml_error_of("<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n<annotation/>"),
             "a.xml:1:1: the XML declaration says encoding=\"ISO-8859-1\"" + then);
-  EXPECT_EQ(error_of("<!-- c -->\n  <?xml version='1.0' encoding='ISO-8859-1'?><annotation/>"),
+  EXPECT_EQ(xml_error_of("<!-- c -->\n  <?xml version='1.0' encoding='ISO-8859-1'?><annotation/>"),
             "a.xml:2:3: the XML declaration says encoding=\"ISO-8859-1\"" + then);
   // pugixml would have converted the Latin-1 byte E9 (e acute); it is kept as it is.
   const std::string latin = "<?xml version=\"1.0\" encoding=\"latin1\"?><annotation/>";
-  EXPECT_NE(error_of(latin).find("encoding=\"latin1\""), std::string::npos);
+  EXPECT_NE(xml_error_of(latin).find("encoding=\"latin1\""), std::string::npos);
   for (const char* ok : {"UTF-8", "utf-8", "US-ASCII", "ascii"}) {
     const std::string xml = std::string("<?xml version=\"1.0\" encoding=\"") + ok +
                             "\"?>\n<annotation><filename>caf\xC3\xA9</filename></annotation>\n";
@@ -938,9 +943,9 @@ TEST(XmlIoEncoding, ADeclarationOfAnotherEncodingIsRefused) {
 TEST(XmlIoEncoding, AUtf8ByteOrderMarkKeepsPositionsExactAndIsKeptOnARewrite) {
   const std::string bom = "\xEF\xBB\xBF";
   const std::string bad = "<annotation><objet></object></annotation>";
-  EXPECT_EQ(error_of(bad), "a.xml:1:22: XML is not well formed: Start-end tags mismatch");
-  EXPECT_EQ(error_of(bom + bad), error_of(bad));
-  EXPECT_EQ(error_of(bom + "  <annotation><object/></annotation>"),
+  EXPECT_EQ(xml_error_of(bad), "a.xml:1:22: XML is not well formed: Start-end tags mismatch");
+  EXPECT_EQ(xml_error_of(bom + bad), xml_error_of(bad));
+  EXPECT_EQ(xml_error_of(bom + "  <annotation><object/></annotation>"),
             "a.xml:1:15: <object> has no <name>");
   AnnotationDetails details;
   parse_annotation_detailed(bom + "<annotation><filename>a</filename></annotation>", "a.xml",

@@ -32,4 +32,8 @@ TextPosition position_of(std::string_view text, std::size_t offset) {
   return pos;
 }
 
+std::string in_quotes(std::string_view s) {
+  return "\"" + std::string(s) + "\"";
+}
+
 }  // namespace vmrd

@@ -20,6 +20,7 @@
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
 #include "vmrd/grasp_io.hpp"
+#include "vmrd/json_text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -28,10 +29,6 @@ namespace vmrd {
 namespace {
 
 using json = nlohmann::json;
-
-std::string in_quotes(std::string_view s) {
-  return json(std::string(s)).dump(-1, ' ', false, json::error_handler_t::replace);
-}
 
 std::string indexed(const char* name, std::size_t k) {
   return std::string(name) + "[" + std::to_string(k) + "]";
@@ -369,7 +366,7 @@ void report_format_losses(const Dataset& ds, std::size_t dangling, std::size_t d
   }
   if (!added.empty()) {
     std::string list;
-    for (const std::string& c : added) list += (list.empty() ? "" : ", ") + in_quotes(c);
+    for (const std::string& c : added) list += (list.empty() ? "" : ", ") + json_string(c);
     report.notes.push_back("added " + count_of(added.size(), "category", "categories") +
                            " for classes not in the class list: " + list);
   }
@@ -477,10 +474,10 @@ void read_categories(const json& doc, const Reader& r, CocoRead& s) {
     const std::string at = indexed("categories", k);
     const std::string name = r.string(r.require(cats[k], "name", at), "name", at);
     if (!usable_class(name))
-      r.fail(at, "category name " + in_quotes(name) + " is not a class name");
+      r.fail(at, "category name " + json_string(name) + " is not a class name");
     const auto [it, fresh] = keys.emplace(class_key(name), k);
     if (!fresh) {
-      r.fail(at, "category " + in_quotes(name) + " is the same class as " +
+      r.fail(at, "category " + json_string(name) + " is the same class as " +
                      indexed("categories", it->second));
     }
     s.class_of[id] = s.ds.classes.size();
@@ -539,7 +536,7 @@ void read_image(const json& im, std::size_t k, const Reader& r, CocoRead& s) {
   std::string id;
   if (const json* v = r.find(im, "vmrd_id")) {
     id = r.string(*v, "vmrd_id", at);
-    if (!usable_id(id)) r.fail(at, "\"vmrd_id\" " + in_quotes(id) + " cannot name a file");
+    if (!usable_id(id)) r.fail(at, "\"vmrd_id\" " + json_string(id) + " cannot name a file");
     read_vmrd_image_fields(im, at, r, ann);
   } else {
     id = file_stem(file_name);
@@ -548,7 +545,7 @@ void read_image(const json& im, std::size_t k, const Reader& r, CocoRead& s) {
   }
   const auto [it, fresh] = s.id_of.emplace(id, k);
   if (!fresh) {
-    r.fail(at, "image " + in_quotes(id) + " is also " + indexed("images", it->second));
+    r.fail(at, "image " + json_string(id) + " is also " + indexed("images", it->second));
   }
   s.ds.ids.push_back(id);
   s.ds.annotations.push_back(std::move(ann));
@@ -621,8 +618,8 @@ void read_annotation(const json& a, std::size_t k, const Reader& r, CocoRead& s)
   if (const json* v = r.find(a, "vmrd_name")) {
     const std::string name = r.string(*v, "vmrd_name", at);
     if (class_key(name) != class_key(o.name)) {
-      r.fail(at, "\"vmrd_name\" " + in_quotes(name) + " is not category " +
-                     std::to_string(category_id) + " (" + in_quotes(o.name) + ")");
+      r.fail(at, "\"vmrd_name\" " + json_string(name) + " is not category " +
+                     std::to_string(category_id) + " (" + json_string(o.name) + ")");
     }
     o.name = name;
   }
@@ -725,12 +722,12 @@ void read_splits(const json& doc, const Reader& r, CocoRead& s) {
   if (!splits->is_object()) r.fail("", "\"vmrd_splits\" must be an object");
   for (const auto& [name, list] : splits->items()) {
     const std::string at = "vmrd_splits." + name;
-    if (!usable_id(name)) r.fail(at, "split name " + in_quotes(name) + " cannot name a file");
+    if (!usable_id(name)) r.fail(at, "split name " + json_string(name) + " cannot name a file");
     if (!list.is_array()) r.fail(at, "must be an array of image ids");
     std::vector<std::string> ids;
     for (const json& v : list) {
       const std::string id = r.string(v, "vmrd_splits", at);
-      if (!s.id_of.count(id)) r.fail(at, in_quotes(id) + " is not an image");
+      if (!s.id_of.count(id)) r.fail(at, json_string(id) + " is not an image");
       ids.push_back(id);
     }
     s.ds.splits[name] = std::move(ids);

@@ -31,10 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;  // keeps mrt.json's key order, so children keep file order
 
-std::string in_quotes(std::string_view s) {
-  return "\"" + std::string(s) + "\"";
-}
-
 // The k of "<model_name>-<k>", or nullopt.
 std::optional<int> node_number(std::string_view name) {
   const std::size_t dash = name.rfind('-');

@@ -29,10 +29,6 @@ namespace {
   throw ParseError(source, 0, 0, what);
 }
 
-std::string in_quotes(std::string_view s) {
-  return "\"" + std::string(s) + "\"";
-}
-
 std::string link_prefix(std::string_view link) {
   return "link " + in_quotes(link) + ": ";
 }

@@ -105,7 +105,7 @@ cv::Mat wood_texture() {
 
 // The typical scene of the generator: a 1.2 m textured table, a camera 0.7 m above it tilted
 // 30 degrees, fx = fy = 550, 6 objects of 5 parts (boxes, cylinders, spheres), segments 24.
-struct Scene {
+struct TypicalScene {
   Table table;
   Camera camera;
   Lighting lighting;
@@ -113,8 +113,8 @@ struct Scene {
   int objects = 6;
 };
 
-Scene typical_scene() {
-  Scene scene;
+TypicalScene typical_scene() {
+  TypicalScene scene;
   scene.table.half_size = 0.6;
   scene.table.texture = wood_texture();
   scene.camera.fx = scene.camera.fy = 550;
@@ -517,7 +517,7 @@ TEST(RasterShading, FaceTowardsTheLightIsBrighter) {
 }
 
 TEST(RasterScene, UnoccludedCountsBoundTheVisiblePixels) {
-  const Scene scene = typical_scene();
+  const TypicalScene scene = typical_scene();
   const Frame frame = render(scene.table, scene.meshes, scene.camera, scene.lighting);
   const std::vector<int> counts =
       unoccluded_pixel_counts(scene.meshes, scene.camera, scene.objects);
@@ -548,7 +548,7 @@ TEST(RasterScene, UnoccludedCountsBoundTheVisiblePixels) {
 }
 
 TEST(RasterScene, SameInputGivesTheSameBytes) {
-  const Scene scene = typical_scene();
+  const TypicalScene scene = typical_scene();
   const Frame a = render(scene.table, scene.meshes, scene.camera, scene.lighting);
   const Frame b = render(scene.table, scene.meshes, scene.camera, scene.lighting);
   const auto same = [](const cv::Mat& x, const cv::Mat& y) {
@@ -572,7 +572,7 @@ TEST(RasterScene, SameInputGivesTheSameBytes) {
 
 // Prints (does not assert) the time of a typical frame, and saves it to /tmp/raster_scene.png.
 TEST(RasterScene, TypicalSceneTiming) {
-  const Scene scene = typical_scene();
+  const TypicalScene scene = typical_scene();
   std::size_t triangles = 0;
   for (const Mesh& mesh : scene.meshes) triangles += mesh.triangles.size();
   // Wall time, and processor time (less disturbed where the machine is shared).

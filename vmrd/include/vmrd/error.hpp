@@ -32,4 +32,8 @@ struct TextPosition {
 };
 TextPosition position_of(std::string_view text, std::size_t offset);
 
+// `s` between double quotes, as messages name a value: "pen". Nothing is escaped (messages that
+// quote JSON text use vmrd::json_string, vmrd/json_text.hpp).
+std::string in_quotes(std::string_view s);
+
 }  // namespace vmrd

@@ -15,6 +15,9 @@ std::string format_number(double v);
 // (format_decimals(0.1000004, 6) is "0.1"): stable text for files a simulator reads.
 std::string format_decimals(double v, int decimals);
 
+// One number by a printf pattern of one conversion ("%.1f", "%g"): report tables and labels.
+std::string format_printf(const char* pattern, double v);
+
 // The nearest integer, halves away from zero (std::lround), as an int: pixel positions.
 int iround(double v);
 

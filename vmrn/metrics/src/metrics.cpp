@@ -21,16 +21,10 @@ namespace vmrn {
 
 namespace {
 
+using vmrd::in_quotes;
 using vmrd::Relation;
 
 constexpr double kMatchIou = 0.5;
-
-std::string in_quotes(std::string_view s) {
-  std::string out = "\"";
-  out += s;
-  out += '"';
-  return out;
-}
 
 RelationScores one_hot(Relation r) {
   switch (r) {

@@ -25,16 +25,9 @@ namespace {
 
 using json = nlohmann::json;
 
-// An entry that breaks the format: where (`image`: position in "images", when inside one;
-// `entry`: the path below it, e.g. "detections[2]") and what.
-struct EntryError {
-  std::optional<std::size_t> image;
-  std::optional<std::string> id;  // the image's id, when it was read before the error
-  std::string entry;
-  std::string message;
-};
-
-std::string in_quotes(std::string_view s) {
+// `s` in double quotes with " and \ escaped, its other bytes as they are (the message's printer
+// escapes what is not UTF-8).
+std::string escaped_in_quotes(std::string_view s) {
   std::string out = "\"";
   for (char c : s) {
     if (c == '"' || c == '\\') out += '\\';
@@ -43,6 +36,15 @@ std::string in_quotes(std::string_view s) {
   out += '"';
   return out;
 }
+
+// An entry that breaks the format: where (`image`: position in "images", when inside one;
+// `entry`: the path below it, e.g. "detections[2]") and what.
+struct EntryError {
+  std::optional<std::size_t> image;
+  std::optional<std::string> id;  // the image's id, when it was read before the error
+  std::string entry;
+  std::string message;
+};
 
 std::string number_text(double v) {
   if (std::isnan(v)) return "nan";
@@ -257,7 +259,7 @@ class PredictionsReader : public nlohmann::json_sax<json> {
     const auto [keys, count] = key_specs(f.node);
     for (std::size_t k = 0; k < count; ++k) {
       if (name != keys[k].name) continue;
-      if (f.seen & (1u << k)) fail(in_quotes(name) + " is given twice");
+      if (f.seen & (1u << k)) fail(escaped_in_quotes(name) + " is given twice");
       if (f.node == Node::relation &&
           (keys[k].slot == Slot::rel_label || keys[k].slot == Slot::scores) && pair_has_value_) {
         fail("has both \"label\" and \"scores\": give one");
@@ -267,8 +269,9 @@ class PredictionsReader : public nlohmann::json_sax<json> {
       return true;
     }
     std::string known;
-    for (std::size_t k = 0; k < count; ++k) known += (k ? ", " : "") + in_quotes(keys[k].name);
-    fail("unknown key " + in_quotes(name) + " (the keys here are " + known + ")");
+    for (std::size_t k = 0; k < count; ++k)
+      known += (k ? ", " : "") + escaped_in_quotes(keys[k].name);
+    fail("unknown key " + escaped_in_quotes(name) + " (the keys here are " + known + ")");
   }
 
   bool end_object() override {
@@ -280,7 +283,7 @@ class PredictionsReader : public nlohmann::json_sax<json> {
     auto require = [&](const char* name) {
       for (std::size_t k = 0; k < count; ++k) {
         if (std::string_view(keys[k].name) == name && !(f.seen & (1u << k))) {
-          fail(std::string("has no ") + in_quotes(name));
+          fail(std::string("has no ") + escaped_in_quotes(name));
         }
       }
     };
@@ -563,7 +566,7 @@ class PredictionsReader : public nlohmann::json_sax<json> {
     switch (s) {
       case Slot::format:
         if (v != "vmrd-predictions") {
-          fail("\"format\" is " + in_quotes(v) +
+          fail("\"format\" is " + escaped_in_quotes(v) +
                ": this is not a vmrd-predictions file (\"format\" must be "
                "\"vmrd-predictions\")");
         }
@@ -579,7 +582,7 @@ class PredictionsReader : public nlohmann::json_sax<json> {
       case Slot::rel_label: {
         const std::optional<vmrd::Relation> r = parse_relation_label(v);
         if (!r) {
-          fail("unknown relation label " + in_quotes(v) +
+          fail("unknown relation label " + escaped_in_quotes(v) +
                " (a label is \"parent\", \"child\" or \"none\")");
         }
         pair_.value = *r;
@@ -587,7 +590,7 @@ class PredictionsReader : public nlohmann::json_sax<json> {
         return true;
       }
       default:
-        return wrong_type(s, "a string (" + in_quotes(v) + ")");
+        return wrong_type(s, "a string (" + escaped_in_quotes(v) + ")");
     }
   }
 
@@ -597,7 +600,7 @@ class PredictionsReader : public nlohmann::json_sax<json> {
     const std::int64_t i = n.value;
     auto as_int = [&](const char* name) {
       if (!integral || i < std::numeric_limits<int>::min() || i > std::numeric_limits<int>::max()) {
-        fail(in_quotes(name) + " must be an integer, not " + n.text());
+        fail(escaped_in_quotes(name) + " must be an integer, not " + n.text());
       }
       return static_cast<int>(i);
     };
@@ -702,7 +705,7 @@ class IdFinder : public nlohmann::json_sax<json> {
 
 void write_string(std::string& out, std::string_view s, const char* what) {
   if (!vmrd::is_valid_utf8(s)) {
-    throw std::invalid_argument(std::string(what) + " " + in_quotes(s) +
+    throw std::invalid_argument(std::string(what) + " " + escaped_in_quotes(s) +
                                 " is not valid UTF-8: JSON cannot hold it");
   }
   out += '"';
@@ -791,7 +794,7 @@ Predictions parse_predictions(std::string_view text, const std::string& source) 
         json::sax_parse(text.begin(), text.end(), &finder);
         id = finder.id;
       }
-      label = id ? "image " + in_quotes(*id) + " (" + indexed("images", *e.image) + ")"
+      label = id ? "image " + escaped_in_quotes(*id) + " (" + indexed("images", *e.image) + ")"
                  : indexed("images", *e.image);
     }
     throw vmrd::ParseError(source, 0, 0, describe(e, label));
@@ -823,11 +826,11 @@ std::string format_predictions(const Predictions& predictions) {
       check_image(image);
     } catch (const EntryError& e) {
       throw std::invalid_argument(
-          describe(e, "image " + in_quotes(image.id) + " (" + indexed("images", k) + ")"));
+          describe(e, "image " + escaped_in_quotes(image.id) + " (" + indexed("images", k) + ")"));
     }
     if (auto [it, inserted] = ids.emplace(image.id, k); !inserted) {
-      throw std::invalid_argument("image " + in_quotes(image.id) + " (" + indexed("images", k) +
-                                  "): the id was already given by " +
+      throw std::invalid_argument("image " + escaped_in_quotes(image.id) + " (" +
+                                  indexed("images", k) + "): the id was already given by " +
                                   indexed("images", it->second));
     }
     out += k ? ",\n    " : "\n    ";

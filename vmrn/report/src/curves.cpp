@@ -118,12 +118,6 @@ void centred_text(cv::Mat& img, const std::string& s, int x, int y, double scale
   text(img, s, {x - text_size(s, scale, thickness).width / 2, y}, scale, color, thickness);
 }
 
-std::string format(const char* pattern, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, pattern, v);
-  return buf;
-}
-
 // An iteration as a tick label: 20000 as "20k".
 std::string iteration_label(std::int64_t v) {
   if (v >= 10000 && v % 1000 == 0) return std::to_string(v / 1000) + "k";
@@ -360,7 +354,7 @@ Frame unit_frame(cv::Mat& img, const cv::Rect& area, double x_max) {
     const double v = k / 10.0;
     const int y = iround(f.py(v));
     cv::line(img, {f.area.x, y}, {f.area.x + f.area.width - 1, y}, kGrid, 1, cv::LINE_AA);
-    draw_y_label(img, f, v, format("%.1f", v));
+    draw_y_label(img, f, v, vmrd::format_printf("%.1f", v));
   }
   return f;
 }
@@ -387,7 +381,7 @@ void draw_losses(cv::Mat& img, const TrainingLog& log, double x_max) {
   const Panel panel;
   draw_titles(img, panel, "Training losses",
               "log scale; thin: as logged, thick: moving average (alpha " +
-                  format("%g", kLossEmaAlpha) + ")");
+                  vmrd::format_printf("%g", kLossEmaAlpha) + ")");
   const bool class_head = std::any_of(log.losses.begin(), log.losses.end(),
                                       [](const LossPoint& p) { return p.cls > 0; });
   const std::size_t series = kLossSeries.size() - (class_head ? 0 : 1);
@@ -462,9 +456,9 @@ void draw_validation(cv::Mat& img, const TrainingLog& log, double x_max) {
   const ValPoint& last = log.validation.back();
   std::string subtitle = "latest, iteration " + std::to_string(last.iteration) +
                          (last.averaged ? " (averaged weights):" : ":");
-  if (last.map) subtitle += " mAP " + format("%.3f", *last.map) + ",";
-  if (last.rel) subtitle += " Rel. " + format("%.3f", *last.rel) + ",";
-  subtitle += " Img. " + format("%.3f", last.img);
+  if (last.map) subtitle += " mAP " + vmrd::format_printf("%.3f", *last.map) + ",";
+  if (last.rel) subtitle += " Rel. " + vmrd::format_printf("%.3f", *last.rel) + ",";
+  subtitle += " Img. " + vmrd::format_printf("%.3f", last.img);
   draw_titles(img, panel, "Validation", subtitle);
   const Frame f = unit_frame(img, plot_area(panel), x_max);
   draw_x_axis(img, f);
@@ -542,7 +536,7 @@ void draw_compared_losses(cv::Mat& img, const std::vector<NamedLog>& runs, Compa
                           double x_max, const std::string& axis_name) {
   const Panel panel = comparison_panel(0);
   draw_titles(img, panel, "Detection loss",
-              "moving average (alpha " + format("%g", kLossEmaAlpha) + "), log scale");
+              "moving average (alpha " + vmrd::format_printf("%g", kLossEmaAlpha) + "), log scale");
   std::vector<Series> smooth(runs.size());
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   bool any_line = false;
@@ -613,8 +607,8 @@ void draw_compared_metric(cv::Mat& img, const std::vector<NamedLog>& runs, Compa
 }
 
 // A number of a table column: two decimals of a percentage, or "-".
-std::string percent(const std::optional<double>& fraction) {
-  return fraction && std::isfinite(*fraction) ? format("%.2f", 100 * *fraction) : "-";
+std::string table_percent(const std::optional<double>& fraction) {
+  return fraction && std::isfinite(*fraction) ? vmrd::format_printf("%.2f", 100 * *fraction) : "-";
 }
 
 }  // namespace
@@ -813,15 +807,16 @@ std::string comparison_table(const std::vector<NamedLog>& runs) {
       row.insert(row.end(), {"-", "-"});
     } else {
       row.push_back(std::to_string(log.losses.back().iteration));
-      row.push_back(format("%.1f", log.losses.back().seconds / 60));
+      row.push_back(vmrd::format_printf("%.1f", log.losses.back().seconds / 60));
     }
     if (log.validation.empty()) {
       row.insert(row.end(), {"-", "-", "-", "-", "-", "-", "-"});
     } else {
       const ValPoint& v = log.validation.back();
-      row.insert(row.end(), {std::to_string(v.iteration), percent(v.map), percent(v.rel),
-                             percent(v.obj_recall), percent(v.obj_precision), percent(v.img),
-                             v.averaged ? "averaged" : "trained"});
+      row.insert(row.end(),
+                 {std::to_string(v.iteration), table_percent(v.map), table_percent(v.rel),
+                  table_percent(v.obj_recall), table_percent(v.obj_precision), table_percent(v.img),
+                  v.averaged ? "averaged" : "trained"});
     }
     rows.push_back(row);
   }

@@ -32,15 +32,9 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-std::string format(const char* pattern, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, pattern, v);
-  return buf;
-}
-
 // A fraction in percent with one decimal, or n/a.
-std::string percent(std::optional<double> v) {
-  return v ? format("%.1f", 100 * *v) : "n/a";
+std::string percent_or_na(std::optional<double> v) {
+  return v ? vmrd::format_printf("%.1f", 100 * *v) : "n/a";
 }
 
 // Seconds as h:mm:ss.
@@ -82,7 +76,7 @@ std::string value_text(const json& v) {
   if (v.is_string()) return v.get<std::string>();
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
   if (v.is_number_integer()) return std::to_string(v.get<std::int64_t>());
-  if (v.is_number()) return format("%g", v.get<double>());
+  if (v.is_number()) return vmrd::format_printf("%g", v.get<double>());
   if (v.is_array()) {
     std::string out;
     for (const json& e : v) out += (out.empty() ? "" : ", ") + value_text(e);
@@ -159,10 +153,10 @@ struct TrainingRows {
         rows.emplace_back("training time", hms(log->losses.back().seconds) + " (h:mm:ss)");
         double sum = 0;
         for (const LossPoint& p : log->losses) sum += p.images_per_second;
-        rows.emplace_back("images/s",
-                          format("%.2f", sum / static_cast<double>(log->losses.size())) +
-                              " (mean over the " +
-                              plural(log->losses.size(), "iteration", "iterations") + " logged)");
+        rows.emplace_back(
+            "images/s", vmrd::format_printf("%.2f", sum / static_cast<double>(log->losses.size())) +
+                            " (mean over the " +
+                            plural(log->losses.size(), "iteration", "iterations") + " logged)");
       }
     } else {
       rows.emplace_back("iterations", "n/a (no metrics.jsonl)");
@@ -191,7 +185,8 @@ struct TrainingRows {
       const auto fractions = option("lr_decay_at");
       if (fractions && *fractions != "none" && gamma)
         text += ", x " + *gamma + " at fractions " + *fractions + " of the run";
-      if (log && !log->losses.empty()) text += "; last " + format("%g", log->losses.back().lr);
+      if (log && !log->losses.empty())
+        text += "; last " + vmrd::format_printf("%g", log->losses.back().lr);
       rows.emplace_back("learning rate", text);
     }
     // Runs from before --optimizer used SGD.
@@ -253,7 +248,9 @@ struct TrainingRows {
   void add_results() {
     if (log && !log->losses.empty()) {
       const FinalLosses f = final_losses(*log);
-      const auto loss = [](std::optional<double> v) { return v ? format("%.4g", *v) : "n/a"; };
+      const auto loss = [](std::optional<double> v) {
+        return v ? vmrd::format_printf("%.4g", *v) : "n/a";
+      };
       rows.emplace_back("final loss: total", loss(f.loss));
       rows.emplace_back("final loss: detection", loss(f.detection));
       rows.emplace_back("final loss: online relation", loss(f.online));
@@ -262,14 +259,14 @@ struct TrainingRows {
     }
     if (log && !log->validation.empty()) {
       const ValPoint& v = log->validation.back();
-      rows.emplace_back("last validation",
-                        "iteration " + std::to_string(v.iteration) + " (epoch " +
-                            std::to_string(v.epoch) + ", " +
-                            plural(static_cast<std::size_t>(std::max<std::int64_t>(v.images, 0)),
-                                   "image", "images") +
-                            "): mAP " + percent(v.map) + "%, Rel. " + percent(v.rel) +
-                            "%, Obj. Rec. " + percent(v.obj_recall) + "%, Obj. Prec. " +
-                            percent(v.obj_precision) + "%, Img. " + percent(v.img) + "%");
+      rows.emplace_back(
+          "last validation",
+          "iteration " + std::to_string(v.iteration) + " (epoch " + std::to_string(v.epoch) + ", " +
+              plural(static_cast<std::size_t>(std::max<std::int64_t>(v.images, 0)), "image",
+                     "images") +
+              "): mAP " + percent_or_na(v.map) + "%, Rel. " + percent_or_na(v.rel) +
+              "%, Obj. Rec. " + percent_or_na(v.obj_recall) + "%, Obj. Prec. " +
+              percent_or_na(v.obj_precision) + "%, Img. " + percent_or_na(v.img) + "%");
     }
   }
 };
@@ -295,7 +292,7 @@ void training_section(std::ostringstream& md, const std::optional<json>& options
   md << "\n";
   if (log && !log->losses.empty()) {
     md << "The final losses are the bias-corrected exponential moving average (alpha "
-       << format("%g", kLossEmaAlpha)
+       << vmrd::format_printf("%g", kLossEmaAlpha)
        << ") of each loss over the log, leaving out iterations where it is 0 (no pairs); its last "
           "100 iterations carry 87% of the weight.\n\n";
   }
@@ -306,13 +303,14 @@ void results_section(std::ostringstream& md, const Metrics& m, const std::string
   md << "## Results\n\n";
   md << "| Model | mAP (%) | Rel. (%) | Obj. Rec. (%) | Obj. Prec. (%) | Img. (%) |\n";
   md << "| --- | ---: | ---: | ---: | ---: | ---: |\n";
-  md << "| " << cell(model) << " | " << percent(m.map) << " | " << percent(m.rel_accuracy) << " | "
-     << percent(m.obj_recall) << " | " << percent(m.obj_precision) << " | "
-     << percent(m.img_accuracy) << " |\n\n";
+  md << "| " << cell(model) << " | " << percent_or_na(m.map) << " | "
+     << percent_or_na(m.rel_accuracy) << " | " << percent_or_na(m.obj_recall) << " | "
+     << percent_or_na(m.obj_precision) << " | " << percent_or_na(m.img_accuracy) << " |\n\n";
   const char* source = o.relation_threshold                   ? "given for the report"
                        : predictions.relation_score_threshold ? "the predictions file's"
                                                               : "the default";
-  md << "Relation score threshold: " << format("%g", m.relation_score_threshold) << " (" << source
+  md << "Relation score threshold: " << vmrd::format_printf("%g", m.relation_score_threshold)
+     << " (" << source
      << "). AP: " << (m.ap_method == ApMethod::voc07 ? "PASCAL VOC 2007 11-point" : "area")
      << ".\n\n";
   md << "Pairs on detections: " << m.tp << " right, " << m.fp << " wrong, of "
@@ -333,7 +331,7 @@ void results_section(std::ostringstream& md, const Metrics& m, const std::string
     md << "| objects | images | correct | Img. (%) |\n| ---: | ---: | ---: | ---: |\n";
     for (const ObjectCountAccuracy& c : m.by_object_count) {
       md << "| " << c.objects << " | " << c.images << " | " << c.correct << " | "
-         << percent(c.accuracy) << " |\n";
+         << percent_or_na(c.accuracy) << " |\n";
     }
     md << "\n";
   }
@@ -348,8 +346,8 @@ void results_section(std::ostringstream& md, const Metrics& m, const std::string
     }
     std::string gts = std::to_string(c.ground_truths);
     if (c.difficult > 0) gts += " (+" + std::to_string(c.difficult) + " difficult)";
-    rows << "| " << cell(c.name) << " | " << gts << " | " << c.detections << " | " << percent(c.ap)
-         << " |\n";
+    rows << "| " << cell(c.name) << " | " << gts << " | " << c.detections << " | "
+         << percent_or_na(c.ap) << " |\n";
   }
   if (hidden == m.classes.size()) {
     md << "No class has ground-truth objects in this split.\n\n";
@@ -461,7 +459,7 @@ ReportResult write_report(const ReportOptions& o) {
        << (o.split.empty() ? std::string("dataset") : "split") << ". Ground truth: solid boxes "
        << "labelled `#<index> class`, each object in its own colour, with a numbered circle for "
           "its pick layer (1: free to pick now). Predictions with score >= "
-       << format("%g", m.relation_score_threshold)
+       << vmrd::format_printf("%g", m.relation_score_threshold)
        << ": dashed boxes labelled `d<position> class score`, in the colour of the object they "
           "match (grey when they match none). An arrow A -> B means A rests on B, so A is picked "
           "first: solid between ground-truth objects, dashed between predictions. The panel on "
