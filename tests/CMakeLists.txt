@@ -137,8 +137,10 @@ if(VMRD_BUILD_TESTS)
                                                  GTest::gtest_main)
     gtest_discover_tests(vmrn_net_tests DISCOVERY_TIMEOUT 120
                          PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
-    # A precompiled <torch/torch.h> for the tests that include libtorch (vmrn/net/CMakeLists.txt).
-    target_precompile_headers(vmrn_net_tests PRIVATE <torch/torch.h>)
+    # The library's precompiled <torch/torch.h> (vmrn/net/CMakeLists.txt), used again: the same
+    # flags (-fPIC, as the library is compiled), so the 45 s of making one are spent once.
+    target_compile_options(vmrn_net_tests PRIVATE -fPIC)
+    target_precompile_headers(vmrn_net_tests REUSE_FROM vmrn_net)
     set_source_files_properties(vmrn/net/augment_test.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
     if(VMRD_BUILD_APPS)
       add_executable(vmrn_cli_tests apps/vmrn_cli_test.cpp)
