@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "apps/cli_data.hpp"
 #include "program.hpp"
 #include "support/json_near.hpp"
 #include "support/random_annotation.hpp"
@@ -30,8 +31,8 @@ namespace fs = std::filesystem;
 
 using Result = testing::CommandResult;
 
-const fs::path kSample = testing::test_data_dir() / "sample";
-const fs::path kSmall = testing::fixtures_dir() / "vmrd-small";
+using testing::kSample;
+using testing::kSmall;
 
 TEST(VmrdCli, StatsJson) {
   const Result r = vmrd("stats " + q(kSmall) + " --json");
