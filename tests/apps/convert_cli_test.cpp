@@ -35,13 +35,14 @@ using Result = testing::CommandResult;
 
 TEST(SynthCli, AFailedRunLeavesNothing) {
   testing::TempDir dir;
-  // Twelve objects in 96x96 pixels: some images cannot be made, others can (the writer used to
+  // Eight objects in 64x64 pixels: some images cannot be made, others can (the writer used to
   // leave those behind, without split lists or classes.txt).
   const Result r = vmrd("synth " + q(dir / "out") +
-                        " --images 30 --seed 1 --min-objects 12 --max-objects 12 --size 96x96 "
+                        " --images 5 --seed 1 --min-objects 8 --max-objects 8 --size 64x64 "
                         "--threads 1");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "synth: image 1: no scene with every object visible after 40 tries\n");
+  EXPECT_EQ(r.err,
+            "synth: image 5: no scene of 8 objects with every object visible after 40 tries\n");
   EXPECT_TRUE(names_in(dir.path()).empty());
 }
 

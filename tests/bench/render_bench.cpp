@@ -109,13 +109,12 @@ int main(int argc, char** argv) {
   if (scenes < 1 || objects < 1 || repetitions < 1) return 2;
   const vmrd::SceneComposer composer(vmrd::load_object_library({}, vmrd::vmrd_classes()));
   vmrd::SceneOptions options;
-  options.min_objects = options.max_objects = objects;
-  options.area_half_size = 0.25;
+  options.pile_radius = 0.08;  // spread out: the frames show every object
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> unit(0, 1);
   std::vector<Case> cases(scenes);
   for (Case& c : cases) {
-    const vmrd::Scene scene = composer.compose(rng, options);
+    const vmrd::Scene scene = composer.compose(rng, objects, options).scene;
     c.objects = scene.objects.size();
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
       const vmrd::PlacedObject& o = scene.objects[k];

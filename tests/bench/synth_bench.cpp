@@ -61,7 +61,9 @@ int main(int argc, char** argv) {
     } else if (std::strncmp(argv[k], "--threads=", 10) == 0) {
       threads = static_cast<unsigned>(std::atoi(argv[k] + 10));
     } else {
-      std::fprintf(stderr, "usage: %s [--images=N] [--repetitions=N] [--threads=N] [--sheet=FILE.png]\n", argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--images=N] [--repetitions=N] [--threads=N] [--sheet=FILE.png]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -71,7 +73,8 @@ int main(int argc, char** argv) {
   options.seed = 1;
   std::vector<cv::Mat> pictures(images);
   std::vector<double> synth_s, jpeg_s;
-  std::size_t objects = 0, redraws = 0, unsettled = 0, with_relation = 0, chains = 0, two_parents = 0;
+  std::size_t objects = 0, redraws = 0, unsettled = 0, with_relation = 0, chains = 0,
+              two_parents = 0;
   std::map<std::size_t, std::size_t> per_count;
   vmrd::SynthImage::Timing spent;
   using clock = std::chrono::steady_clock;
@@ -145,23 +148,25 @@ int main(int argc, char** argv) {
   std::printf("== vmrd_synth_bench: %d images at %dx%d, %u threads, median of %d ==\n", images,
               options.width, options.height, threads, repetitions);
   const auto share = [&](std::size_t n) { return 100.0 * static_cast<double>(n) / images; };
-  std::printf("objects per image %.2f; scenes drawn again per image: %.2f for the view, %.2f "
-              "unsettled or an object off the table\n",
-              static_cast<double>(objects) / images, static_cast<double>(redraws) / images,
-              static_cast<double>(unsettled) / images);
-  std::printf("images with a relation %.1f%%, with a chain of three or more %.1f%%, with an object "
-              "of two parents %.1f%%\n",
-              share(with_relation), share(chains), share(two_parents));
+  std::printf(
+      "objects per image %.2f; scenes drawn again per image: %.2f for the view, %.2f "
+      "unsettled or an object off the table\n",
+      static_cast<double>(objects) / images, static_cast<double>(redraws) / images,
+      static_cast<double>(unsettled) / images);
+  std::printf(
+      "images with a relation %.1f%%, with a chain of three or more %.1f%%, with an object "
+      "of two parents %.1f%%\n",
+      share(with_relation), share(chains), share(two_parents));
   std::printf("images per object count:");
   for (const auto& [count, n] : per_count) std::printf(" %zu: %.1f%%", count, share(n));
   std::printf("\n");
   const double total = spent.settling + spent.relations + spent.rendering;
-  std::printf("time per image (one thread, first repetition): settling %.1f ms (%.0f%%), support "
-              "test %.1f ms (%.0f%%), rendering and views %.1f ms (%.0f%%); %.0f physics steps\n",
-              1000 * spent.settling / images, 100 * spent.settling / total,
-              1000 * spent.relations / images, 100 * spent.relations / total,
-              1000 * spent.rendering / images, 100 * spent.rendering / total,
-              static_cast<double>(spent.physics_steps) / images);
+  std::printf(
+      "time per image (one thread, first repetition): settling %.1f ms (%.0f%%), support "
+      "test %.1f ms (%.0f%%), rendering and views %.1f ms (%.0f%%); %.0f physics steps\n",
+      1000 * spent.settling / images, 100 * spent.settling / total, 1000 * spent.relations / images,
+      100 * spent.relations / total, 1000 * spent.rendering / images, 100 * spent.rendering / total,
+      static_cast<double>(spent.physics_steps) / images);
   std::printf("synth %.1f images/s (%.1f ms per image per thread); JPEG alone %.1f images/s\n",
               images / synth, 1000 * synth * threads / images, images / jpeg);
   std::printf("ratio synth / JPEG-encoding alone: %.2f x the time; target >= 10 images/s: %s\n",

@@ -8,11 +8,14 @@
 #include <string_view>
 #include <utility>
 
+#include "random.hpp"
 #include "vmrd/classes.hpp"
 
 namespace vmrd {
 
 namespace {
+
+using scene_random::uniform;
 
 enum class Label { none, band, side };
 
@@ -127,10 +130,6 @@ const Variation& variation_of(const std::string& class_name) {
     if (v.class_name == key) return v;
   }
   return other;
-}
-
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo == hi ? lo : std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
 double volume(const Part& part) {

@@ -28,10 +28,14 @@ constexpr double kTableThickness = 0.05;
 // this on the way in and divided on the way out; masses stay in kilograms.
 constexpr double kScale = 10;
 
-btScalar len(double metres) { return static_cast<btScalar>(metres * kScale); }
+btScalar len(double metres) {
+  return static_cast<btScalar>(metres * kScale);
+}
 
 // A length vector (a position, half extents) into Bullet's units.
-btVector3 bt(const Eigen::Vector3d& v) { return {len(v.x()), len(v.y()), len(v.z())}; }
+btVector3 bt(const Eigen::Vector3d& v) {
+  return {len(v.x()), len(v.y()), len(v.z())};
+}
 
 Eigen::Vector3d eig(const btVector3& v) {
   return Eigen::Vector3d(v.x(), v.y(), v.z()) / kScale;
@@ -91,15 +95,6 @@ Eigen::Matrix3d part_inertia(const Part& p, double m) {
   return d.asDiagonal();
 }
 
-// Owns the shapes of one body.
-struct Body {
-  std::vector<std::unique_ptr<btCollisionShape>> parts;
-  std::unique_ptr<btCompoundShape> compound;
-  std::unique_ptr<btRigidBody> rigid;
-  Eigen::Isometry3d object_to_body = Eigen::Isometry3d::Identity();  // body frame in object frame
-  bool removed = false;
-};
-
 std::unique_ptr<btCollisionShape> part_shape(const Part& p) {
   std::unique_ptr<btConvexInternalShape> s;
   double smallest = 0;
@@ -144,6 +139,15 @@ Motion motion_between(const ObjectModel& model, const Eigen::Isometry3d& from,
   m.angle = Eigen::AngleAxisd(from.linear().transpose() * to.linear()).angle();
   return m;
 }
+
+// Owns the shapes of one body.
+struct Simulation::Body {
+  std::vector<std::unique_ptr<btCollisionShape>> parts;
+  std::unique_ptr<btCompoundShape> compound;
+  std::unique_ptr<btRigidBody> rigid;
+  Eigen::Isometry3d object_to_body = Eigen::Isometry3d::Identity();  // body frame in object frame
+  bool removed = false;
+};
 
 struct Simulation::World {
   explicit World(const PhysicsOptions& o)
@@ -192,8 +196,7 @@ struct Simulation::World {
   }
 };
 
-Simulation::Simulation(const PhysicsOptions& options)
-    : world_(std::make_unique<World>(options)) {
+Simulation::Simulation(const PhysicsOptions& options) : world_(std::make_unique<World>(options)) {
   if (!(options.time_step > 0)) throw std::invalid_argument("physics: time_step must be > 0");
 }
 
@@ -219,11 +222,10 @@ int Simulation::add(const ObjectModel& model, const Eigen::Isometry3d& pose) {
   }
   // Inertia is mass x length^2: in Bullet's units, scaled twice.
   const Eigen::Vector3d moments = eigen.eigenvalues().cwiseMax(1e-12) * (kScale * kScale);
-  btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(model.mass), nullptr,
-                                                b.compound.get(),
-                                                btVector3(static_cast<btScalar>(moments.x()),
-                                                          static_cast<btScalar>(moments.y()),
-                                                          static_cast<btScalar>(moments.z())));
+  btRigidBody::btRigidBodyConstructionInfo info(
+      static_cast<btScalar>(model.mass), nullptr, b.compound.get(),
+      btVector3(static_cast<btScalar>(moments.x()), static_cast<btScalar>(moments.y()),
+                static_cast<btScalar>(moments.z())));
   info.m_startWorldTransform = bt(pose * b.object_to_body);
   info.m_friction = static_cast<btScalar>(w.options.friction);
   info.m_rollingFriction = static_cast<btScalar>(w.options.rolling_friction);
@@ -252,7 +254,9 @@ void Simulation::remove(int k) {
   }
 }
 
-int Simulation::size() const { return static_cast<int>(world_->bodies.size()); }
+int Simulation::size() const {
+  return static_cast<int>(world_->bodies.size());
+}
 
 void Simulation::run(double seconds) {
   const auto n = static_cast<long long>(std::ceil(seconds / world_->options.time_step - 1e-9));
@@ -277,8 +281,8 @@ bool Simulation::settle(double max_seconds) {
           const btTransform& now = w.bodies[b].rigid->getWorldTransform();
           btQuaternion turn;
           (start[b].getBasis().transpose() * now.getBasis()).getRotation(turn);
-          still = (now.getOrigin() - start[b].getOrigin()).length() <= far &&
-                  turn.getAngle() <= turned;
+          still =
+              (now.getOrigin() - start[b].getOrigin()).length() <= far && turn.getAngle() <= turned;
         }
         if (still) return true;
       }
@@ -294,7 +298,9 @@ double Simulation::simulated_seconds() const {
   return static_cast<double>(world_->steps) * world_->options.time_step;
 }
 
-long long Simulation::steps() const { return world_->steps; }
+long long Simulation::steps() const {
+  return world_->steps;
+}
 
 Eigen::Isometry3d Simulation::pose(int k) const {
   const Body& b = world_->bodies.at(static_cast<std::size_t>(k));

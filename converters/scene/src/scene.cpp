@@ -2,10 +2,10 @@
 // simulation, each left to come to rest before the next, then the supports found by removal.
 //
 // The scene's models are drawn first and dropped broadest first (with some randomness), as people
-// pile things up. A drop aims at the top of an object already down (stack_chance), at the middle of two of them
-// (bridge_chance: something long may come to lie across both), or anywhere in a disc around the
-// pile's centre whose area grows with the number of objects, so that larger scenes are not
-// buried deeper. The object is released at rest in its natural pose, turned by a random yaw and
+// pile things up. A drop aims at the top of an object already down (stack_chance), at the middle of
+// two of them (bridge_chance: something long may come to lie across both), or anywhere in a disc
+// around the pile's centre whose area grows with the number of objects, so that larger scenes are
+// not buried deeper. The object is released at rest in its natural pose, turned by a random yaw and
 // tilted a little, drop_gap above the highest thing under its footprint.
 #include "vmrd/scene/scene.hpp"
 
@@ -13,11 +13,15 @@
 #include <cmath>
 #include <numbers>
 
+#include "random.hpp"
 #include "vmrd/classes.hpp"
 
 namespace vmrd {
 
 namespace {
+
+using scene_random::pick;
+using scene_random::uniform;
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
 // The rendered table is at least 0.5 m across each way from its centre; an object whose centre
@@ -25,14 +29,6 @@ constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr double kTableReach = 0.45;
 // A model whose flat tops offer this much (m^2, 7 x 7 cm) can carry others.
 constexpr double kCarrierArea = 0.0049;
-
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-
-std::size_t pick(std::mt19937_64& rng, std::size_t n) {
-  return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
-}
 
 // The world bounds of `model` at `pose`.
 Eigen::AlignedBox3d world_bounds(const ObjectModel& model, const Eigen::Isometry3d& pose) {
@@ -43,7 +39,9 @@ Eigen::AlignedBox3d world_bounds(const ObjectModel& model, const Eigen::Isometry
   return out;
 }
 
-Eigen::Vector2d centre_xy(const Eigen::AlignedBox3d& b) { return b.center().head<2>(); }
+Eigen::Vector2d centre_xy(const Eigen::AlignedBox3d& b) {
+  return b.center().head<2>();
+}
 
 // The area of the flat tops of a model in its natural pose (m^2): the upward faces of its boxes
 // and upright cylinders within 2 mm of its highest point. What another object can rest on.
@@ -112,16 +110,16 @@ class Drop {
     const double tilt_towards = uniform(rng_, 0, kTwoPi);
     const Eigen::Vector3d tilt_axis(std::cos(tilt_towards), std::sin(tilt_towards), 0);
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.linear() = (Eigen::AngleAxisd(tilt, tilt_axis) *
-                     Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()))
-                        .toRotationMatrix();
+    pose.linear() =
+        (Eigen::AngleAxisd(tilt, tilt_axis) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()))
+            .toRotationMatrix();
     // Aim the model's centre (of its bounds) at a point; release it above what lies there.
     const Eigen::AlignedBox3d local = world_bounds(m, pose);
     const Eigen::Vector2d aim = aim_point();
     pose.translation().head<2>() = aim - centre_xy(local);
     const Eigen::AlignedBox3d at_aim = world_bounds(m, pose);
-    const double under = sim_.top_over(
-        Eigen::AlignedBox2d(at_aim.min().head<2>(), at_aim.max().head<2>()));
+    const double under =
+        sim_.top_over(Eigen::AlignedBox2d(at_aim.min().head<2>(), at_aim.max().head<2>()));
     pose.translation().z() = under + options_.drop_gap - at_aim.min().z();
     sim_.add(m, pose);
     models_.push_back(model);

@@ -17,6 +17,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "random.hpp"
 #include "scene_urdf.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/copy.hpp"
@@ -32,21 +33,19 @@ namespace vmrd {
 
 namespace {
 
+using scene_random::uniform;
+
 constexpr double kMinVisible = 0.08;  // an object less visible than this: redraw the scene
 constexpr double kDifficult = 0.25;   // an object less visible than this is `difficult`
 constexpr int kMinPixels = 40;        // nor may an object show fewer pixels than this
 constexpr int kMaxRedraws = 40;
-constexpr int kCameras = 4;      // cameras tried on one scene before it is drawn again
+constexpr int kCameras = 4;  // cameras tried on one scene before it is drawn again
 
 std::mt19937_64 image_rng(std::uint64_t seed, std::size_t number) {
   std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
                     static_cast<std::uint32_t>(number), static_cast<std::uint32_t>(number >> 32),
                     0x766d7264u};
   return std::mt19937_64(seq);
-}
-
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
 // A camera looking at `target` from above: `tilt` from the vertical, from the side `azimuth`.

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 #include <string>
 #include <vector>
@@ -17,17 +18,16 @@
 namespace vmrd {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kExact = 1e-12;
+constexpr double kVariantExact = 1e-12;
 
-double volume(const Part& part) {
+double part_volume(const Part& part) {
   switch (part.shape) {
     case Shape::box:
       return part.size.prod();
     case Shape::cylinder:
-      return kPi * part.size.x() * part.size.x() * part.size.z();
+      return std::numbers::pi * part.size.x() * part.size.x() * part.size.z();
     case Shape::sphere:
-      return 4.0 / 3.0 * kPi * std::pow(part.size.x(), 3);
+      return 4.0 / 3.0 * std::numbers::pi * std::pow(part.size.x(), 3);
   }
   return 0;
 }
@@ -98,9 +98,9 @@ TEST(ObjectVariants, VariantsDifferInSizeAndColour) {
 TEST(ObjectVariants, VariantsAreNormalisedValidAndRealistic) {
   for (const ObjectModel& v : variant_library()) {
     SCOPED_TRACE(v.source);
-    EXPECT_NEAR(v.bounds.min().z(), 0, kExact);
-    EXPECT_NEAR(v.bounds.min().x() + v.bounds.max().x(), 0, kExact);
-    EXPECT_NEAR(v.bounds.min().y() + v.bounds.max().y(), 0, kExact);
+    EXPECT_NEAR(v.bounds.min().z(), 0, kVariantExact);
+    EXPECT_NEAR(v.bounds.min().x() + v.bounds.max().x(), 0, kVariantExact);
+    EXPECT_NEAR(v.bounds.min().y() + v.bounds.max().y(), 0, kVariantExact);
     Eigen::AlignedBox3d tight;
     for (const Part& part : v.parts) {
       tight.extend(part_bounds(part));
@@ -112,8 +112,8 @@ TEST(ObjectVariants, VariantsAreNormalisedValidAndRealistic) {
         EXPECT_EQ(part.size.x(), part.size.y());
       }
     }
-    EXPECT_LT((tight.min() - v.bounds.min()).norm(), kExact);
-    EXPECT_LT((tight.max() - v.bounds.max()).norm(), kExact);
+    EXPECT_LT((tight.min() - v.bounds.min()).norm(), kVariantExact);
+    EXPECT_LT((tight.max() - v.bounds.max()).norm(), kVariantExact);
     // As realistic as the designs (object_model_test.cpp).
     const Eigen::Vector3d size = v.bounds.sizes();
     EXPECT_GE(size.minCoeff(), 0.00005);
@@ -122,7 +122,7 @@ TEST(ObjectVariants, VariantsAreNormalisedValidAndRealistic) {
     EXPECT_GE(v.mass, 0.001);
     EXPECT_LE(v.mass, 3.0);
     double parts_volume = 0;
-    for (const Part& part : v.parts) parts_volume += volume(part);
+    for (const Part& part : v.parts) parts_volume += part_volume(part);
     EXPECT_GE(v.mass / parts_volume, 30.0);
     EXPECT_LE(v.mass / parts_volume, 9000.0);
     EXPECT_TRUE(v.bounds.contains(v.com)) << v.com.transpose();
@@ -138,13 +138,13 @@ TEST(ObjectVariants, MassScalesWithVolumeAndTheCentreOfMassMovesWithTheGeometry)
       SCOPED_TRACE(v.source);
       double base_volume = 0, scaled_volume = 0, layer_mass = 0;
       for (std::size_t p = 0; p < base.parts.size(); ++p) {
-        base_volume += volume(base.parts[p]);
-        scaled_volume += volume(v.parts[p]);
+        base_volume += part_volume(base.parts[p]);
+        scaled_volume += part_volume(v.parts[p]);
       }
       Eigen::Vector3d layer_moment = Eigen::Vector3d::Zero();
       for (const Part* part : added_parts(v, base)) {
-        layer_mass += 700 * volume(*part);
-        layer_moment += 700 * volume(*part) * part->pose.translation();
+        layer_mass += 700 * part_volume(*part);
+        layer_moment += 700 * part_volume(*part) * part->pose.translation();
       }
       const double body_mass = v.mass - layer_mass;
       EXPECT_NEAR(body_mass / base.mass, scaled_volume / base_volume, 1e-9);
@@ -218,7 +218,7 @@ TEST(ObjectVariants, BandsAndLabelsShareNoFaceAndKeepTheTop) {
         ++bands;
       } else {
         ++labels;
-        EXPECT_NEAR(std::min(layer.size.x(), layer.size.y()), 0.0005, kExact);
+        EXPECT_NEAR(std::min(layer.size.x(), layer.size.y()), 0.0005, kVariantExact);
       }
     }
   }

@@ -20,14 +20,16 @@ ObjectModel one_part(Shape shape, const Eigen::Vector3d& size, double mass) {
   p.link = "base";
   p.shape = shape;
   p.size = size;
-  const double height = shape == Shape::box ? size.z() : shape == Shape::cylinder ? size.z()
-                                                                                  : 2 * size.x();
+  const double height = shape == Shape::box        ? size.z()
+                        : shape == Shape::cylinder ? size.z()
+                                                   : 2 * size.x();
   p.pose.translation() = Eigen::Vector3d(0, 0, height / 2);
   m.parts = {p};
   m.mass = mass;
   m.com = p.pose.translation();
-  const Eigen::Vector3d half = shape == Shape::box ? Eigen::Vector3d(size / 2)
-                                                   : Eigen::Vector3d(size.x(), size.x(), height / 2);
+  const Eigen::Vector3d half = shape == Shape::box
+                                   ? Eigen::Vector3d(size / 2)
+                                   : Eigen::Vector3d(size.x(), size.x(), height / 2);
   m.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-half.x(), -half.y(), 0),
                                  Eigen::Vector3d(half.x(), half.y(), height));
   return m;
@@ -71,8 +73,8 @@ TEST(Physics, ABoxDroppedComesToRestOnTheTable) {
   const int k = sim.add(b, at(0.02, -0.03, 0.01, 0.4));
   EXPECT_TRUE(sim.settle(2.0));
   const Eigen::Isometry3d p = sim.pose(k);
-  EXPECT_NEAR(p.translation().z(), 0, 0.0015);       // resting on z = 0 (within the margin)
-  EXPECT_NEAR(p.translation().x(), 0.02, 0.002);     // straight down
+  EXPECT_NEAR(p.translation().z(), 0, 0.0015);    // resting on z = 0 (within the margin)
+  EXPECT_NEAR(p.translation().x(), 0.02, 0.002);  // straight down
   EXPECT_NEAR(p.translation().y(), -0.03, 0.002);
   EXPECT_LT(motion_between(b, at(0.02, -0.03, 0, 0.4), p).angle, 0.01);
   EXPECT_LT(sim.simulated_seconds(), 1.0);  // a 1 cm drop settles quickly
@@ -129,8 +131,8 @@ TEST(PhysicalSupports, TwoBoxesSideBySideAreNotRelated) {
 TEST(PhysicalSupports, APlankOnTwoBoxesHasTwoParents) {
   const ObjectModel block = box(0.06, 0.06, 0.05, 0.5);
   const ObjectModel plank = box(0.3, 0.06, 0.015, 0.3);
-  const SupportTest t = settled_supports(
-      {&block, &block, &plank}, {at(-0.1, 0, 0), at(0.1, 0, 0), at(0, 0, 0.0505)});
+  const SupportTest t =
+      settled_supports({&block, &block, &plank}, {at(-0.1, 0, 0), at(0.1, 0, 0), at(0, 0, 0.0505)});
   EXPECT_EQ(t.supports, (std::vector<std::vector<int>>{{}, {}, {0, 1}}));
 }
 

@@ -715,7 +715,7 @@ TEST(RasterShadows, UpperObjectShadowsTheLowerOne) {
 }
 
 TEST(RasterShadows, IdsAndDepthDoNotDependOnShadows) {
-  const Scene scene = typical_scene();
+  const TypicalScene scene = typical_scene();
   Lighting off = scene.lighting;
   off.key.shadows = false;
   Lighting twice = scene.lighting;

@@ -94,20 +94,20 @@ SynthOptions small_options() {
   options.threads = 2;
   return options;
 }
-constexpr std::uint64_t kSmallHash = 0x5adcfdef06122ae0u;
+constexpr std::uint64_t kSmallHash = 0x0808b20ee9493d2fu;
 
 void expect_small_dataset(const fs::path& out) {
   const auto files = folder_bytes(out);
   const std::map<std::string, std::size_t> sizes = {
-      {"Annotations/00001.xml", 449}, {"Annotations/00002.xml", 450},
-      {"Annotations/00003.xml", 448}, {"Grasps/00001.txt", 76},
-      {"Grasps/00002.txt", 238},      {"Grasps/00003.txt", 124},
+      {"Annotations/00001.xml", 449}, {"Annotations/00002.xml", 1041},
+      {"Annotations/00003.xml", 448}, {"Grasps/00001.txt", 78},
+      {"Grasps/00002.txt", 244},      {"Grasps/00003.txt", 42},
       {"ImageSets/Main/test.txt", 0}, {"ImageSets/Main/trainval.txt", 18},
-      {"JPEGImages/00001.jpg", 3805}, {"JPEGImages/00002.jpg", 4230},
-      {"JPEGImages/00003.jpg", 5273}, {"Scenes/00001.camera.json", 467},
-      {"Scenes/00001.urdf", 3088},    {"Scenes/00002.camera.json", 473},
-      {"Scenes/00002.urdf", 3239},    {"Scenes/00003.camera.json", 473},
-      {"Scenes/00003.urdf", 2824},    {"classes.txt", 246}};
+      {"JPEGImages/00001.jpg", 5314}, {"JPEGImages/00002.jpg", 3361},
+      {"JPEGImages/00003.jpg", 4450}, {"Scenes/00001.camera.json", 462},
+      {"Scenes/00001.urdf", 4549},    {"Scenes/00002.camera.json", 471},
+      {"Scenes/00002.urdf", 7182},    {"Scenes/00003.camera.json", 470},
+      {"Scenes/00003.urdf", 4043},    {"classes.txt", 246}};
   std::map<std::string, std::size_t> got;
   for (const auto& [name, bytes] : files) got[name] = bytes.size();
   EXPECT_EQ(got, sizes);
@@ -167,8 +167,7 @@ TEST(SynthScenes, PilesSettleAndTheirRelationsAreThePhysicalSupports) {
       if (!o.supports.empty()) ++stacked;
       // Every support touches it from below.
       for (int s : o.supports) {
-        EXPECT_NE(std::find(contacts.begin(), contacts.end(), std::make_pair(a, s)),
-                  contacts.end())
+        EXPECT_NE(std::find(contacts.begin(), contacts.end(), std::make_pair(a, s)), contacts.end())
             << "scene " << round << ": " << a << " on " << s;
       }
     }
@@ -555,20 +554,20 @@ TEST(SynthDataset, ARunThatFailsMidwayLeavesNothing) {
   EXPECT_EQ(names_in(dir.path()), std::vector<std::string>{"empty"});
   EXPECT_TRUE(fs::is_empty(dir / "empty"));
 
-  // A scene that cannot be made (12 objects in 96x96 pixels) fails some images and not others:
+  // A scene that cannot be made (8 objects in 64x64 pixels) fails some images and not others:
   // nothing is left either, not even the missing parents of OUT.
   options = SynthOptions{};
-  options.images = 30;
+  options.images = 5;
   options.seed = 1;
-  options.width = options.height = 96;
-  options.scene.min_objects = options.scene.max_objects = 12;
+  options.width = options.height = 64;
+  options.scene.min_objects = options.scene.max_objects = 8;
   options.threads = 1;
   try {
     synthesize_dataset(dir / "new" / "out", options);
     ADD_FAILURE() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "synth: image 1: no scene with every object visible after 40 tries");
+              "synth: image 5: no scene of 8 objects with every object visible after 40 tries");
   }
   EXPECT_EQ(names_in(dir.path()), std::vector<std::string>{"empty"});
 }

@@ -32,12 +32,12 @@ struct PhysicsOptions {
   double rest_time = 0.1;    // s
   // The support test (physical_supports): how long to simulate after a removal, and how far an
   // object must then have moved (its centre of mass, or turned) to count as having moved.
-  double removal_time = 0.4;           // s
-  double move_threshold = 0.005;       // m
-  double turn_threshold = 0.087;       // rad (5 degrees)
-  double contact_distance = 0.002;     // m: closer than this is in contact
-  double contact_from_above = 0.5;     // the contact normal's z (cos 60 degrees) at least
-  double table_half_size = 1.0;        // m: the table slab covers |x|, |y| <= this
+  double removal_time = 0.4;        // s
+  double move_threshold = 0.005;    // m
+  double turn_threshold = 0.087;    // rad (5 degrees)
+  double contact_distance = 0.002;  // m: closer than this is in contact
+  double contact_from_above = 0.5;  // the contact normal's z (cos 60 degrees) at least
+  double table_half_size = 1.0;     // m: the table slab covers |x|, |y| <= this
 };
 
 // A world of bodies on the table.
@@ -75,6 +75,7 @@ class Simulation {
   std::vector<std::pair<int, int>> contacts_from_above();
 
  private:
+  struct Body;
   struct World;
   std::unique_ptr<World> world_;
 };

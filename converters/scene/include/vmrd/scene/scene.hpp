@@ -19,9 +19,9 @@
 namespace vmrd {
 
 struct PlacedObject {
-  int model = -1;                                           // position in the model library
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();       // of the object frame's origin, world
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();   // object frame -> world
+  int model = -1;                                          // position in the model library
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();      // of the object frame's origin, world
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // object frame -> world
   std::vector<int> supports;  // positions in Scene::objects of what it rests on; empty: the table
   Eigen::Isometry3d pose() const;  // object frame -> world
   bool operator==(const PlacedObject&) const = default;
