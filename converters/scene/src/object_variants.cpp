@@ -280,7 +280,9 @@ void add_side_label(ObjectModel& model, std::mt19937_64& rng) {
 ObjectModel vary_model(const ObjectModel& base, std::mt19937_64& rng) {
   const Variation& v = variation_of(base.class_name);
   ObjectModel model = base;
-  scale_model(model, uniform(rng, v.size_lo, v.size_hi), uniform(rng, v.height_lo, v.height_hi));
+  const double size = uniform(rng, v.size_lo, v.size_hi);  // one draw a statement
+  const double height = uniform(rng, v.height_lo, v.height_hi);
+  scale_model(model, size, height);
   recolour(model, v, rng);
   const bool label = v.label != Label::none && uniform(rng, 0, 1) < 0.5;
   if (label && !model.parts.empty()) {

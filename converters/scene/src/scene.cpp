@@ -168,7 +168,9 @@ class Drop {
       const Eigen::AlignedBox3d b = sim_.bounds(static_cast<int>(which(rng_)));
       const double spread = 0.15 * std::min(b.sizes().x(), b.sizes().y());
       std::normal_distribution<double> offset(0, spread);
-      return centre_xy(b) + Eigen::Vector2d(offset(rng_), offset(rng_));
+      const double dx = offset(rng_);  // one draw a statement: argument order is unspecified
+      const double dy = offset(rng_);
+      return centre_xy(b) + Eigen::Vector2d(dx, dy);
     }
     if (down >= 2 && r < options_.stack_chance + options_.bridge_chance) {
       const std::size_t i = pick(rng_, down);

@@ -77,7 +77,9 @@ Camera look_at(const Eigen::Vector3d& target, double distance, double tilt, doub
 cv::Mat table_texture(std::mt19937_64& rng) {
   cv::Mat tex(128, 128, CV_8UC3);
   const int kind = std::uniform_int_distribution<int>(0, 2)(rng);
-  const cv::Vec3d base(uniform(rng, 60, 200), uniform(rng, 60, 200), uniform(rng, 60, 200));
+  // One draw a statement: the order of a call's arguments is the compiler's choice.
+  cv::Vec3d base;
+  for (int c = 0; c < 3; ++c) base[c] = uniform(rng, 60, 200);
   const double f1 = uniform(rng, 2, 8), f2 = uniform(rng, 0.5, 3), phase = uniform(rng, 0, 6.28);
   std::normal_distribution<double> noise(0, 1);
   for (int v = 0; v < tex.rows; ++v) {
@@ -311,9 +313,9 @@ Table random_table(std::mt19937_64& rng) {
   table.texture = table_texture(rng);
   table.half_size = uniform(rng, 0.5, 0.8);
   table.texture_period = uniform(rng, 0.15, 0.5);
-  table.background = cv::Vec3b(static_cast<unsigned char>(uniform(rng, 10, 90)),
-                               static_cast<unsigned char>(uniform(rng, 10, 90)),
-                               static_cast<unsigned char>(uniform(rng, 10, 90)));
+  for (int c = 0; c < 3; ++c) {
+    table.background[c] = static_cast<unsigned char>(uniform(rng, 10, 90));
+  }
   return table;
 }
 

@@ -94,20 +94,20 @@ SynthOptions small_options() {
   options.threads = 2;
   return options;
 }
-constexpr std::uint64_t kSmallHash = 0x0808b20ee9493d2fu;
+constexpr std::uint64_t kSmallHash = 0xb4bfc1cd1dc5b736u;
 
 void expect_small_dataset(const fs::path& out) {
   const auto files = folder_bytes(out);
   const std::map<std::string, std::size_t> sizes = {
-      {"Annotations/00001.xml", 449}, {"Annotations/00002.xml", 1041},
+      {"Annotations/00001.xml", 449}, {"Annotations/00002.xml", 1065},
       {"Annotations/00003.xml", 448}, {"Grasps/00001.txt", 78},
-      {"Grasps/00002.txt", 244},      {"Grasps/00003.txt", 42},
+      {"Grasps/00002.txt", 163},      {"Grasps/00003.txt", 78},
       {"ImageSets/Main/test.txt", 0}, {"ImageSets/Main/trainval.txt", 18},
-      {"JPEGImages/00001.jpg", 5314}, {"JPEGImages/00002.jpg", 3361},
-      {"JPEGImages/00003.jpg", 4450}, {"Scenes/00001.camera.json", 462},
-      {"Scenes/00001.urdf", 4549},    {"Scenes/00002.camera.json", 471},
-      {"Scenes/00002.urdf", 7182},    {"Scenes/00003.camera.json", 470},
-      {"Scenes/00003.urdf", 4043},    {"classes.txt", 246}};
+      {"JPEGImages/00001.jpg", 5429}, {"JPEGImages/00002.jpg", 3493},
+      {"JPEGImages/00003.jpg", 4198}, {"Scenes/00001.camera.json", 462},
+      {"Scenes/00001.urdf", 4549},    {"Scenes/00002.camera.json", 470},
+      {"Scenes/00002.urdf", 7176},    {"Scenes/00003.camera.json", 470},
+      {"Scenes/00003.urdf", 4044},    {"classes.txt", 246}};
   std::map<std::string, std::size_t> got;
   for (const auto& [name, bytes] : files) got[name] = bytes.size();
   EXPECT_EQ(got, sizes);
