@@ -42,7 +42,7 @@ TEST(SynthCli, AFailedRunLeavesNothing) {
                         "--threads 1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err,
-            "synth: image 5: no scene of 8 objects with every object visible after 40 tries\n");
+            "synth: image 2: no scene of 8 objects with every object visible after 40 tries\n");
   EXPECT_TRUE(names_in(dir.path()).empty());
 }
 

@@ -387,18 +387,32 @@ SupportTest physical_supports(const std::vector<const ObjectModel*>& models,
   for (const auto& [upper, lower] : contacts) lowers.push_back(lower);
   std::sort(lowers.begin(), lowers.end());
   lowers.erase(std::unique(lowers.begin(), lowers.end()), lowers.end());
+  // Checked every kCheckSteps steps: once every object on `lower` has moved, the answer is known
+  // (something that falls passes 5 mm within about 30 ms).
+  constexpr long long kCheckSteps = 6;
+  const auto total =
+      static_cast<long long>(std::ceil(options.removal_time / options.time_step - 1e-9));
   for (int lower : lowers) {
     Simulation sim(options);
     build(sim, lower);
-    sim.run(options.removal_time);
-    test.steps += sim.steps();
+    std::vector<int> uppers, moved;
     for (const auto& [upper, l] : contacts) {
-      if (l != lower) continue;
-      const Motion m = largest(sim, upper);
-      if (m.distance > options.move_threshold || m.angle > options.turn_threshold) {
-        test.supports[upper].push_back(lower);
+      if (l == lower) uppers.push_back(upper);
+    }
+    for (long long done = 0; done < total && moved.size() < uppers.size();) {
+      const long long n = std::min(kCheckSteps, total - done);
+      sim.run(static_cast<double>(n) * options.time_step);
+      done += n;
+      for (int upper : uppers) {
+        if (std::find(moved.begin(), moved.end(), upper) != moved.end()) continue;
+        const Motion m = largest(sim, upper);
+        if (m.distance > options.move_threshold || m.angle > options.turn_threshold) {
+          moved.push_back(upper);
+        }
       }
     }
+    test.steps += sim.steps();
+    for (int upper : moved) test.supports[upper].push_back(lower);
   }
   for (std::vector<int>& s : test.supports) std::sort(s.begin(), s.end());
   return test;

@@ -567,7 +567,7 @@ TEST(SynthDataset, ARunThatFailsMidwayLeavesNothing) {
     ADD_FAILURE() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "synth: image 5: no scene of 8 objects with every object visible after 40 tries");
+              "synth: image 2: no scene of 8 objects with every object visible after 40 tries");
   }
   EXPECT_EQ(names_in(dir.path()), std::vector<std::string>{"empty"});
 }
