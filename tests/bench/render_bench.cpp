@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
     }
   }
   if (scenes < 1 || objects < 1 || repetitions < 1) return 2;
-  const vmrd::SceneComposer composer(vmrd::load_object_library({}, vmrd::vmrd_classes()));
+  const vmrd::SceneComposer composer(vmrd::synth_library(vmrd::SynthOptions{}));
   vmrd::SceneOptions options;
   options.pile_radius = 0.08;  // spread out: the frames show every object
   std::mt19937_64 rng(1);

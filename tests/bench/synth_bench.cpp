@@ -68,9 +68,10 @@ int main(int argc, char** argv) {
     }
   }
   if (images < 1 || repetitions < 1 || threads < 1) return 2;
-  const vmrd::SceneComposer composer(vmrd::load_object_library({}, vmrd::vmrd_classes()));
   vmrd::SynthOptions options;
   options.seed = 1;
+  // The models `vmrd synth` uses: the builtin designs and their variants.
+  const vmrd::SceneComposer composer(vmrd::synth_library(options));
   std::vector<cv::Mat> pictures(images);
   std::vector<double> synth_s, jpeg_s;
   std::size_t objects = 0, redraws = 0, unsettled = 0, with_relation = 0, chains = 0,
