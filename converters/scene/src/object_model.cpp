@@ -11,6 +11,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <system_error>
@@ -595,6 +596,18 @@ std::vector<std::string> library_classes(const std::vector<std::string>& classes
     if (class_position(out, model.class_name) < 0) out.push_back(model.class_name);
   }
   return out;
+}
+
+double part_volume(const Part& part) {
+  switch (part.shape) {
+    case Shape::box:
+      return part.size.prod();
+    case Shape::cylinder:
+      return std::numbers::pi * part.size.x() * part.size.x() * part.size.z();
+    case Shape::sphere:
+      return 4.0 / 3.0 * std::numbers::pi * std::pow(part.size.x(), 3);
+  }
+  return 0;
 }
 
 }  // namespace vmrd

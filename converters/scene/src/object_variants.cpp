@@ -132,22 +132,10 @@ const Variation& variation_of(const std::string& class_name) {
   return other;
 }
 
-double volume(const Part& part) {
-  switch (part.shape) {
-    case Shape::box:
-      return part.size.prod();
-    case Shape::cylinder:
-      return std::numbers::pi * part.size.x() * part.size.x() * part.size.z();
-    case Shape::sphere:
-      return 4.0 / 3.0 * std::numbers::pi * std::pow(part.size.x(), 3);
-  }
-  return 0;
-}
-
 std::size_t largest_part(const ObjectModel& model) {
   std::size_t best = 0;
   for (std::size_t k = 1; k < model.parts.size(); ++k) {
-    if (volume(model.parts[k]) > volume(model.parts[best])) best = k;
+    if (part_volume(model.parts[k]) > part_volume(model.parts[best])) best = k;
   }
   return best;
 }
@@ -160,7 +148,7 @@ void scale_model(ObjectModel& model, double s, double h) {
   const Eigen::Vector3d factors(s, s, s * h);
   double before = 0, after = 0;
   for (Part& part : model.parts) {
-    before += volume(part);
+    before += part_volume(part);
     const Eigen::Matrix3d r = part.pose.linear();
     Eigen::Vector3d f;
     for (int k = 0; k < 3; ++k) f[k] = factors.cwiseProduct(r.col(k)).norm();
@@ -182,7 +170,7 @@ void scale_model(ObjectModel& model, double s, double h) {
         part.size *= s * h;
         break;
     }
-    after += volume(part);
+    after += part_volume(part);
   }
   model.com = factors.cwiseProduct(model.com);
   if (before > 0) model.mass *= after / before;
@@ -198,8 +186,8 @@ void recolour(ObjectModel& model, const Variation& v, std::mt19937_64& rng) {
   if (v.accent) {
     double best = -1;
     for (const Part& part : model.parts) {
-      if (part.color != model.parts[largest_part(model)].color && volume(part) > best) {
-        best = volume(part);
+      if (part.color != model.parts[largest_part(model)].color && part_volume(part) > best) {
+        best = part_volume(part);
         target = part.color;
       }
     }
@@ -223,7 +211,7 @@ void recolour(ObjectModel& model, const Variation& v, std::mt19937_64& rng) {
 void add_layer(ObjectModel& model, Part part) {
   part.link = "label_variant";
   part.graspable = false;
-  const double mass = 700 * volume(part);
+  const double mass = 700 * part_volume(part);
   model.com = (model.com * model.mass + part.pose.translation() * mass) / (model.mass + mass);
   model.mass += mass;
   model.parts.push_back(std::move(part));

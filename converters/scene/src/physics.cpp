@@ -61,18 +61,6 @@ Eigen::Isometry3d eig(const btTransform& t) {
   return out;
 }
 
-double part_volume(const Part& p) {
-  switch (p.shape) {
-    case Shape::box:
-      return p.size.x() * p.size.y() * p.size.z();
-    case Shape::cylinder:
-      return std::numbers::pi * p.size.x() * p.size.x() * p.size.z();
-    case Shape::sphere:
-      return 4.0 / 3.0 * std::numbers::pi * std::pow(p.size.x(), 3);
-  }
-  return 0;
-}
-
 // The inertia of a solid part of mass m about its own centre, in its own axes.
 Eigen::Matrix3d part_inertia(const Part& p, double m) {
   Eigen::Vector3d d = Eigen::Vector3d::Zero();

@@ -136,18 +136,6 @@ Eigen::AlignedBox3d sampled_bounds(const Part& part) {
   return b;
 }
 
-double volume(const Part& part) {
-  switch (part.shape) {
-    case Shape::box:
-      return part.size.prod();
-    case Shape::cylinder:
-      return kPi * part.size.x() * part.size.x() * part.size.z();
-    case Shape::sphere:
-      return 4.0 / 3.0 * kPi * std::pow(part.size.x(), 3);
-  }
-  return 0;
-}
-
 std::string file_name_of(const std::string& class_name) {
   std::string name = class_name;
   std::replace(name.begin(), name.end(), ' ', '_');
@@ -221,7 +209,7 @@ TEST(ObjectModelBuiltin, SizesMassesAndDensitiesAreRealistic) {
     // Mass over the summed volume of the parts: from a shuttlecock's feathers (about 40 kg/m3)
     // to solid steel (7850 kg/m3).
     double parts_volume = 0;
-    for (const Part& part : m.parts) parts_volume += volume(part);
+    for (const Part& part : m.parts) parts_volume += part_volume(part);
     EXPECT_GE(m.mass / parts_volume, 30.0);
     EXPECT_LE(m.mass / parts_volume, 9000.0);
     EXPECT_TRUE(m.bounds.contains(m.com)) << m.com.transpose();

@@ -20,18 +20,6 @@ namespace {
 
 constexpr double kVariantExact = 1e-12;
 
-double part_volume(const Part& part) {
-  switch (part.shape) {
-    case Shape::box:
-      return part.size.prod();
-    case Shape::cylinder:
-      return std::numbers::pi * part.size.x() * part.size.x() * part.size.z();
-    case Shape::sphere:
-      return 4.0 / 3.0 * std::numbers::pi * std::pow(part.size.x(), 3);
-  }
-  return 0;
-}
-
 // The parts a variant adds to its model: the printed band or label.
 std::vector<const Part*> added_parts(const ObjectModel& variant, const ObjectModel& base) {
   std::vector<const Part*> out;

@@ -46,6 +46,14 @@ Eigen::Isometry3d at(double x, double y, double z, double yaw = 0) {
   return t;
 }
 
+TEST(Physics, VolumesOfTheThreeShapes) {
+  EXPECT_DOUBLE_EQ(part_volume(box(0.1, 0.2, 0.3, 1).parts[0]), 0.1 * 0.2 * 0.3);
+  EXPECT_DOUBLE_EQ(part_volume(one_part(Shape::cylinder, {0.05, 0.05, 0.2}, 1).parts[0]),
+                   std::numbers::pi * 0.05 * 0.05 * 0.2);
+  EXPECT_DOUBLE_EQ(part_volume(one_part(Shape::sphere, {0.03, 0.03, 0.03}, 1).parts[0]),
+                   4.0 / 3.0 * std::numbers::pi * 0.03 * 0.03 * 0.03);
+}
+
 TEST(Physics, InertiaOfABoxAndACylinder) {
   const ObjectModel b = box(0.1, 0.2, 0.3, 6);
   const Eigen::Matrix3d i = model_inertia(b);

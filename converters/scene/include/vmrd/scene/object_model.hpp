@@ -30,6 +30,10 @@ struct Part {
   bool graspable = false;
 };
 
+// The volume of a part (m^3): a box's extents multiplied, a cylinder's pi r^2 length, a sphere's
+// 4/3 pi r^3.
+double part_volume(const Part& part);
+
 struct ObjectModel {
   std::string class_name;  // a VMRD class: the `name` of the URDF <robot>
   std::string source;      // where it was read: a file path, or "builtin:<file name>"

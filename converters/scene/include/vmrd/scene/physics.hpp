@@ -101,8 +101,8 @@ struct SupportTest {
 // REGRAD's rule: B supports A when A is in contact with B from above and, with B removed (and
 // nothing else changed), A moves more than options.move_threshold or turns more than
 // options.turn_threshold at some time within options.removal_time (checked every 6 steps; a
-// removal's simulation ends once everything on B has moved). Each removal is simulated in a fresh world
-// built from `poses`, so the answer does not depend on the order of the tests.
+// removal's simulation ends once everything on B has moved). Each removal is simulated in a fresh
+// world built from `poses`, so the answer does not depend on the order of the tests.
 SupportTest physical_supports(const std::vector<const ObjectModel*>& models,
                               const std::vector<Eigen::Isometry3d>& poses,
                               const PhysicsOptions& options);
