@@ -48,7 +48,8 @@ if(VMRD_BUILD_TESTS)
                                                       GTest::gtest_main)
   gtest_discover_tests(vmrd_validators_tests DISCOVERY_TIMEOUT 60)
 
-  add_executable(vmrn_metrics_tests vmrn/metrics/metrics_test.cpp vmrn/metrics/predictions_test.cpp)
+  add_executable(vmrn_metrics_tests vmrn/metrics/metrics_test.cpp vmrn/metrics/pick_test.cpp
+                                    vmrn/metrics/predictions_test.cpp)
   vmrd_target_defaults(vmrn_metrics_tests)
   find_package(nlohmann_json REQUIRED)
   target_link_libraries(vmrn_metrics_tests PRIVATE vmrd_test_support vmrn::metrics GTest::gtest_main

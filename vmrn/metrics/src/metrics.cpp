@@ -148,7 +148,8 @@ double average_precision(const std::vector<double>& recall, const std::vector<do
   return ap;
 }
 
-Relation predicted_pair_label(const std::vector<PairPrediction>& entries, int a, int b) {
+std::optional<RelationScores> predicted_pair_scores(const std::vector<PairPrediction>& entries,
+                                                    int a, int b) {
   RelationScores sum{0, 0, 0};
   int count = 0;
   for (const PairPrediction& e : entries) {
@@ -163,7 +164,14 @@ Relation predicted_pair_label(const std::vector<PairPrediction>& entries, int a,
     for (int k = 0; k < 3; ++k) sum[k] += v[k];
     ++count;
   }
-  return label_of(sum, count);
+  if (count == 0) return std::nullopt;
+  for (double& v : sum) v /= count;
+  return sum;
+}
+
+Relation predicted_pair_label(const std::vector<PairPrediction>& entries, int a, int b) {
+  const std::optional<RelationScores> mean = predicted_pair_scores(entries, a, b);
+  return mean ? label_of(*mean, 1) : Relation::none;
 }
 
 ImageMatch match_relation_detections(const std::vector<Detection>& detections,

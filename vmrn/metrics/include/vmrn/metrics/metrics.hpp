@@ -39,6 +39,11 @@ double average_precision(const std::vector<double>& recall, const std::vector<do
 // then none on ties). No entry: none. `subject`/`object` are compared with a and b as given.
 vmrd::Relation predicted_pair_label(const std::vector<PairPrediction>& entries, int a, int b);
 
+// The averaged score vector behind predicted_pair_label, read in the direction a -> b; nullopt
+// when no entry names the pair.
+std::optional<RelationScores> predicted_pair_scores(const std::vector<PairPrediction>& entries,
+                                                    int a, int b);
+
 // The relationship matching of one image (steps 1 to 3 of the protocol): the detections kept
 // (score >= threshold) in evaluation order (class position, then descending score, then position
 // in the list), and for each the ground-truth object (position in the file) it matched, or -1.
