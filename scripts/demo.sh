@@ -5,30 +5,27 @@
 # metrics table, the training curves and test images drawn with their predictions) in the run
 # folder. About 10 minutes on 2 cores after the build (8 of them training).
 #
-#   scripts/demo.sh [--minutes M] [--images N] [--optimizer sgd|adam] [--no-class-head]
-#                   [--lambda X|pairs] [--out DIR]
+#   scripts/demo.sh [--minutes M] [--images N] [--out DIR] [--optimizer sgd|adam]
+#                   [--no-class-head] [--lambda X|pairs] [--assign iou|atss]
 #
-# Defaults: 8 minutes of training with AdamW, the class head and the relation loss weighted by
-# its pairs (--lambda pairs; --lambda 0.5 is the paper's weighting), 1500 images (1350
+# Defaults: 8 minutes of training with `vmrn train`'s defaults (the project's best recipe:
+# docs/results.md; the last four options are vmrn train's, passed on), 1500 images (1350
 # trainval, 150 test; another 100, of another seed, for the validation after every epoch),
 # everything in build/main-job (replaced).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 minutes=8
 images=1500
-optimizer=adam
-class_head=--class-head
-lambda=pairs
 out=build/main-job
+train_flags=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --minutes) minutes="$2"; shift 2 ;;
     --images) images="$2"; shift 2 ;;
-    --optimizer) optimizer="$2"; shift 2 ;;
-    --no-class-head) class_head=; shift ;;
-    --lambda) lambda="$2"; shift 2 ;;
+    --optimizer | --lambda | --assign) train_flags+=("$1" "$2"); shift 2 ;;
+    --no-class-head) train_flags+=("$1"); shift ;;
     --out) out="$2"; shift 2 ;;
-    *) echo "usage: $0 [--minutes M] [--images N] [--optimizer sgd|adam] [--no-class-head] [--lambda X|pairs] [--out DIR]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--minutes M] [--images N] [--out DIR] [--optimizer sgd|adam] [--no-class-head] [--lambda X|pairs] [--assign iou|atss]" >&2; exit 2 ;;
   esac
 done
 start=$(date +%s)
@@ -56,15 +53,10 @@ step "vmrd stats $data"
 step "vmrd export-tensors (trainval and validation, 300x300)"
 "$vmrd" export-tensors "$data" --split trainval -o "$out/train.h5"
 "$vmrd" export-tensors "$val" -o "$out/val.h5"
-# --no-rotate: the synthetic pictures, like VMRD's, come from a camera above the table with its up
-# in the image, so quarter turns only teach views the test images never show (docs/results.md).
-# --class-head: a second look at each detection's class, ahead at every validation at equal steps.
-# --lambda pairs: the relation loss is the mean over all the batch's pairs, online and offline
-# (Rel. +3.7 to +4.0 at 2,500 steps, +2.3 at 5,000; Obj. Prec. -1.9 at 5,000 steps, the rest
-# level or ahead; docs/results.md).
-step "vmrn train --config compact --minutes $minutes --optimizer $optimizer --no-rotate $class_head --lambda $lambda (validation after every epoch)"
-"$vmrn" train --data "$out/train.h5" --val "$out/val.h5" --out "$run" --config compact \
-  --minutes "$minutes" --optimizer "$optimizer" --no-rotate --seed 1 $class_head --lambda "$lambda"
+# vmrn train's defaults are the recipe docs/results.md measured best.
+step "vmrn train --minutes $minutes --seed 1 ${train_flags[*]:-} (validation after every epoch)"
+"$vmrn" train --data "$out/train.h5" --val "$out/val.h5" --out "$run" --minutes "$minutes" \
+  --seed 1 "${train_flags[@]}"
 step "vmrn predict on the test split"
 "$vmrn" predict --model "$run" --data "$data" --split test -o "$run/predictions.json"
 step "vmrd eval $data --split test (the published metrics)"

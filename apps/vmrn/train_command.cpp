@@ -76,10 +76,11 @@ int run_train(TrainOptions options, std::ostream& out, std::ostream& err) {
 }
 
 // What `vmrn train` parses: the options, and the flags and texts that become options.
+// The options start as the recipe (vmrn::recipe_options); the flags change them.
 struct TrainFlags {
-  TrainOptions options;
-  bool no_augment = false, no_rotate = false, no_rel_grad = false, no_masks = false,
-       no_geometry = false, no_top_down = false;
+  TrainOptions options = recipe_options();
+  bool no_augment = false, rotate = false, no_rotate = false, no_rel_grad = false, no_masks = false,
+       no_geometry = false, no_top_down = false, class_head = false, no_class_head = false;
   std::string stem, lambda;
 };
 
@@ -114,8 +115,8 @@ void add_run_options(CLI::App& sub, TrainFlags& f) {
 // The optimiser, its rate and schedule, the warm-up and the checkpoints.
 void add_schedule_options(CLI::App& sub, TrainFlags& f) {
   sub.add_option("--optimizer", f.options.optimizer,
-                 "sgd (Nesterov momentum 0.9, weight decay 5e-4; the paper's, the default) or "
-                 "adam (AdamW, weight decay 0.01; trains compact faster, docs/results.md)")
+                 "adam (AdamW, weight decay 0.01; trains compact faster, docs/results.md; the "
+                 "default) or sgd (Nesterov momentum 0.9, weight decay 5e-4; the paper's)")
       ->check(CLI::IsMember({"sgd", "adam"}));
   sub.add_option("--lr", f.options.lr, "Learning rate (default 0.01 with sgd, 0.001 with adam)")
       ->check(cli::positive_number());
@@ -141,9 +142,14 @@ void add_schedule_options(CLI::App& sub, TrainFlags& f) {
 void add_augmentation_options(CLI::App& sub, TrainFlags& f) {
   CLI::Option* augment_off =
       sub.add_flag("--no-augment", f.no_augment, "Train on the images as they are");
-  sub.add_flag("--no-rotate", f.no_rotate,
-               "Augment without quarter turns (the images keep their up)")
-      ->excludes(augment_off);
+  CLI::Option* rotate =
+      sub.add_flag("--rotate", f.rotate,
+                   "Augment with quarter turns too (the paper's; off by default, as the images of "
+                   "one camera have an up)")
+          ->excludes(augment_off);
+  sub.add_flag("--no-rotate", f.no_rotate, "Augment without quarter turns (the default)")
+      ->excludes(augment_off)
+      ->excludes(rotate);
   sub.add_option("--max-expand", f.options.max_expand,
                  "Zoom-out: half of the images go on a canvas up to this many times each side "
                  "(1: none; default 2)")
@@ -161,23 +167,26 @@ void add_network_options(CLI::App& sub, TrainFlags& f) {
                "No pair geometry (the two boxes as numbers) in the relation head");
   sub.add_flag("--no-top-down", f.no_top_down,
                "compact without the top-down path into the shared map (vgg16 has none)");
-  auto* class_head =
-      sub.add_flag("--class-head", f.options.class_head,
-                   "A second look at each detection's class from its ROI-aligned features, its "
-                   "score the geometric mean of the two classifiers'");
+  CLI::Option* no_class_head =
+      sub.add_flag("--no-class-head", f.no_class_head,
+                   "No second look at the detections' classes (the paper's detector)");
+  sub.add_flag("--class-head", f.class_head,
+               "A second look at each detection's class from its ROI-aligned features, its "
+               "score the geometric mean of the two classifiers' (the default)")
+      ->excludes(no_class_head);
   // compact's backbone depth and the class head's boxes; the help gives the config's defaults.
   const NetConfig compact = make_config("compact", 1);
   sub.add_option("--class-score", f.options.class_score,
                  "The class head trains on the detections of at least this score (default " +
                      short_number(compact.class_score) + ")")
       ->check(cli::number_in(0, 1))
-      ->needs(class_head);
+      ->excludes(no_class_head);
   sub.add_option("--class-max-detections", f.options.class_max_detections,
                  "The class head trains on at most this many detections an image, best first "
                  "(default " +
                      std::to_string(compact.class_max_detections) + ")")
       ->check(cli::whole_number_at_least(1))
-      ->needs(class_head);
+      ->excludes(no_class_head);
   for (const auto& [flag, value, fallback, what] :
        {std::tuple{"--stride4-convs", &f.options.stride4_convs, compact.stride4_convs,
                    "32 channels at stride 4 after the downsampling one"},
@@ -219,13 +228,24 @@ void add_loss_options(CLI::App& sub, TrainFlags& f) {
                  "The hard negative mining's background boxes per positive one (default " +
                      std::to_string(compact.negatives_per_positive) + ", as in SSD)")
       ->check(cli::whole_number_at_least(1));
+  sub.add_option("--assign", f.options.assignment,
+                 "How default boxes become positive: iou (from --match-iou, as in SSD) or atss "
+                 "(per object, from the mean plus the standard deviation of the IoUs of its "
+                 "nearest default boxes) (default " +
+                     compact.assignment + ")")
+      ->check(CLI::IsMember({"iou", "atss"}));
+  sub.add_option("--atss-top-k", f.options.atss_top_k,
+                 "atss: the cells of each source map nearest an object's centre whose default "
+                 "boxes are its candidates (default " +
+                     std::to_string(compact.atss_top_k) + ")")
+      ->check(cli::whole_number_in(1, 64));
   sub.add_option("--rel-data", f.options.rel_data,
                  "Relation data: online, offline or both (default)")
       ->check(CLI::IsMember({"online", "offline", "both"}));
   sub.add_option("--lambda", f.lambda,
                  "The online relation data's weight in the relation loss, the offline data's "
-                 "being 1 - this: a number in [0, 1] (default 0.5, the paper's) or pairs (each "
-                 "batch's share of online pairs: the mean over all its pairs)")
+                 "being 1 - this: pairs (each batch's share of online pairs: the mean over all "
+                 "its pairs; the default) or a number in [0, 1] (the paper's 0.5)")
       ->check(
           [](const std::string& v) -> std::string {
             const std::optional<double> x = cli::parse_number(v);
@@ -239,7 +259,7 @@ void add_loss_options(CLI::App& sub, TrainFlags& f) {
       ->check(cli::number_in(0, 1));
   sub.add_option("--ema", f.options.ema,
                  "Keep a moving average of the weights with this decay (0.999: about the last "
-                 "1,000 steps), which validation and predict use (0: none; default 0)")
+                 "1,000 steps), which validation and predict use (0: none; default 0.999)")
       ->check(cli::number_at_least_below(0, 1));
 }
 
@@ -250,19 +270,20 @@ TrainOptions options_of(const TrainFlags& f, const CLI::App& sub) {
   if (f.lambda == "pairs") {
     options.lambda_by_pairs = true;
   } else if (!f.lambda.empty()) {
+    options.lambda_by_pairs = false;
     options.lambda = std::stod(f.lambda);
   }
   options.augment = !f.no_augment;
-  options.rotate = !f.no_rotate;
+  options.rotate = f.rotate;
+  options.class_head = !f.no_class_head;
   options.relation_grad = !f.no_rel_grad;
   options.masks = !f.no_masks;
   options.geometry = !f.no_geometry;
   options.top_down = !f.no_top_down;
-  if (sub.count("--lr-steps") == 0 && sub.count("--lr-decay-at") == 0)
-    options.lr_decay_at = {0.7, 0.9};
-  if (options.optimizer == "adam") {
-    if (sub.count("--lr") == 0) options.lr = 0.001;
-    options.weight_decay = 0.01;
+  if (sub.count("--lr-steps") > 0) options.lr_decay_at.clear();
+  if (options.optimizer == "sgd") {  // the recipe's rate and decay are AdamW's
+    if (sub.count("--lr") == 0) options.lr = 0.01;
+    options.weight_decay = 5e-4;
   }
   return options;
 }

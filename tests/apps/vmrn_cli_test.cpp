@@ -92,13 +92,15 @@ TEST(VmrnCli, TrainWritesTheRunAndResumes) {
   EXPECT_EQ(lines(dir / "run" / "metrics.jsonl"), 3u);
 }
 
-// --optimizer adam brings AdamW's rate and weight decay unless --lr is given; sgd is the default.
+// adam (the default) brings AdamW's rate and weight decay unless --lr is given; --optimizer sgd
+// the paper's.
 TEST(VmrnCli, TrainOptimiserDefaults) {
   testing::TempDir dir;
   small_tensors(dir);
-  const nlohmann::json sgd = trained_options(dir, "sgd", ""),
-                       adam = trained_options(dir, "adam", " --optimizer adam"),
-                       fast = trained_options(dir, "fast", " --optimizer adam --lr 0.003");
+  const nlohmann::json sgd = trained_options(dir, "sgd", " --optimizer sgd"),
+                       adam = trained_options(dir, "adam", ""),
+                       fast = trained_options(dir, "fast", " --optimizer adam --lr 0.003"),
+                       sgd_fast = trained_options(dir, "sgd-fast", " --optimizer sgd --lr 0.02");
   EXPECT_EQ(sgd.at("optimizer"), "sgd");
   EXPECT_EQ(sgd.at("lr"), 0.01);
   EXPECT_EQ(sgd.at("weight_decay"), 0.0005);
@@ -106,6 +108,8 @@ TEST(VmrnCli, TrainOptimiserDefaults) {
   EXPECT_EQ(adam.at("lr"), 0.001);
   EXPECT_EQ(adam.at("weight_decay"), 0.01);
   EXPECT_EQ(fast.at("lr"), 0.003);
+  EXPECT_EQ(sgd_fast.at("lr"), 0.02);
+  EXPECT_EQ(sgd_fast.at("weight_decay"), 0.0005);
   const Result r = vmrn("train --data " + q(dir / "t.h5") + " --out " + q(dir / "no") +
                         " --iters 1 --optimizer rmsprop");
   EXPECT_EQ(r.exit_code, 2);
@@ -158,10 +162,13 @@ TEST(VmrnCli, TrainWithValidationThenReportAndBench) {
                               " --out " + q(run) + " --batch 4 --threads 1 --iters 4");
   ASSERT_EQ(trained.exit_code, 0) << trained.err;
   // 8 images, batch 4: epochs end at iterations 2 and 4, the last also the end of the call.
-  EXPECT_EQ(trained.out.rfind("validation at iteration 2 (epoch 1, 8 images): mAP ", 0), 0u)
+  EXPECT_EQ(
+      trained.out.rfind("validation at iteration 2 (epoch 1, 8 images, averaged weights): mAP ", 0),
+      0u)
       << trained.out;
-  EXPECT_NE(trained.out.find("\nvalidation at iteration 4 (epoch 2, 8 images): mAP "),
-            std::string::npos)
+  EXPECT_NE(
+      trained.out.find("\nvalidation at iteration 4 (epoch 2, 8 images, averaged weights): mAP "),
+      std::string::npos)
       << trained.out;
   EXPECT_EQ(lines(run / "val.jsonl"), 2u);
   EXPECT_TRUE(fs::exists(run / "curves.png"));
@@ -256,6 +263,23 @@ TEST(VmrnCli, TrainLossWeightAndHardNegatives) {
       0u);
 }
 
+// --assign and --atss-top-k reach train.json (the defaults: iou, 9); others exit with 2.
+TEST(VmrnCli, TrainAssignment) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  const nlohmann::json j = trained_options(dir, "atss", " --assign atss --atss-top-k 4");
+  EXPECT_EQ(j.at("assignment"), "atss");
+  EXPECT_EQ(j.at("atss_top_k"), 4);
+  const nlohmann::json defaults = trained_options(dir, "defaults", "");
+  EXPECT_EQ(defaults.at("assignment"), "iou");
+  EXPECT_EQ(defaults.at("atss_top_k"), 9);
+  const std::string nearest = refused(dir, "nearest", " --assign nearest");
+  EXPECT_NE(nearest.find("--assign: nearest not in {iou,atss}"), std::string::npos) << nearest;
+  EXPECT_EQ(refused(dir, "k", " --assign atss --atss-top-k 0")
+                .rfind("vmrn train: --atss-top-k: a whole number in [1, 64], not '0'\n", 0),
+            0u);
+}
+
 TEST(VmrnCli, TrainBackboneDepth) {
   testing::TempDir dir;
   small_tensors(dir);
@@ -295,17 +319,20 @@ TEST(VmrnCli, TrainStemAndStride8Channels) {
   EXPECT_NE(err.find("--stem"), std::string::npos) << err;
 }
 
-// --no-rotate reaches train.json (the images keep their up; quarter turns by default), and goes
-// with the augmentation, so not with --no-augment.
-TEST(VmrnCli, TrainNoRotate) {
+// --rotate reaches train.json (quarter turns; by default, and with --no-rotate, the images keep
+// their up), and goes with the augmentation, so not with --no-augment.
+TEST(VmrnCli, TrainRotate) {
   testing::TempDir dir;
   small_tensors(dir);
-  EXPECT_EQ(trained_options(dir, "default", "").at("rotate"), true);
+  EXPECT_EQ(trained_options(dir, "default", "").at("rotate"), false);
   const nlohmann::json j = trained_options(dir, "upright", " --no-rotate");
   EXPECT_EQ(j.at("rotate"), false);
   EXPECT_EQ(j.at("augment"), true);
-  const std::string err = refused(dir, "both", " --no-augment --no-rotate");
+  EXPECT_EQ(trained_options(dir, "turned", " --rotate").at("rotate"), true);
+  std::string err = refused(dir, "both", " --no-augment --no-rotate");
   EXPECT_EQ(err.rfind("vmrn train: --no-augment excludes --no-rotate\n", 0), 0u) << err;
+  err = refused(dir, "either", " --rotate --no-rotate");
+  EXPECT_EQ(err.rfind("vmrn train: --rotate excludes --no-rotate\n", 0), 0u) << err;
 }
 
 // --max-expand reaches train.json (2 by default; 1: no zoom-out), is in [1, 4], and goes with the
@@ -329,8 +356,9 @@ TEST(VmrnCli, TrainMaxExpand) {
 TEST(VmrnCli, TrainEma) {
   testing::TempDir dir;
   small_tensors(dir);
-  EXPECT_EQ(trained_options(dir, "default", "").at("ema"), 0.0);
-  EXPECT_EQ(trained_options(dir, "ema", " --ema 0.999").at("ema"), 0.999);
+  EXPECT_EQ(trained_options(dir, "default", "").at("ema"), 0.999);
+  EXPECT_EQ(trained_options(dir, "none", " --ema 0").at("ema"), 0.0);
+  EXPECT_EQ(trained_options(dir, "ema", " --ema 0.99").at("ema"), 0.99);
   // 1 passes the command's check; train() refuses it (the average would never move).
   // [0, 1), as the trainer's check(): 1 is refused by the command line itself.
   for (const std::string value : {"1", "1.5"}) {
@@ -340,22 +368,30 @@ TEST(VmrnCli, TrainEma) {
   }
 }
 
-// --class-head: off by default; on, train.json and the run's metrics say so.
+// The class head: on by default (and with --class-head), train.json and the run's metrics say
+// so; off with --no-class-head.
 TEST(VmrnCli, TrainClassHead) {
   testing::TempDir dir;
   small_tensors(dir);
-  EXPECT_EQ(trained_options(dir, "default", "").at("class_head"), false);
+  EXPECT_EQ(trained_options(dir, "default", "").at("class_head"), true);
+  EXPECT_NE(read_file(dir / "default" / "metrics.jsonl").find("\"class_boxes\""),
+            std::string::npos);
   EXPECT_EQ(trained_options(dir, "head", " --class-head").at("class_head"), true);
-  EXPECT_NE(read_file(dir / "head" / "metrics.jsonl").find("\"class_boxes\""), std::string::npos);
+  EXPECT_EQ(trained_options(dir, "none", " --no-class-head").at("class_head"), false);
+  EXPECT_EQ(read_file(dir / "none" / "metrics.jsonl").find("\"class_boxes\""), std::string::npos);
+  const std::string err = refused(dir, "both", " --class-head --no-class-head");
+  EXPECT_EQ(err.rfind("vmrn train: --no-class-head excludes --class-head\n", 0), 0u) << err;
 }
 
-// --lambda: 0.5 by default, a number in [0, 1], or pairs; anything else is refused.
+// --lambda: pairs by default, a number in [0, 1], or pairs; anything else is refused.
 TEST(VmrnCli, TrainLambda) {
   testing::TempDir dir;
   small_tensors(dir);
   const nlohmann::json plain = trained_options(dir, "default", "");
-  EXPECT_EQ(plain.at("lambda"), 0.5);
-  EXPECT_EQ(plain.at("lambda_by_pairs"), false);
+  EXPECT_EQ(plain.at("lambda_by_pairs"), true);
+  const nlohmann::json half = trained_options(dir, "half", " --lambda 0.5");
+  EXPECT_EQ(half.at("lambda"), 0.5);
+  EXPECT_EQ(half.at("lambda_by_pairs"), false);
   EXPECT_EQ(trained_options(dir, "quarter", " --lambda 0.25").at("lambda"), 0.25);
   EXPECT_EQ(trained_options(dir, "one", " --lambda 1").at("lambda"), 1.0);
   const nlohmann::json pairs = trained_options(dir, "pairs", " --lambda pairs");
@@ -372,7 +408,7 @@ TEST(VmrnCli, TrainLambda) {
 
 // --class-score and --class-max-detections: the class head's training boxes, kept in train.json
 // (the trainer's tests follow them into the checkpoint's config); refused out of range or
-// without --class-head.
+// with --no-class-head.
 TEST(VmrnCli, TrainClassHeadBoxes) {
   testing::TempDir dir;
   small_tensors(dir);
@@ -392,8 +428,9 @@ TEST(VmrnCli, TrainClassHeadBoxes) {
          "--class-max-detections: a whole number of at least 1, not '0'"},
         {" --class-head --class-max-detections 2.5",
          "--class-max-detections: a whole number of at least 1, not '2.5'"},
-        {" --class-score 0.3", "--class-score requires --class-head"},
-        {" --class-max-detections 12", "--class-max-detections requires --class-head"}}) {
+        {" --no-class-head --class-score 0.3", "--no-class-head excludes --class-score"},
+        {" --no-class-head --class-max-detections 12",
+         "--no-class-head excludes --class-max-detections"}}) {
     const std::string err = refused(dir, "bad", flags);
     EXPECT_EQ(err.rfind("vmrn train: " + std::string(message) + "\n", 0), 0u) << flags << err;
   }
@@ -406,7 +443,7 @@ TEST(VmrnCli, PredictWeights) {
   small_tensors(dir);
   const fs::path sample = testing::test_data_dir() / "sample";
   ASSERT_EQ(train_one_step(dir, "ema", " --ema 0.5").exit_code, 0);
-  ASSERT_EQ(train_one_step(dir, "plain", "").exit_code, 0);
+  ASSERT_EQ(train_one_step(dir, "plain", " --ema 0").exit_code, 0);
   const auto predict = [&](const std::string& run, const std::string& flags,
                            const std::string& name) {
     return vmrn("predict --model " + q(dir / run) + " --data " + q(sample) + " -o " +

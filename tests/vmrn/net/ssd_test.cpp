@@ -185,6 +185,197 @@ TEST(Matching, DefaultBoxesBetweenTheNegativeThresholdAndTheThresholdAreNeutral)
                    .item<bool>());
 }
 
+// ATSS written out with loops over plain numbers (box_coding.hpp's rule), for random objects on
+// compact's default boxes: the labels and ground truths match exactly.
+struct AtssReference {
+  std::vector<std::int64_t> labels, gt;
+};
+
+AtssReference atss_reference(const at::Tensor& gt, const at::Tensor& classes,
+                             const at::Tensor& priors, const std::vector<std::int64_t>& counts,
+                             const std::vector<int>& per_cell, int top_k) {
+  const at::Tensor iou_t = box_iou(gt, to_corners(priors)).contiguous();
+  const std::int64_t n = gt.size(0), p = priors.size(0);
+  const auto iou = [&](std::int64_t j, std::int64_t i) { return iou_t[j][i].item<float>(); };
+  const at::Tensor pc = priors.contiguous();
+  const float* q = pc.data_ptr<float>();
+  const at::Tensor gc = gt.contiguous();
+  const float* g = gc.data_ptr<float>();
+  std::vector<float> best(static_cast<std::size_t>(p), -1.0f);
+  std::vector<std::int64_t> owner(static_cast<std::size_t>(p), -1);
+  for (std::int64_t j = 0; j < n; ++j) {
+    const float cx = (g[4 * j] + g[4 * j + 2]) / 2, cy = (g[4 * j + 1] + g[4 * j + 3]) / 2;
+    std::vector<std::int64_t> candidates;
+    std::int64_t start = 0;
+    for (std::size_t k = 0; k < counts.size(); ++k) {
+      std::vector<std::int64_t> order(static_cast<std::size_t>(counts[k]));
+      for (std::int64_t i = 0; i < counts[k]; ++i) order[static_cast<std::size_t>(i)] = start + i;
+      const auto d = [&](std::int64_t i) {
+        const float dx = cx - q[4 * i], dy = cy - q[4 * i + 1];
+        return dx * dx + dy * dy;
+      };
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::int64_t a, std::int64_t b) { return d(a) < d(b); });
+      const auto take = std::min<std::int64_t>(counts[k], std::int64_t{top_k} * per_cell[k]);
+      candidates.insert(candidates.end(), order.begin(), order.begin() + take);
+      start += counts[k];
+    }
+    double mean = 0, var = 0;
+    for (std::int64_t i : candidates) mean += iou(j, i);
+    mean /= static_cast<double>(candidates.size());
+    for (std::int64_t i : candidates) var += (iou(j, i) - mean) * (iou(j, i) - mean);
+    const double threshold = mean + std::sqrt(var / static_cast<double>(candidates.size() - 1));
+    for (std::int64_t i : candidates) {
+      const bool inside = q[4 * i] > g[4 * j] && q[4 * i] < g[4 * j + 2] &&
+                          q[4 * i + 1] > g[4 * j + 1] && q[4 * i + 1] < g[4 * j + 3];
+      if (iou(j, i) >= threshold && inside && iou(j, i) > best[static_cast<std::size_t>(i)]) {
+        best[static_cast<std::size_t>(i)] = iou(j, i);
+        owner[static_cast<std::size_t>(i)] = j;
+      }
+    }
+  }
+  for (std::int64_t j = 0; j < n; ++j) {  // without a positive: its best box, if free
+    if (std::count(owner.begin(), owner.end(), j) > 0) continue;
+    std::int64_t arg = 0;
+    for (std::int64_t i = 1; i < p; ++i)
+      if (iou(j, i) > iou(j, arg)) arg = i;
+    if (owner[static_cast<std::size_t>(arg)] < 0) owner[static_cast<std::size_t>(arg)] = j;
+  }
+  AtssReference r;
+  for (std::int64_t i = 0; i < p; ++i) {
+    const std::int64_t o = owner[static_cast<std::size_t>(i)];
+    r.gt.push_back(o);
+    r.labels.push_back(o < 0 ? 0 : classes[o].item<std::int64_t>() + 1);
+  }
+  return r;
+}
+
+// compact at 300 x 300: the default boxes and, per source map, their count and boxes per cell.
+struct CompactPriors {
+  NetConfig config = make_config("compact", 5);
+  std::vector<int> maps{38, 19, 10, 5, 3, 1};
+  at::Tensor priors = default_boxes(config, maps);
+  std::vector<std::int64_t> counts;
+  std::vector<int> per_cell;
+  CompactPriors() {
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+      per_cell.push_back(config.boxes_per_cell(k));
+      counts.push_back(std::int64_t{maps[k]} * maps[k] * per_cell.back());
+    }
+  }
+};
+
+TEST(Matching, AtssEqualsAReferenceOnRandomObjects) {
+  const CompactPriors c;
+  torch::manual_seed(7);
+  for (int trial = 0; trial < 6; ++trial) {
+    const std::int64_t n = 1 + trial;
+    const at::Tensor xy = torch::rand({n, 2}) * 0.7;
+    const at::Tensor wh = torch::rand({n, 2}) * 0.28 + 0.02;
+    const at::Tensor gt = torch::cat({xy, xy + wh}, 1);
+    const at::Tensor classes = torch::randint(0, 5, {n}, torch::kLong);
+    for (int top_k : {1, 9}) {
+      const MatchResult m = match_atss(gt, classes, c.priors, c.counts, c.per_cell, top_k, 0.5);
+      const AtssReference r = atss_reference(gt, classes, c.priors, c.counts, c.per_cell, top_k);
+      const at::Tensor labels = m.labels.contiguous(), owners = m.gt.contiguous();
+      EXPECT_EQ(std::vector<std::int64_t>(labels.data_ptr<std::int64_t>(),
+                                          labels.data_ptr<std::int64_t>() + labels.numel()),
+                r.labels)
+          << "trial " << trial << ", top_k " << top_k;
+      EXPECT_EQ(std::vector<std::int64_t>(owners.data_ptr<std::int64_t>(),
+                                          owners.data_ptr<std::int64_t>() + owners.numel()),
+                r.gt)
+          << "trial " << trial << ", top_k " << top_k;
+      // The positives' offsets encode their ground truth; neutral boxes are background with an
+      // IoU of at least 0.5.
+      const at::Tensor pos = (m.labels > 0).nonzero().squeeze(1);
+      EXPECT_TRUE(torch::allclose(m.loc.index_select(0, pos),
+                                  encode_boxes(gt.index_select(0, m.gt.index_select(0, pos)),
+                                               c.priors.index_select(0, pos)),
+                                  1e-5, 1e-5));
+      const at::Tensor best = std::get<0>(box_iou(gt, to_corners(c.priors)).max(0));
+      EXPECT_TRUE(torch::equal(m.neutral, (m.labels == 0) & (best >= 0.5)));
+    }
+  }
+}
+
+// A pen of 75 x 7 pixels in a 300-pixel image: its best IoU with any default box is near 0.27, so
+// SSD's threshold gives it the forced box alone; ATSS gives it the boxes nearest it.
+TEST(Matching, AtssGivesAThinObjectPositivesOfItsOwn) {
+  const CompactPriors c;
+  const at::Tensor pen = torch::tensor({100.0f, 150.0f, 175.0f, 157.0f}).view({1, 4}) / 300.0f;
+  const at::Tensor classes = torch::tensor({2}, torch::kLong);
+  const at::Tensor iou = box_iou(pen, to_corners(c.priors))[0];
+  EXPECT_LT(iou.max().item<float>(), 0.3f);
+  const MatchResult ssd = match_default_boxes(pen, classes, c.priors);
+  EXPECT_EQ((ssd.labels > 0).sum().item<std::int64_t>(), 1);
+  const MatchResult atss = match_atss(pen, classes, c.priors, c.counts, c.per_cell, 9, 0.5);
+  const at::Tensor positive = (atss.labels > 0).nonzero().squeeze(1);
+  // The three cells of its row on the 38 x 38 map whose centres lie inside it, each with its
+  // square (IoU 0.17), larger square (0.15) and 2:1 box (0.26); nothing of the other maps.
+  EXPECT_EQ(positive.size(0), 9);
+  const at::Tensor boxes = c.priors.index_select(0, positive);
+  EXPECT_TRUE((positive < c.counts[0]).all().item<bool>());
+  EXPECT_EQ((boxes.select(1, 2) > boxes.select(1, 3)).sum().item<std::int64_t>(), 3);
+  EXPECT_TRUE(((boxes.select(1, 1) > 150.0f / 300) & (boxes.select(1, 1) < 157.0f / 300))
+                  .all()
+                  .item<bool>());
+}
+
+// Two objects that want one default box: it goes to the one it overlaps more.
+TEST(Matching, AtssGivesABoxWantedByTwoObjectsToTheOneItOverlapsMore) {
+  // One map of 2 x 2 cells, one box a cell (side 0.5 at the centres 0.25 and 0.75).
+  const at::Tensor priors = torch::tensor({0.25f, 0.25f, 0.5f, 0.5f, 0.75f, 0.25f, 0.5f, 0.5f,
+                                           0.25f, 0.75f, 0.5f, 0.5f, 0.75f, 0.75f, 0.5f, 0.5f})
+                                .view({4, 4});
+  // Both contain the first cell's centre; the first overlaps its box more (0.45 of it).
+  const at::Tensor gt =
+      torch::tensor({0.0f, 0.0f, 0.45f, 0.5f, 0.2f, 0.2f, 0.6f, 0.6f}).view({2, 4});
+  const at::Tensor classes = torch::tensor({0, 1}, torch::kLong);
+  // IoU 0.9 and 0.28 with the first cell's box, each one's best.
+  const at::Tensor iou = box_iou(gt, to_corners(priors));
+  EXPECT_NEAR(iou[0][0].item<float>(), 0.9f, 1e-6);
+  EXPECT_NEAR(iou[1][0].item<float>(), 0.09f / 0.32f, 1e-6);
+  EXPECT_EQ(iou.argmax(1)[1].item<std::int64_t>(), 0);
+  const MatchResult m = match_atss(gt, classes, priors, {4}, {1}, 1, 0.5);
+  EXPECT_EQ(m.gt[0].item<std::int64_t>(), 0);
+  EXPECT_EQ(m.labels[0].item<std::int64_t>(), 1);
+  // The second is left without a positive, and its best box is held: it does not take it away
+  // (SSD's forced match of the later ground truth does).
+  EXPECT_EQ((m.labels > 0).sum().item<std::int64_t>(), 1);
+  const MatchResult ssd = match_default_boxes(gt, classes, priors);
+  EXPECT_EQ(ssd.gt[0].item<std::int64_t>(), 1);
+  // Alone, the second takes that box (through ATSS: one candidate, the threshold its IoU).
+  const MatchResult alone =
+      match_atss(gt.narrow(0, 1, 1), classes.narrow(0, 1, 1), priors, {4}, {1}, 1, 0.5);
+  EXPECT_EQ(alone.labels[0].item<std::int64_t>(), 2);
+}
+
+TEST(Matching, AtssRefusesSourceMapsThatDoNotHoldTheDefaultBoxes) {
+  const CompactPriors c;
+  const at::Tensor gt = torch::tensor({0.1f, 0.1f, 0.3f, 0.3f}).view({1, 4});
+  const at::Tensor classes = torch::tensor({0}, torch::kLong);
+  std::vector<std::int64_t> short_counts = c.counts;
+  short_counts.pop_back();
+  try {
+    match_atss(gt, classes, c.priors, short_counts, {4, 6, 6, 6, 4}, 9, 0.5);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "match_atss: the source maps hold " +
+                                         std::to_string(c.priors.size(0) - 4) +
+                                         " default boxes, not " + std::to_string(c.priors.size(0)));
+  }
+  EXPECT_THROW(match_atss(gt, classes, c.priors, c.counts, c.per_cell, 0, 0.5),
+               std::invalid_argument);
+  NetConfig atss = c.config;
+  atss.assignment = "atss";
+  const at::Tensor loc = torch::zeros({1, c.priors.size(0), 4});
+  const at::Tensor conf = torch::zeros({1, c.priors.size(0), 6});
+  EXPECT_THROW(multibox_loss(loc, conf, {gt}, {classes}, c.priors, atss), std::invalid_argument);
+  const MultiboxLoss l = multibox_loss(loc, conf, {gt}, {classes}, c.priors, atss, c.maps);
+  EXPECT_GE(l.positives, 1);
+}
+
 TEST(MultiboxLoss, HardNegativesAreThreeTimesThePositivesAndTheHardest) {
   torch::manual_seed(1);
   const at::Tensor loss = torch::rand({2, 40});

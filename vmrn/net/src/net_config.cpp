@@ -72,6 +72,8 @@ Field scalar(T NetConfig::*member) {
               return std::string(c.*member ? "1" : "0");
             else if constexpr (std::is_same_v<T, double>)
               return number(c.*member);
+            else if constexpr (std::is_same_v<T, std::string>)
+              return c.*member;  // one word
             else
               return std::to_string(c.*member);
           },
@@ -152,6 +154,8 @@ const std::map<std::string, Field>& fields() {
       {"match_iou", scalar(&NetConfig::match_iou)},
       {"negative_iou", scalar(&NetConfig::negative_iou)},
       {"negatives_per_positive", scalar(&NetConfig::negatives_per_positive)},
+      {"assignment", scalar(&NetConfig::assignment)},
+      {"atss_top_k", scalar(&NetConfig::atss_top_k)},
       {"score_threshold", scalar(&NetConfig::score_threshold)},
       {"nms_iou", scalar(&NetConfig::nms_iou)},
       {"top_k_per_class", scalar(&NetConfig::top_k_per_class)},
@@ -236,6 +240,13 @@ NetConfig config_from_text(std::string_view text) {
       throw std::invalid_argument("config line " + std::to_string(it->second.first) +
                                   ": bad value for '" + key + "': " + it->second.second);
   }
+  if (c.assignment != "iou" && c.assignment != "atss")
+    throw std::invalid_argument("config line " + std::to_string(lines["assignment"].first) +
+                                ": 'assignment' is iou or atss, not '" + c.assignment + "'");
+  if (c.atss_top_k < 1)
+    throw std::invalid_argument("config line " + std::to_string(lines["atss_top_k"].first) +
+                                ": 'atss_top_k' is at least 1, not " +
+                                std::to_string(c.atss_top_k));
   // Older texts have no neutral zone: negatives start where the positives end.
   if (!lines.count("negative_iou")) c.negative_iou = c.match_iou;
   // The first class head trained on the online data's detections.

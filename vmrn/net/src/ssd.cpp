@@ -100,37 +100,133 @@ at::Tensor decode_boxes(const at::Tensor& loc, const at::Tensor& priors, double 
   return to_corners(at::cat({c, wh}, -1));
 }
 
-MatchResult match_default_boxes(const at::Tensor& gt_boxes, const at::Tensor& gt_classes,
-                                const at::Tensor& priors, double threshold, double v0, double v1,
-                                std::optional<double> negative_threshold) {
+namespace {
+
+// Every default box background: the match of an image without ground truth.
+MatchResult empty_match(const at::Tensor& priors) {
   const std::int64_t p = priors.size(0);
-  const auto long_options = priors.options().dtype(at::kLong);
   MatchResult r;
-  if (gt_boxes.size(0) == 0) {
-    r.loc = at::zeros({p, 4}, priors.options());
-    r.labels = at::zeros({p}, long_options);
-    r.gt = at::full({p}, -1, long_options);
-    r.neutral = at::zeros({p}, priors.options().dtype(at::kBool));
-    return r;
-  }
-  const at::Tensor overlaps = box_iou(gt_boxes, to_corners(priors));  // [n, P]
-  const at::Tensor best_prior = overlaps.argmax(1);                   // [n]
-  auto [best_overlap, best_gt] = overlaps.max(0);                     // [P]
-  best_overlap = best_overlap.clone();
-  best_gt = best_gt.clone();
-  best_overlap.index_fill_(0, best_prior, 2.0);
-  // Forced matches in ground-truth order, so a later ground truth wins a shared default box.
+  r.loc = at::zeros({p, 4}, priors.options());
+  r.labels = at::zeros({p}, priors.options().dtype(at::kLong));
+  r.gt = at::full({p}, -1, priors.options().dtype(at::kLong));
+  r.neutral = at::zeros({p}, priors.options().dtype(at::kBool));
+  return r;
+}
+
+// Gives each ground truth its own best default box (`best_prior` [n]) in ground-truth order, so
+// a later ground truth wins a default box that two of them prefer: marks it positive in
+// `positive` and sets `best_gt`.
+void force_best_priors(const at::Tensor& best_prior, at::Tensor& positive, at::Tensor& best_gt) {
+  positive.index_fill_(0, best_prior, true);
   const at::Tensor best_prior_cpu = best_prior.cpu();
   const auto* bp = best_prior_cpu.data_ptr<std::int64_t>();
-  for (std::int64_t j = 0; j < gt_boxes.size(0); ++j) best_gt[bp[j]] = j;
-  const at::Tensor positive = best_overlap >= threshold;
+  for (std::int64_t j = 0; j < best_prior.size(0); ++j) best_gt[bp[j]] = j;
+}
+
+// The match from the positives and each default box's ground truth.
+MatchResult finish_match(const at::Tensor& gt_boxes, const at::Tensor& gt_classes,
+                         const at::Tensor& priors, const at::Tensor& positive,
+                         const at::Tensor& best_gt, const at::Tensor& neutral, double v0,
+                         double v1) {
+  const auto long_options = priors.options().dtype(at::kLong);
+  const std::int64_t p = priors.size(0);
+  MatchResult r;
   const at::Tensor matched = gt_boxes.index_select(0, best_gt);
   r.labels =
       at::where(positive, gt_classes.index_select(0, best_gt) + 1, at::zeros({p}, long_options));
   r.loc = encode_boxes(matched, priors, v0, v1) * positive.unsqueeze(1).to(priors.scalar_type());
   r.gt = at::where(positive, best_gt, at::full({p}, -1, long_options));
-  r.neutral = positive.logical_not() & (best_overlap >= negative_threshold.value_or(threshold));
+  r.neutral = neutral;
   return r;
+}
+
+}  // namespace
+
+MatchResult match_default_boxes(const at::Tensor& gt_boxes, const at::Tensor& gt_classes,
+                                const at::Tensor& priors, double threshold, double v0, double v1,
+                                std::optional<double> negative_threshold) {
+  if (gt_boxes.size(0) == 0) return empty_match(priors);
+  const at::Tensor overlaps = box_iou(gt_boxes, to_corners(priors));  // [n, P]
+  auto [best_overlap, best_gt] = overlaps.max(0);                     // [P]
+  best_gt = best_gt.clone();
+  at::Tensor positive = best_overlap >= threshold;
+  force_best_priors(overlaps.argmax(1), positive, best_gt);
+  const at::Tensor neutral =
+      positive.logical_not() & (best_overlap >= negative_threshold.value_or(threshold));
+  return finish_match(gt_boxes, gt_classes, priors, positive, best_gt, neutral, v0, v1);
+}
+
+MatchResult match_atss(const at::Tensor& gt_boxes, const at::Tensor& gt_classes,
+                       const at::Tensor& priors, const std::vector<std::int64_t>& level_counts,
+                       const std::vector<int>& boxes_per_cell, int top_k, double negative_threshold,
+                       double v0, double v1) {
+  const std::int64_t p = priors.size(0);
+  if (boxes_per_cell.size() != level_counts.size())
+    throw std::invalid_argument("match_atss: one boxes-per-cell count per source map is needed");
+  if (std::accumulate(level_counts.begin(), level_counts.end(), std::int64_t{0}) != p)
+    throw std::invalid_argument(
+        "match_atss: the source maps hold " +
+        std::to_string(std::accumulate(level_counts.begin(), level_counts.end(), std::int64_t{0})) +
+        " default boxes, not " + std::to_string(p));
+  if (top_k < 1) throw std::invalid_argument("match_atss: top_k below 1");
+  if (gt_boxes.size(0) == 0) return empty_match(priors);
+  const std::int64_t n = gt_boxes.size(0);
+  const at::Tensor overlaps = box_iou(gt_boxes, to_corners(priors));  // [n, P]
+  const at::Tensor gt_centres = to_center(gt_boxes).narrow(1, 0, 2);  // [n, 2]
+  const at::Tensor prior_centres = priors.narrow(1, 0, 2);            // [P, 2]
+  const at::Tensor distance =
+      (gt_centres.unsqueeze(1) - prior_centres.unsqueeze(0)).pow(2).sum(2);  // [n, P]
+  // The candidates of every map: the top_k nearest cells' default boxes (a cell's boxes share
+  // its centre and are contiguous, so a stable sort keeps them together).
+  std::vector<at::Tensor> candidates;
+  std::int64_t start = 0;
+  for (std::size_t k = 0; k < level_counts.size(); ++k) {
+    const std::int64_t count = level_counts[k];
+    if (count == 0) continue;
+    const at::Tensor d = distance.narrow(1, start, count);
+    const std::int64_t take =
+        std::min<std::int64_t>(count, std::int64_t{top_k} * boxes_per_cell[k]);
+    const at::Tensor order = std::get<1>(at::sort(d, /*stable=*/true, 1, /*descending=*/false));
+    candidates.push_back(order.narrow(1, 0, take) + start);
+    start += count;
+  }
+  const at::Tensor candidate = at::cat(candidates, 1);             // [n, K]
+  const at::Tensor candidate_iou = overlaps.gather(1, candidate);  // [n, K]
+  const at::Tensor threshold =
+      candidate_iou.mean(1, true) + (candidate.size(1) > 1
+                                         ? candidate_iou.std(1, /*unbiased=*/true, true)
+                                         : at::zeros({n, 1}, candidate_iou.options()));
+  const at::Tensor centres =
+      prior_centres.index_select(0, candidate.reshape({-1})).view({n, -1, 2});
+  const at::Tensor inside = (centres.select(2, 0) > gt_boxes.narrow(1, 0, 1)) &
+                            (centres.select(2, 0) < gt_boxes.narrow(1, 2, 1)) &
+                            (centres.select(2, 1) > gt_boxes.narrow(1, 1, 1)) &
+                            (centres.select(2, 1) < gt_boxes.narrow(1, 3, 1));
+  const at::Tensor chosen = (candidate_iou >= threshold) & inside;  // [n, K]
+  // [n, P]: the IoU of each chosen (ground truth, default box), -1 elsewhere.
+  const at::Tensor assigned =
+      at::full({n, p}, -1.0, overlaps.options())
+          .scatter(1, candidate,
+                   at::where(chosen, candidate_iou, at::full_like(candidate_iou, -1)));
+  auto [assigned_iou, best_gt] = assigned.max(0);  // [P]: first of equal maxima
+  best_gt = best_gt.clone();
+  at::Tensor positive = assigned_iou >= 0;
+  // A ground truth left without a positive takes its best default box where no other holds it.
+  const at::Tensor held = at::zeros({n}, best_gt.options())
+                              .index_add_(0, best_gt.masked_select(positive),
+                                          at::ones_like(best_gt.masked_select(positive)))
+                              .cpu();
+  const at::Tensor best_prior = overlaps.argmax(1).cpu();
+  for (std::int64_t j = 0; j < n; ++j) {
+    if (held[j].item<std::int64_t>() > 0) continue;
+    const std::int64_t i = best_prior[j].item<std::int64_t>();
+    if (positive[i].item<bool>()) continue;
+    positive[i] = true;
+    best_gt[i] = j;
+  }
+  const at::Tensor neutral =
+      positive.logical_not() & (std::get<0>(overlaps.max(0)) >= negative_threshold);
+  return finish_match(gt_boxes, gt_classes, priors, positive, best_gt, neutral, v0, v1);
 }
 
 // ---- multibox loss ----
@@ -152,20 +248,34 @@ at::Tensor hard_negative_mask(const at::Tensor& conf_loss, const at::Tensor& pos
 MultiboxLoss multibox_loss(const at::Tensor& loc, const at::Tensor& conf,
                            const std::vector<at::Tensor>& gt_boxes,
                            const std::vector<at::Tensor>& gt_classes, const at::Tensor& priors,
-                           const NetConfig& config) {
+                           const NetConfig& config, const std::vector<int>& map_sizes) {
   const std::int64_t batch = loc.size(0), classes = conf.size(2);
+  const bool atss = config.assignment == "atss";
+  std::vector<std::int64_t> level_counts;
+  std::vector<int> per_cell;
+  if (atss) {
+    if (map_sizes.size() != config.aspect_ratios.size())
+      throw std::invalid_argument("multibox_loss: ATSS needs one size per source map");
+    for (std::size_t k = 0; k < map_sizes.size(); ++k) {
+      per_cell.push_back(config.boxes_per_cell(k));
+      level_counts.push_back(std::int64_t{map_sizes[k]} * map_sizes[k] * per_cell.back());
+    }
+  }
   std::vector<at::Tensor> loc_targets, label_targets, neutral_targets;
   for (std::int64_t b = 0; b < batch; ++b) {
-    MatchResult m =
-        match_default_boxes(gt_boxes[b], gt_classes[b], priors, config.match_iou,
-                            config.variance_center, config.variance_size, config.negative_iou);
+    MatchResult m = atss ? match_atss(gt_boxes[b], gt_classes[b], priors, level_counts, per_cell,
+                                      config.atss_top_k, config.negative_iou,
+                                      config.variance_center, config.variance_size)
+                         : match_default_boxes(gt_boxes[b], gt_classes[b], priors, config.match_iou,
+                                               config.variance_center, config.variance_size,
+                                               config.negative_iou);
     loc_targets.push_back(m.loc);
     label_targets.push_back(m.labels);
     neutral_targets.push_back(m.neutral);
   }
   const at::Tensor loc_t = at::stack(loc_targets);     // [B, P, 4]
   const at::Tensor labels = at::stack(label_targets);  // [B, P]
-  const bool any_neutral = config.negative_iou < config.match_iou;
+  const bool any_neutral = atss || config.negative_iou < config.match_iou;
   const at::Tensor positive = labels > 0;
   MultiboxLoss out;
   out.positives = positive.sum().item<std::int64_t>();

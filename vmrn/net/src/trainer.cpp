@@ -65,6 +65,8 @@ json options_json(const TrainOptions& o) {
           {"match_iou", o.match_iou.value_or(0.5)},
           {"negative_iou", o.negative_iou.value_or(0.5)},
           {"negatives_per_positive", o.negatives_per_positive.value_or(3)},
+          {"assignment", o.assignment.value_or("iou")},
+          {"atss_top_k", o.atss_top_k.value_or(9)},
           {"rel_data", o.rel_data},
           {"lambda", o.lambda},
           {"lambda_by_pairs", o.lambda_by_pairs},
@@ -114,6 +116,9 @@ TrainOptions options_from_json(const json& j, const TrainOptions& resume) {
   // ... and mined 3 negatives per positive.
   o.negatives_per_positive =
       j.contains("negatives_per_positive") ? j.at("negatives_per_positive").get<int>() : 3;
+  // ... and matched by IoU.
+  o.assignment = j.contains("assignment") ? j.at("assignment").get<std::string>() : "iou";
+  o.atss_top_k = j.contains("atss_top_k") ? j.at("atss_top_k").get<int>() : 9;
   // Runs from before the backbone options: compact had one convolution after each downsampling
   // one, vgg16 its own layers.
   const int legacy_convs = o.config == "compact" ? 1 : 0;
@@ -253,6 +258,11 @@ void check_losses(const TrainOptions& o, const NetConfig& defaults, const Source
     s.refuse("class_score is in [0, 1], not " + fraction_text(*o.class_score));
   if (o.class_max_detections && *o.class_max_detections < 1)
     s.refuse("class_max_detections is at least 1, not " + std::to_string(*o.class_max_detections));
+  if (o.assignment && *o.assignment != "iou" && *o.assignment != "atss")
+    s.refuse(s.name("--assign", "assignment") + " is iou or atss, not '" + *o.assignment + "'");
+  if (o.atss_top_k && (*o.atss_top_k < 1 || *o.atss_top_k > 64))
+    s.refuse(s.name("--atss-top-k", "atss_top_k") + " is in [1, 64], not " +
+             std::to_string(*o.atss_top_k));
   const double match_iou = o.match_iou.value_or(defaults.match_iou);
   if (!(match_iou > 0 && match_iou <= 1))
     s.refuse(s.name("--match-iou", "match_iou") + " is in (0, 1], not " + fraction_text(match_iou));
@@ -334,6 +344,8 @@ TrainOptions fresh_options(const TrainOptions& given, const RunPaths& paths) {
   if (!o.match_iou) o.match_iou = defaults.match_iou;
   if (!o.negative_iou) o.negative_iou = o.match_iou;
   if (!o.negatives_per_positive) o.negatives_per_positive = defaults.negatives_per_positive;
+  if (!o.assignment) o.assignment = defaults.assignment;
+  if (!o.atss_top_k) o.atss_top_k = defaults.atss_top_k;
   if (!o.class_score) o.class_score = defaults.class_score;
   if (!o.class_max_detections) o.class_max_detections = defaults.class_max_detections;
   if (!o.stride4_convs) o.stride4_convs = defaults.stride4_convs;
@@ -384,6 +396,8 @@ NetConfig net_config(const TrainOptions& o, const vmrd::TensorFile& file) {
   config.match_iou = o.match_iou.value_or(config.match_iou);
   config.negative_iou = o.negative_iou.value_or(config.match_iou);
   config.negatives_per_positive = o.negatives_per_positive.value_or(config.negatives_per_positive);
+  config.assignment = o.assignment.value_or(config.assignment);
+  config.atss_top_k = o.atss_top_k.value_or(config.atss_top_k);
   config.mu = o.mu;
   config.lambda = o.lambda;
   config.lambda_by_pairs = o.lambda_by_pairs;
@@ -654,6 +668,19 @@ class Run {
 void check(const TrainOptions& o) {
   check_bounds(o);
   check_run(o, Source{"train: ", false});
+}
+
+TrainOptions recipe_options() {
+  TrainOptions o;
+  o.optimizer = "adam";
+  o.lr = 0.001;
+  o.weight_decay = 0.01;
+  o.lr_decay_at = {0.7, 0.9};
+  o.rotate = false;
+  o.class_head = true;
+  o.lambda_by_pairs = true;
+  o.ema = 0.999;
+  return o;
 }
 
 TrainSummary train(const TrainOptions& given) {

@@ -411,8 +411,8 @@ double relation_lambda(const NetConfig& config, std::int64_t online_pairs,
 
 VmrnLoss VmrnImpl::loss(const Batch& batch, bool relations) {
   const VmrnOutput out = forward(batch.images);
-  const MultiboxLoss mb =
-      multibox_loss(out.loc, out.conf, batch.boxes, batch.classes, priors_, config_);
+  const MultiboxLoss mb = multibox_loss(out.loc, out.conf, batch.boxes, batch.classes, priors_,
+                                        config_, backbone_->map_sizes());
   VmrnLoss l;
   l.loc = mb.loc;
   l.conf = mb.conf;

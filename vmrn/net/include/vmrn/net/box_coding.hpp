@@ -6,7 +6,9 @@
 //   t_cx = (g_cx - p_cx) / (v0 * p_w), t_cy likewise, t_w = log(g_w / p_w) / v1, t_h likewise.
 #pragma once
 
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include <ATen/core/Tensor.h>
 
@@ -45,5 +47,22 @@ MatchResult match_default_boxes(const at::Tensor& gt_boxes, const at::Tensor& gt
                                 const at::Tensor& priors, double threshold = 0.5, double v0 = 0.1,
                                 double v1 = 0.2,
                                 std::optional<double> negative_threshold = std::nullopt);
+
+// ATSS matching (NetConfig::assignment "atss"): for each ground truth, on each source map the
+// default boxes of the `top_k` cells whose centres are nearest the box's centre are candidates
+// (the map's first top_k x boxes_per_cell[k] boxes by centre distance, ties to the earlier box, a
+// cell's boxes being contiguous; all of them on a map of fewer cells); the candidates whose IoU is
+// at least the mean plus the standard deviation (unbiased) of the candidates' IoUs and whose centre
+// lies strictly inside the box are positive. A default box positive for several ground truths takes
+// the one of largest IoU (ties: the earlier). A ground truth left without a positive then takes its
+// own best default box whatever the IoU, where that box is not another's positive (never taking one
+// away, unlike SSD's forced matches). `level_counts` holds the default boxes of each source map, in
+// the priors' order (their sum is P), boxes_per_cell how many each of its cells has. Neutral: not
+// positive and largest IoU at least `negative_threshold`. Throws std::invalid_argument when
+// level_counts does not add up to P, the two lists differ in length, or top_k < 1.
+MatchResult match_atss(const at::Tensor& gt_boxes, const at::Tensor& gt_classes,
+                       const at::Tensor& priors, const std::vector<std::int64_t>& level_counts,
+                       const std::vector<int>& boxes_per_cell, int top_k, double negative_threshold,
+                       double v0 = 0.1, double v1 = 0.2);
 
 }  // namespace vmrn

@@ -1,7 +1,7 @@
 // The SSD multibox loss: smooth L1 (beta 1) on the offsets of positive default boxes plus cross
 // entropy on positives and hard negatives, both summed and divided by the number of positives
-// in the batch (at least 1). Matching at config.match_iou, negatives mined below
-// config.negative_iou.
+// in the batch (at least 1). Matching at config.match_iou, or by ATSS (config.assignment "atss",
+// which needs the source maps' sizes, `map_sizes`); negatives mined below config.negative_iou.
 #pragma once
 
 #include <cstdint>
@@ -34,6 +34,6 @@ struct MultiboxLoss {
 MultiboxLoss multibox_loss(const at::Tensor& loc, const at::Tensor& conf,
                            const std::vector<at::Tensor>& gt_boxes,
                            const std::vector<at::Tensor>& gt_classes, const at::Tensor& priors,
-                           const NetConfig& config);
+                           const NetConfig& config, const std::vector<int>& map_sizes = {});
 
 }  // namespace vmrn

@@ -77,6 +77,16 @@ struct NetConfig {
   double match_iou = 0.5;
   double negative_iou = 0.5;
   int negatives_per_positive = 3;
+  // How default boxes become positive: "iou" (SSD: from match_iou, and each ground truth's best
+  // box) or "atss" (Zhang et al., CVPR 2020, per object: on each source map the default boxes of
+  // the atss_top_k cells nearest the object's centre are candidates, and those whose IoU is at
+  // least the mean plus the standard deviation of the candidates' IoUs, centre inside the box,
+  // are positive; an object left without one takes its best box if no other holds it). ATSS gives a
+  // thin object (a pen's best IoU with any default box is near 0.3) positives of its own shape,
+  // where SSD's fixed threshold gives it only the forced one. Both configs: "iou". Missing from a
+  // config text (older checkpoints): "iou".
+  std::string assignment = "iou";
+  int atss_top_k = 9;
 
   // Inference: per class, scores >= score_threshold, the top_k_per_class best, greedy NMS at
   // nms_iou; then at most max_detections per image, best first.

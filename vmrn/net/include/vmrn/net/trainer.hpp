@@ -105,6 +105,11 @@ struct TrainOptions {
   // negatives_per_positive; SSD's 3). Unset: the config's. train.json holds the value used; runs
   // from before this option mined 3. At least 1.
   std::optional<int> negatives_per_positive;
+  // How default boxes become positive (NetConfig::assignment: "iou" or "atss") and ATSS's cells a
+  // source map (NetConfig::atss_top_k, in [1, 64]). Unset: the config's. train.json holds the
+  // values used; runs from before these options matched by IoU.
+  std::optional<std::string> assignment;
+  std::optional<int> atss_top_k;
   // The class head's detections in training (NetConfig::class_score, class_max_detections).
   // Unset: the config's. train.json holds the values used; class-head runs from before these
   // options trained on the online data's detections (0.5 and 10).
@@ -135,13 +140,21 @@ struct TrainSummary {
   std::filesystem::path checkpoint;
 };
 
+// The best recipe the project has measured (docs/results.md), what `vmrn train` starts from:
+// TrainOptions' own defaults (the paper's: SGD, quarter turns, no class head, lambda 0.5, no
+// weight average) changed to AdamW at rate 1e-3 with weight decay 0.01, the rate multiplied by 0.1
+// at 70% and 90% of the run, no quarter turns, the class head, the relation loss weighted by its
+// pairs and a moving average of the weights (decay 0.999).
+TrainOptions recipe_options();
+
 // Checks a run's options, the one list of the checks of train() and `vmrn train`: throws
 // std::invalid_argument naming the option's flag ("train: --ema is in [0, 1), not 1") for no bound
 // at all, a negative or nan minutes, a batch size of 0, an unknown config, optimiser or rel_data,
 // lr_decay_at fractions outside (0, 1) or given with lr_steps, a max_expand outside [1, 4], an
 // ema outside [0, 1), a lambda or mu outside [0, 1], an lr or relation_lr_scale not positive, a
 // match_iou outside (0, 1] or a negative_iou outside [0, match_iou] (the config's when unset),
-// negatives_per_positive or class_max_detections below 1, a class_score outside [0, 1],
+// negatives_per_positive or class_max_detections below 1, an assignment other than iou or atss,
+// an atss_top_k outside [1, 64], a class_score outside [0, 1],
 // stride4_convs, stride8_convs or stride16_convs outside [0, 16] or given to vgg16, patch_stem
 // given to vgg16, stride8_channels outside [1, 512] or given to vgg16. The options as train.json
 // holds them (trainer.cpp's reader and writer) are checked by the same list on resume.
