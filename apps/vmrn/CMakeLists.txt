@@ -6,8 +6,9 @@ vmrd_target_defaults(vmrn)
 target_link_libraries(vmrn PRIVATE vmrd_cli vmrn::report CLI11::CLI11)
 if(VMRD_WITH_TORCH)
   find_package(Torch REQUIRED)  # its imported targets are local to the folder that finds it
-  target_sources(vmrn PRIVATE bench_command.cpp predict_command.cpp train_command.cpp)
-  target_link_libraries(vmrn PRIVATE vmrn::net)
+  target_sources(vmrn PRIVATE bench_command.cpp pick_command.cpp predict_command.cpp
+                              train_command.cpp)
+  target_link_libraries(vmrn PRIVATE vmrn::net vmrd_cli_json)
   target_compile_definitions(vmrn PRIVATE VMRN_WITH_TORCH=1)
   # The precompiled <torch/torch.h> of vmrn::net (vmrn/net/CMakeLists.txt), with its flags (-fPIC).
   target_compile_options(vmrn PRIVATE -fPIC)

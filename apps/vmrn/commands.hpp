@@ -22,10 +22,12 @@ using vmrd::cli::kExitUsage;
 using vmrd::cli::Runner;
 
 struct PredictCommand {
-  std::filesystem::path model;  // run folder
-  std::filesystem::path data;   // dataset folder
+  std::filesystem::path model;   // run folder
+  std::filesystem::path data;    // dataset folder, or
+  std::filesystem::path images;  // a folder of plain pictures
   std::string split;
   std::filesystem::path output;
+  std::filesystem::path pictures;  // a folder for the pictures of the predicted scenes, or empty
   double relation_threshold = 0.5;
   std::string weights = "best";  // best, trained or averaged (vmrn::Weights)
   bool flip = false;             // PredictOptions::flip
@@ -34,6 +36,20 @@ struct PredictCommand {
 };
 int run_predict(const PredictCommand& cmd, std::ostream& out, std::ostream& err);
 CLI::App* add_predict_command(CLI::App& app, Runner& run);
+
+struct PickCommand {
+  std::filesystem::path model;  // run folder
+  std::filesystem::path image;  // the picture
+  std::string target;           // an object's number or a class name, or empty
+  bool json = false;
+  std::filesystem::path picture;  // FILE.png, or empty
+  double threshold = 0.5;
+  std::string weights = "best";
+  int threads = 0;
+  std::string device = "auto";
+};
+int run_pick(const PickCommand& cmd, std::ostream& out, std::ostream& err);
+CLI::App* add_pick_command(CLI::App& app, Runner& run);
 
 struct BenchCommand {
   std::filesystem::path model;  // run folder, or empty for an untrained `config`

@@ -1,4 +1,5 @@
 // The vmrn program: `vmrn train` on the bundled sample's tensors, its files, resume and refusals.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include "program.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
+#include "vmrd/classes.hpp"
 #include "vmrd/dataset.hpp"
 #include "vmrd/file_io.hpp"
 #include "vmrd/image_sets.hpp"
@@ -150,6 +152,120 @@ TEST(VmrnCli, PredictWritesAPredictionsFileThatVmrdEvalReads) {
                           q(dir / "p2.json"));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_EQ(bad.err, (dir / "empty" / "checkpoint.pt").string() + ": not a vmrn checkpoint\n");
+}
+
+// predict --images: a folder of plain pictures (no dataset), the detections named by the run's
+// classes, the pictures of the scenes with --pictures; a picture that cannot be read is named on
+// stderr, the others are predicted, and the exit code is 1.
+TEST(VmrnCli, PredictOnPlainPictures) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  const fs::path sample = testing::test_data_dir() / "sample";
+  ASSERT_EQ(train_one_step(dir, "run", "").exit_code, 0);
+  fs::create_directories(dir / "pictures");
+  for (const std::string id : {"00001", "00002"})
+    fs::copy_file(sample / "JPEGImages" / (id + ".jpg"), dir / "pictures" / (id + ".jpg"));
+  const std::string base = "predict --model " + q(dir / "run") + " --threads 1";
+  Result r = vmrn(base + " --images " + q(dir / "pictures") + " -o " + q(dir / "pred.json") +
+                  " --pictures " + q(dir / "drawn"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "predicted 2 pictures to " + (dir / "pred.json").string() + "\n");
+  const vmrn::Predictions p = vmrn::read_predictions(dir / "pred.json");
+  ASSERT_EQ(p.images.size(), 2u);
+  EXPECT_EQ(p.images[0].id, "00001");
+  EXPECT_FALSE(p.images[0].gt_relations.has_value());
+  const std::vector<std::string> classes = vmrd::load_class_list(sample);
+  for (const vmrn::Detection& d : p.images[1].detections)
+    EXPECT_NE(std::find(classes.begin(), classes.end(), d.label), classes.end()) << d.label;
+  EXPECT_TRUE(fs::exists(dir / "drawn" / "00001.png"));
+  EXPECT_TRUE(fs::exists(dir / "drawn" / "00002.png"));
+
+  write_file_atomic(dir / "pictures" / "broken.png", "not a png");
+  r = vmrn(base + " --images " + q(dir / "pictures") + " -o " + q(dir / "pred2.json"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "vmrn predict: " + (dir / "pictures" / "broken.png").string() +
+                       ": cannot decode it as a JPEG or PNG picture\n");
+  EXPECT_EQ(r.out, "predicted 2 pictures to " + (dir / "pred2.json").string() + " (1 not read)\n");
+  EXPECT_EQ(vmrn::read_predictions(dir / "pred2.json").images.size(), 2u);
+
+  fs::create_directories(dir / "nothing");
+  r = vmrn(base + " --images " + q(dir / "nothing") + " -o " + q(dir / "pred3.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir / "nothing").string() +
+                       ": no picture could be read (no .jpg, .jpeg or .png file)\n");
+  EXPECT_FALSE(fs::exists(dir / "pred3.json"));
+  r = vmrn(base + " -o " + q(dir / "pred4.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--data or --images is required"), std::string::npos) << r.err;
+  r = vmrn(base + " --data " + q(sample) + " --images " + q(dir / "pictures") + " -o " +
+           q(dir / "pred5.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--data excludes --images"), std::string::npos) << r.err;
+}
+
+// vmrn pick: the objects, what rests on what and the pick order of one picture, as text, as JSON
+// (the same scene) and as a picture; --target by number or class; errors with exit 2.
+TEST(VmrnCli, PickPrintsTheObjectsTheTreeAndThePickOrder) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  const fs::path sample = testing::test_data_dir() / "sample";
+  ASSERT_EQ(train_one_step(dir, "run", "").exit_code, 0);
+  const fs::path picture = sample / "JPEGImages" / "00001.jpg";
+  // An untrained network's scores are low: keep every detection, so there is a scene to order.
+  const std::string base =
+      "pick --model " + q(dir / "run") + " " + q(picture) + " --threads 1 --threshold 0";
+  Result r = vmrn(base + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("picture"), "00001.jpg");
+  const std::size_t n = j.at("objects").size();
+  ASSERT_GT(n, 1u);
+  std::size_t in_layers = 0;
+  for (const auto& layer : j.at("layers")) in_layers += layer.size();
+  EXPECT_EQ(in_layers, n);
+  EXPECT_EQ(j.at("sequence").size(), n);
+  EXPECT_EQ(j.at("first"), j.at("sequence").at(0));
+  EXPECT_EQ(j.at("objects").at(0).at("index"), 1);
+  for (const auto& s : j.at("supports")) {
+    EXPECT_GE(s.at("child").get<int>(), 1);
+    EXPECT_LE(s.at("parent").get<std::size_t>(), n);
+  }
+
+  r = vmrn(base + " --picture " + q(dir / "scene.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(
+      r.out.rfind("00001.jpg: " + std::to_string(n) + " objects (detections of score >= 0)\n", 0),
+      0u)
+      << r.out;
+  EXPECT_NE(r.out.find("\npick order (the objects of a layer in any order):\n  layer 1: "),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\npick first: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\nwrote " + (dir / "scene.png").string() + "\n"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "scene.png"));
+
+  const std::string label = j.at("objects").at(0).at("label");
+  r = vmrn(base + " --target " + label);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\nto pick 1 (" + label + "): "), std::string::npos) << r.out;
+  r = vmrn(base + " --target 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\nto pick 1 (" + label + "): "), std::string::npos) << r.out;
+
+  r = vmrn(base + " --target 999");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--target 999: the picture has " + std::to_string(n) + " objects (1 to " +
+                       std::to_string(n) + ")\n");
+  r = vmrn(base + " --target unicorn");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--target unicorn: no unicorn was detected\n");
+  r = vmrn(base + " --picture " + q(dir / "scene.jpg"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--picture " + (dir / "scene.jpg").string() + ": not a .png file\n");
+  write_file_atomic(dir / "broken.jpg", "not a picture");
+  r = vmrn("pick --model " + q(dir / "run") + " " + q(dir / "broken.jpg") + " --threads 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir / "broken.jpg").string() + ": cannot decode it as a JPEG or PNG picture\n");
 }
 
 // The main job's chain on the bundled sample: train with validation, predict, report, bench.

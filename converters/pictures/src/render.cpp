@@ -568,7 +568,7 @@ void draw_scenes(cv::Mat& canvas_image, const Scene& gt, const Scene* pred, cons
 
 // The panel's legend: arrows, circles, boxes, and what of predictions and cycles is shown.
 void add_legend(std::vector<Block>& blocks, const Scene& gt, const Scene* pred,
-                std::size_t unmatched, const Style& st) {
+                std::size_t unmatched, const std::string& annotation_source, const Style& st) {
   const int gap = st.px(10);
   blocks.push_back(text_block("Legend", st.heading, st.text + 1, kInk, gap));
   blocks.push_back(
@@ -581,7 +581,9 @@ void add_legend(std::vector<Block>& blocks, const Scene& gt, const Scene* pred,
         layer_circle(img, {r.x + r.width / 2, r.y + r.height / 2}, "1", kInk, false, st);
       }));
   const cv::Scalar sample_color = scalar(render_object_color(0));
-  blocks.push_back(legend_line("ground truth: #<index> class", st, [=](cv::Mat& img, cv::Rect r) {
+  std::string source = annotation_source;
+  for (char& c : source) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  blocks.push_back(legend_line(source + ": #<index> class", st, [=](cv::Mat& img, cv::Rect r) {
     const cv::Rect box(r.x + 4, r.y + 3, r.width - 8, r.height - 6);
     cv::rectangle(img, box, kOutline, halo(st.box));
     cv::rectangle(img, box, sample_color, st.box);
@@ -625,7 +627,7 @@ std::vector<Block> panel_blocks(const Annotation& annotation, const RenderOption
   title += title.empty() ? counts : ": " + counts;
   blocks.push_back(text_block(title, st.title, st.text + 1, kInk, section_gap));
   blocks.push_back(
-      text_block("Ground truth: what rests on what", st.heading, st.text + 1, kInk, gap));
+      text_block(options.source + ": what rests on what", st.heading, st.text + 1, kInk, gap));
   if (gt.items.empty()) {
     blocks.push_back(text_block("no objects", st.font, st.text, kMuted, section_gap));
   } else {
@@ -643,7 +645,7 @@ std::vector<Block> panel_blocks(const Annotation& annotation, const RenderOption
       blocks.push_back(tree_block(pred->tree, st, assumed, section_gap));
     }
   }
-  add_legend(blocks, gt, pred, unmatched, st);
+  add_legend(blocks, gt, pred, unmatched, options.source, st);
   std::vector<std::string> notes = warnings;
   notes.insert(notes.end(), options.notes.begin(), options.notes.end());
   if (!notes.empty()) blocks.back().height += gap;

@@ -25,6 +25,18 @@
 
 namespace vmrd {
 
+cv::Mat tensor_image(const cv::Mat& bgr, int size) {
+  if (bgr.empty() || bgr.type() != CV_8UC3)
+    throw std::invalid_argument("tensor_image: an 8-bit, 3-channel picture is needed");
+  if (size < 1) throw std::invalid_argument("tensor_image: size below 1");
+  cv::Mat resized;
+  const bool shrink = bgr.cols >= size && bgr.rows >= size;
+  cv::resize(bgr, resized, cv::Size(size, size), 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
+  cv::Mat rgb;
+  cv::cvtColor(resized, rgb, cv::COLOR_BGR2RGB);
+  return rgb.isContinuous() ? rgb : rgb.clone();
+}
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -185,12 +197,7 @@ cv::Mat load_image(const fs::path& root, const std::string& id, int size, int& w
   if (bgr.empty()) throw ParseError(path.string(), 0, 0, "cannot decode the image");
   width = bgr.cols;
   height = bgr.rows;
-  cv::Mat resized;
-  const bool shrink = bgr.cols >= size && bgr.rows >= size;
-  cv::resize(bgr, resized, cv::Size(size, size), 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
-  cv::Mat rgb;
-  cv::cvtColor(resized, rgb, cv::COLOR_BGR2RGB);
-  return rgb.isContinuous() ? rgb : rgb.clone();
+  return tensor_image(bgr, size);
 }
 
 void add_image(const fs::path& root, const std::string& id, const std::vector<std::string>& names,

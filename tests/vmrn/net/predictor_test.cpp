@@ -6,10 +6,13 @@
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "sample_tensors.hpp"
 #include "support/temp_dir.hpp"
 #include "vmrd/dataset.hpp"
+#include "vmrd/file_io.hpp"
 #include "vmrd/tensors/tensors.hpp"
 #include "vmrn/net/data_loader.hpp"
 #include "vmrn/net/detection_output.hpp"
@@ -103,6 +106,83 @@ TEST(Predictor, PredictsEveryImageInTheFileFormat) {
 // predict with flip: the detections are those of the two passes averaged per default box (the
 // flipped one mirrored back), and the relation scores the mean of the two passes', the boxes
 // mirrored on the flipped map; both differ from the plain prediction's.
+// Plain pictures go through the tensor file's conversion: the sample's JPEGs as pictures give the
+// predictions of its tensor file, to the bit, but without gt_relations (no annotations). A PNG of
+// another size is read too; a picture that cannot be read is named with why, and the others go
+// on.
+TEST(Predictor, PicturesArePredictedAsTheirTensorsAndFailuresAreNamed) {
+  vmrd::testing::TempDir dir;
+  vmrd::testing::sample_tensors(dir);
+  const vmrd::TensorFile file(dir / "t.h5");
+  torch::manual_seed(0);
+  NetConfig config = make_config("compact", static_cast<int>(file.classes().size()), 64);
+  config.max_detections = 5;
+  Vmrn net(config);
+  PredictOptions options;
+  options.batch_size = 3;
+  options.relation_threshold = 0.02;
+  const Predictions from_tensors = predict(*net, file, options);
+
+  const std::filesystem::path pictures = dir / "pictures";
+  std::filesystem::create_directories(pictures);
+  const std::filesystem::path sample = vmrd::testing::test_data_dir() / "sample" / "JPEGImages";
+  for (std::size_t k = 0; k < file.size(); ++k)
+    std::filesystem::copy_file(sample / (file.sample(k).id + ".jpg"),
+                               pictures / (file.sample(k).id + ".JPG"));
+  const cv::Mat first = cv::imread((sample / (file.sample(0).id + ".jpg")).string());
+  cv::Mat small;
+  cv::resize(first, small, cv::Size(123, 77));
+  cv::imwrite((pictures / "small.png").string(), small);
+  cv::imwrite((pictures / (file.sample(1).id + ".png")).string(), small);  // a second id
+  vmrd::write_file_atomic(pictures / "broken.jpg", "not a picture");
+  vmrd::write_file_atomic(pictures / "empty.png", "");
+  vmrd::write_file_atomic(pictures / "notes.txt", "not a picture's name");
+  std::filesystem::create_directories(pictures / "sub.png");
+
+  const std::vector<std::filesystem::path> files = picture_files(pictures);
+  ASSERT_EQ(files.size(), file.size() + 4);  // not notes.txt, not the folder
+  EXPECT_TRUE(std::is_sorted(files.begin(), files.end()));
+  std::size_t calls = 0;
+  options.progress = [&](std::size_t done, std::size_t total) {
+    ++calls;
+    EXPECT_EQ(total, files.size());
+    EXPECT_EQ(done, calls);
+  };
+  const PicturePredictions p = predict_pictures(*net, file.classes(), files, options);
+  EXPECT_EQ(calls, files.size());
+  ASSERT_EQ(p.predictions.images.size(), file.size() + 1);
+  EXPECT_EQ(p.predictions.relation_score_threshold, 0.02);
+  ASSERT_EQ(p.paths.size(), p.predictions.images.size());
+  for (const ImagePredictions& image : from_tensors.images) {
+    const auto it = std::find_if(p.predictions.images.begin(), p.predictions.images.end(),
+                                 [&](const ImagePredictions& q) { return q.id == image.id; });
+    ASSERT_NE(it, p.predictions.images.end()) << image.id;
+    EXPECT_EQ(it->detections, image.detections) << image.id;
+    EXPECT_EQ(it->relations, image.relations) << image.id;
+    EXPECT_FALSE(it->gt_relations.has_value());
+  }
+  const auto small_it = std::find_if(p.predictions.images.begin(), p.predictions.images.end(),
+                                     [](const ImagePredictions& q) { return q.id == "small"; });
+  ASSERT_NE(small_it, p.predictions.images.end());
+  for (const Detection& d : small_it->detections) {  // in the picture's own pixels
+    EXPECT_GE(d.box.xmin, 1 - 1e-3);
+    EXPECT_LE(d.box.xmax, 123 + 1e-3);
+    EXPECT_LE(d.box.ymax, 77 + 1e-3);
+  }
+  ASSERT_EQ(p.failures.size(), 3u);
+  EXPECT_EQ(p.failures[0].path.filename(), file.sample(1).id + ".png");
+  EXPECT_EQ(p.failures[0].reason,
+            "its id '" + file.sample(1).id + "' is that of " + file.sample(1).id + ".JPG");
+  EXPECT_EQ(p.failures[1].path.filename(), "broken.jpg");
+  EXPECT_EQ(p.failures[1].reason, "cannot decode it as a JPEG or PNG picture");
+  EXPECT_EQ(p.failures[2].path.filename(), "empty.png");
+  EXPECT_EQ(p.failures[2].reason, "an empty file");
+  EXPECT_THROW(picture_files(pictures / "notes.txt"), std::runtime_error);
+  calls = 0;  // refused before any picture is read
+  EXPECT_THROW(predict_pictures(*net, {"one"}, files, options), std::invalid_argument);
+  EXPECT_EQ(calls, 0u);
+}
+
 TEST(Predictor, FlipAveragesThePassesOfTheImageAndOfItsMirrorImage) {
   vmrd::testing::TempDir dir;
   vmrd::testing::sample_tensors(dir);

@@ -17,6 +17,7 @@
 
 #include "sample_tensors.hpp"
 #include "support/temp_dir.hpp"
+#include "vmrd/classes.hpp"
 #include "vmrd/file_io.hpp"
 #include "vmrd/tensors/tensors.hpp"
 #include "vmrn/net/checkpoint.hpp"
@@ -58,6 +59,45 @@ std::string refusal(TrainOptions bad, const vmrd::testing::TempDir& dir) {
     return e.what();
   }
   return "no error";
+}
+
+// A run keeps its class names (classes.txt, the training tensors' list): what predictions on
+// plain pictures name their detections by. A run folder without it (from before) falls back to
+// the training tensors train.json names; without those either, the error says so.
+TEST(Trainer, RunKeepsItsClassNames) {
+  vmrd::testing::TempDir dir;
+  vmrd::testing::sample_tensors(dir);
+  TrainOptions o;
+  o.data = dir / "t.h5";
+  o.out = dir / "run";
+  o.iterations = 1;
+  o.batch_size = 2;
+  o.threads = 1;
+  train(o);
+  const std::vector<std::string> classes = vmrd::TensorFile(dir / "t.h5").classes();
+  EXPECT_EQ(vmrd::read_class_file(o.out / "classes.txt"), classes);
+  EXPECT_EQ(run_classes(o.out), classes);
+  std::filesystem::remove(o.out / "classes.txt");
+  EXPECT_EQ(run_classes(o.out), classes);
+  o.resume = true;  // a resume writes it again
+  o.iterations = 2;
+  train(o);
+  EXPECT_EQ(vmrd::read_class_file(o.out / "classes.txt"), classes);
+  std::filesystem::remove(o.out / "classes.txt");
+  std::filesystem::rename(dir / "t.h5", dir / "moved.h5");
+  try {
+    run_classes(o.out);
+    FAIL() << "no throw";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind(o.out.string() +
+                          ": no classes.txt, and the class list of its training "
+                          "tensors cannot be read (" +
+                          std::filesystem::absolute(dir / "t.h5").string() + "): ",
+                      0),
+              0u)
+        << m;
+  }
 }
 
 TEST(Trainer, ResumedRunEndsExactlyWhereTheUninterruptedOneEnds) {

@@ -112,6 +112,32 @@ TEST(RenderAnnotation, ReportsWhatDoesNotFit) {
   EXPECT_EQ(r.warnings[1], "detection d0: class \"notebok\" is not in the class list");
 }
 
+// A predicted scene drawn as what the robot sees: its objects in the image, no ground truth, and
+// a panel that says so ("Predicted"), with the first pick. The image part is the image with the
+// scene's boxes, as the annotation made of the scene draws them.
+TEST(PredictedScenePicture, DrawsTheSceneAsAnAnnotationLabelledPredicted) {
+  vmrn::ImagePredictions p = predictions();
+  p.relations.push_back({1, 0, Relation::parent});  // and the notebook on the pen: a cycle
+  const vmrn::PredictedScene s = vmrn::predicted_scene(p, 0.5);
+  ASSERT_EQ(s.annotation.objects.size(), 2u);
+  EXPECT_EQ(vmrn::scene_object_label(s, 2), "2 (pen)");
+  EXPECT_EQ(vmrn::scene_object_label(s, 3), "3");
+  const Rendering picture = vmrn::predicted_scene_picture(grey_image(), s, "x");
+  EXPECT_TRUE(picture.warnings.empty());
+  Annotation as_annotation = s.annotation;
+  as_annotation.size = {grey_image().cols, grey_image().rows, 3};
+  RenderOptions options;
+  options.title = "x";
+  options.source = "Predicted";
+  const Rendering plain = render_annotation(grey_image(), as_annotation, options);
+  EXPECT_EQ(
+      cv::norm(picture.image(picture.image_area), plain.image(plain.image_area), cv::NORM_INF), 0);
+  // The panels differ: the first pick, the scores and the support left out are its notes.
+  EXPECT_GT(cv::norm(picture.image(picture.panel_area).rowRange(0, plain.panel_area.height),
+                     plain.image(plain.panel_area), cv::NORM_INF),
+            0);
+}
+
 TEST(RenderToFile, WritesThePngItDescribesTheSameEachTime) {
   testing::TempDir dir;
   vmrn::RenderFileOptions o;

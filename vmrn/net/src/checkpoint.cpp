@@ -138,4 +138,12 @@ TrainState load_checkpoint(const std::filesystem::path& path, VmrnImpl& net,
   return state;
 }
 
+Vmrn load_run_network(const std::filesystem::path& run, Weights which, const c10::Device& device) {
+  const std::filesystem::path checkpoint = run / "checkpoint.pt";
+  Vmrn net(read_checkpoint_config(checkpoint));
+  load_weights(checkpoint, *net, which);
+  net->to(device);
+  return net;
+}
+
 }  // namespace vmrn

@@ -14,7 +14,9 @@
 #include <torch/torch.h>
 #include <nlohmann/json.hpp>
 
+#include "vmrd/classes.hpp"
 #include "vmrd/file_io.hpp"
+#include "vmrd/tensors/tensors.hpp"
 #include "vmrn/net/checkpoint.hpp"
 #include "vmrn/net/data_loader.hpp"
 #include "vmrn/net/device.hpp"
@@ -543,6 +545,12 @@ class Run {
   // Steps until a bound is reached, validating every epoch and at the end, checkpointing every
   // checkpoint_every iterations and at the end.
   TrainSummary run() {
+    const std::filesystem::path classes = paths_.out / "classes.txt";
+    if (!std::filesystem::exists(classes)) {
+      std::string text;
+      for (const std::string& name : loader_.file().classes()) text += name + "\n";
+      vmrd::write_file_atomic(classes, text);
+    }
     log_.open(paths_.log, std::ios::app);
     networks_.net->train();
     while ((o_.iterations <= 0 || state_.iteration < o_.iterations) &&
@@ -668,6 +676,21 @@ class Run {
 void check(const TrainOptions& o) {
   check_bounds(o);
   check_run(o, Source{"train: ", false});
+}
+
+std::vector<std::string> run_classes(const std::filesystem::path& run) {
+  const std::filesystem::path classes = run / "classes.txt";
+  if (std::filesystem::exists(classes)) return vmrd::read_class_file(classes);
+  std::string data;
+  try {
+    std::ifstream in(run / "train.json");
+    data = json::parse(in).at("data").get<std::string>();
+    return vmrd::TensorFile(data).classes();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(
+        run.string() + ": no classes.txt, and the class list of its training " +
+        "tensors cannot be read" + (data.empty() ? "" : " (" + data + ")") + ": " + e.what());
+  }
 }
 
 TrainOptions recipe_options() {

@@ -12,6 +12,9 @@
 #include "vmrd/classes.hpp"
 #include "vmrd/dataset.hpp"
 #include "vmrd/error.hpp"
+#include "vmrd/number.hpp"
+#include "vmrd/relation_graph.hpp"
+#include "vmrd/utf8.hpp"
 #include "vmrd/xml_io.hpp"
 #include "vmrn/metrics/metrics.hpp"
 
@@ -155,6 +158,36 @@ RenderFileResult render_to_file(const RenderFileOptions& options) {
   result.relation_score_threshold = threshold;
   result.warnings.insert(result.warnings.begin(), picture.warnings.begin(), picture.warnings.end());
   return result;
+}
+
+std::string scene_object_label(const PredictedScene& scene, int index) {
+  const auto& objects = scene.annotation.objects;
+  if (index < 1 || static_cast<std::size_t>(index) > objects.size()) return std::to_string(index);
+  return std::to_string(index) + " (" +
+         vmrd::escape_invalid_utf8(objects[static_cast<std::size_t>(index) - 1].name) + ")";
+}
+
+vmrd::Rendering predicted_scene_picture(const cv::Mat& image, const PredictedScene& scene,
+                                        const std::string& title) {
+  vmrd::Annotation annotation = scene.annotation;
+  annotation.size = {image.cols, image.rows, image.channels()};
+  vmrd::RenderOptions options;
+  options.title = title;
+  options.source = "Predicted";
+  const std::vector<int> sequence = vmrd::pick_sequence(annotation, std::nullopt);
+  options.notes.push_back(sequence.empty()
+                              ? "nothing detected"
+                              : "pick first: " + scene_object_label(scene, sequence[0]));
+  for (std::size_t k = 0; k < scene.scores.size(); ++k)
+    options.notes.push_back(scene_object_label(scene, static_cast<int>(k) + 1) + ": score " +
+                            vmrd::format_printf("%.2f", scene.scores[k]));
+  for (const PredictedSupport& s : scene.supports)
+    if (!s.kept)
+      options.notes.push_back(
+          "left out, would close a cycle: " + scene_object_label(scene, s.child) + " on " +
+          scene_object_label(scene, s.parent) + " (" + vmrd::format_printf("%.2f", s.confidence) +
+          ")");
+  return vmrd::render_annotation(image, annotation, options);
 }
 
 }  // namespace vmrn

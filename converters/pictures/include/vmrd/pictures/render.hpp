@@ -33,6 +33,10 @@ namespace vmrd {
 struct RenderOptions {
   std::string title;               // the panel's first line (e.g. the image id); may be empty
   std::vector<std::string> notes;  // extra lines at the end of the panel (wrapped to fit)
+  // What the annotation is, in the tree's heading ("<source>: what rests on what") and the
+  // legend ("<source, lower case>: #<index> class"): "Ground truth", or e.g. "Predicted" for a
+  // model's scene drawn as an annotation (vmrn::predicted_scene_picture).
+  std::string source = "Ground truth";
 };
 
 // A model's detections as the picture draws them: dashed boxes labelled d<position> with class

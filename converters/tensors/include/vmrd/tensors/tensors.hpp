@@ -60,6 +60,13 @@ TensorExportSummary export_tensors(const std::filesystem::path& root,
                                    const std::filesystem::path& output,
                                    const TensorExportOptions& options = {});
 
+// A decoded picture (8-bit BGR, as cv::imread gives it) as the tensor file stores images: resized
+// to size x size (cv::INTER_AREA when both sides shrink, else cv::INTER_LINEAR), RGB, continuous.
+// The one home of that conversion: export_tensors uses it, and so do the predictions on plain
+// pictures (vmrn predict --images). Throws std::invalid_argument for another picture type or a
+// size below 1.
+cv::Mat tensor_image(const cv::Mat& bgr, int size);
+
 // One image of a tensor file.
 struct TensorSample {
   std::string id;

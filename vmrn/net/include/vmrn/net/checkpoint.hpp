@@ -58,4 +58,9 @@ enum class Weights { best, trained, averaged };
 // Loads only the weights and buffers (for prediction), with the same checks.
 void load_weights(const std::filesystem::path& path, VmrnImpl& net, Weights which = Weights::best);
 
+// The network of a run folder (vmrn train's RUN) ready to predict: built from RUN/checkpoint.pt's
+// config, `which` weights loaded, moved to `device`. Throws as read_checkpoint_config and
+// load_weights do.
+Vmrn load_run_network(const std::filesystem::path& run, Weights which, const c10::Device& device);
+
 }  // namespace vmrn

@@ -16,7 +16,10 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "vmrd/tensors/tensors.hpp"
 #include "vmrd/types.hpp"
@@ -34,7 +37,8 @@ struct PredictOptions {
   // (mirrored back) boxes per default box before NMS, and relation scores are the mean of the
   // two passes' (the boxes mirrored on the flipped shared map). Twice the network's time.
   bool flip = false;
-  std::function<void(std::size_t done, std::size_t total)> progress;  // after each batch
+  std::function<void(std::size_t done, std::size_t total)>
+      progress;  // after each batch (predict_pictures: each picture)
 };
 
 // Runs `net` in evaluation mode without gradients over every image of `file`, in file order.
@@ -42,6 +46,43 @@ struct PredictOptions {
 // classes, or for a batch size of 0.
 Predictions predict(VmrnImpl& net, const vmrd::TensorFile& file,
                     const PredictOptions& options = {});
+
+// The predictions of `samples` (one batch: their id, width, height and image; with
+// `ground_truth`, their boxes and indices for gt_relations, else gt_relations is left absent),
+// `classes` naming the network's classes, in `samples`' order; evaluation mode, no gradients.
+// Throws std::invalid_argument when `classes` has another size than the network's classes.
+std::vector<ImagePredictions> predict_samples(VmrnImpl& net,
+                                              const std::vector<vmrd::TensorSample>& samples,
+                                              const std::vector<std::string>& classes,
+                                              const PredictOptions& options, bool ground_truth);
+
+// The pictures of a folder that `vmrn predict --images` reads: its regular files whose names end
+// in .jpg, .jpeg or .png (any case), sorted by name; not its subfolders. Throws
+// std::runtime_error naming the folder when it is not one.
+std::vector<std::filesystem::path> picture_files(const std::filesystem::path& folder);
+
+struct PictureFailure {
+  std::filesystem::path path;
+  std::string reason;  // "cannot open it: Permission denied", "an empty file", ...
+};
+
+struct PicturePredictions {
+  // One image per picture read, in the pictures' order, its id the file name without its
+  // extension, no gt_relations (there are no annotations); relation_score_threshold set.
+  Predictions predictions;
+  std::vector<std::filesystem::path> paths;  // the picture of each image of `predictions`
+  std::vector<PictureFailure> failures;      // the pictures not read, in order, with why
+};
+
+// Predictions for plain pictures (JPEG or PNG, any size; no annotations): each decoded, turned
+// into the network's input as the tensor file's images are (vmrd::tensor_image), its boxes in its
+// own pixels. A picture that cannot be opened or decoded, or whose id another picture already has
+// (a.jpg and a.png), is listed in `failures` with why, and the others go on. `classes` names the
+// network's classes (run_classes). Throws std::invalid_argument for a batch size of 0 or a class
+// list of another size.
+PicturePredictions predict_pictures(VmrnImpl& net, const std::vector<std::string>& classes,
+                                    const std::vector<std::filesystem::path>& pictures,
+                                    const PredictOptions& options = {});
 
 // The ground truth of a tensor file as a dataset that vmrn::evaluate scores predictions against:
 // one annotation per image, ids in file order, the file's class list; each object's class name,

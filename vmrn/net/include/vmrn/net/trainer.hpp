@@ -16,7 +16,9 @@
 //   rel_accuracy (null when absent), obj_recall, obj_precision, img_accuracy (fractions, as
 //   vmrd eval --json), and weights: "averaged" (the moving average, with ema) or "trained". A
 //   resumed run drops the lines after the checkpoint's iteration;
-// - curves.png: the training curves (curves.hpp), redrawn at every checkpoint and validation.
+// - curves.png: the training curves (curves.hpp), redrawn at every checkpoint and validation;
+// - classes.txt: the training tensors' class list, the names of the network's classes (written
+//   when the run starts, or when a resumed run has none).
 #pragma once
 
 #include <cstdint>
@@ -146,6 +148,11 @@ struct TrainSummary {
 // at 70% and 90% of the run, no quarter turns, the class head, the relation loss weighted by its
 // pairs and a moving average of the weights (decay 0.999).
 TrainOptions recipe_options();
+
+// The names of a run's classes: RUN/classes.txt, else (runs from before it) the class list of
+// the training tensors its train.json names. Throws std::runtime_error naming the folder when
+// neither can be read.
+std::vector<std::string> run_classes(const std::filesystem::path& run);
 
 // Checks a run's options, the one list of the checks of train() and `vmrn train`: throws
 // std::invalid_argument naming the option's flag ("train: --ema is in [0, 1), not 1") for no bound

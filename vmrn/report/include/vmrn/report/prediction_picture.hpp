@@ -10,6 +10,7 @@
 
 #include "vmrd/pictures/render.hpp"
 #include "vmrd/types.hpp"
+#include "vmrn/metrics/pick.hpp"
 #include "vmrn/metrics/predictions.hpp"
 
 namespace vmrn {
@@ -46,5 +47,16 @@ struct RenderFileResult {
 // annotation, image or predictions file that cannot be read (naming it), std::invalid_argument
 // for an output that is not a .png file or that is one of the inputs.
 RenderFileResult render_to_file(const RenderFileOptions& options);
+
+// The picture of a predicted scene (`vmrn pick --picture`, `vmrn predict --pictures`) over its
+// `image`: the kept detections as the objects (<index> 1, 2, ... best first, with their class),
+// an arrow for each support of the tree, each object's pick layer, and the tree in the panel,
+// whose notes name the first pick, each object's score and the supports left out because they
+// would have closed a cycle. Throws as vmrd::render_annotation does.
+vmrd::Rendering predicted_scene_picture(const cv::Mat& image, const PredictedScene& scene,
+                                        const std::string& title);
+
+// "2 (pen)": an object of a predicted scene by its <index> and class.
+std::string scene_object_label(const PredictedScene& scene, int index);
 
 }  // namespace vmrn
