@@ -21,6 +21,12 @@ using vmrd::cli::kExitOk;
 using vmrd::cli::kExitUsage;
 using vmrd::cli::Runner;
 
+// The help of --scores (predict, pick): NetConfig::detection_scores.
+inline const char* scores_help() {
+  return "How detections are scored: class (per class, NMS per class; the run's unless it says "
+         "otherwise) or objectness (objectness x P(class | object), NMS over all classes)";
+}
+
 struct PredictCommand {
   std::filesystem::path model;   // run folder
   std::filesystem::path data;    // dataset folder, or
@@ -31,6 +37,7 @@ struct PredictCommand {
   double relation_threshold = 0.5;
   std::string weights = "best";  // best, trained or averaged (vmrn::Weights)
   bool flip = false;             // PredictOptions::flip
+  std::string scores;            // NetConfig::detection_scores, or empty: the run's
   int threads = 0;
   std::string device = "auto";
 };
@@ -45,6 +52,7 @@ struct PickCommand {
   std::filesystem::path picture;  // FILE.png, or empty
   double threshold = 0.5;
   std::string weights = "best";
+  std::string scores;  // NetConfig::detection_scores, or empty: the run's
   int threads = 0;
   std::string device = "auto";
 };

@@ -130,6 +130,7 @@ int run_pick(const PickCommand& cmd, std::ostream& out, std::ostream& err) {
                                 : cmd.weights == "averaged" ? Weights::averaged
                                                             : Weights::best,
                                 resolve_device(cmd.device));
+    if (!cmd.scores.empty()) net->set_detection_scores(cmd.scores);
     PredictOptions options;
     options.relation_threshold = cmd.threshold;
     const PicturePredictions result =
@@ -177,6 +178,8 @@ CLI::App* add_pick_command(CLI::App& app, Runner& run) {
       ->check(cli::number_in(0, 1));
   sub->add_option("--weights", cmd->weights, "best (the default), trained or averaged")
       ->check(CLI::IsMember({"best", "trained", "averaged"}));
+  sub->add_option("--scores", cmd->scores, scores_help())
+      ->check(CLI::IsMember({"class", "objectness"}));
   sub->add_option("--threads", cmd->threads, "libtorch threads (default: all cores)")
       ->check(cli::whole_number_at_least(1));
   sub->add_option("--device", cmd->device, device_help());

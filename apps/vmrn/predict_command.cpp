@@ -78,6 +78,7 @@ int run_predict(const PredictCommand& cmd, std::ostream& out, std::ostream& err)
   return cli::guarded(err, [&] {
     set_threads(cmd.threads);
     Vmrn net = load_run_network(cmd.model, weights_of(cmd.weights), resolve_device(cmd.device));
+    if (!cmd.scores.empty()) net->set_detection_scores(cmd.scores);
     PredictOptions options;
     options.relation_threshold = cmd.relation_threshold;
     options.flip = cmd.flip;
@@ -144,6 +145,8 @@ CLI::App* add_predict_command(CLI::App& app, Runner& run) {
   sub->add_flag("--flip", cmd->flip,
                 "Also run every image flipped left to right and average the two passes' "
                 "detections (per default box, before NMS) and relation scores (twice the time)");
+  sub->add_option("--scores", cmd->scores, scores_help())
+      ->check(CLI::IsMember({"class", "objectness"}));
   sub->add_option("--threads", cmd->threads, "libtorch threads (default: all cores)")
       ->check(cli::whole_number_at_least(1));
   sub->add_option("--device", cmd->device, device_help());

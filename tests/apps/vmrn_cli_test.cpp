@@ -203,6 +203,30 @@ TEST(VmrnCli, PredictOnPlainPictures) {
   EXPECT_NE(r.err.find("--data excludes --images"), std::string::npos) << r.err;
 }
 
+// --scores objectness scores a trained run's detections by objectness (class-agnostic NMS): the
+// same images give other detections, the same ground-truth relations; another value is refused.
+TEST(VmrnCli, PredictScores) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  const fs::path sample = testing::test_data_dir() / "sample";
+  ASSERT_EQ(train_one_step(dir, "run", "").exit_code, 0);
+  const std::string base =
+      "predict --model " + q(dir / "run") + " --data " + q(sample) + " --threads 1 -o ";
+  ASSERT_EQ(vmrn(base + q(dir / "class.json")).exit_code, 0);
+  ASSERT_EQ(vmrn(base + q(dir / "same.json") + " --scores class").exit_code, 0);
+  const Result r = vmrn(base + q(dir / "objects.json") + " --scores objectness");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(dir / "class.json"), read_file(dir / "same.json"));
+  const vmrn::Predictions a = vmrn::read_predictions(dir / "class.json");
+  const vmrn::Predictions b = vmrn::read_predictions(dir / "objects.json");
+  ASSERT_EQ(a.images.size(), b.images.size());
+  EXPECT_NE(a.images[0].detections, b.images[0].detections);
+  EXPECT_EQ(a.images[0].gt_relations, b.images[0].gt_relations);
+  const Result bad = vmrn(base + q(dir / "x.json") + " --scores area");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--scores: area not in {class,objectness}"), std::string::npos) << bad.err;
+}
+
 // vmrn pick: the objects, what rests on what and the pick order of one picture, as text, as JSON
 // (the same scene) and as a picture; --target by number or class; errors with exit 2.
 TEST(VmrnCli, PickPrintsTheObjectsTheTreeAndThePickOrder) {

@@ -16,6 +16,7 @@
 #include "vmrn/net/default_boxes.hpp"
 #include "vmrn/net/detection_output.hpp"
 #include "vmrn/net/multibox_loss.hpp"
+#include "vmrn/net/vmrn_model.hpp"
 
 namespace vmrn {
 namespace {
@@ -495,6 +496,84 @@ TEST(Detection, DecodesPerClassAndCapsTheCount) {
   // The default threshold 0.01 lets everything through but NMS still applies.
   // Class 0: prior 1 suppressed by prior 0; class 1: prior 2 and prior 1 (probability 0.018).
   EXPECT_EQ(detect(loc, conf, priors, config)[0].scores.size(0), 3);
+}
+
+// Objectness scoring: NMS among all classes at once (two overlapping boxes of different classes
+// are one object), each kept box scored objectness x P(class | object) for its best classes.
+TEST(Detection, ObjectnessIsClassAgnosticAndScoresTheClassesOfEachBox) {
+  NetConfig config = make_config("compact", 3, 300);
+  const at::Tensor priors = to_center(
+      torch::tensor({0.1f, 0.1f, 0.3f, 0.3f, 0.12f, 0.1f, 0.32f, 0.3f, 0.6f, 0.6f, 0.8f, 0.9f})
+          .view({3, 4}));
+  // Probabilities [background, a, b, c]: box 0 an object split between a and b, box 1 (over box
+  // 0) says c, box 2 says c alone.
+  const at::Tensor probs =
+      torch::tensor({0.1f, 0.5f, 0.3f, 0.1f, 0.3f, 0.0f, 0.1f, 0.6f, 0.2f, 0.0f, 0.0f, 0.8f})
+          .view({1, 3, 4});
+  const DecodedOutput output{probs, to_corners(priors).unsqueeze(0)};
+  const std::vector<Detections> objects = select_objects(output, config, 0.01, 100);
+  ASSERT_EQ(objects.size(), 1u);
+  const Detections& d = objects[0];
+  // Box 0 (objectness 0.9) suppresses box 1 (0.7, IoU 0.82 > 0.45) whatever their classes.
+  ASSERT_EQ(d.scores.size(0), 2);
+  EXPECT_NEAR(d.scores[0].item<float>(), 0.9f, 1e-6);
+  EXPECT_NEAR(d.scores[1].item<float>(), 0.8f, 1e-6);
+  EXPECT_EQ(d.labels[0].item<std::int64_t>(), 0);
+  EXPECT_EQ(d.labels[1].item<std::int64_t>(), 2);
+  EXPECT_TRUE(torch::allclose(d.boxes[1], to_corners(priors)[2]));
+  EXPECT_TRUE(torch::allclose(d.class_probs[0], torch::tensor({5.0f, 3.0f, 1.0f}) / 9.0f));
+  // Per class, box 1 survives as a c beside box 2 (a: box 0; b: box 0; c: boxes 2 and 1).
+  EXPECT_EQ(select_detections(output, config, 0.01, 100)[0].scores.size(0), 4);
+
+  // Two classes a box (box 0: a 0.5, b 0.3; box 2: c 0.8 then a and b at 0), from 0.05.
+  const Detections scored = score_objects(d, d.class_probs, 2, 0.05, 100);
+  ASSERT_EQ(scored.scores.size(0), 3);
+  EXPECT_NEAR(scored.scores[0].item<float>(), 0.8f, 1e-6);  // box 2, c
+  EXPECT_EQ(scored.labels[0].item<std::int64_t>(), 2);
+  EXPECT_NEAR(scored.scores[1].item<float>(), 0.5f, 1e-6);  // box 0, a: 0.9 x 5/9
+  EXPECT_EQ(scored.labels[1].item<std::int64_t>(), 0);
+  EXPECT_NEAR(scored.scores[2].item<float>(), 0.3f, 1e-6);  // box 0, b
+  EXPECT_TRUE(torch::allclose(scored.boxes[1], to_corners(priors)[0]));
+  EXPECT_TRUE(torch::allclose(scored.boxes[2], to_corners(priors)[0]));
+  EXPECT_EQ(score_objects(d, d.class_probs, 1, 0.05, 100).scores.size(0), 2);
+  EXPECT_EQ(score_objects(d, d.class_probs, 2, 0.05, 2).scores.size(0), 2);  // the cap
+  EXPECT_EQ(score_objects(d, d.class_probs, 2, 0.6, 100).scores.size(0), 1);
+}
+
+// A network set to objectness scoring detects and rescores that way (the class head's classes
+// over their sum); set back, it gives the per-class detections again; another mode is refused.
+TEST(Detection, NetworkScoresByObjectnessWhenSetTo) {
+  torch::manual_seed(3);
+  NetConfig config = make_config("compact", 4, 64);
+  config.class_head = true;
+  config.max_detections = 20;
+  Vmrn net(config);
+  net->eval();
+  torch::NoGradGuard no_grad;
+  const at::Tensor images = torch::rand({2, 3, 64, 64});
+  const VmrnOutput out = net->forward(images);
+  const std::vector<Detections> per_class = net->rescore(out.shared(), {}, net->detect(out));
+  net->set_detection_scores("objectness");
+  const std::vector<Detections> objects = net->detect(out);
+  const std::vector<Detections> scored = net->rescore(out.shared(), {}, objects);
+  ASSERT_EQ(scored.size(), 2u);
+  for (std::size_t b = 0; b < 2; ++b) {
+    EXPECT_TRUE(objects[b].class_probs.defined());
+    std::vector<at::Tensor> boxes{objects[b].boxes};
+    const at::Tensor q =
+        torch::softmax(net->class_logits(out.shared().narrow(0, b, 1), boxes), 1).narrow(1, 1, 4);
+    const Detections expected =
+        score_objects(objects[b], q / q.sum(1, true), config.classes_per_box,
+                      config.score_threshold, config.max_detections);
+    EXPECT_TRUE(torch::allclose(scored[b].scores, expected.scores, 1e-5, 1e-6)) << b;
+    EXPECT_TRUE(torch::equal(scored[b].labels, expected.labels)) << b;
+    // At most one class of a box reaches 0.5.
+    EXPECT_LE((scored[b].scores >= 0.5).sum().item<std::int64_t>(), objects[b].scores.size(0));
+  }
+  net->set_detection_scores("class");
+  const std::vector<Detections> again = net->rescore(out.shared(), {}, net->detect(out));
+  EXPECT_TRUE(torch::equal(again[0].scores, per_class[0].scores));
+  EXPECT_THROW(net->set_detection_scores("area"), std::invalid_argument);
 }
 
 // Every default box of both configs has its mirror image (cx -> 1 - cx, the same cy, w and h),

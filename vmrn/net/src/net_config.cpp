@@ -160,6 +160,8 @@ const std::map<std::string, Field>& fields() {
       {"nms_iou", scalar(&NetConfig::nms_iou)},
       {"top_k_per_class", scalar(&NetConfig::top_k_per_class)},
       {"max_detections", scalar(&NetConfig::max_detections)},
+      {"detection_scores", scalar(&NetConfig::detection_scores)},
+      {"classes_per_box", scalar(&NetConfig::classes_per_box)},
       {"roi_size", scalar(&NetConfig::roi_size)},
       {"roi_sampling", scalar(&NetConfig::roi_sampling)},
       {"relation_branch_channels", scalar(&NetConfig::relation_branch_channels)},
@@ -243,6 +245,14 @@ NetConfig config_from_text(std::string_view text) {
   if (c.assignment != "iou" && c.assignment != "atss")
     throw std::invalid_argument("config line " + std::to_string(lines["assignment"].first) +
                                 ": 'assignment' is iou or atss, not '" + c.assignment + "'");
+  if (c.detection_scores != "class" && c.detection_scores != "objectness")
+    throw std::invalid_argument("config line " + std::to_string(lines["detection_scores"].first) +
+                                ": 'detection_scores' is class or objectness, not '" +
+                                c.detection_scores + "'");
+  if (c.classes_per_box < 1)
+    throw std::invalid_argument("config line " + std::to_string(lines["classes_per_box"].first) +
+                                ": 'classes_per_box' is at least 1, not " +
+                                std::to_string(c.classes_per_box));
   if (c.atss_top_k < 1)
     throw std::invalid_argument("config line " + std::to_string(lines["atss_top_k"].first) +
                                 ": 'atss_top_k' is at least 1, not " +

@@ -519,6 +519,119 @@ std::vector<Detections> select_detections(const DecodedOutput& output, const Net
   return out;
 }
 
+std::vector<Detections> select_objects(const DecodedOutput& output, const NetConfig& config,
+                                       double score_threshold, int max_detections) {
+  const at::Tensor probs_all = output.probs.to(at::kCPU, at::kFloat).contiguous();
+  const at::Tensor boxes_all = output.boxes.to(at::kCPU, at::kFloat).contiguous();
+  const std::int64_t batch = probs_all.size(0), p = probs_all.size(1), width = probs_all.size(2);
+  const auto threshold = static_cast<float>(score_threshold);
+  const auto top_k = static_cast<std::size_t>(std::max(0, config.top_k_per_class));
+  const auto cap = static_cast<std::size_t>(std::max(0, max_detections));
+  std::vector<Detections> out;
+  std::vector<float> objectness(static_cast<std::size_t>(p));
+  for (std::int64_t b = 0; b < batch; ++b) {
+    const float* probs = probs_all.data_ptr<float>() + b * p * width;
+    const float* boxes = boxes_all.data_ptr<float>() + b * p * 4;
+    std::vector<std::int64_t> list;
+    for (std::int64_t i = 0; i < p; ++i) {
+      objectness[static_cast<std::size_t>(i)] = 1.0f - probs[i * width];
+      if (cap > 0 && objectness[static_cast<std::size_t>(i)] >= threshold) list.push_back(i);
+    }
+    const auto better = [&](std::int64_t x, std::int64_t y) {
+      const float sx = objectness[static_cast<std::size_t>(x)],
+                  sy = objectness[static_cast<std::size_t>(y)];
+      return sx > sy || (sx == sy && x < y);
+    };
+    if (list.size() > top_k) {
+      std::partial_sort(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(top_k), list.end(),
+                        better);
+      list.resize(top_k);
+    } else {
+      std::sort(list.begin(), list.end(), better);
+    }
+    const std::vector<std::int64_t> kept = greedy_nms(boxes, list, config.nms_iou, cap);
+    const auto k = static_cast<std::int64_t>(kept.size());
+    const std::int64_t classes = width - 1;
+    Detections d;
+    d.boxes = at::empty({k, 4}, at::kFloat);
+    d.scores = at::empty({k}, at::kFloat);
+    d.labels = at::empty({k}, at::kLong);
+    d.class_probs = at::empty({k, classes}, at::kFloat);
+    float* db = d.boxes.data_ptr<float>();
+    float* ds = d.scores.data_ptr<float>();
+    float* dc = d.class_probs.data_ptr<float>();
+    std::int64_t* dl = d.labels.data_ptr<std::int64_t>();
+    for (std::int64_t j = 0; j < k; ++j) {
+      const std::int64_t i = kept[static_cast<std::size_t>(j)];
+      std::copy(boxes + 4 * i, boxes + 4 * i + 4, db + 4 * j);
+      const float o = objectness[static_cast<std::size_t>(i)];
+      ds[j] = o;
+      std::int64_t best = 0;
+      for (std::int64_t c = 0; c < classes; ++c) {
+        dc[j * classes + c] = probs[i * width + 1 + c] / o;
+        if (probs[i * width + 1 + c] > probs[i * width + 1 + best]) best = c;
+      }
+      dl[j] = best;
+    }
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+Detections score_objects(const Detections& objects, const at::Tensor& class_probs,
+                         int classes_per_box, double score_threshold, int max_detections) {
+  const at::Tensor o_t = objects.scores.to(at::kCPU, at::kFloat).contiguous();
+  const at::Tensor q_t = class_probs.to(at::kCPU, at::kFloat).contiguous();
+  const at::Tensor b_t = objects.boxes.to(at::kCPU, at::kFloat).contiguous();
+  const std::int64_t k = o_t.size(0), classes = k > 0 ? q_t.size(1) : 0;
+  const float* o = o_t.data_ptr<float>();
+  const float* q = q_t.data_ptr<float>();
+  const auto threshold = static_cast<float>(score_threshold);
+  struct Entry {
+    float score;
+    std::int64_t box, label;
+  };
+  std::vector<Entry> entries;
+  std::vector<std::int64_t> order(static_cast<std::size_t>(classes));
+  for (std::int64_t j = 0; j < k; ++j) {
+    std::iota(order.begin(), order.end(), 0);
+    const float* row = q + j * classes;
+    const auto take = std::min<std::int64_t>(classes, std::max(0, classes_per_box));
+    std::partial_sort(order.begin(), order.begin() + take, order.end(),
+                      [&](std::int64_t a, std::int64_t b) {
+                        return row[a] > row[b] || (row[a] == row[b] && a < b);
+                      });
+    for (std::int64_t m = 0; m < take; ++m) {
+      const float score = o[j] * row[order[static_cast<std::size_t>(m)]];
+      if (score >= threshold) entries.push_back({score, j, order[static_cast<std::size_t>(m)]});
+    }
+  }
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return a.score > b.score; });
+  if (entries.size() > static_cast<std::size_t>(std::max(0, max_detections)))
+    entries.resize(static_cast<std::size_t>(std::max(0, max_detections)));
+  const auto n = static_cast<std::int64_t>(entries.size());
+  Detections d;
+  d.boxes = at::empty({n, 4}, at::kFloat);
+  d.scores = at::empty({n}, at::kFloat);
+  d.labels = at::empty({n}, at::kLong);
+  const float* bb = b_t.data_ptr<float>();
+  float* db = d.boxes.data_ptr<float>();
+  float* ds = d.scores.data_ptr<float>();
+  std::int64_t* dl = d.labels.data_ptr<std::int64_t>();
+  for (std::int64_t j = 0; j < n; ++j) {
+    const Entry& e = entries[static_cast<std::size_t>(j)];
+    std::copy(bb + 4 * e.box, bb + 4 * e.box + 4, db + 4 * j);
+    ds[j] = e.score;
+    dl[j] = e.label;
+  }
+  const auto device = objects.boxes.device();
+  d.boxes = d.boxes.to(device);
+  d.scores = d.scores.to(device);
+  d.labels = d.labels.to(device);
+  return d;
+}
+
 std::vector<Detections> keep_best(const std::vector<Detections>& detections, double score_threshold,
                                   int max_detections) {
   const auto threshold = static_cast<float>(score_threshold);  // as select_detections compares
@@ -530,7 +643,8 @@ std::vector<Detections> keep_best(const std::vector<Detections>& detections, dou
     std::int64_t k = 0;
     const std::int64_t n = std::min<std::int64_t>(scores.size(0), std::max(0, max_detections));
     while (k < n && s[k] >= threshold) ++k;
-    out.push_back({d.boxes.narrow(0, 0, k), d.scores.narrow(0, 0, k), d.labels.narrow(0, 0, k)});
+    out.push_back({d.boxes.narrow(0, 0, k), d.scores.narrow(0, 0, k), d.labels.narrow(0, 0, k),
+                   d.class_probs.defined() ? d.class_probs.narrow(0, 0, k) : at::Tensor()});
   }
   return out;
 }

@@ -286,7 +286,16 @@ std::vector<at::Tensor> VmrnImpl::relation_scores(const at::Tensor& shared,
 }
 
 std::vector<Detections> VmrnImpl::detect(const VmrnOutput& out) const {
+  if (config_.detection_scores == "objectness")
+    return select_objects(decode_output(out.loc, out.conf, priors_, config_), config_,
+                          config_.score_threshold, config_.max_detections);
   return vmrn::detect(out.loc, out.conf, priors_, config_);
+}
+
+void VmrnImpl::set_detection_scores(const std::string& mode) {
+  if (mode != "class" && mode != "objectness")
+    throw std::invalid_argument("detection scores are class or objectness, not '" + mode + "'");
+  config_.detection_scores = mode;
 }
 
 at::Tensor VmrnImpl::class_logits(const at::Tensor& shared, const std::vector<at::Tensor>& boxes) {
@@ -306,6 +315,13 @@ at::Tensor VmrnImpl::class_logits(const at::Tensor& shared, const std::vector<at
 std::vector<Detections> VmrnImpl::rescore(const at::Tensor& shared,
                                           const at::Tensor& flipped_shared,
                                           std::vector<Detections> detections) {
+  const bool objectness = config_.detection_scores == "objectness";
+  if (objectness && !class_head_) {
+    for (Detections& d : detections)
+      d = score_objects(d, d.class_probs, config_.classes_per_box, config_.score_threshold,
+                        config_.max_detections);
+    return detections;
+  }
   if (!class_head_) return detections;
   at::NoGradGuard no_grad;
   std::vector<at::Tensor> boxes;
@@ -318,6 +334,16 @@ std::vector<Detections> VmrnImpl::rescore(const at::Tensor& shared,
   }
   q = q.to(at::kCPU, at::kFloat).contiguous();
   std::int64_t offset = 0;
+  if (objectness) {  // P(class | object): the class head's classes over their sum
+    for (Detections& d : detections) {
+      const std::int64_t k = d.scores.size(0);
+      const at::Tensor classes = q.narrow(0, offset, k).narrow(1, 1, config_.num_classes);
+      d = score_objects(d, classes / classes.sum(1, true).clamp_min(1e-12), config_.classes_per_box,
+                        config_.score_threshold, config_.max_detections);
+      offset += k;
+    }
+    return detections;
+  }
   for (Detections& d : detections) {
     const std::int64_t k = d.scores.size(0);
     const at::Tensor labels = d.labels.to(at::kCPU, at::kLong);
@@ -338,6 +364,11 @@ std::vector<Detections> VmrnImpl::rescore(const at::Tensor& shared,
 }
 
 std::vector<Detections> VmrnImpl::detect(const VmrnOutput& out, const VmrnOutput& flipped) const {
+  if (config_.detection_scores == "objectness")
+    return select_objects(
+        average_mirrored(decode_output(out.loc, out.conf, priors_, config_),
+                         decode_output(flipped.loc, flipped.conf, priors_, config_), mirror_),
+        config_, config_.score_threshold, config_.max_detections);
   return select_detections(
       average_mirrored(decode_output(out.loc, out.conf, priors_, config_),
                        decode_output(flipped.loc, flipped.conf, priors_, config_), mirror_),

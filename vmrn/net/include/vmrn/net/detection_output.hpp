@@ -14,8 +14,11 @@ namespace vmrn {
 // The detections of one image, best first.
 struct Detections {
   at::Tensor boxes;   // [k, 4] float32 corner form, normalised, clamped to [0, 1]
-  at::Tensor scores;  // [k] float32 softmax probability of the class
+  at::Tensor scores;  // [k] float32 softmax probability of the class (select_objects: objectness)
   at::Tensor labels;  // [k] int64 class id in 0..C-1
+  // select_objects only: [k, C] float32, P(class | object) of the SSD head (its class
+  // probabilities over the objectness); undefined otherwise.
+  at::Tensor class_probs;
 };
 
 // Greedy NMS: the indices of the boxes kept (`boxes` [k, 4] corner form, `scores` [k]), by
@@ -40,6 +43,20 @@ DecodedOutput decode_output(const at::Tensor& loc, const at::Tensor& conf, const
                             const NetConfig& config);
 std::vector<Detections> select_detections(const DecodedOutput& output, const NetConfig& config,
                                           double score_threshold, int max_detections);
+
+// The class-agnostic half of NetConfig::detection_scores "objectness": per image, the default
+// boxes of objectness 1 - p(background) >= score_threshold, the top_k_per_class best (ties: the
+// earlier box), greedy NMS at nms_iou among them all, at most max_detections, best first; each
+// labelled with its most probable class, scored by its objectness, with its class_probs.
+std::vector<Detections> select_objects(const DecodedOutput& output, const NetConfig& config,
+                                       double score_threshold, int max_detections);
+
+// The other half: each box of `objects` (select_objects) becomes a detection of each of its
+// `classes_per_box` most probable classes (by `class_probs` [k, C] rows, P(class | object); ties:
+// the lower class), scored objectness x P(class | object), those >= score_threshold, best first
+// (ties: box order, then class order), at most max_detections.
+Detections score_objects(const Detections& objects, const at::Tensor& class_probs,
+                         int classes_per_box, double score_threshold, int max_detections);
 
 // The detections of each image of `detections` (best first, as detect() gives them) of score >=
 // score_threshold, at most max_detections. For the output of detect() at a threshold no higher and

@@ -92,6 +92,15 @@ struct NetConfig {
   // nms_iou; then at most max_detections per image, best first.
   double score_threshold = 0.01, nms_iou = 0.45;
   int top_k_per_class = 200, max_detections = 100;
+  // How a detection is scored: "class" (SSD: per class its probability, NMS per class; with the
+  // class head, the geometric mean of the two classifiers' probabilities) or "objectness" (the
+  // default box's objectness 1 - p(background), NMS among all classes' boxes at once, then each
+  // kept box scored objectness x P(class | object), from the class head where there is one, else
+  // from the SSD head (its class probabilities over the objectness), its best classes_per_box
+  // classes kept). Both configs: "class"; missing from a config text (older checkpoints):
+  // "class". `vmrn predict --scores` overrides it for a trained run.
+  std::string detection_scores = "class";
+  int classes_per_box = 3;
 
   // OP2L and the relation head.
   int roi_size = 7;      // ROI-aligned features are roi_size x roi_size

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <torch/nn/module.h>
@@ -78,7 +79,12 @@ class VmrnImpl : public torch::nn::Module {
   std::vector<at::Tensor> relation_scores(const at::Tensor& shared,
                                           const std::vector<at::Tensor>& boxes);
 
+  // config.detection_scores "class": vmrn::detect; "objectness": select_objects (class-agnostic;
+  // rescore then scores the classes).
   std::vector<Detections> detect(const VmrnOutput& out) const;
+  // Changes config.detection_scores of a trained network ("class" or "objectness"; `vmrn predict
+  // --scores`): how it scores, not what it learned. Throws std::invalid_argument for another.
+  void set_detection_scores(const std::string& mode);
 
   // The class head's logits [sum n_b, C + 1] (background first) for boxes[b] [n_b, 4] of each
   // image of `shared` [B, C, H, W]. Throws std::logic_error without config.class_head.
@@ -87,7 +93,10 @@ class VmrnImpl : public torch::nn::Module {
   // probability of the detection's class at its box (with `flipped_shared` defined, the shared
   // map of the images flipped left to right: the mean of q there, the box mirrored, and q here),
   // and each image's detections are sorted again, best first (equal scores keep their order).
-  // Without the head, `detections` unchanged.
+  // Without the head, `detections` unchanged. With config.detection_scores "objectness" the
+  // detections are select_objects' and become score_objects' detections: P(class | object) the
+  // class head's class probabilities over their sum, or without the head the SSD head's
+  // (Detections::class_probs).
   std::vector<Detections> rescore(const at::Tensor& shared, const at::Tensor& flipped_shared,
                                   std::vector<Detections> detections);
 
