@@ -229,10 +229,9 @@ void add_loss_options(CLI::App& sub, TrainFlags& f) {
                      std::to_string(compact.negatives_per_positive) + ", as in SSD)")
       ->check(cli::whole_number_at_least(1));
   sub.add_option("--assign", f.options.assignment,
-                 "How default boxes become positive: iou (from --match-iou, as in SSD) or atss "
-                 "(per object, from the mean plus the standard deviation of the IoUs of its "
-                 "nearest default boxes) (default " +
-                     compact.assignment + ")")
+                 "How default boxes become positive: atss (per object, from the mean plus the "
+                 "standard deviation of the IoUs of its nearest default boxes; the default) or "
+                 "iou (from --match-iou, as in SSD)")
       ->check(CLI::IsMember({"iou", "atss"}));
   sub.add_option("--atss-top-k", f.options.atss_top_k,
                  "atss: the cells of each source map nearest an object's centre whose default "

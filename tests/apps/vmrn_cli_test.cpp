@@ -403,15 +403,17 @@ TEST(VmrnCli, TrainLossWeightAndHardNegatives) {
       0u);
 }
 
-// --assign and --atss-top-k reach train.json (the defaults: iou, 9); others exit with 2.
+// --assign and --atss-top-k reach train.json (the defaults: atss, 9); others exit with 2.
 TEST(VmrnCli, TrainAssignment) {
   testing::TempDir dir;
   small_tensors(dir);
-  const nlohmann::json j = trained_options(dir, "atss", " --assign atss --atss-top-k 4");
-  EXPECT_EQ(j.at("assignment"), "atss");
-  EXPECT_EQ(j.at("atss_top_k"), 4);
+  const nlohmann::json j = trained_options(dir, "iou", " --assign iou");
+  EXPECT_EQ(j.at("assignment"), "iou");
+  const nlohmann::json k = trained_options(dir, "atss", " --assign atss --atss-top-k 4");
+  EXPECT_EQ(k.at("assignment"), "atss");
+  EXPECT_EQ(k.at("atss_top_k"), 4);
   const nlohmann::json defaults = trained_options(dir, "defaults", "");
-  EXPECT_EQ(defaults.at("assignment"), "iou");
+  EXPECT_EQ(defaults.at("assignment"), "atss");
   EXPECT_EQ(defaults.at("atss_top_k"), 9);
   const std::string nearest = refused(dir, "nearest", " --assign nearest");
   EXPECT_NE(nearest.find("--assign: nearest not in {iou,atss}"), std::string::npos) << nearest;

@@ -703,6 +703,7 @@ TrainOptions recipe_options() {
   o.class_head = true;
   o.lambda_by_pairs = true;
   o.ema = 0.999;
+  o.assignment = "atss";
   return o;
 }
 

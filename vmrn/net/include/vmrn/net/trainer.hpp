@@ -146,7 +146,7 @@ struct TrainSummary {
 // TrainOptions' own defaults (the paper's: SGD, quarter turns, no class head, lambda 0.5, no
 // weight average) changed to AdamW at rate 1e-3 with weight decay 0.01, the rate multiplied by 0.1
 // at 70% and 90% of the run, no quarter turns, the class head, the relation loss weighted by its
-// pairs and a moving average of the weights (decay 0.999).
+// pairs, a moving average of the weights (decay 0.999) and ATSS's positives (assignment "atss").
 TrainOptions recipe_options();
 
 // The names of a run's classes: RUN/classes.txt, else (runs from before it) the class list of
