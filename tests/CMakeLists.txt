@@ -161,9 +161,9 @@ if(VMRD_BUILD_TESTS)
   if(VMRD_BUILD_APPS)
     find_package(nlohmann_json REQUIRED)
     if(NOT VMRD_WITH_TORCH)
-      # A build without libtorch: vmrn's train, predict and bench say what they need (exit 2);
-      # report and compare are there (their tests need a trained run: vmrn_cli_tests).
-      foreach(command train predict bench)
+      # A build without libtorch: vmrn's train, predict, pick and bench say what they need
+      # (exit 2); report and compare are there (their tests need a trained run: vmrn_cli_tests).
+      foreach(command train predict pick bench)
         add_test(NAME vmrn_${command}_needs_libtorch
                  COMMAND sh -c "\"$1\" ${command} --data x 2>&1; echo \"exit $?\"" sh
                          $<TARGET_FILE:vmrn>)

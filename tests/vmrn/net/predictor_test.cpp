@@ -136,11 +136,12 @@ TEST(Predictor, PicturesArePredictedAsTheirTensorsAndFailuresAreNamed) {
   cv::imwrite((pictures / (file.sample(1).id + ".png")).string(), small);  // a second id
   vmrd::write_file_atomic(pictures / "broken.jpg", "not a picture");
   vmrd::write_file_atomic(pictures / "empty.png", "");
+  cv::imwrite((pictures / "caf\xE9.png").string(), small);  // a name that is not UTF-8
   vmrd::write_file_atomic(pictures / "notes.txt", "not a picture's name");
   std::filesystem::create_directories(pictures / "sub.png");
 
   const std::vector<std::filesystem::path> files = picture_files(pictures);
-  ASSERT_EQ(files.size(), file.size() + 4);  // not notes.txt, not the folder
+  ASSERT_EQ(files.size(), file.size() + 5);  // not notes.txt, not the folder
   EXPECT_TRUE(std::is_sorted(files.begin(), files.end()));
   std::size_t calls = 0;
   options.progress = [&](std::size_t done, std::size_t total) {
@@ -169,14 +170,17 @@ TEST(Predictor, PicturesArePredictedAsTheirTensorsAndFailuresAreNamed) {
     EXPECT_LE(d.box.xmax, 123 + 1e-3);
     EXPECT_LE(d.box.ymax, 77 + 1e-3);
   }
-  ASSERT_EQ(p.failures.size(), 3u);
+  ASSERT_EQ(p.failures.size(), 4u);
+  EXPECT_EQ(p.failures[2].path.filename(), "caf\xE9.png");  // sorted by bytes
+  EXPECT_EQ(p.failures[2].reason,
+            "its name is not valid UTF-8, and a predictions file (JSON) cannot hold its id");
   EXPECT_EQ(p.failures[0].path.filename(), file.sample(1).id + ".png");
   EXPECT_EQ(p.failures[0].reason,
             "its id '" + file.sample(1).id + "' is that of " + file.sample(1).id + ".JPG");
   EXPECT_EQ(p.failures[1].path.filename(), "broken.jpg");
   EXPECT_EQ(p.failures[1].reason, "cannot decode it as a JPEG or PNG picture");
-  EXPECT_EQ(p.failures[2].path.filename(), "empty.png");
-  EXPECT_EQ(p.failures[2].reason, "an empty file");
+  EXPECT_EQ(p.failures[3].path.filename(), "empty.png");
+  EXPECT_EQ(p.failures[3].reason, "an empty file");
   EXPECT_THROW(picture_files(pictures / "notes.txt"), std::runtime_error);
   calls = 0;  // refused before any picture is read
   EXPECT_THROW(predict_pictures(*net, {"one"}, files, options), std::invalid_argument);

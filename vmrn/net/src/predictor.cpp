@@ -12,6 +12,7 @@
 
 #include <torch/torch.h>
 
+#include "vmrd/utf8.hpp"
 #include "vmrn/net/data_loader.hpp"
 
 namespace vmrn {
@@ -198,7 +199,9 @@ PicturePredictions predict_pictures(VmrnImpl& net, const std::vector<std::string
     const std::string id = path.stem().string();
     std::string why;
     cv::Mat bgr;
-    if (const auto it = ids.find(id); it != ids.end()) {
+    if (!vmrd::is_valid_utf8(id)) {
+      why = "its name is not valid UTF-8, and a predictions file (JSON) cannot hold its id";
+    } else if (const auto it = ids.find(id); it != ids.end()) {
       why = "its id '" + id + "' is that of " + it->second.filename().string();
     } else {
       bgr = read_picture(path, why);

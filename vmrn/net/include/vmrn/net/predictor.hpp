@@ -76,8 +76,9 @@ struct PicturePredictions {
 
 // Predictions for plain pictures (JPEG or PNG, any size; no annotations): each decoded, turned
 // into the network's input as the tensor file's images are (vmrd::tensor_image), its boxes in its
-// own pixels. A picture that cannot be opened or decoded, or whose id another picture already has
-// (a.jpg and a.png), is listed in `failures` with why, and the others go on. `classes` names the
+// own pixels. A picture that cannot be opened or decoded, whose id another picture already has
+// (a.jpg and a.png), or whose name is not valid UTF-8 (JSON cannot hold the id), is listed in
+// `failures` with why, and the others go on. `classes` names the
 // network's classes (run_classes). Throws std::invalid_argument for a batch size of 0 or a class
 // list of another size.
 PicturePredictions predict_pictures(VmrnImpl& net, const std::vector<std::string>& classes,
