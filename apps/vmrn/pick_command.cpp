@@ -23,8 +23,6 @@
 #include "vmrn/net/trainer.hpp"
 #include "vmrn/report/prediction_picture.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-
 namespace vmrn::app {
 
 namespace cli = vmrd::cli;
@@ -122,14 +120,9 @@ ordered_json scene_json(const std::string& name, const PredictedScene& scene,
 
 int run_pick(const PickCommand& cmd, std::ostream& out, std::ostream& err) {
   return cli::guarded(err, [&] {
-    if (!cmd.picture.empty() && cmd.picture.extension() != ".png")
-      throw std::invalid_argument("--picture " + cmd.picture.string() + ": not a .png file");
+    if (!cmd.picture.empty()) vmrd::check_png_name(cmd.picture);
     set_threads(cmd.threads);
-    Vmrn net = load_run_network(cmd.model,
-                                cmd.weights == "trained"    ? Weights::trained
-                                : cmd.weights == "averaged" ? Weights::averaged
-                                                            : Weights::best,
-                                resolve_device(cmd.device));
+    Vmrn net = load_run_network(cmd.model, weights_named(cmd.weights), resolve_device(cmd.device));
     if (!cmd.scores.empty()) net->set_detection_scores(cmd.scores);
     PredictOptions options;
     options.relation_threshold = cmd.threshold;
@@ -149,8 +142,7 @@ int run_pick(const PickCommand& cmd, std::ostream& out, std::ostream& err) {
       print_text(out, name, scene, cmd.threshold, layers, sequence, target);
     }
     if (!cmd.picture.empty()) {
-      const cv::Mat bgr = cv::imread(cmd.image.string(), cv::IMREAD_COLOR);
-      vmrd::write_png(cmd.picture, predicted_scene_picture(bgr, scene, name).image);
+      write_predicted_scene_picture(cmd.picture, cmd.image, scene, name);
       if (!cmd.json) out << "wrote " << cmd.picture.string() << "\n";
     }
     return kExitOk;

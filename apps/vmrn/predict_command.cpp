@@ -10,8 +10,8 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
+#include "vmrd/dataset.hpp"
 #include "vmrd/file_io.hpp"
-#include "vmrd/pictures/png.hpp"
 #include "vmrd/tensors/tensors.hpp"
 #include "vmrd/utf8.hpp"
 #include "vmrn/metrics/pick.hpp"
@@ -21,30 +21,20 @@
 #include "vmrn/net/trainer.hpp"
 #include "vmrn/report/prediction_picture.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-
 namespace vmrn::app {
 
 namespace cli = vmrd::cli;
 
 namespace {
 
-Weights weights_of(const std::string& name) {
-  return name == "trained"    ? Weights::trained
-         : name == "averaged" ? Weights::averaged
-                              : Weights::best;
-}
-
-// OUT/ID.png for each image: its predicted scene (predicted_scene_picture).
+// OUT/ID.png for each image: its predicted scene (write_predicted_scene_picture).
 void write_pictures(const std::filesystem::path& folder, const Predictions& predictions,
                     const std::vector<std::filesystem::path>& images, double threshold) {
   std::filesystem::create_directories(folder);
   for (std::size_t k = 0; k < predictions.images.size(); ++k) {
     const ImagePredictions& image = predictions.images[k];
-    const cv::Mat bgr = cv::imread(images[k].string(), cv::IMREAD_COLOR);
-    const PredictedScene scene = predicted_scene(image, threshold);
-    vmrd::write_png(folder / (image.id + ".png"),
-                    predicted_scene_picture(bgr, scene, image.id).image);
+    write_predicted_scene_picture(folder / (image.id + ".png"), images[k],
+                                  predicted_scene(image, threshold), image.id);
   }
 }
 
@@ -77,7 +67,7 @@ Predictions predict_split(Vmrn& net, const PredictCommand& cmd, const PredictOpt
 int run_predict(const PredictCommand& cmd, std::ostream& out, std::ostream& err) {
   return cli::guarded(err, [&] {
     set_threads(cmd.threads);
-    Vmrn net = load_run_network(cmd.model, weights_of(cmd.weights), resolve_device(cmd.device));
+    Vmrn net = load_run_network(cmd.model, weights_named(cmd.weights), resolve_device(cmd.device));
     if (!cmd.scores.empty()) net->set_detection_scores(cmd.scores);
     PredictOptions options;
     options.relation_threshold = cmd.relation_threshold;
@@ -105,7 +95,7 @@ int run_predict(const PredictCommand& cmd, std::ostream& out, std::ostream& err)
     if (!cmd.pictures.empty()) {
       std::vector<std::filesystem::path> images;
       for (const ImagePredictions& image : predictions.images)
-        images.push_back(cmd.data / "JPEGImages" / (image.id + ".jpg"));
+        images.push_back(vmrd::image_path(cmd.data, image.id));
       write_pictures(cmd.pictures, predictions, images, cmd.relation_threshold);
     }
     out << "predicted " << predictions.images.size() << " images to " << cmd.output.string()

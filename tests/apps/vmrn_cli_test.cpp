@@ -285,7 +285,8 @@ TEST(VmrnCli, PickPrintsTheObjectsTheTreeAndThePickOrder) {
   EXPECT_EQ(r.err, "--target unicorn: no unicorn was detected\n");
   r = vmrn(base + " --picture " + q(dir / "scene.jpg"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "--picture " + (dir / "scene.jpg").string() + ": not a .png file\n");
+  EXPECT_EQ(r.err,
+            (dir / "scene.jpg").string() + ": the picture is a PNG file: name it FILE.png\n");
   write_file_atomic(dir / "broken.jpg", "not a picture");
   r = vmrn("pick --model " + q(dir / "run") + " " + q(dir / "broken.jpg") + " --threads 1");
   EXPECT_EQ(r.exit_code, 2);

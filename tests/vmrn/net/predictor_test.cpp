@@ -103,9 +103,6 @@ TEST(Predictor, PredictsEveryImageInTheFileFormat) {
   EXPECT_THROW(predict(*other, file), std::invalid_argument);
 }
 
-// predict with flip: the detections are those of the two passes averaged per default box (the
-// flipped one mirrored back), and the relation scores the mean of the two passes', the boxes
-// mirrored on the flipped map; both differ from the plain prediction's.
 // Plain pictures go through the tensor file's conversion: the sample's JPEGs as pictures give the
 // predictions of its tensor file, to the bit, but without gt_relations (no annotations). A PNG of
 // another size is read too; a picture that cannot be read is named with why, and the others go
@@ -187,6 +184,9 @@ TEST(Predictor, PicturesArePredictedAsTheirTensorsAndFailuresAreNamed) {
   EXPECT_EQ(calls, 0u);
 }
 
+// predict with flip: the detections are those of the two passes averaged per default box (the
+// flipped one mirrored back), and the relation scores the mean of the two passes', the boxes
+// mirrored on the flipped map; both differ from the plain prediction's.
 TEST(Predictor, FlipAveragesThePassesOfTheImageAndOfItsMirrorImage) {
   vmrd::testing::TempDir dir;
   vmrd::testing::sample_tensors(dir);

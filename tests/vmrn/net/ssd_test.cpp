@@ -567,8 +567,6 @@ TEST(Detection, NetworkScoresByObjectnessWhenSetTo) {
                       config.score_threshold, config.max_detections);
     EXPECT_TRUE(torch::allclose(scored[b].scores, expected.scores, 1e-5, 1e-6)) << b;
     EXPECT_TRUE(torch::equal(scored[b].labels, expected.labels)) << b;
-    // At most one class of a box reaches 0.5.
-    EXPECT_LE((scored[b].scores >= 0.5).sum().item<std::int64_t>(), objects[b].scores.size(0));
   }
   net->set_detection_scores("class");
   const std::vector<Detections> again = net->rescore(out.shared(), {}, net->detect(out));

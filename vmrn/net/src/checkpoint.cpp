@@ -146,4 +146,11 @@ Vmrn load_run_network(const std::filesystem::path& run, Weights which, const c10
   return net;
 }
 
+Weights weights_named(const std::string& name) {
+  if (name == "best") return Weights::best;
+  if (name == "trained") return Weights::trained;
+  if (name == "averaged") return Weights::averaged;
+  throw std::invalid_argument("weights are best, trained or averaged, not '" + name + "'");
+}
+
 }  // namespace vmrn

@@ -568,7 +568,7 @@ std::vector<Detections> select_objects(const DecodedOutput& output, const NetCon
       ds[j] = o;
       std::int64_t best = 0;
       for (std::int64_t c = 0; c < classes; ++c) {
-        dc[j * classes + c] = probs[i * width + 1 + c] / o;
+        dc[j * classes + c] = o > 0 ? probs[i * width + 1 + c] / o : 0.0f;  // threshold 0
         if (probs[i * width + 1 + c] > probs[i * width + 1 + best]) best = c;
       }
       dl[j] = best;

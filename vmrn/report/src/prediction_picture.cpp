@@ -190,4 +190,12 @@ vmrd::Rendering predicted_scene_picture(const cv::Mat& image, const PredictedSce
   return vmrd::render_annotation(image, annotation, options);
 }
 
+void write_predicted_scene_picture(const std::filesystem::path& output,
+                                   const std::filesystem::path& image, const PredictedScene& scene,
+                                   const std::string& title) {
+  const cv::Mat bgr = cv::imread(image.string(), cv::IMREAD_COLOR);
+  if (bgr.empty()) throw vmrd::ParseError(image.string(), 0, 0, "cannot decode the image");
+  vmrd::write_png(output, predicted_scene_picture(bgr, scene, title).image);
+}
+
 }  // namespace vmrn

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include <torch/optim/optimizer.h>
 
@@ -54,6 +55,9 @@ bool has_averaged_weights(const std::filesystem::path& path);
 // Which weights a prediction uses: the averaged ones when the run kept them, else the trained ones
 // (best); the trained ones (the last optimiser step's); or the averaged ones, which must be there.
 enum class Weights { best, trained, averaged };
+// The Weights of a name: "best", "trained" or "averaged" (vmrn predict and pick --weights).
+// Throws std::invalid_argument for another.
+Weights weights_named(const std::string& name);
 
 // Loads only the weights and buffers (for prediction), with the same checks.
 void load_weights(const std::filesystem::path& path, VmrnImpl& net, Weights which = Weights::best);

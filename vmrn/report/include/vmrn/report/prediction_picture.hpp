@@ -56,6 +56,13 @@ RenderFileResult render_to_file(const RenderFileOptions& options);
 vmrd::Rendering predicted_scene_picture(const cv::Mat& image, const PredictedScene& scene,
                                         const std::string& title);
 
+// Decodes the picture at `image`, draws `scene` over it (predicted_scene_picture, `title` its
+// panel's first line) and writes `output` as a PNG (vmrd::write_png: atomically). Throws
+// vmrd::ParseError naming `image` when it cannot be decoded, and what write_png throws.
+void write_predicted_scene_picture(const std::filesystem::path& output,
+                                   const std::filesystem::path& image, const PredictedScene& scene,
+                                   const std::string& title);
+
 // "2 (pen)": an object of a predicted scene by its <index> and class.
 std::string scene_object_label(const PredictedScene& scene, int index);
 
