@@ -63,6 +63,7 @@ if(VMRD_BUILD_TESTS)
   add_executable(vmrd_conversions_tests
     converters/conversions/coco_test.cpp
     converters/conversions/labelimg_test.cpp
+    converters/conversions/labelstudio_test.cpp
     converters/conversions/regrad_test.cpp
     converters/conversions/scene_graph_test.cpp)
   vmrd_target_defaults(vmrd_conversions_tests)

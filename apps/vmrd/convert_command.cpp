@@ -10,6 +10,7 @@
 #include "vmrd/conversions/coco.hpp"
 #include "vmrd/conversions/conversion.hpp"
 #include "vmrd/conversions/labelimg.hpp"
+#include "vmrd/conversions/labelstudio.hpp"
 #include "vmrd/conversions/regrad.hpp"
 #include "vmrd/conversions/scene_graph.hpp"
 #include "vmrd/dataset.hpp"
@@ -80,6 +81,10 @@ int run_convert(const ConvertCommand& cmd, std::ostream& out, std::ostream& err)
     } else if (cmd.from == "labelimg") {
       ds = read_labelimg_folder(cmd.input, report);
       images_from = cmd.input;
+    } else if (cmd.from == "labelstudio") {
+      // As COCO: each image's path, relative to the JSON's folder, then a search of that folder.
+      ds = read_labelstudio(cmd.input, report, &files);
+      images_from = cmd.input.has_parent_path() ? cmd.input.parent_path() : fs::path(".");
     } else if (cmd.from == "regrad") {
       // --from regrad: see regrad.hpp (each view's rgb.jpg, where there is one)
       ds = import_regrad(cmd.input, report, &files.images);
@@ -103,6 +108,13 @@ int run_convert(const ConvertCommand& cmd, std::ostream& out, std::ostream& err)
       } else if (cmd.to == "coco") {
         check_output_file(cmd.output, cmd.input, cmd.force);
         write_coco(ds, cmd.output, report);
+      } else if (cmd.to == "labelstudio") {
+        // The tasks and, beside them, the labeling config to create the project with.
+        const fs::path config = labelstudio_config_path(cmd.output);
+        check_output_file(cmd.output, cmd.input, cmd.force);
+        check_output_file(config, cmd.input, cmd.force);
+        write_labelstudio(ds, cmd.output, report);
+        report.notes.insert(report.notes.begin(), "labeling config: " + config.string());
       } else if (cmd.to == "scene-graph") {
         check_output_file(cmd.output, cmd.input, cmd.force);
         write_scene_graphs(ds, cmd.output, report);
@@ -141,19 +153,22 @@ int run_convert(const ConvertCommand& cmd, std::ostream& out, std::ostream& err)
 
 CLI::App* add_convert_command(CLI::App& app, Runner& run) {
   auto cmd = std::make_shared<ConvertCommand>();
-  CLI::App* sub = app.add_subcommand(
-      "convert", "Convert a dataset between VMRD and COCO, LabelImg VOC or scene graphs");
+  CLI::App* sub = app.add_subcommand("convert",
+                                     "Convert a dataset between VMRD and COCO, LabelImg VOC, Label "
+                                     "Studio, REGRAD or scene graphs");
   sub->add_option("--from", cmd->from, "Input format")
       ->required()
-      ->check(CLI::IsMember({"vmrd", "coco", "labelimg", "regrad"}));
+      ->check(CLI::IsMember({"vmrd", "coco", "labelimg", "labelstudio", "regrad"}));
   sub->add_option("--to", cmd->to, "Output format")
       ->required()
-      ->check(CLI::IsMember({"vmrd", "coco", "labelimg", "scene-graph"}));
+      ->check(CLI::IsMember({"vmrd", "coco", "labelimg", "labelstudio", "scene-graph"}));
   sub->add_option("INPUT", cmd->input,
-                  "Dataset folder (vmrd, regrad), JSON file (coco) or folder of XML (labelimg)")
+                  "Dataset folder (vmrd, regrad), JSON file (coco, labelstudio) or folder of XML "
+                  "(labelimg)")
       ->required();
   sub->add_option("-o,--output", cmd->output,
-                  "Output folder (vmrd, labelimg) or JSON file (coco, scene-graph)")
+                  "Output folder (vmrd, labelimg) or JSON file (coco, labelstudio, scene-graph; "
+                  "labelstudio writes its labeling config beside it, STEM.labeling.xml)")
       ->required();
   sub->add_option("--split", cmd->split, "Only the images of this split (--from vmrd)");
   sub->add_flag("--force", cmd->force, "Write into a non-empty folder or over an existing file");

@@ -1,6 +1,6 @@
 // The writers of new dataset folders through the program: `vmrd synth` and `vmrd convert --to
-// vmrd` leave a whole dataset or nothing (a failure, SIGINT, SIGTERM), and COCO written anywhere
-// converts back with its images and grasps.
+// vmrd` leave a whole dataset or nothing (a failure, SIGINT, SIGTERM), and COCO and Label Studio
+// tasks written anywhere convert back with their images and grasps.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -137,6 +137,58 @@ TEST(ConvertCli, CocoWrittenElsewhereComesBackWholeWithImagesAndGrasps) {
   // Annotations, images, grasp files, split lists and classes.txt: the same bytes.
   EXPECT_TRUE(folder_bytes(dir / "ds2") == folder_bytes(dir / "ds"));
   EXPECT_EQ(names_in(dir.path()), (std::vector<std::string>{"ds", "ds2", "elsewhere"}));
+}
+
+// --- vmrd convert: Label Studio tasks and their labeling config, and back -----------------
+
+TEST(ConvertCli, LabelStudioTasksComeBackWholeWithImagesAndGrasps) {
+  testing::TempDir dir;
+  Result r = vmrd("synth " + q(dir / "ds") + " --images 12 --seed 4 --size 320x240");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  fs::create_directory(dir / "ls");
+  const fs::path tasks = dir / "ls" / "tasks.json";
+  const std::string to_ls =
+      "convert --from vmrd --to labelstudio " + q(dir / "ds") + " -o " + q(tasks);
+  r = vmrd(to_ls);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // nothing dropped: the grasps ride along in the tasks' data
+  const auto j = nlohmann::json::parse(read_file(tasks));
+  ASSERT_EQ(j.size(), 12u);
+  EXPECT_EQ(j[0]["data"]["image"], "../ds/JPEGImages/00001.jpg");
+  std::size_t objects = 0, relations = 0;
+  for (const auto& task : j) {
+    for (const auto& result : task["annotations"][0]["result"]) {
+      ++(result["type"] == "relation" ? relations : objects);
+    }
+  }
+  const std::string counts = "12 images, " + std::to_string(objects) + " objects, " +
+                             std::to_string(relations) + " relations\n";
+  EXPECT_EQ(r.out, "wrote " + tasks.string() + " (labelstudio): " + counts +
+                       "labeling config: " + (dir / "ls" / "tasks.labeling.xml").string() + "\n");
+  EXPECT_EQ(names_in(dir / "ls"), (std::vector<std::string>{"tasks.json", "tasks.labeling.xml"}));
+  EXPECT_NE(read_file(dir / "ls" / "tasks.labeling.xml").find("<Relation value=\"rests on\"/>"),
+            std::string::npos);
+  // Neither file is replaced without --force; the check comes before anything is written.
+  r = vmrd(to_ls);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, tasks.string() + ": file exists (use --force to replace it)\n");
+  fs::remove(tasks);
+  r = vmrd(to_ls);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir / "ls" / "tasks.labeling.xml").string() +
+                       ": file exists (use --force to replace it)\n");
+  EXPECT_FALSE(fs::exists(tasks));
+  r = vmrd(to_ls + " --force");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  r = vmrd("convert --from labelstudio --to vmrd " + q(tasks) + " -o " + q(dir / "ds2"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out,
+            "wrote " + (dir / "ds2").string() + " (vmrd): " + counts + "copied 12 of 12 images\n");
+  EXPECT_EQ(r.err, "");
+  // Annotations, images, grasp files, split lists and classes.txt: the same bytes.
+  EXPECT_TRUE(folder_bytes(dir / "ds2") == folder_bytes(dir / "ds"));
+  EXPECT_EQ(names_in(dir.path()), (std::vector<std::string>{"ds", "ds2", "ls"}));
 }
 
 TEST(ConvertCli, FolderOutputsAreStagedAndLeftoversCleared) {

@@ -30,10 +30,6 @@ namespace {
 
 using json = nlohmann::json;
 
-std::string indexed(const char* name, std::size_t k) {
-  return std::string(name) + "[" + std::to_string(k) + "]";
-}
-
 // COCO boxes from VMRD boxes and back (see coco.hpp).
 std::array<double, 4> to_bbox(const Box& b) {
   return {b.xmin - 1, b.ymin - 1, b.xmax - b.xmin + 1, b.ymax - b.ymin + 1};
@@ -201,20 +197,6 @@ bool adds_nothing(const json& s, const std::array<double, 4>& bb) {
     if (!near(x, nx) && !near(y, ny)) return false;
   }
   return true;
-}
-
-// The path of `file` relative to `folder` (symbolic links resolved, so that ".." means what the
-// file system makes of it); `file` absolute when the two share no folder but the root (or there
-// is no relative path).
-fs::path relative_to(const fs::path& file, const fs::path& folder) {
-  std::error_code ec;
-  const fs::path f = fs::weakly_canonical(fs::absolute(file), ec);
-  const fs::path d = fs::weakly_canonical(fs::absolute(folder), ec);
-  auto fi = f.begin(), di = d.begin();
-  if (fi == f.end() || di == d.end() || *fi != *di) return f;      // another root
-  if (++fi == f.end() || ++di == d.end() || *fi != *di) return f;  // only the root in common
-  const fs::path rel = f.lexically_relative(d);
-  return rel.empty() ? f : rel;
 }
 
 }  // namespace

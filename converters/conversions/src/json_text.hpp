@@ -4,11 +4,14 @@
 //   writes the shortest form that reads back exactly).
 // - parse_json_text: parses a whole file's text; any nlohmann error becomes a ParseError with the
 //   file, line and column, so that no reader can let a library exception escape.
+// - indexed: an entry's name in the readers' errors, "annotations[17]".
+// - relative_to: a picture's path as the writers (COCO, Label Studio) put it in the file.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -17,6 +20,26 @@
 #include "vmrd/error.hpp"
 
 namespace vmrd {
+
+inline std::string indexed(std::string_view name, std::size_t k) {
+  return std::string(name) + "[" + std::to_string(k) + "]";
+}
+
+// The path of `file` relative to `folder` (symbolic links resolved, so that ".." means what the
+// file system makes of it); `file` absolute when the two share no folder but the root (or there
+// is no relative path).
+inline std::filesystem::path relative_to(const std::filesystem::path& file,
+                                         const std::filesystem::path& folder) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path f = fs::weakly_canonical(fs::absolute(file), ec);
+  const fs::path d = fs::weakly_canonical(fs::absolute(folder), ec);
+  auto fi = f.begin(), di = d.begin();
+  if (fi == f.end() || di == d.end() || *fi != *di) return f;      // another root
+  if (++fi == f.end() || ++di == d.end() || *fi != *di) return f;  // only the root in common
+  const fs::path rel = f.lexically_relative(d);
+  return rel.empty() ? f : rel;
+}
 
 inline nlohmann::json json_number(double v) {
   if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 9007199254740992.0) {
