@@ -54,6 +54,11 @@ const std::map<std::string, Syntax>& syntax() {
       {"link", {2, Text::none, "link CHILD PARENT"}},
       {"unlink", {2, Text::none, "unlink CHILD PARENT"}},
       {"verified", {0, Text::after_numbers, "verified yes|no"}},
+      {"difficult", {1, Text::after_numbers, "difficult INDEX yes|no"}},
+      {"truncated", {1, Text::after_numbers, "truncated INDEX yes|no"}},
+      {"duplicate", {1, Text::none, "duplicate INDEX"}},
+      {"copy-prev", {0, Text::none, "copy-prev"}},
+      {"next-unverified", {0, Text::none, "next-unverified"}},
       {"add-class", {0, Text::after_numbers, "add-class NAME"}},
       {"undo", {0, Text::none, "undo"}},
       {"redo", {0, Text::none, "redo"}},
@@ -74,7 +79,8 @@ bool parse_number(const std::string& s, double& out) {
 // The verbs whose first number is an object index: it must be an integer.
 bool takes_indices(const std::string& verb) {
   return verb == "class" || verb == "move" || verb == "resize" || verb == "delete" ||
-         verb == "link" || verb == "unlink";
+         verb == "link" || verb == "unlink" || verb == "difficult" || verb == "truncated" ||
+         verb == "duplicate";
 }
 
 int index_count(const std::string& verb) {
@@ -126,7 +132,8 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     const int args = static_cast<int>(words.size()) - 1;
     const int needed = sx.numbers + (sx.text == Text::none ? 0 : 1);
     // A class name, an id or a path may hold spaces: the text is the rest of the line.
-    const bool text_may_hold_spaces = sx.text != Text::none && verb != "verified";
+    const bool yes_or_no = verb == "verified" || verb == "difficult" || verb == "truncated";
+    const bool text_may_hold_spaces = sx.text != Text::none && !yes_or_no;
     if (args < needed || (args > needed && !text_may_hold_spaces)) {
       fail(words[0].column, "expected \"" + std::string(sx.usage) + "\"");
     }
@@ -153,8 +160,8 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     } else if (sx.text == Text::after_numbers) {
       c.text = rest_of_line(line, words, 1 + static_cast<std::size_t>(sx.numbers));
     }
-    if (verb == "verified" && c.text != "yes" && c.text != "no") {
-      fail(words[1].column, "expected \"verified yes\" or \"verified no\"");
+    if (yes_or_no && c.text != "yes" && c.text != "no") {
+      fail(words.back().column, "expected \"" + std::string(sx.usage) + "\"");
     }
     commands.push_back(std::move(c));
     if (end == text.size()) break;
@@ -192,6 +199,20 @@ int run_script(Session& session, const std::vector<ScriptCommand>& commands,
         session.unlink(index(0), index(1));
       } else if (c.verb == "verified") {
         session.set_verified(c.text == "yes");
+      } else if (c.verb == "difficult") {
+        session.set_difficult(index(0), c.text == "yes");
+      } else if (c.verb == "truncated") {
+        session.set_truncated(index(0), c.text == "yes");
+      } else if (c.verb == "duplicate") {
+        out << session.duplicate(index(0)) << "\n";
+      } else if (c.verb == "copy-prev") {
+        const std::vector<int> added = session.copy_previous();
+        for (std::size_t k = 0; k < added.size(); ++k) out << (k ? " " : "") << added[k];
+        out << "\n";
+      } else if (c.verb == "next-unverified") {
+        const std::optional<std::size_t> next = session.next_unverified();
+        if (!next) throw Refused("no image after " + session.current_id() + " is unverified");
+        session.go_to(*next);
       } else if (c.verb == "add-class") {
         session.add_class(c.text);
       } else if (c.verb == "undo") {

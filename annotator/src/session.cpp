@@ -587,6 +587,87 @@ void Session::set_verified(bool verified) {
   });
 }
 
+void Session::set_difficult(int index, bool difficult) {
+  Impl& m = *impl_;
+  m.apply([&](Annotation& a) { m.object(a, index).difficult = difficult; });
+}
+
+void Session::set_truncated(int index, bool truncated) {
+  Impl& m = *impl_;
+  m.apply([&](Annotation& a) { m.object(a, index).truncated = truncated ? 1 : 0; });
+}
+
+int Session::duplicate(int index) {
+  Impl& m = *impl_;
+  int copy = 0;
+  m.apply([&](Annotation& a) {
+    Object o = m.object(a, index);
+    // kDuplicateOffset down and right, less where the image ends (a copy of a box that reaches
+    // the image's right and bottom edges lies on it).
+    const auto shift = [](double high, int size) {
+      const double room = size > 0 ? size - high : kDuplicateOffset;
+      return std::clamp(room, 0.0, kDuplicateOffset);
+    };
+    const double dx = shift(o.box.xmax, a.size.width), dy = shift(o.box.ymax, a.size.height);
+    o.box = Box{o.box.xmin + dx, o.box.ymin + dy, o.box.xmax + dx, o.box.ymax + dy};
+    for (const Object& other : a.objects) copy = std::max(copy, other.index);
+    o.index = ++copy;
+    o.parents.clear();
+    o.children.clear();
+    a.objects.push_back(std::move(o));
+  });
+  return copy;
+}
+
+std::vector<int> Session::copy_previous() {
+  Impl& m = *impl_;
+  if (m.position == 0) throw Refused("no previous image: " + m.id() + " is the first");
+  const std::string& from = m.ids[m.position - 1];
+  const Annotation previous = m.state(from).current;
+  if (previous.objects.empty()) throw Refused("the previous image " + from + " has no objects");
+  std::vector<int> added;
+  m.apply([&](Annotation& a) {
+    added.clear();
+    int next = 0;
+    for (const Object& o : a.objects) next = std::max(next, o.index);
+    std::map<int, int> renamed;  // the previous image's index -> the copy's
+    for (const Object& o : previous.objects) renamed.emplace(o.index, ++next);
+    const int w = a.size.width, h = a.size.height;
+    for (const Object& o : previous.objects) {
+      Object c = o;
+      c.index = renamed.at(o.index);
+      if (w > 0 && h > 0) {  // an image of another size: the boxes cut to it
+        c.box = Box{std::max(1.0, o.box.xmin), std::max(1.0, o.box.ymin),
+                    std::min<double>(w, o.box.xmax), std::min<double>(h, o.box.ymax)};
+        if (c.box.xmin > c.box.xmax || c.box.ymin > c.box.ymax)
+          throw Refused("object " + std::to_string(o.index) + " of " + from + " (" +
+                        box_text(o.box) + ") lies outside this image (x 1.." + std::to_string(w) +
+                        ", y 1.." + std::to_string(h) + ")");
+      }
+      for (auto* list : {&c.parents, &c.children}) {
+        std::vector<int> kept;
+        for (int k : *list)
+          if (renamed.count(k)) kept.push_back(renamed.at(k));
+        *list = kept;
+      }
+      added.push_back(c.index);
+      a.objects.push_back(std::move(c));
+    }
+  });
+  return added;
+}
+
+std::optional<std::size_t> Session::next_unverified() const {
+  Impl& m = *impl_;
+  for (std::size_t i = m.position + 1; i < m.ids.size(); ++i) {
+    const Annotation& a = m.state(m.ids[i]).current;
+    const auto it = std::find_if(a.attributes.begin(), a.attributes.end(),
+                                 [](const auto& kv) { return kv.first == "verified"; });
+    if (it == a.attributes.end() || it->second != "yes") return i;
+  }
+  return std::nullopt;
+}
+
 bool Session::verified() const {
   for (const auto& [name, value] : annotation().attributes) {
     if (name == "verified") return value == "yes";

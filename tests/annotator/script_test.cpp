@@ -63,8 +63,12 @@ TEST(Script, BadLinesAreUsageErrorsWithLineAndColumn) {
   EXPECT_EQ(parse_error("delete 1.5\n"),
             "s.txt:1:8: \"1.5\" is not an object index (a whole number)");
   EXPECT_EQ(parse_error("move 1 nan 0\n"), "s.txt:1:8: \"nan\" is not a number");
-  EXPECT_EQ(parse_error("verified maybe\n"),
-            "s.txt:1:10: expected \"verified yes\" or \"verified no\"");
+  EXPECT_EQ(parse_error("verified maybe\n"), "s.txt:1:10: expected \"verified yes|no\"");
+  EXPECT_EQ(parse_error("difficult 2 on\n"), "s.txt:1:13: expected \"difficult INDEX yes|no\"");
+  EXPECT_EQ(parse_error("truncated x yes\n"), "s.txt:1:11: \"x\" is not a number");
+  EXPECT_EQ(parse_error("duplicate 1.5\n"),
+            "s.txt:1:11: \"1.5\" is not an object index (a whole number)");
+  EXPECT_EQ(parse_error("copy-prev 1\n"), "s.txt:1:1: expected \"copy-prev\"");
   EXPECT_EQ(parse_error("open\n"), "s.txt:1:1: expected \"open ID\"");
 }
 
@@ -105,6 +109,39 @@ TEST(Script, RunsCommandsAndPrintsNewIndices) {
   EXPECT_EQ(a.find(5)->parents, std::vector<int>{4});
   EXPECT_EQ(a.find(4)->children, std::vector<int>{5});
   EXPECT_EQ(a.attributes.at(0), (std::pair<std::string, std::string>{"verified", "yes"}));
+}
+
+// The relabeling commands: difficult, truncated, duplicate (prints the copy's index),
+// copy-prev (prints the copies' indices) and next-unverified (refused past the last).
+TEST(Script, RelabelingCommands) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  Session s(root);
+  const ScriptRun r = run(s,
+                          "difficult 3 yes\n"
+                          "truncated 1 yes\n"
+                          "duplicate 3\n"
+                          "verified yes\n"
+                          "next\n"
+                          "verified yes\n"
+                          "copy-prev\n"
+                          "open 00001\n"
+                          "next-unverified\n"
+                          "save\n");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "4\n5 6 7 8\n");
+  EXPECT_EQ(s.current_id(), "00003");
+  const Annotation a = read_annotation(annotation_path(root, "00001"));
+  EXPECT_TRUE(a.find(3)->difficult);
+  EXPECT_EQ(a.find(1)->truncated, 1);
+  EXPECT_EQ(a.find(4)->box, (Box{160, 230, 370, 255}));
+  const Annotation b = read_annotation(annotation_path(root, "00002"));
+  ASSERT_EQ(b.objects.size(), 8u);
+  EXPECT_EQ(b.find(5)->name, "pen");
+  EXPECT_EQ(b.find(5)->parents, std::vector<int>{6});
+  s.go_to(s.size() - 1);
+  const ScriptRun last = run(s, "next-unverified\n");
+  EXPECT_EQ(last.err, "s.txt:1: next-unverified: no image after 00008 is unverified\n");
 }
 
 TEST(Script, ARefusedCommandStopsTheScriptUnlessKeepGoing) {

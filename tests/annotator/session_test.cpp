@@ -10,6 +10,7 @@
 #include <map>
 #include <random>
 #include <thread>
+#include <tuple>
 
 #include "annotator/session_support.hpp"
 #include "support/temp_dir.hpp"
@@ -263,6 +264,107 @@ TEST(Session, VerifiedIsLabelImgsAttribute) {
   s.set_verified(false);
   s.save();
   EXPECT_EQ(read_file(annotation_path(root, "00001")).substr(0, 13), "<annotation>\n");
+}
+
+TEST(Session, DifficultAndTruncatedAreTheObjectsFields) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  Session s(root, no_autosave());
+  s.set_difficult(3, true);
+  s.set_truncated(1, true);
+  EXPECT_TRUE(s.annotation().find(3)->difficult);
+  EXPECT_EQ(s.annotation().find(1)->truncated, 1);
+  s.save();
+  const Annotation a = read_annotation(annotation_path(root, "00001"));
+  EXPECT_TRUE(a.find(3)->difficult);
+  EXPECT_EQ(a.find(1)->truncated, 1);
+  s.undo();
+  EXPECT_EQ(s.annotation().find(1)->truncated, 0);
+  s.set_difficult(3, false);
+  EXPECT_FALSE(s.annotation().find(3)->difficult);
+  EXPECT_EQ(refusal([&] { s.set_truncated(9, true); }), "no object has index 9 in 00001");
+}
+
+TEST(Session, DuplicateCopiesAnObjectWithoutItsRelations) {
+  testing::TempDir dir;
+  Session s(copy_sample(dir), no_autosave());
+  s.set_difficult(3, true);
+  EXPECT_EQ(s.duplicate(3), 4);
+  const Annotation& a = s.annotation();
+  ASSERT_EQ(a.objects.size(), 4u);
+  const Object& copy = a.objects.back();
+  EXPECT_EQ(copy.index, 4);
+  EXPECT_EQ(copy.name, "pen");
+  EXPECT_TRUE(copy.difficult);
+  EXPECT_EQ(copy.box, (Box{160, 230, 370, 255}));
+  EXPECT_TRUE(copy.parents.empty());
+  EXPECT_EQ(a.find(1)->children, std::vector<int>{3});
+  // At the image's right and bottom edges the copy moves less, down to not at all.
+  s.resize(2, {600, 440, 640, 480});
+  s.resize(1, {100, 100, 635, 200});
+  EXPECT_EQ(s.duplicate(2), 5);
+  EXPECT_EQ(a.find(5)->box, (Box{600, 440, 640, 480}));
+  EXPECT_EQ(s.duplicate(1), 6);
+  EXPECT_EQ(a.find(6)->box, (Box{105, 110, 640, 210}));
+  s.undo();
+  EXPECT_EQ(a.find(6), nullptr);
+  EXPECT_EQ(refusal([&] { s.duplicate(9); }), "no object has index 9 in 00001");
+}
+
+TEST(Session, CopyPreviousBringsTheObjectsAndTheirRelations) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  for (const auto& [id, width, height] : {std::tuple{"00003", 340, 250}, {"00004", 100, 100}}) {
+    Annotation smaller = read_annotation(annotation_path(root, id));
+    smaller.size.width = width;
+    smaller.size.height = height;
+    write_annotation(annotation_path(root, id), smaller);
+  }
+  Session s(root, no_autosave());
+  EXPECT_EQ(refusal([&] { s.copy_previous(); }), "no previous image: 00001 is the first");
+  s.next();  // 00002: indices 1 to 4
+  const std::size_t had = s.annotation().objects.size();
+  EXPECT_EQ(s.copy_previous(), (std::vector<int>{5, 6, 7}));
+  const Annotation& a = s.annotation();
+  ASSERT_EQ(a.objects.size(), had + 3);
+  const Annotation first = read_annotation(annotation_path(root, "00001"));
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Object& copy = a.objects[had + k];
+    EXPECT_EQ(copy.name, first.objects[k].name);
+    EXPECT_EQ(copy.box, first.objects[k].box);
+  }
+  EXPECT_EQ(a.find(5)->parents, std::vector<int>{6});  // the pen rests on the notebook
+  EXPECT_EQ(a.find(6)->children, std::vector<int>{5});
+  s.undo();  // one step
+  EXPECT_EQ(s.annotation().objects.size(), had);
+  // 00003 is smaller (340 x 250): the boxes are cut to it.
+  s.next();
+  EXPECT_EQ(s.copy_previous(), (std::vector<int>{5, 6, 7, 8}));
+  EXPECT_EQ(s.annotation().find(5)->box, (Box{150, 120, 340, 250}));  // 150 120 440 300
+  EXPECT_EQ(s.annotation().find(8)->box, (Box{330, 170, 340, 250}));  // 330 170 540 410
+  // 00004 (100 x 100) holds none of 00003's tape.
+  s.next();
+  EXPECT_EQ(refusal([&] { s.copy_previous(); }),
+            "object 3 of 00003 (290 230 360 300) lies outside this image (x 1..100, y 1..100)");
+  EXPECT_FALSE(s.modified());
+  // The previous image as it is now, unsaved edits included: emptied, nothing to copy.
+  s.go_to("00002");
+  for (const int index : {1, 2, 3, 4}) s.remove(index);
+  s.next();
+  EXPECT_EQ(refusal([&] { s.copy_previous(); }), "the previous image 00002 has no objects");
+}
+
+TEST(Session, NextUnverifiedSkipsTheVerifiedImages) {
+  testing::TempDir dir;
+  Session s(copy_sample(dir), no_autosave());
+  s.go_to("00002");
+  s.set_verified(true);  // unsaved: counts all the same
+  s.next();
+  s.set_verified(true);
+  s.go_to("00001");
+  EXPECT_EQ(s.next_unverified(), s.find("00004"));
+  s.go_to(s.size() - 1);
+  EXPECT_EQ(s.next_unverified(), std::nullopt);
 }
 
 TEST(Session, UndoAndRedoWithoutLimitAcrossSavesAndImages) {

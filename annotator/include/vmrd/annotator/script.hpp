@@ -11,6 +11,12 @@
 //   link CHILD PARENT                    CHILD rests on PARENT
 //   unlink CHILD PARENT                  CHILD no longer rests on PARENT
 //   verified yes|no                      mark the image verified or not
+//   next-unverified                      the next image not marked verified
+//   difficult INDEX yes|no               set an object's <difficult>
+//   truncated INDEX yes|no               set an object's <truncated>
+//   duplicate INDEX                      a copy of an object, 10 px down and right; prints it
+//   copy-prev                            the previous image's objects and their relations;
+//                                        prints their new indices
 //   add-class NAME                       append a class to the class list
 //   undo | redo
 //   save                                 write every modified annotation (and classes.txt)

@@ -136,6 +136,23 @@ class Session {
   void unlink(int child, int parent);  // refused when child does not rest on parent
   void set_verified(bool verified);
   bool verified() const;
+  // An object's <difficult> (0 or 1) and <truncated> (written 0 or 1).
+  void set_difficult(int index, bool difficult);
+  void set_truncated(int index, bool truncated);
+  // A copy of an object (class, box, difficult, truncated, pose, unknown elements; no
+  // relations) moved kDuplicateOffset pixels right and down, less where the image ends; returns
+  // its index (the largest plus one).
+  static constexpr double kDuplicateOffset = 10;
+  int duplicate(int index);
+  // The previous image's objects (in its current, maybe unsaved, state) added to this one, as one
+  // undo step: boxes, classes and the relations among them, under new indices (after this
+  // image's largest, in the previous image's order); returns them. Boxes are cut to this image
+  // where it is smaller. Refused at the first image, when the previous image has no objects, or
+  // when a box lies wholly outside this image.
+  std::vector<int> copy_previous();
+  // The position of the next image after the current one that is not marked verified (reading
+  // annotations as it goes), or none.
+  std::optional<std::size_t> next_unverified() const;
 
   // Undo and redo of the current image's edits, without limit, across saves and image switches.
   bool can_undo() const;
