@@ -187,6 +187,23 @@ void add_network_options(CLI::App& sub, TrainFlags& f) {
                      std::to_string(compact.class_max_detections) + ")")
       ->check(cli::whole_number_at_least(1))
       ->excludes(no_class_head);
+  sub.add_option("--class-head-maps", f.options.class_head_maps,
+                 "The class head pools each box from the first N source maps: 1 the shared "
+                 "stride-8 map, 2 also the stride-16 map (default " +
+                     std::to_string(compact.class_head_maps) + ")")
+      ->check(cli::whole_number_in(1, 2))
+      ->excludes(no_class_head);
+  sub.add_option("--class-head-convs", f.options.class_head_convs,
+                 "3x3 convolutions on the class head's pooled box features before its fully "
+                 "connected layers (default " +
+                     std::to_string(compact.class_head_convs) + ")")
+      ->check(cli::whole_number_in(0, 4))
+      ->excludes(no_class_head);
+  sub.add_option("--relation-context", f.options.relation_context,
+                 "Self-attention layers over each image's objects before the relation head's "
+                 "pair classifier: relations judged per image (default " +
+                     std::to_string(compact.relation_context) + ", each pair alone)")
+      ->check(cli::whole_number_in(0, 4));
   for (const auto& [flag, value, fallback, what] :
        {std::tuple{"--stride4-convs", &f.options.stride4_convs, compact.stride4_convs,
                    "32 channels at stride 4 after the downsampling one"},

@@ -423,6 +423,33 @@ TEST(VmrnCli, TrainAssignment) {
             0u);
 }
 
+// --class-head-maps, --class-head-convs and --relation-context reach train.json (the defaults: 1,
+// 0, 0); out of range or beside --no-class-head exits with 2.
+TEST(VmrnCli, TrainSecondStageAndRelationContext) {
+  testing::TempDir dir;
+  small_tensors(dir);
+  const nlohmann::json j = trained_options(
+      dir, "staged", " --class-head-maps 2 --class-head-convs 1 --relation-context 2");
+  EXPECT_EQ(j.at("class_head_maps"), 2);
+  EXPECT_EQ(j.at("class_head_convs"), 1);
+  EXPECT_EQ(j.at("relation_context"), 2);
+  const nlohmann::json defaults = trained_options(dir, "defaults", "");
+  EXPECT_EQ(defaults.at("class_head_maps"), 1);
+  EXPECT_EQ(defaults.at("class_head_convs"), 0);
+  EXPECT_EQ(defaults.at("relation_context"), 0);
+  EXPECT_EQ(refused(dir, "maps", " --class-head-maps 3")
+                .rfind("vmrn train: --class-head-maps: a whole number in [1, 2], not '3'\n", 0),
+            0u);
+  EXPECT_EQ(refused(dir, "convs", " --class-head-convs 5")
+                .rfind("vmrn train: --class-head-convs: a whole number in [0, 4], not '5'\n", 0),
+            0u);
+  EXPECT_EQ(refused(dir, "context", " --relation-context 9")
+                .rfind("vmrn train: --relation-context: a whole number in [0, 4], not '9'\n", 0),
+            0u);
+  const std::string both = refused(dir, "both", " --no-class-head --class-head-convs 1");
+  EXPECT_EQ(both.rfind("vmrn train: --no-class-head excludes --class-head-convs\n", 0), 0u) << both;
+}
+
 TEST(VmrnCli, TrainBackboneDepth) {
   testing::TempDir dir;
   small_tensors(dir);

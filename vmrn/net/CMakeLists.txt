@@ -5,9 +5,10 @@
 # benchmark (the training curves and the report are vmrn::report).
 # Every file that includes libtorch takes tens of seconds to compile, so the libtorch sources are
 # few and grouped by part (ssd.cpp, op2l.cpp, vmrn_model.cpp, data_loader.cpp, checkpoint.cpp,
-# trainer.cpp, predictor.cpp, bench.cpp, device.cpp, weight_average.cpp); net_config.cpp and
-# augment.cpp do not include libtorch. The libtorch sources share a precompiled <torch/torch.h>
-# (the two without libtorch skip it, so that they stay without it); vmrn_net_tests has its own
+# trainer.cpp, predictor.cpp, bench.cpp, device.cpp, weight_average.cpp); net_config.cpp,
+# augment.cpp and train_options.cpp do not include libtorch. The libtorch sources share a
+# precompiled <torch/torch.h> (the three without libtorch skip it, so that they stay without
+# it); vmrn_net_tests has its own
 # (tests/CMakeLists.txt): an executable's flags differ from a library's -fPIC, so it cannot
 # reuse this one.
 find_package(Torch REQUIRED)
@@ -23,6 +24,7 @@ vmrd_library(vmrn_net vmrn net
   src/op2l.cpp
   src/predictor.cpp
   src/ssd.cpp
+  src/train_options.cpp
   src/trainer.cpp
   src/vmrn_model.cpp
   src/weight_average.cpp)
@@ -30,5 +32,5 @@ target_link_libraries(vmrn_net PUBLIC vmrd::tensors vmrn::metrics vmrn::report o
                                       ${TORCH_LIBRARIES}
                                PRIVATE opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
 target_precompile_headers(vmrn_net PRIVATE <torch/torch.h>)
-set_source_files_properties(src/augment.cpp src/net_config.cpp PROPERTIES
+set_source_files_properties(src/augment.cpp src/net_config.cpp src/train_options.cpp PROPERTIES
                             SKIP_PRECOMPILE_HEADERS ON)

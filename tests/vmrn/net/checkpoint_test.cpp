@@ -31,6 +31,9 @@ TEST(Checkpoint, ConfigTextRoundTripsExactly) {
     c.atss_top_k = 4;
     c.detection_scores = "objectness";
     c.classes_per_box = 2;
+    c.class_head_maps = 2;
+    c.class_head_convs = 3;
+    c.relation_context = 2;
     const NetConfig back = config_from_text(to_text(c));
     EXPECT_EQ(back, c) << to_text(back);
   }
@@ -46,18 +49,24 @@ TEST(Checkpoint, ConfigTextRefusesUnknownKeysAndBadValues) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message(good + "colour blue\n"), "config line 45: unknown key 'colour'");
-  EXPECT_EQ(message(good + "mu half\n"), "config line 45: bad value for 'mu': half");
-  EXPECT_EQ(message(good + "online 2\n"), "config line 45: bad value for 'online': 2");
+  EXPECT_EQ(message(good + "colour blue\n"), "config line 48: unknown key 'colour'");
+  EXPECT_EQ(message(good + "mu half\n"), "config line 48: bad value for 'mu': half");
+  EXPECT_EQ(message(good + "online 2\n"), "config line 48: bad value for 'online': 2");
   EXPECT_EQ(message(good + "min_sizes 0.1 x\n"),
-            "config line 45: bad value for 'min_sizes': 0.1 x");
+            "config line 48: bad value for 'min_sizes': 0.1 x");
   EXPECT_EQ(message(good + "assignment nearest\n"),
-            "config line 45: 'assignment' is iou or atss, not 'nearest'");
-  EXPECT_EQ(message(good + "atss_top_k 0\n"), "config line 45: 'atss_top_k' is at least 1, not 0");
+            "config line 48: 'assignment' is iou or atss, not 'nearest'");
+  EXPECT_EQ(message(good + "atss_top_k 0\n"), "config line 48: 'atss_top_k' is in [1, 64], not 0");
   EXPECT_EQ(message(good + "detection_scores area\n"),
-            "config line 45: 'detection_scores' is class or objectness, not 'area'");
+            "config line 48: 'detection_scores' is class or objectness, not 'area'");
   EXPECT_EQ(message(good + "classes_per_box 0\n"),
-            "config line 45: 'classes_per_box' is at least 1, not 0");
+            "config line 48: 'classes_per_box' is at least 1, not 0");
+  EXPECT_EQ(message(good + "class_head_maps 3\n"),
+            "config line 48: 'class_head_maps' is in [1, 2], not 3");
+  EXPECT_EQ(message(good + "class_head_convs -1\n"),
+            "config line 48: 'class_head_convs' is in [0, 4], not -1");
+  EXPECT_EQ(message(good + "relation_context 5\n"),
+            "config line 48: 'relation_context' is in [0, 4], not 5");
   EXPECT_EQ(message("name compact\nimage_size 300\n"), "config: no 'num_classes' line");
 }
 

@@ -469,6 +469,79 @@ TEST(Op2l, RelationHeadEqualsItsLayersOnTheConcatenatedFeatures) {
   }
 }
 
+// The self-attention over an image's boxes (relations judged per image): one encoding a box, the
+// boxes of one image attending to each other only, and the same encodings in another order for
+// the boxes in another order.
+TEST(RelationContext, AttendsWithinEachImageAndFollowsTheBoxOrder) {
+  torch::manual_seed(11);
+  const at::Tensor features = torch::randn({2, 16, 10, 10});
+  const at::Tensor first =
+      torch::tensor({0.1f, 0.1f, 0.4f, 0.5f, 0.5f, 0.2f, 0.9f, 0.6f, 0.2f, 0.6f, 0.5f, 0.9f})
+          .view({3, 4});
+  const at::Tensor second =
+      torch::tensor({0.3f, 0.3f, 0.6f, 0.7f, 0.5f, 0.1f, 0.8f, 0.4f}).view({2, 4});
+  const PairFeatures f =
+      op2l(features, {first, second}, {all_ordered_pairs(3), all_ordered_pairs(2)});
+  EXPECT_EQ(f.counts, (std::vector<std::int64_t>{3, 2}));
+  EXPECT_TRUE(torch::equal(f.boxes, torch::cat({first, second})));
+  RelationContext context(16, 7, 2);
+  const at::Tensor t = context->forward(f.box_features, f.boxes, f.counts);
+  ASSERT_EQ(t.sizes(), (std::vector<std::int64_t>{5, RelationContextImpl::kUnits}));
+  // Another second image: the first image's encodings do not move, the second's do.
+  const at::Tensor moved = second + 0.05f;
+  const PairFeatures g =
+      op2l(features, {first, moved}, {all_ordered_pairs(3), all_ordered_pairs(2)});
+  const at::Tensor u = context->forward(g.box_features, g.boxes, g.counts);
+  EXPECT_TRUE(torch::equal(u.narrow(0, 0, 3), t.narrow(0, 0, 3)));
+  EXPECT_GT((u.narrow(0, 3, 2) - t.narrow(0, 3, 2)).abs().max().item<double>(), 1e-4);
+  // One more box in the first image changes the encodings of the other two there.
+  const at::Tensor more = torch::cat({first, torch::tensor({0.0f, 0.0f, 1.0f, 1.0f}).view({1, 4})});
+  const PairFeatures h =
+      op2l(features, {more, second}, {all_ordered_pairs(4), all_ordered_pairs(2)});
+  const at::Tensor v = context->forward(h.box_features, h.boxes, h.counts);
+  EXPECT_GT((v.narrow(0, 0, 3) - t.narrow(0, 0, 3)).abs().max().item<double>(), 1e-4);
+  EXPECT_TRUE(torch::allclose(v.narrow(0, 4, 2), t.narrow(0, 3, 2), 1e-5, 1e-6));
+  // The first image's boxes reversed: the same encodings, reversed.
+  const at::Tensor reversed = first.flip({0});
+  const PairFeatures r =
+      op2l(features, {reversed, second}, {all_ordered_pairs(3), all_ordered_pairs(2)});
+  const at::Tensor w = context->forward(r.box_features, r.boxes, r.counts);
+  EXPECT_TRUE(torch::allclose(w.narrow(0, 0, 3), t.narrow(0, 0, 3).flip({0}), 1e-5, 1e-6))
+      << (w.narrow(0, 0, 3) - t.narrow(0, 0, 3).flip({0})).abs().max();
+}
+
+// With context, a pair's logits depend on the other boxes of its image (without, they do not),
+// and the gradients reach the context's parameters and the features.
+TEST(RelationContext, PairsAreJudgedKnowingTheOtherObjects) {
+  torch::manual_seed(12);
+  const at::Tensor features = torch::randn({1, 16, 10, 10}, torch::requires_grad());
+  const at::Tensor two =
+      torch::tensor({0.1f, 0.1f, 0.4f, 0.5f, 0.3f, 0.2f, 0.9f, 0.6f}).view({2, 4});
+  const at::Tensor three = torch::cat({two, torch::tensor({0.2f, 0.6f, 0.5f, 0.9f}).view({1, 4})});
+  for (const int layers : {0, 1}) {
+    SCOPED_TRACE(layers);
+    torch::manual_seed(13);
+    RelationHead head(16, 8, 32, 7, true, true, true, layers);
+    EXPECT_EQ(head->named_children().contains("context"), layers > 0);
+    // Pair (0, 1) is the first row of both.
+    const at::Tensor alone = head->forward(op2l(features, {two}, {all_ordered_pairs(2)}));
+    const at::Tensor among = head->forward(op2l(features, {three}, {all_ordered_pairs(3)}));
+    ASSERT_EQ(among.sizes(), (std::vector<std::int64_t>{6, 3}));
+    const double change = (among[0] - alone[0]).abs().max().item<double>();
+    if (layers == 0) {
+      EXPECT_LT(change, 1e-6);
+    } else {
+      EXPECT_GT(change, 1e-4);
+      among.sum().backward();
+      double mass = 0;
+      for (const auto& p : head->named_parameters())
+        if (p.key().rfind("context", 0) == 0) mass += p.value().grad().abs().sum().item<double>();
+      EXPECT_GT(mass, 0.0);
+      EXPECT_GT(features.grad().abs().sum().item<double>(), 0.0);
+    }
+  }
+}
+
 TEST(Op2l, BothDirectionsAreAveragedWithParentAndChildSwapped) {
   // Three boxes; logits of (0,1), (0,2), (1,0), (1,2), (2,0), (2,1).
   const at::Tensor logits = torch::tensor({2.0f, 0.0f, 0.0f,   // (0,1): parent

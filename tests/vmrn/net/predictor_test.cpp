@@ -266,7 +266,7 @@ TEST(Predictor, ClassHeadRescoresTheDetections) {
   const vmrd::TensorSample s = file.sample(0);
   const VmrnOutput out = net->forward(make_batch({s}).images);
   const Detections plain = net->detect(out)[0];
-  const Detections d = net->rescore(out.shared(), at::Tensor(), {plain})[0];
+  const Detections d = net->rescore(out.maps, {}, {plain})[0];
   const ImagePredictions& image = got.images[0];
   ASSERT_EQ(image.detections.size(), static_cast<std::size_t>(d.scores.size(0)));
   std::size_t kept = 0;

@@ -552,16 +552,16 @@ TEST(Detection, NetworkScoresByObjectnessWhenSetTo) {
   torch::NoGradGuard no_grad;
   const at::Tensor images = torch::rand({2, 3, 64, 64});
   const VmrnOutput out = net->forward(images);
-  const std::vector<Detections> per_class = net->rescore(out.shared(), {}, net->detect(out));
+  const std::vector<Detections> per_class = net->rescore(out.maps, {}, net->detect(out));
   net->set_detection_scores("objectness");
   const std::vector<Detections> objects = net->detect(out);
-  const std::vector<Detections> scored = net->rescore(out.shared(), {}, objects);
+  const std::vector<Detections> scored = net->rescore(out.maps, {}, objects);
   ASSERT_EQ(scored.size(), 2u);
   for (std::size_t b = 0; b < 2; ++b) {
     EXPECT_TRUE(objects[b].class_probs.defined());
-    std::vector<at::Tensor> boxes{objects[b].boxes};
-    const at::Tensor q =
-        torch::softmax(net->class_logits(out.shared().narrow(0, b, 1), boxes), 1).narrow(1, 1, 4);
+    std::vector<at::Tensor> boxes{objects[b].boxes}, maps;
+    for (const at::Tensor& m : out.maps) maps.push_back(m.narrow(0, b, 1));
+    const at::Tensor q = torch::softmax(net->class_logits(maps, boxes), 1).narrow(1, 1, 4);
     const Detections expected =
         score_objects(objects[b], q / q.sum(1, true), config.classes_per_box,
                       config.score_threshold, config.max_detections);
@@ -569,7 +569,7 @@ TEST(Detection, NetworkScoresByObjectnessWhenSetTo) {
     EXPECT_TRUE(torch::equal(scored[b].labels, expected.labels)) << b;
   }
   net->set_detection_scores("class");
-  const std::vector<Detections> again = net->rescore(out.shared(), {}, net->detect(out));
+  const std::vector<Detections> again = net->rescore(out.maps, {}, net->detect(out));
   EXPECT_TRUE(torch::equal(again[0].scores, per_class[0].scores));
   EXPECT_THROW(net->set_detection_scores("area"), std::invalid_argument);
 }

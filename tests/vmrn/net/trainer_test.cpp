@@ -380,6 +380,80 @@ TEST(Trainer, ClassHeadRunsLogsItsLossAndResumes) {
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
+// The class head's second stage (--class-head-maps, --class-head-convs) and the relation
+// context (--relation-context): kept in train.json and the checkpoint's config, trained (the
+// loss finite, the new parameters moved), kept on resume; a run folder from before them (no
+// keys) resumes as the first class head with pairs judged alone; values out of range refused.
+TEST(Trainer, SecondStageAndRelationContextAreKeptInTheRunAndChecked) {
+  vmrd::testing::TempDir dir;
+  TrainOptions o = one_step(dir);
+  o.class_head = true;
+  o.out = dir / "staged";
+  o.class_head_maps = 2;
+  o.class_head_convs = 1;
+  o.relation_context = 1;
+  train(o);
+  const auto stored = [](const std::filesystem::path& run) {
+    const nlohmann::json j = train_json(run);
+    const NetConfig c = read_checkpoint_config(run / "checkpoint.pt");
+    return std::vector<int>{j.at("class_head_maps").get<int>(),
+                            j.at("class_head_convs").get<int>(),
+                            j.at("relation_context").get<int>(),
+                            c.class_head_maps,
+                            c.class_head_convs,
+                            c.relation_context};
+  };
+  EXPECT_EQ(stored(o.out), (std::vector<int>{2, 1, 1, 2, 1, 1}));
+  // The new layers' weights, by name, as the checkpoint holds them.
+  const auto new_layers = [](const std::filesystem::path& path) {
+    Vmrn net(read_checkpoint_config(path));
+    torch::optim::SGD opt(net->parameters(), torch::optim::SGDOptions(0.1));
+    load_checkpoint(path, *net, opt);
+    std::vector<at::Tensor> weights;
+    for (const auto& p : net->named_parameters())
+      if (p.key() == "class_head.fc.0.weight" || p.key() == "relation.context.appearance.weight" ||
+          p.key() == "relation.context_subject.weight")
+        weights.push_back(p.value().clone());
+    return weights;
+  };
+  const std::vector<at::Tensor> before = new_layers(o.out / "checkpoint.pt");
+  ASSERT_EQ(before.size(), 3u);
+  TrainOptions resumed = o;
+  resumed.iterations = 2;
+  resumed.resume = true;
+  resumed.class_head_maps = 1;  // ignored: a resumed run keeps its own options
+  resumed.relation_context = 0;
+  EXPECT_EQ(train(resumed).iterations, 2);
+  EXPECT_EQ(stored(o.out), (std::vector<int>{2, 1, 1, 2, 1, 1}));
+  const std::vector<at::Tensor> after = new_layers(o.out / "checkpoint.pt");
+  ASSERT_EQ(after.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_FALSE(torch::equal(before[k], after[k])) << k;
+  for (const auto& line : read_log(o.out / "metrics.jsonl"))
+    EXPECT_TRUE(std::isfinite(line.at("loss").get<double>()));
+
+  o.out = dir / "older";
+  o.class_head_maps = 1;
+  o.class_head_convs = 0;
+  o.relation_context = 0;
+  train(o);
+  forget_options(o.out, {"class_head_maps", "class_head_convs", "relation_context"});
+  resumed.out = o.out;
+  EXPECT_EQ(train(resumed).iterations, 2);
+  const NetConfig old = read_checkpoint_config(o.out / "checkpoint.pt");
+  EXPECT_EQ(std::vector<int>({old.class_head_maps, old.class_head_convs, old.relation_context}),
+            (std::vector<int>{1, 0, 0}));
+
+  o.class_head_maps = 3;
+  EXPECT_EQ(refusal(o, dir), "train: --class-head-maps is in [1, 2], not 3");
+  o.class_head_maps = 1;
+  o.class_head_convs = 5;
+  EXPECT_EQ(refusal(o, dir), "train: --class-head-convs is in [0, 4], not 5");
+  o.class_head_convs = 0;
+  o.relation_context = -1;
+  EXPECT_EQ(refusal(o, dir), "train: --relation-context is in [0, 4], not -1");
+  EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
+}
+
 // --match-iou and --negative-iou: train.json holds the values used (the config's when not
 // given), the checkpoint's config has them, a resume keeps them, and a run folder from before
 // the options (no keys in train.json) matches as SSD does. Values outside their ranges are

@@ -429,7 +429,7 @@ TEST(ClassHead, LossTrainsItOnTheGroundTruthAndTheDetections) {
     boxes.push_back(torch::cat({batch.boxes[b], dets[b].boxes}));
     targets.push_back(torch::tensor(t, torch::kLong));
   }
-  const at::Tensor logits = net->class_logits(out.shared(), boxes);
+  const at::Tensor logits = net->class_logits(out.maps, boxes);
   EXPECT_EQ(logits.sizes(), (std::vector<std::int64_t>{11, 4}));
   EXPECT_NEAR(l.cls.item<double>(),
               torch::nn::functional::cross_entropy(logits, torch::cat(targets)).item<double>(),
@@ -459,7 +459,7 @@ TEST(ClassHead, LossTrainsItOnTheGroundTruthAndTheDetections) {
   EXPECT_EQ(p.cls.item<double>(), 0.0);
   EXPECT_EQ(p.class_boxes, 0);
   try {
-    plain->class_logits(out.shared(), boxes);
+    plain->class_logits(out.maps, boxes);
     ADD_FAILURE() << "no throw";
   } catch (const std::logic_error& e) {
     EXPECT_STREQ(e.what(), "class_logits: the network has no class head (config class_head off)");
@@ -485,7 +485,9 @@ TEST(ClassHead, RescoreTakesTheGeometricMeanAndSortsAgain) {
   ASSERT_EQ(last->weight.size(0), 4);
   last->weight.zero_();
   last->bias.copy_(torch::log(torch::tensor({0.1f, 0.2f, 0.3f, 0.4f})));
-  const at::Tensor shared = net->forward(torch::randn({2, 3, 64, 64})).shared();
+  const std::vector<at::Tensor> maps = net->forward(torch::randn({2, 3, 64, 64})).maps;
+  std::vector<at::Tensor> flipped_maps;
+  for (const at::Tensor& m : maps) flipped_maps.push_back(m.flip({3}));
   Detections d;
   d.boxes = torch::tensor({0.1f, 0.1f, 0.5f, 0.5f, 0.2f, 0.3f, 0.9f, 0.8f, 0.0f, 0.0f, 1.0f, 1.0f})
                 .view({3, 4});
@@ -498,7 +500,7 @@ TEST(ClassHead, RescoreTakesTheGeometricMeanAndSortsAgain) {
   for (const bool flipped : {false, true}) {
     SCOPED_TRACE(flipped ? "with the flipped pass" : "one pass");
     const std::vector<Detections> r =
-        net->rescore(shared, flipped ? shared.flip({3}) : at::Tensor(), {d, none});
+        net->rescore(maps, flipped ? flipped_maps : std::vector<at::Tensor>{}, {d, none});
     ASSERT_EQ(r.size(), 2u);
     // sqrt(0.9 * 0.2) = 0.424, sqrt(0.5 * 0.4) = 0.447, sqrt(0.3 * 0.3) = 0.3: 1, 0, 2.
     ASSERT_EQ(r[0].scores.size(0), 3);
@@ -512,10 +514,10 @@ TEST(ClassHead, RescoreTakesTheGeometricMeanAndSortsAgain) {
   // q taken at each box: with the trained layer back, the scores differ box by box, and the
   // mean with the flipped pass differs from one pass.
   last->weight.normal_(0, 1);
-  const Detections one = net->rescore(shared, at::Tensor(), {d, none})[0];
-  const Detections two = net->rescore(shared, shared.flip({3}), {d, none})[0];
+  const Detections one = net->rescore(maps, {}, {d, none})[0];
+  const Detections two = net->rescore(maps, flipped_maps, {d, none})[0];
   EXPECT_FALSE(torch::allclose(one.scores, two.scores));
-  const at::Tensor q = torch::softmax(net->class_logits(shared, {d.boxes, none.boxes}), 1);
+  const at::Tensor q = torch::softmax(net->class_logits(maps, {d.boxes, none.boxes}), 1);
   for (std::int64_t i = 0; i < 3; ++i) {
     const std::int64_t k = (one.labels == d.labels[i]).nonzero()[0][0].item<std::int64_t>();
     EXPECT_NEAR(one.scores[k].item<float>(),
@@ -526,9 +528,61 @@ TEST(ClassHead, RescoreTakesTheGeometricMeanAndSortsAgain) {
   // Without the head, the detections as they are.
   config.class_head = false;
   Vmrn plain(config);
-  const Detections same = plain->rescore(shared, at::Tensor(), {d})[0];
+  const Detections same = plain->rescore(maps, {}, {d})[0];
   EXPECT_TRUE(torch::equal(same.scores, d.scores));
   EXPECT_TRUE(torch::equal(same.labels, d.labels));
+}
+
+// The class head as a second stage: pooled from the first two source maps (the shared map's 64
+// channels and the stride-16 map's 128 stacked), through a 3x3 convolution of 128 channels; the
+// logits depend on the second map only when it is pooled (without the top-down path, which
+// carries the second map into the shared one); fewer maps, or more maps than the backbone has,
+// are refused.
+TEST(ClassHead, SecondStagePoolsFromTwoMapsThroughConvolutions) {
+  NetConfig config = make_config("compact", 3, 64);
+  config.class_head = true;
+  config.top_down = false;
+  const std::vector<at::Tensor> boxes{
+      torch::tensor({0.1f, 0.1f, 0.5f, 0.5f, 0.2f, 0.3f, 0.9f, 0.8f}).view({2, 4}),
+      torch::tensor({0.0f, 0.0f, 1.0f, 1.0f}).view({1, 4})};
+  const at::Tensor images = torch::randn({2, 3, 64, 64});
+  for (const auto& [maps, convs] : {std::pair{1, 0}, {2, 0}, {2, 1}, {1, 2}}) {
+    SCOPED_TRACE(std::to_string(maps) + " maps, " + std::to_string(convs) + " convolutions");
+    config.class_head_maps = maps;
+    config.class_head_convs = convs;
+    torch::manual_seed(6);
+    Vmrn net(config);
+    auto params = net->class_head()->named_parameters();
+    const at::Tensor& in = params[convs > 0 ? "fc.0.weight" : "fc.1.weight"];
+    if (convs > 0) {
+      EXPECT_EQ(in.sizes(),
+                (std::vector<std::int64_t>{ClassHeadImpl::kChannels, maps == 2 ? 192 : 64, 3, 3}));
+      EXPECT_EQ(params["fc." + std::to_string(3 * convs + 1) + ".weight"].size(1),
+                ClassHeadImpl::kChannels * 49);
+    } else {
+      EXPECT_EQ(in.size(1), (maps == 2 ? 192 : 64) * 49);
+    }
+    const VmrnOutput out = net->forward(images);
+    const at::Tensor logits = net->class_logits(out.maps, boxes);
+    ASSERT_EQ(logits.sizes(), (std::vector<std::int64_t>{3, 4}));
+    const auto used = torch::autograd::grad({logits.sum()}, {out.maps[1]}, {}, true, false, true);
+    EXPECT_EQ(used[0].defined() && used[0].abs().sum().item<double>() > 0, maps == 2);
+    if (maps == 2) {
+      try {
+        net->class_logits({out.maps[0]}, boxes);
+        ADD_FAILURE() << "no throw";
+      } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "class_logits: the class head pools from 2 maps, 1 given");
+      }
+    }
+  }
+  config.class_head_maps = 7;
+  try {
+    Vmrn net(config);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "class_head_maps is in [1, 6], not 7");
+  }
 }
 
 TEST(RelationData, OnlineDetectionsTakeTheGroundTruthTheyOverlapMost) {

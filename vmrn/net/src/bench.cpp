@@ -103,7 +103,7 @@ BenchResult bench(VmrnImpl& net, const BenchOptions& options, const vmrd::Tensor
         const VmrnOutput out = net.heads(maps);
         // The class head's second look, where the network has one, is the detector's.
         const std::vector<Detections> d =
-            net.rescore(out.shared(), options.flip ? flipped_maps.front() : at::Tensor(),
+            net.rescore(out.maps, flipped_maps,
                         options.flip ? net.detect(out, net.heads(flipped_maps)) : net.detect(out));
         result.detections = static_cast<std::size_t>(d[0].scores.size(0));
       },

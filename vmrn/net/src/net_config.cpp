@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 #include <type_traits>
 
 namespace vmrn {
@@ -168,9 +169,12 @@ const std::map<std::string, Field>& fields() {
       {"relation_fc", scalar(&NetConfig::relation_fc)},
       {"relation_masks", scalar(&NetConfig::relation_masks)},
       {"relation_geometry", scalar(&NetConfig::relation_geometry)},
+      {"relation_context", scalar(&NetConfig::relation_context)},
       {"class_head", scalar(&NetConfig::class_head)},
       {"class_score", scalar(&NetConfig::class_score)},
       {"class_max_detections", scalar(&NetConfig::class_max_detections)},
+      {"class_head_maps", scalar(&NetConfig::class_head_maps)},
+      {"class_head_convs", scalar(&NetConfig::class_head_convs)},
       {"mu", scalar(&NetConfig::mu)},
       {"lambda", scalar(&NetConfig::lambda)},
       {"lambda_by_pairs", scalar(&NetConfig::lambda_by_pairs)},
@@ -253,10 +257,14 @@ NetConfig config_from_text(std::string_view text) {
     throw std::invalid_argument("config line " + std::to_string(lines["classes_per_box"].first) +
                                 ": 'classes_per_box' is at least 1, not " +
                                 std::to_string(c.classes_per_box));
-  if (c.atss_top_k < 1)
-    throw std::invalid_argument("config line " + std::to_string(lines["atss_top_k"].first) +
-                                ": 'atss_top_k' is at least 1, not " +
-                                std::to_string(c.atss_top_k));
+  for (auto [key, value, low, high] : {std::tuple{"atss_top_k", c.atss_top_k, 1, 64},
+                                       {"class_head_maps", c.class_head_maps, 1, 2},
+                                       {"class_head_convs", c.class_head_convs, 0, 4},
+                                       {"relation_context", c.relation_context, 0, 4}})
+    if (value < low || value > high)
+      throw std::invalid_argument("config line " + std::to_string(lines[key].first) + ": '" + key +
+                                  "' is in [" + std::to_string(low) + ", " + std::to_string(high) +
+                                  "], not " + std::to_string(value));
   // Older texts have no neutral zone: negatives start where the positives end.
   if (!lines.count("negative_iou")) c.negative_iou = c.match_iou;
   // The first class head trained on the online data's detections.

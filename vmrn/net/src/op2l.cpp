@@ -420,6 +420,7 @@ PairFeatures op2l(const at::Tensor& features, const std::vector<at::Tensor>& box
   const auto options = features.options();
   const auto long_options = options.dtype(at::kLong);
   std::vector<at::Tensor> box_rows, union_rows, subject, object, image;
+  PairFeatures out;
   std::int64_t offset = 0;
   for (std::size_t b = 0; b < boxes.size(); ++b) {
     const auto bi = static_cast<double>(b);
@@ -427,6 +428,7 @@ PairFeatures op2l(const at::Tensor& features, const std::vector<at::Tensor>& box
     const at::Tensor p = pairs[b].to(long_options);
     const std::int64_t n = bx.size(0), count = p.size(0);
     box_rows.push_back(at::cat({at::full({n, 1}, bi, options), bx}, 1));
+    out.counts.push_back(n);
     if (count > 0) {
       union_rows.push_back(at::cat({at::full({count, 1}, bi, options), union_boxes(bx, p)}, 1));
       subject.push_back(p.select(1, 0) + offset);
@@ -439,7 +441,6 @@ PairFeatures op2l(const at::Tensor& features, const std::vector<at::Tensor>& box
   rows.insert(rows.end(), union_rows.begin(), union_rows.end());
   const at::Tensor all = at::cat(rows);
   const at::Tensor f = roi_align(features, all, roi_size, sampling);
-  PairFeatures out;
   out.box_features = f.narrow(0, 0, offset);
   out.union_features = f.narrow(0, offset, all.size(0) - offset);
   const auto empty = at::zeros({0}, long_options);
@@ -450,6 +451,7 @@ PairFeatures op2l(const at::Tensor& features, const std::vector<at::Tensor>& box
   const at::Tensor batch_pairs = at::stack({out.subject, out.object}, 1);
   out.union_masks = pair_masks(batch_boxes, batch_pairs, roi_size);
   out.geometry = pair_geometry(batch_boxes, batch_pairs);
+  out.boxes = batch_boxes;
   out.image = image.empty() ? empty : at::cat(image);
   return out;
 }
@@ -540,8 +542,39 @@ class FirstLayer : public torch::autograd::Function<FirstLayer> {
 
 }  // namespace
 
+RelationContextImpl::RelationContextImpl(int in_channels, int roi_size, int layers) {
+  namespace nn = torch::nn;
+  appearance_ = register_module(
+      "appearance", nn::Linear(std::int64_t{in_channels} * roi_size * roi_size, kUnits));
+  place_ = register_module("place", nn::Linear(6, kUnits));
+  layers_ = register_module("layers", nn::ModuleList());
+  for (int k = 0; k < layers; ++k)
+    layers_->push_back(
+        nn::TransformerEncoderLayer(nn::TransformerEncoderLayerOptions(kUnits, kHeads)
+                                        .dim_feedforward(kFeedForward)
+                                        .dropout(0)));
+}
+
+at::Tensor RelationContextImpl::forward(const at::Tensor& box_features, const at::Tensor& boxes,
+                                        const std::vector<std::int64_t>& counts) {
+  const at::Tensor size = boxes.narrow(1, 2, 2) - boxes.narrow(1, 0, 2);
+  at::Tensor x = appearance_->forward(box_features.flatten(1)) +
+                 place_->forward(at::cat({boxes, size}, 1).to(box_features.dtype()));
+  std::vector<at::Tensor> images;
+  std::int64_t offset = 0;
+  for (const std::int64_t n : counts) {
+    if (n == 0) continue;
+    at::Tensor t = x.narrow(0, offset, n).unsqueeze(1);  // [n, 1, kUnits]: sequence first
+    for (const auto& layer : *layers_)
+      t = layer->as<torch::nn::TransformerEncoderLayerImpl>()->forward(t);
+    images.push_back(t.squeeze(1));
+    offset += n;
+  }
+  return images.empty() ? x : at::cat(images);
+}
+
 RelationHeadImpl::RelationHeadImpl(int in_channels, int branch_channels, int fc, int roi_size,
-                                   bool norm, bool masks, bool geometry)
+                                   bool norm, bool masks, bool geometry, int context)
     : masks_(masks), geometry_(geometry) {
   namespace nn = torch::nn;
   subject_ = register_module("subject", branch(in_channels, branch_channels, norm));
@@ -556,6 +589,14 @@ RelationHeadImpl::RelationHeadImpl(int in_channels, int branch_channels, int fc,
   fc_ = register_module(
       "fc", nn::Sequential(nn::Linear(flat, fc), nn::ReLU(nn::ReLUOptions(true)),
                            nn::Linear(fc, fc), nn::ReLU(nn::ReLUOptions(true)), nn::Linear(fc, 3)));
+  if (context > 0) {
+    context_ = register_module("context", RelationContext(in_channels, roi_size, context));
+    const auto into_first = [&] {
+      return nn::Linear(nn::LinearOptions(RelationContextImpl::kUnits, fc).bias(false));
+    };
+    context_subject_ = register_module("context_subject", into_first());
+    context_object_ = register_module("context_object", into_first());
+  }
 }
 
 std::pair<at::Tensor, at::Tensor> RelationHeadImpl::box_branches(const at::Tensor& boxes) {
@@ -603,17 +644,33 @@ at::Tensor RelationHeadImpl::forward(const PairFeatures& pairs) {
       geometry_ ? geometry_net_->forward(pairs.geometry) : at::zeros({u.size(0), 0}, u.options());
   at::Tensor x = FirstLayer::apply(u, s.contiguous(), o.contiguous(), g, pairs.subject,
                                    pairs.object, first->weight, first->bias);
+  if (context_) {  // as the subject and object blocks: once per box, picked per pair
+    const at::Tensor t = context_->forward(pairs.box_features, pairs.boxes, pairs.counts);
+    x = x + context_subject_->forward(t).index_select(0, pairs.subject) +
+        context_object_->forward(t).index_select(0, pairs.object);
+  }
   for (auto layer = fc_->begin() + 1; layer != fc_->end(); ++layer) x = layer->forward(x);
   return x;
 }
 
-ClassHeadImpl::ClassHeadImpl(int in_channels, int roi_size, int num_classes) {
+ClassHeadImpl::ClassHeadImpl(int in_channels, int roi_size, int num_classes, int convs) {
   namespace nn = torch::nn;
-  const std::int64_t flat = std::int64_t{in_channels} * roi_size * roi_size;
-  fc_ = register_module(
-      "fc", nn::Sequential(nn::Flatten(), nn::Linear(flat, kUnits), nn::ReLU(nn::ReLUOptions(true)),
-                           nn::Linear(kUnits, kUnits), nn::ReLU(nn::ReLUOptions(true)),
-                           nn::Linear(kUnits, num_classes + 1)));
+  nn::Sequential layers;
+  int channels = in_channels;
+  for (int k = 0; k < convs; ++k) {
+    layers->push_back(nn::Conv2d(nn::Conv2dOptions(channels, kChannels, 3).padding(1).bias(false)));
+    layers->push_back(nn::GroupNorm(nn::GroupNormOptions(8, kChannels)));
+    layers->push_back(nn::ReLU(nn::ReLUOptions(true)));
+    channels = kChannels;
+  }
+  const std::int64_t flat = std::int64_t{channels} * roi_size * roi_size;
+  layers->push_back(nn::Flatten());
+  layers->push_back(nn::Linear(flat, kUnits));
+  layers->push_back(nn::ReLU(nn::ReLUOptions(true)));
+  layers->push_back(nn::Linear(kUnits, kUnits));
+  layers->push_back(nn::ReLU(nn::ReLUOptions(true)));
+  layers->push_back(nn::Linear(kUnits, num_classes + 1));
+  fc_ = register_module("fc", layers);
 }
 
 at::Tensor ClassHeadImpl::forward(const at::Tensor& box_features) {

@@ -74,7 +74,7 @@ std::vector<ImagePredictions> predict_samples(VmrnImpl& net,
   const VmrnOutput flipped = options.flip ? net.forward(images.flip({3})) : VmrnOutput{};
   const at::Tensor flipped_shared = options.flip ? flipped.shared() : at::Tensor();
   const std::vector<Detections> detections = net.rescore(
-      out.shared(), flipped_shared, options.flip ? net.detect(out, flipped) : net.detect(out));
+      out.maps, flipped.maps, options.flip ? net.detect(out, flipped) : net.detect(out));
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const vmrd::TensorSample& s = samples[k];
     const auto b = static_cast<std::int64_t>(k);

@@ -226,10 +226,16 @@ VmrnImpl::VmrnImpl(NetConfig config) : config_(std::move(config)) {
   relation_ = register_module(
       "relation", RelationHead(channels[0], config_.relation_branch_channels, config_.relation_fc,
                                config_.roi_size, config_.batch_norm, config_.relation_masks,
-                               config_.relation_geometry));
-  if (config_.class_head)
-    class_head_ = register_module("class_head",
-                                  ClassHead(channels[0], config_.roi_size, config_.num_classes));
+                               config_.relation_geometry, config_.relation_context));
+  if (config_.class_head) {
+    const auto maps = static_cast<std::size_t>(config_.class_head_maps);
+    if (config_.class_head_maps < 1 || maps > channels.size())
+      throw std::invalid_argument("class_head_maps is in [1, " + std::to_string(channels.size()) +
+                                  "], not " + std::to_string(config_.class_head_maps));
+    const int in = std::accumulate(channels.begin(), channels.begin() + config_.class_head_maps, 0);
+    class_head_ = register_module("class_head", ClassHead(in, config_.roi_size, config_.num_classes,
+                                                          config_.class_head_convs));
+  }
   priors_ = register_buffer("priors", default_boxes(config_, backbone_->map_sizes()));
   mirror_ = mirror_permutation(priors_);
 }
@@ -298,10 +304,15 @@ void VmrnImpl::set_detection_scores(const std::string& mode) {
   config_.detection_scores = mode;
 }
 
-at::Tensor VmrnImpl::class_logits(const at::Tensor& shared, const std::vector<at::Tensor>& boxes) {
+at::Tensor VmrnImpl::class_logits(const std::vector<at::Tensor>& maps,
+                                  const std::vector<at::Tensor>& boxes) {
   if (!class_head_)
     throw std::logic_error("class_logits: the network has no class head (config class_head off)");
-  const auto options = shared.options();
+  const auto used = static_cast<std::size_t>(config_.class_head_maps);
+  if (maps.size() < used)
+    throw std::invalid_argument("class_logits: the class head pools from " + std::to_string(used) +
+                                " maps, " + std::to_string(maps.size()) + " given");
+  const auto options = maps.front().options();
   std::vector<at::Tensor> rows;
   for (std::size_t b = 0; b < boxes.size(); ++b) {
     const at::Tensor bx = boxes[b].detach().to(options.device(), options.dtype().toScalarType());
@@ -309,11 +320,14 @@ at::Tensor VmrnImpl::class_logits(const at::Tensor& shared, const std::vector<at
   }
   const at::Tensor rois = rows.empty() ? at::zeros({0, 5}, options) : at::cat(rows);
   if (rois.size(0) == 0) return at::zeros({0, config_.num_classes + 1}, options);
-  return class_head_->forward(roi_align(shared, rois, config_.roi_size, config_.roi_sampling));
+  std::vector<at::Tensor> pooled;
+  for (std::size_t k = 0; k < used; ++k)
+    pooled.push_back(roi_align(maps[k], rois, config_.roi_size, config_.roi_sampling));
+  return class_head_->forward(used == 1 ? pooled.front() : at::cat(pooled, 1));
 }
 
-std::vector<Detections> VmrnImpl::rescore(const at::Tensor& shared,
-                                          const at::Tensor& flipped_shared,
+std::vector<Detections> VmrnImpl::rescore(const std::vector<at::Tensor>& maps,
+                                          const std::vector<at::Tensor>& flipped_maps,
                                           std::vector<Detections> detections) {
   const bool objectness = config_.detection_scores == "objectness";
   if (objectness && !class_head_) {
@@ -326,11 +340,11 @@ std::vector<Detections> VmrnImpl::rescore(const at::Tensor& shared,
   at::NoGradGuard no_grad;
   std::vector<at::Tensor> boxes;
   for (const Detections& d : detections) boxes.push_back(d.boxes);
-  at::Tensor q = at::softmax(class_logits(shared, boxes), 1);
-  if (flipped_shared.defined()) {
+  at::Tensor q = at::softmax(class_logits(maps, boxes), 1);
+  if (!flipped_maps.empty()) {
     std::vector<at::Tensor> mirrored;
     for (const at::Tensor& b : boxes) mirrored.push_back(mirror_boxes(b));
-    q = (q + at::softmax(class_logits(flipped_shared, mirrored), 1)) / 2;
+    q = (q + at::softmax(class_logits(flipped_maps, mirrored), 1)) / 2;
   }
   q = q.to(at::kCPU, at::kFloat).contiguous();
   std::int64_t offset = 0;
@@ -406,7 +420,7 @@ std::pair<at::Tensor, std::int64_t> relation_loss(VmrnImpl& net, const at::Tenso
 
 // Mean cross entropy of the class head over the ground-truth boxes and the detections `dets` of
 // a batch, and the number of boxes.
-std::pair<at::Tensor, std::int64_t> class_loss(VmrnImpl& net, const at::Tensor& shared,
+std::pair<at::Tensor, std::int64_t> class_loss(VmrnImpl& net, const std::vector<at::Tensor>& maps,
                                                const Batch& batch,
                                                const std::vector<Detections>& dets) {
   std::vector<at::Tensor> boxes, targets;
@@ -424,8 +438,8 @@ std::pair<at::Tensor, std::int64_t> class_loss(VmrnImpl& net, const at::Tensor& 
     targets.push_back(at::cat({classes, det_targets}));
     count += gt.size(0) + det.size(0);
   }
-  if (count == 0) return {at::zeros({}, shared.options()), 0};
-  const at::Tensor logits = net.class_logits(shared, boxes);
+  if (count == 0) return {at::zeros({}, maps.front().options()), 0};
+  const at::Tensor logits = net.class_logits(maps, boxes);
   return {at::cross_entropy_loss(logits, at::cat(targets).to(logits.device())), count};
 }
 
@@ -466,7 +480,7 @@ VmrnLoss VmrnImpl::loss(const Batch& batch, bool relations) {
       dets = keep_best(class_dets, config_.online_score, config_.online_max_detections);
       have_dets = true;
     }
-    std::tie(l.cls, l.class_boxes) = class_loss(*this, out.shared(), batch, class_dets);
+    std::tie(l.cls, l.class_boxes) = class_loss(*this, out.maps, batch, class_dets);
   }
   if (online && !have_dets)
     dets = vmrn::detect(out.loc, out.conf, priors_, config_, config_.online_score,

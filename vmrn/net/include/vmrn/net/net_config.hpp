@@ -114,6 +114,12 @@ struct NetConfig {
   // The head also takes the pair's boxes as numbers (pair_geometry, op2l.hpp). On in both
   // configs; off: --no-geometry. Missing from a config text (older checkpoints): off.
   bool relation_geometry = true;
+  // Relations judged per image: relation_context layers of self-attention (a transformer
+  // encoder, RelationContextImpl in relation_head.hpp) over the image's boxes (each its ROI
+  // features and its box) before the pair classifier, which then also sees the subject's and the
+  // object's encoding. 0 in both configs (the pairs judged one at a time); missing from a config
+  // text (older checkpoints): 0.
+  int relation_context = 0;
   // A second look at each detection's class (class_head.hpp), trained on the ground-truth boxes
   // and the detector's current detections; at inference a detection's score becomes the
   // geometric mean of the SSD head's probability and this head's for its class
@@ -127,6 +133,14 @@ struct NetConfig {
   // the online data's, online_score and online_max_detections.
   double class_score = 0.05;
   int class_max_detections = 24;
+  // The class head as a second stage: its box features pooled from the first class_head_maps
+  // source maps (1: the shared stride-8 map; 2: also the stride-16 map, whose cells see four
+  // times the area, the features of each map ROI-aligned to roi_size x roi_size and stacked),
+  // then class_head_convs 3x3 convolutions of ClassHeadImpl::kChannels with group normalisation
+  // and ReLU before its fully connected layers. 1 and 0 (the first class head) in both configs;
+  // missing from a config text (older checkpoints): 1 and 0.
+  int class_head_maps = 1;
+  int class_head_convs = 0;
 
   // Training loss: mu * L_det + (1 - mu) * (lambda * L_online + (1 - lambda) * L_offline).
   double mu = 0.5, lambda = 0.5;

@@ -46,12 +46,14 @@ struct PairFeatures {
   // Subject and object features of pair q are rows subject[q] and object[q] of it: the relation
   // head runs its subject and object branches once per box, which equals running them per pair.
   at::Tensor box_features;
-  at::Tensor union_features;  // [P, C, s, s], one per pair
-  at::Tensor union_masks;     // [P, 2, s, s] pair_masks, one per pair
-  at::Tensor geometry;        // [P, kPairGeometry] pair_geometry, one per pair
-  at::Tensor subject;         // [P] int64 rows of box_features
-  at::Tensor object;          // [P] int64 rows of box_features
-  at::Tensor image;           // [P] int64 image of each pair
+  at::Tensor union_features;         // [P, C, s, s], one per pair
+  at::Tensor union_masks;            // [P, 2, s, s] pair_masks, one per pair
+  at::Tensor geometry;               // [P, kPairGeometry] pair_geometry, one per pair
+  at::Tensor subject;                // [P] int64 rows of box_features
+  at::Tensor object;                 // [P] int64 rows of box_features
+  at::Tensor image;                  // [P] int64 image of each pair
+  at::Tensor boxes;                  // [N, 4] the boxes of box_features, normalised corner form
+  std::vector<std::int64_t> counts;  // boxes per image, in batch order (their sum is N)
   std::int64_t pairs() const { return subject.size(0); }
 };
 

@@ -117,6 +117,10 @@ struct TrainOptions {
   // options trained on the online data's detections (0.5 and 10).
   std::optional<double> class_score;
   std::optional<int> class_max_detections;
+  // The class head as a second stage (NetConfig::class_head_maps in [1, 2], class_head_convs in
+  // [0, 4]) and relations judged per image (NetConfig::relation_context, self-attention layers
+  // in [0, 4]). Runs from before these options had 1, 0 and 0.
+  int class_head_maps = 1, class_head_convs = 0, relation_context = 0;
   std::string rel_data = "both";  // online, offline or both
   // The relation loss's weights (NetConfig::lambda, lambda_by_pairs): online data lambda,
   // offline data 1 - lambda, where both are used; lambda in [0, 1] (--lambda X), or each batch's
@@ -161,7 +165,8 @@ std::vector<std::string> run_classes(const std::filesystem::path& run);
 // ema outside [0, 1), a lambda or mu outside [0, 1], an lr or relation_lr_scale not positive, a
 // match_iou outside (0, 1] or a negative_iou outside [0, match_iou] (the config's when unset),
 // negatives_per_positive or class_max_detections below 1, an assignment other than iou or atss,
-// an atss_top_k outside [1, 64], a class_score outside [0, 1],
+// an atss_top_k outside [1, 64], a class_score outside [0, 1], a class_head_maps outside [1, 2],
+// class_head_convs or relation_context outside [0, 4],
 // stride4_convs, stride8_convs or stride16_convs outside [0, 16] or given to vgg16, patch_stem
 // given to vgg16, stride8_channels outside [1, 512] or given to vgg16. The options as train.json
 // holds them (trainer.cpp's reader and writer) are checked by the same list on resume.

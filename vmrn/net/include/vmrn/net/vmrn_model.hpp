@@ -87,17 +87,21 @@ class VmrnImpl : public torch::nn::Module {
   void set_detection_scores(const std::string& mode);
 
   // The class head's logits [sum n_b, C + 1] (background first) for boxes[b] [n_b, 4] of each
-  // image of `shared` [B, C, H, W]. Throws std::logic_error without config.class_head.
-  at::Tensor class_logits(const at::Tensor& shared, const std::vector<at::Tensor>& boxes);
+  // image of the source maps `maps` (VmrnOutput::maps; the first config.class_head_maps of them
+  // are pooled). Throws std::logic_error without config.class_head, std::invalid_argument for
+  // fewer maps.
+  at::Tensor class_logits(const std::vector<at::Tensor>& maps,
+                          const std::vector<at::Tensor>& boxes);
   // With config.class_head, each detection's score becomes sqrt(score * q), q the class head's
-  // probability of the detection's class at its box (with `flipped_shared` defined, the shared
-  // map of the images flipped left to right: the mean of q there, the box mirrored, and q here),
+  // probability of the detection's class at its box (with `flipped_maps` not empty, the source
+  // maps of the images flipped left to right: the mean of q there, the box mirrored, and q here),
   // and each image's detections are sorted again, best first (equal scores keep their order).
   // Without the head, `detections` unchanged. With config.detection_scores "objectness" the
   // detections are select_objects' and become score_objects' detections: P(class | object) the
   // class head's class probabilities over their sum, or without the head the SSD head's
   // (Detections::class_probs).
-  std::vector<Detections> rescore(const at::Tensor& shared, const at::Tensor& flipped_shared,
+  std::vector<Detections> rescore(const std::vector<at::Tensor>& maps,
+                                  const std::vector<at::Tensor>& flipped_maps,
                                   std::vector<Detections> detections);
 
   // Horizontal-flip test-time augmentation (vmrn predict --flip). `flipped` is forward() of the
