@@ -40,6 +40,7 @@ const cv::Scalar kUnsaved(0, 165, 255);
 const cv::Scalar kVerified(90, 205, 90);
 const cv::Scalar kError(120, 120, 255);
 const cv::Scalar kUnknownClass(165, 165, 165);
+const cv::Scalar kFlaggedText(90, 90, 255);
 
 bool is_light(const cv::Scalar& c) {
   return 0.114 * c[0] + 0.587 * c[1] + 0.299 * c[2] > 140;
@@ -86,6 +87,32 @@ void outlined_rect(cv::Mat& img, const cv::Rect& r, const cv::Scalar& colour, in
   for (int k = 0; k < thickness && 2 * k < std::min(r.width, r.height); ++k) {
     cv::rectangle(img, cv::Point(r.x + k, r.y + k),
                   cv::Point(r.x + r.width - 1 - k, r.y + r.height - 1 - k), colour, 1, cv::LINE_8);
+  }
+}
+
+// A dashed frame kFlagGap pixels outside `r` (a flagged object: a finding names it), dashes of
+// kDash pixels with gaps of kDash / 2, kFlagWidth wide, in kFlaggedColour, clipped to `img`.
+constexpr int kFlagGap = 3, kDash = 8, kFlagWidth = 2;
+void dashed_frame(cv::Mat& img, const cv::Rect& r) {
+  const int x0 = r.x - kFlagGap - kFlagWidth, y0 = r.y - kFlagGap - kFlagWidth;
+  const int x1 = r.x + r.width - 1 + kFlagGap + kFlagWidth;
+  const int y1 = r.y + r.height - 1 + kFlagGap + kFlagWidth;
+  const cv::Rect inside(0, 0, img.cols, img.rows);
+  const auto dot = [&](int x, int y, int along) {
+    if (along % (kDash + kDash / 2) >= kDash || !inside.contains({x, y})) return;
+    img.at<cv::Vec3b>(y, x) = {static_cast<uchar>(kFlaggedColour[0]),
+                               static_cast<uchar>(kFlaggedColour[1]),
+                               static_cast<uchar>(kFlaggedColour[2])};
+  };
+  for (int w = 0; w < kFlagWidth; ++w) {
+    for (int x = x0; x <= x1; ++x) {
+      dot(x, y0 + w, x - x0);
+      dot(x, y1 - w, x - x0);
+    }
+    for (int y = y0; y <= y1; ++y) {
+      dot(x0 + w, y, y - y0);
+      dot(x1 - w, y, y - y0);
+    }
   }
 }
 
@@ -420,6 +447,7 @@ void draw_status_line(cv::Mat& out, const CanvasState& state, int top, int statu
   if (!state.id.empty()) parts.push_back({state.id, kText});
   parts.push_back(state.modified ? Part{"unsaved", kUnsaved} : Part{"saved", kMuted});
   if (state.verified) parts.push_back({"verified", kVerified});
+  if (!state.review.empty()) parts.push_back({state.review, kFlaggedText});
   if (!state.mode.empty()) parts.push_back({"mode: " + state.mode, kText});
   parts.push_back({"h: help", kMuted});
   int x = 8;
@@ -502,6 +530,11 @@ void Canvas::draw(const Annotation& annotation, const std::vector<std::string>& 
     outlined_rect(image_area, viewport_.to_canvas(o.box), colour, thickness);
   }
   if (selected) outlined_rect(image_area, viewport_.to_canvas(selected->box), kSelectedColour, 3);
+  for (int index : state.flagged) {
+    if (const Object* o = annotation.find(index)) {
+      dashed_frame(image_area, viewport_.to_canvas(o->box));
+    }
+  }
 
   // Arrows: from the child to its support.
   for (const Arrow& a : arrows(annotation)) {

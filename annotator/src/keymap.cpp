@@ -38,6 +38,10 @@ const std::vector<KeyBinding>& key_bindings() {
       {Action::toggle_verified, {keys::space}, "verified", "mark the image verified, or not"},
       {Action::export_tensors, {'e'}, "export", "export the training tensors (ROOT/all.h5)"},
       {Action::screenshot, {'p'}, "screenshot", "write what the window shows to a PNG"},
+      {Action::next_finding,
+       {'f'},
+       "next finding",
+       "next image with open findings (--review FINDINGS.json)"},
       {Action::help, {'h'}, "help", "show or hide this help"},
       {Action::quit, {'q'}, "quit", "quit (asks when there are unsaved changes)"},
   };

@@ -59,6 +59,8 @@ const std::map<std::string, Syntax>& syntax() {
       {"duplicate", {1, Text::none, "duplicate INDEX"}},
       {"copy-prev", {0, Text::none, "copy-prev"}},
       {"next-unverified", {0, Text::none, "next-unverified"}},
+      {"next-finding", {0, Text::none, "next-finding"}},
+      {"findings", {0, Text::none, "findings"}},
       {"add-class", {0, Text::after_numbers, "add-class NAME"}},
       {"undo", {0, Text::none, "undo"}},
       {"redo", {0, Text::none, "redo"}},
@@ -102,6 +104,26 @@ std::string command_text(const ScriptCommand& c) {
   for (double v : c.numbers) out += " " + format_number(v);
   if (c.verb != "box" && !c.text.empty()) out += " " + c.text;
   return out;
+}
+
+// next-finding and findings: the review queue's (refused without one).
+void review_command(Session& session, const std::string& verb, const ReviewQueue* review,
+                    std::ostream& out) {
+  if (!review) throw Refused("no review queue (vmrd annotate ROOT --review FINDINGS.json)");
+  if (verb == "next-finding") {
+    const std::optional<std::size_t> next = review->next_open(session);
+    if (!next) {
+      throw Refused("no image after " + session.current_id() + " has open findings (" +
+                    std::to_string(review->open_count()) + " open, " +
+                    std::to_string(review->resolved_count()) + " resolved)");
+    }
+    session.go_to(*next);
+    out << open_findings_line(*review, session.current_id()) << "\n";
+  } else {
+    for (const std::string& line : findings_lines(*review, session.current_id())) {
+      out << line << "\n";
+    }
+  }
 }
 
 }  // namespace
@@ -213,6 +235,8 @@ int run_script(Session& session, const std::vector<ScriptCommand>& commands,
         const std::optional<std::size_t> next = session.next_unverified();
         if (!next) throw Refused("no image after " + session.current_id() + " is unverified");
         session.go_to(*next);
+      } else if (c.verb == "next-finding" || c.verb == "findings") {
+        review_command(session, c.verb, options.review, out);
       } else if (c.verb == "add-class") {
         session.add_class(c.text);
       } else if (c.verb == "undo") {
@@ -220,7 +244,7 @@ int run_script(Session& session, const std::vector<ScriptCommand>& commands,
       } else if (c.verb == "redo") {
         session.redo();
       } else if (c.verb == "save") {
-        session.save();
+        save_and_recheck(session, options.review);
       } else if (c.verb == "export") {
         session.export_tensors(c.text);
       }

@@ -14,9 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <exception>
-#include <mutex>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -26,11 +24,10 @@
 #include "vmrd/classes.hpp"
 #include "vmrd/error.hpp"
 
+#include "window_input.hpp"
+
 #if defined(VMRD_QT_KEYS)
 #include <QtCore/QCoreApplication>
-#include <QtCore/QEvent>
-#include <QtCore/QObject>
-#include <QtGui/QKeyEvent>
 #endif
 
 namespace vmrd::annotator {
@@ -38,104 +35,17 @@ namespace vmrd::annotator {
 namespace {
 
 namespace fs = std::filesystem;
+using window_detail::Input;
+using window_detail::InputQueue;
+#if defined(VMRD_QT_KEYS)
+using window_detail::KeyCapture;
+#endif
 
 constexpr int kWaitMs = 30;
 constexpr int kHitTolerance = 6;  // canvas pixels
 constexpr int kHandleTolerance = 6;
 constexpr int kDragThreshold = 3;  // canvas pixels before a press becomes a drag
 constexpr int kMinBoxPixels = 3;   // a drawn box smaller than this on the canvas is a click
-
-// Input as it arrived: keys (keymap.hpp codes) and mouse events, in one queue so that "w, then
-// drag" is handled in that order however fast it comes.
-struct Input {
-  int key = -1;  // a key, or -1 for a mouse event
-  int event = 0, x = 0, y = 0;
-};
-
-class InputQueue {
- public:
-  void push(const Input& input) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    inputs_.push_back(input);
-  }
-  std::optional<Input> pop() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (inputs_.empty()) return std::nullopt;
-    const Input i = inputs_.front();
-    inputs_.pop_front();
-    return i;
-  }
-
- private:
-  std::mutex mutex_;
-  std::deque<Input> inputs_;
-};
-
-#if defined(VMRD_QT_KEYS)
-// Every key press of the application, in order, as keymap.hpp codes. Installed on the
-// QApplication that OpenCV creates; it takes the event at its first receiver (the QWindow), so
-// each press is seen once and OpenCV does not see it.
-class KeyCapture : public QObject {
- public:
-  explicit KeyCapture(InputQueue& queue) : queue_(queue) {}
-
-  bool eventFilter(QObject* receiver, QEvent* event) override {
-    if (event->type() != QEvent::KeyPress || !receiver->isWindowType()) {
-      return QObject::eventFilter(receiver, event);
-    }
-    const int code = code_of(*static_cast<QKeyEvent*>(event));
-    if (code >= 0) queue_.push(Input{code});
-    return true;
-  }
-
- private:
-  static int code_of(const QKeyEvent& e) {
-    const int key = e.key();
-    if ((e.modifiers() & Qt::ControlModifier) && key >= Qt::Key_A && key <= Qt::Key_Z) {
-      return kCtrl | ('a' + (key - Qt::Key_A));
-    }
-    switch (key) {
-      case Qt::Key_Escape:
-        return keys::escape;
-      case Qt::Key_Return:
-      case Qt::Key_Enter:
-        return keys::enter;
-      case Qt::Key_Backspace:
-        return keys::backspace;
-      case Qt::Key_Tab:
-        return keys::tab;
-      case Qt::Key_Delete:
-        return keys::delete_key;
-      case Qt::Key_Left:
-        return keys::left;
-      case Qt::Key_Right:
-        return keys::right;
-      case Qt::Key_Up:
-        return keys::up;
-      case Qt::Key_Down:
-        return keys::down;
-      case Qt::Key_Shift:
-      case Qt::Key_Control:
-      case Qt::Key_Alt:
-      case Qt::Key_Meta:
-      case Qt::Key_CapsLock:
-      case Qt::Key_NumLock:
-      case Qt::Key_AltGr:
-        return -1;
-      default:
-        break;
-    }
-    const QString text = e.text();
-    if (text.size() == 1 && text[0].unicode() >= 32 && text[0].unicode() < 127) {
-      return text[0].unicode();
-    }
-    const auto native = static_cast<int>(e.nativeVirtualKey());
-    return native > 0 ? native : -1;
-  }
-
-  InputQueue& queue_;
-};
-#endif
 
 enum class Mode { select, draw, link_a, link_b };
 
@@ -196,6 +106,10 @@ class Window {
   std::string prompt_text() const;
   void take_screenshot();
   void do_export(bool force);
+  // Review queue (WindowOptions::review).
+  void next_finding();
+  void show_findings();
+  std::string review_counts() const;
   fs::path export_path() const { return session_.root() / "all.h5"; }
 
   Session& session_;
@@ -276,6 +190,7 @@ void Window::load_current() {
             true);
   } else {
     canvas_.set_image(image, options_.max_width, options_.max_height);
+    show_findings();
   }
   dirty_ = true;
 }
@@ -304,6 +219,16 @@ void Window::redraw() {
   state_.id = session_.current_id();
   state_.modified = session_.modified();
   state_.verified = current && session_.verified();
+  state_.flagged.clear();
+  state_.review.clear();
+  if (options_.review && options_.review->find(state_.id)) {
+    const std::vector<ReviewFinding> open = options_.review->open_findings(state_.id);
+    for (const ReviewFinding& f : open) {
+      if (f.object) state_.flagged.push_back(*f.object);
+    }
+    state_.review = open.empty() ? "findings resolved"
+                                 : std::to_string(open.size()) + " open finding(s) (f: next)";
+  }
   switch (mode_) {
     case Mode::select:
       state_.mode = "select";
@@ -420,7 +345,7 @@ void Window::on_prompt_key(int key) {
   if (kind == PromptKind::quit) {
     if (key == 'y' || key == 'Y') {
       finish();
-      if (attempt([&] { session_.save(); })) running_ = false;
+      if (attempt([&] { save_and_recheck(session_, options_.review); })) running_ = false;
     } else if (key == 'n' || key == 'N') {
       finish();
       running_ = false;
@@ -606,11 +531,12 @@ void Window::on_action(Action action) {
     case Action::save: {
       std::size_t written = 0;
       const bool classes = session_.classes_changed();
-      if (attempt([&] { written = session_.save(); })) {
-        message(written == 0 && !classes
-                    ? "nothing to save"
-                    : "saved " + std::to_string(written) + " annotation file(s)" +
-                          (classes ? " and classes.txt" : ""));
+      if (attempt([&] { written = save_and_recheck(session_, options_.review); })) {
+        message((written == 0 && !classes
+                     ? std::string("nothing to save")
+                     : "saved " + std::to_string(written) + " annotation file(s)" +
+                           (classes ? " and classes.txt" : "")) +
+                review_counts());
       }
       break;
     }
@@ -631,6 +557,9 @@ void Window::on_action(Action action) {
     case Action::screenshot:
       take_screenshot();
       break;
+    case Action::next_finding:
+      next_finding();
+      break;
     case Action::help:
       state_.show_help = !state_.show_help;
       dirty_ = true;
@@ -643,6 +572,39 @@ void Window::on_action(Action action) {
       }
       break;
   }
+}
+
+void Window::next_finding() {
+  if (!options_.review) {
+    message("no review queue (vmrd annotate ROOT --review FINDINGS.json)", true);
+    return;
+  }
+  const std::optional<std::size_t> next = options_.review->next_open(session_);
+  if (!next) {
+    message("no image after " + session_.current_id() + " has open findings" + review_counts(),
+            true);
+    return;
+  }
+  attempt([&] { session_.go_to(*next); });  // redraw() loads it and shows its findings
+}
+
+// The current image's first open finding on the status line, and how many more there are.
+void Window::show_findings() {
+  if (!options_.review) return;
+  const std::vector<ReviewFinding> open = options_.review->open_findings(session_.current_id());
+  if (open.empty()) return;
+  message(describe(open.front()) +
+              (open.size() > 1 ? " (+" + std::to_string(open.size() - 1) + " more)" : ""),
+          true);
+}
+
+// "; review: 2 open findings in 2 images, 1 resolved", or "" without a queue.
+std::string Window::review_counts() const {
+  const ReviewQueue* q = options_.review;
+  if (!q) return {};
+  return "; review: " + std::to_string(q->open_count()) + " open in " +
+         std::to_string(q->images_open()) + " image(s), " + std::to_string(q->resolved_count()) +
+         " resolved";
 }
 
 void Window::do_export(bool force) {
@@ -843,6 +805,11 @@ int Window::run() {
   if (app) app->installEventFilter(&capture);
 #endif
   session_.on_change([this] { dirty_ = true; });
+  if (options_.review) {
+    if (const std::optional<std::size_t> first = options_.review->first_open()) {
+      attempt([&] { session_.go_to(*first); });
+    }
+  }
   load_current();
   if (!session_.recovery().empty()) {
     start_prompt(PromptKind::recovery);

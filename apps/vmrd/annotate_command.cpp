@@ -2,9 +2,11 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
+#include "vmrd/annotator/review.hpp"
 #include "vmrd/annotator/script.hpp"
 #include "vmrd/annotator/session.hpp"
 #include "vmrd/file_io.hpp"
@@ -29,9 +31,27 @@ bool has_display() {
   return (x && *x) || (wayland && *wayland);
 }
 
+// "2 open findings in 2 images, 1 resolved": the queue's counts.
+std::string review_counts(const annotator::ReviewQueue& queue) {
+  return plural(queue.open_count(), "open finding", "open findings") + " in " +
+         plural(queue.images_open(), "image", "images") + ", " +
+         std::to_string(queue.resolved_count()) + " resolved";
+}
+
+// run_annotate, with the review queue of `review` (a findings file; empty: none).
+int run_annotate_review(const AnnotateCommand& cmd, const std::filesystem::path& review,
+                        std::ostream& out, std::ostream& err);
+
 }  // namespace
 
 int run_annotate(const AnnotateCommand& cmd, std::ostream& out, std::ostream& err) {
+  return run_annotate_review(cmd, {}, out, err);
+}
+
+namespace {
+
+int run_annotate_review(const AnnotateCommand& cmd, const std::filesystem::path& review,
+                        std::ostream& out, std::ostream& err) {
   return guarded(err, [&]() -> int {
     if (cmd.script.empty() && !has_display()) {
       err << "vmrd annotate: no display (DISPLAY is not set): run it on a desktop, or use "
@@ -71,16 +91,28 @@ int run_annotate(const AnnotateCommand& cmd, std::ostream& out, std::ostream& er
       }
     }
 
+    // The review queue: read once the session has the dataset's ids; the session starts at the
+    // first image with open findings.
+    std::optional<annotator::ReviewQueue> queue;
+    if (!review.empty()) {
+      queue = annotator::ReviewQueue::read(review, session);
+      for (const std::string& note : queue->notes()) err << "vmrd annotate: " << note << "\n";
+      err << "vmrd annotate: review: " << review_counts(*queue) << "\n";
+      if (const std::optional<std::size_t> first = queue->first_open()) session.go_to(*first);
+    }
+
     int status = kExitOk;
     if (!cmd.script.empty()) {
       annotator::ScriptOptions script_options;
       script_options.keep_going = cmd.keep_going;
+      script_options.review = queue ? &*queue : nullptr;
       status =
           annotator::run_script(session, commands, cmd.script.string(), script_options, out, err);
     } else {
 #if VMRD_WITH_GUI
       annotator::WindowOptions window;
       window.screenshot_dir = cmd.root;
+      window.review = queue ? &*queue : nullptr;
       status = annotator::run_window(session, window);
 #else
       err << "vmrd annotate: this vmrd was built without the window (VMRD_WITH_GUI=OFF); use "
@@ -90,6 +122,7 @@ int run_annotate(const AnnotateCommand& cmd, std::ostream& out, std::ostream& er
     }
     const std::vector<std::string> unsaved = session.modified_ids();
     session.close();
+    if (queue) err << "vmrd annotate: review: " << review_counts(*queue) << "\n";
     if (!unsaved.empty() && options.journal) {
       err << "vmrd annotate: " << plural(unsaved.size(), "image has", "images have")
           << " unsaved changes, kept in the recovery journal (" << cmd.root.string()
@@ -98,6 +131,8 @@ int run_annotate(const AnnotateCommand& cmd, std::ostream& out, std::ostream& er
     return status;
   });
 }
+
+}  // namespace
 
 CLI::App* add_annotate_command(CLI::App& app, Runner& run) {
   auto cmd = std::make_shared<AnnotateCommand>();
@@ -122,7 +157,12 @@ CLI::App* add_annotate_command(CLI::App& app, Runner& run) {
   sub->add_flag("--no-journal", cmd->no_journal,
                 "Keep no recovery journal (unsaved changes are lost on a crash; the lock on the "
                 "dataset is taken all the same)");
-  run = [cmd] { return run_annotate(*cmd, std::cout, std::cerr); };
+  auto review = std::make_shared<std::filesystem::path>();
+  sub->add_option("--review", *review,
+                  "Review the findings of FINDINGS.json (vmrd validate ROOT --json): start at the "
+                  "first image with findings, step between them, re-check on save")
+      ->check(CLI::ExistingFile);
+  run = [cmd, review] { return run_annotate_review(*cmd, *review, std::cout, std::cerr); };
   return sub;
 }
 

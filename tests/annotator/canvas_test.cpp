@@ -288,6 +288,36 @@ TEST(Canvas, TheSelectedBoxHasTheSelectionColourOnItsBorder) {
   EXPECT_EQ(out.at<cv::Vec3b>(260, 439), bgr(class_colour(classes, "apple")));
 }
 
+// The review queue's objects: a dashed frame in kFlaggedColour 3 pixels outside the box (2 wide,
+// dashes of 8 with gaps of 4, counted from the frame's corner), on the flagged object only.
+TEST(Canvas, AFlaggedObjectHasADashedFrame) {
+  Canvas canvas;
+  canvas.set_image(gradient(640, 480));
+  const Annotation a = desk();
+  CanvasState state;
+  cv::Mat plain, flagged;
+  canvas.draw(a, vmrd_classes(), state, plain);
+  state.flagged = {2, 77};  // the apple (columns 439..529, rows 199..289) and no object
+  canvas.draw(a, vmrd_classes(), state, flagged);
+  const cv::Vec3b red = bgr(kFlaggedColour);
+  const cv::Mat& image = canvas.scaled_image();
+  // The frame: columns 434..534, rows 194..294. Left side from row 194: rows 230, 231 on a dash,
+  // 238 in a gap.
+  for (const cv::Point p : {cv::Point(434, 230), cv::Point(435, 230), cv::Point(434, 231),
+                            cv::Point(434, 294), cv::Point(441, 293), cv::Point(534, 254)}) {
+    EXPECT_EQ(flagged.at<cv::Vec3b>(p), red) << p;
+    EXPECT_EQ(plain.at<cv::Vec3b>(p), image.at<cv::Vec3b>(p)) << p;
+  }
+  for (const cv::Point p : {cv::Point(434, 238), cv::Point(436, 230), cv::Point(443, 294)}) {
+    EXPECT_EQ(flagged.at<cv::Vec3b>(p), image.at<cv::Vec3b>(p)) << p;
+  }
+  // The notebook is not flagged: nothing outside its box (its frame would be on column 114).
+  EXPECT_EQ(flagged.at<cv::Vec3b>(182, 114), image.at<cv::Vec3b>(182, 114));
+  state.flagged = {1};
+  canvas.draw(a, vmrd_classes(), state, flagged);
+  EXPECT_EQ(flagged.at<cv::Vec3b>(182, 114), red);
+}
+
 TEST(Canvas, ClassesHaveDistinctColoursAndUnknownOnesAreGrey) {
   const std::vector<std::string>& classes = vmrd_classes();
   EXPECT_NE(class_colour(classes, "pen"), class_colour(classes, "notebook"));

@@ -68,6 +68,7 @@ TEST(KeyMap, TheIssuesKeys) {
   EXPECT_EQ(action_for_key('q'), Action::quit);
   EXPECT_EQ(action_for_key('n'), Action::add_class);
   EXPECT_EQ(action_for_key('p'), Action::screenshot);
+  EXPECT_EQ(action_for_key('f'), Action::next_finding);
   // Keys that prompts read are no actions.
   for (int k : {keys::escape, keys::enter, keys::backspace, keys::tab, keys::up, keys::down}) {
     EXPECT_EQ(action_for_key(k), std::nullopt) << key_label(k);

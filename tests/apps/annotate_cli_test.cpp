@@ -260,5 +260,36 @@ TEST(AnnotateCli, OffersOnlyTheImagesTheToolkitReads) {
   EXPECT_EQ(v.out.find("image-missing"), std::string::npos) << v.out;
 }
 
+// --review: the findings of `vmrd validate --json` as the session's queue (00005's object 9 made
+// to reach past the image's edge); a findings file that is not one is a usage error.
+TEST(AnnotateCli, ReviewsTheValidatorsFindings) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  std::string xml = read_file(root / "Annotations/00005.xml");
+  xml.replace(xml.find("<xmax>280</xmax>"), 16, "<xmax>700</xmax>");
+  testing::write_text(root / "Annotations/00005.xml", xml);
+  const testing::CommandResult v = vmrd("validate " + q(root) + " --json");
+  ASSERT_EQ(v.exit_code, 1) << v.err;
+  testing::write_text(dir / "f.json", v.out);
+  testing::write_text(dir / "s.txt", "findings\nresize 9 120 200 600 270\nsave\nfindings\n");
+  const testing::CommandResult r = vmrd("annotate " + q(root) + " --script " + q(dir / "s.txt") +
+                                        " --review " + q(dir / "f.json"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string finding =
+      "box-outside-image object 9: box (120, 200, 700, 270) reaches beyond the 640x480 image "
+      "(1-based: 1..640, 1..480)\n";
+  EXPECT_EQ(r.out, "00005: 1 finding, 1 open\n  open: " + finding +
+                       "00005: 1 finding, 0 open\n  resolved: " + finding);
+  EXPECT_EQ(r.err,
+            "vmrd annotate: review: 1 open finding in 1 image, 0 resolved\n"
+            "vmrd annotate: review: 0 open findings in 0 images, 1 resolved\n");
+
+  testing::write_text(dir / "bad.json", "{\"findings\": [{\"code\": 1}]}");
+  const testing::CommandResult bad = vmrd("annotate " + q(root) + " --script " + q(dir / "s.txt") +
+                                          " --review " + q(dir / "bad.json"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, (dir / "bad.json").string() + ": findings[0]: \"code\" is not a string\n");
+}
+
 }  // namespace
 }  // namespace vmrd

@@ -115,6 +115,7 @@ cv::Scalar class_colour(const std::vector<std::string>& classes, const std::stri
 inline const cv::Scalar kSelectedColour(0, 230, 255);  // the selected box, arrow and handles
 inline const cv::Scalar kCycleColour(40, 40, 230);  // relations on a cycle, objects with no order
 inline const cv::Scalar kArrowColour(255, 255, 255);
+inline const cv::Scalar kFlaggedColour(0, 0, 255);  // a dashed frame around a flagged object
 
 // The pick-order label of each object (by node index): "1" for layer 0 of vmrd::pick_layers
 // (free to pick now), "2" for layer 1, ...; when the relations have a cycle, objects on it or
@@ -127,12 +128,16 @@ struct CanvasState {
   std::optional<std::pair<int, int>> selected_link;  // (child, parent) of the selected arrow
   std::optional<int> link_from;                      // "rests on": A, chosen, waiting for B
   std::optional<Box> rubber_band;                    // a box being drawn, image pixels
-  // The status line: "image 3 of 8  00003  unsaved  verified  mode: select", then `message`.
+  // Objects a finding names (the review queue): a dashed red frame 3 pixels outside the box.
+  std::vector<int> flagged;
+  // The status line: "image 3 of 8  00003  unsaved  verified  [review]  mode: select", then
+  // `message`.
   std::size_t position = 0;  // 0-based; shown 1-based
   std::size_t count = 0;
   std::string id;
   bool modified = false;
   bool verified = false;
+  std::string review;  // after "verified", in red: "2 open findings" (empty: not shown)
   std::string mode;
   std::string message;
   bool message_is_error = false;

@@ -30,6 +30,7 @@ enum class Action {
   toggle_verified,  // Space
   export_tensors,   // e
   screenshot,       // p: the displayed canvas to a PNG
+  next_finding,     // f: the next image with open findings (the review queue)
   help,             // h: show or hide the key map
   quit,             // q: asks when there are unsaved changes
 };

@@ -12,6 +12,9 @@
 //   unlink CHILD PARENT                  CHILD no longer rests on PARENT
 //   verified yes|no                      mark the image verified or not
 //   next-unverified                      the next image not marked verified
+//   next-finding                         the next image with open findings (--review); prints
+//                                        "ID: N open: CODE object K: MESSAGE; ..."
+//   findings                             the current image's findings, open or resolved
 //   difficult INDEX yes|no               set an object's <difficult>
 //   truncated INDEX yes|no               set an object's <truncated>
 //   duplicate INDEX                      a copy of an object, 10 px down and right; prints it
@@ -19,7 +22,8 @@
 //                                        prints their new indices
 //   add-class NAME                       append a class to the class list
 //   undo | redo
-//   save                                 write every modified annotation (and classes.txt)
+//   save                                 write every modified annotation (and classes.txt);
+//                                        the saved images are re-checked (--review)
 //   export FILE.h5                       the saved dataset's training tensors (size 300)
 //
 // Blank lines and lines starting with '#' are skipped. The whole script is parsed before any
@@ -31,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "vmrd/annotator/review.hpp"
 #include "vmrd/annotator/session.hpp"
 
 namespace vmrd::annotator {
@@ -47,6 +52,8 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
 
 struct ScriptOptions {
   bool keep_going = false;  // run the commands after a refused one (the exit status stays 1)
+  // The review queue of next-finding and findings (refused without one); save re-checks it.
+  ReviewQueue* review = nullptr;
 };
 
 // Runs the commands on `session`, after each one calling session.tick() (autosave). A refused

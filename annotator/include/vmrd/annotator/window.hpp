@@ -23,6 +23,7 @@
 #include <functional>
 #include <string>
 
+#include "vmrd/annotator/review.hpp"
 #include "vmrd/annotator/session.hpp"
 
 namespace vmrd::annotator {
@@ -33,6 +34,10 @@ struct WindowOptions {
   int max_height = 960;                         // (the status line is below, 50 pixels)
   std::filesystem::path screenshot_dir;         // where `p` writes (empty: the current folder)
   std::function<void(const std::string&)> log;  // each status message, e.g. to stderr; or none
+  // The review queue (--review), or none: the window starts at its first image with open
+  // findings, `f` goes to the next, the status line shows the image's open findings, the objects
+  // they name are outlined, and Ctrl+S re-checks the saved images.
+  ReviewQueue* review = nullptr;
 };
 
 // Opens the window on the session's current image and runs until the user quits or closes the
