@@ -199,6 +199,9 @@ void add_network_options(CLI::App& sub, TrainFlags& f) {
                      std::to_string(compact.class_head_convs) + ")")
       ->check(cli::whole_number_in(0, 4))
       ->excludes(no_class_head);
+  sub.add_flag("--thin-boxes", f.options.thin_boxes,
+               "Default boxes for thin objects: aspect ratios 3 and 4 (1:3, 3:1, 1:4, 4:1) on "
+               "every source map, eight boxes a cell");
   sub.add_option("--relation-context", f.options.relation_context,
                  "Self-attention layers over each image's objects before the relation head's "
                  "pair classifier: relations judged per image (default " +

@@ -423,13 +423,14 @@ TEST(VmrnCli, TrainAssignment) {
             0u);
 }
 
-// --class-head-maps, --class-head-convs and --relation-context reach train.json (the defaults: 1,
-// 0, 0); out of range or beside --no-class-head exits with 2.
+// --class-head-maps, --class-head-convs, --relation-context and --thin-boxes reach train.json
+// (the defaults: 1, 0, 0, off); out of range or beside --no-class-head exits with 2.
 TEST(VmrnCli, TrainSecondStageAndRelationContext) {
   testing::TempDir dir;
   small_tensors(dir);
   const nlohmann::json j = trained_options(
-      dir, "staged", " --class-head-maps 2 --class-head-convs 1 --relation-context 2");
+      dir, "staged", " --class-head-maps 2 --class-head-convs 1 --relation-context 2 --thin-boxes");
+  EXPECT_EQ(j.at("thin_boxes"), true);
   EXPECT_EQ(j.at("class_head_maps"), 2);
   EXPECT_EQ(j.at("class_head_convs"), 1);
   EXPECT_EQ(j.at("relation_context"), 2);
@@ -437,6 +438,7 @@ TEST(VmrnCli, TrainSecondStageAndRelationContext) {
   EXPECT_EQ(defaults.at("class_head_maps"), 1);
   EXPECT_EQ(defaults.at("class_head_convs"), 0);
   EXPECT_EQ(defaults.at("relation_context"), 0);
+  EXPECT_EQ(defaults.at("thin_boxes"), false);
   EXPECT_EQ(refused(dir, "maps", " --class-head-maps 3")
                 .rfind("vmrn train: --class-head-maps: a whole number in [1, 2], not '3'\n", 0),
             0u);

@@ -380,10 +380,11 @@ TEST(Trainer, ClassHeadRunsLogsItsLossAndResumes) {
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));
 }
 
-// The class head's second stage (--class-head-maps, --class-head-convs) and the relation
-// context (--relation-context): kept in train.json and the checkpoint's config, trained (the
-// loss finite, the new parameters moved), kept on resume; a run folder from before them (no
-// keys) resumes as the first class head with pairs judged alone; values out of range refused.
+// The class head's second stage (--class-head-maps, --class-head-convs), the relation context
+// (--relation-context) and the thin default boxes (--thin-boxes): kept in train.json and the
+// checkpoint's config, trained (the loss finite, the new parameters moved), kept on resume; a run
+// folder from before them (no keys) resumes as the first class head with pairs judged alone; values
+// out of range refused.
 TEST(Trainer, SecondStageAndRelationContextAreKeptInTheRunAndChecked) {
   vmrd::testing::TempDir dir;
   TrainOptions o = one_step(dir);
@@ -436,12 +437,31 @@ TEST(Trainer, SecondStageAndRelationContextAreKeptInTheRunAndChecked) {
   o.class_head_convs = 0;
   o.relation_context = 0;
   train(o);
-  forget_options(o.out, {"class_head_maps", "class_head_convs", "relation_context"});
+  forget_options(o.out, {"class_head_maps", "class_head_convs", "relation_context", "thin_boxes"});
   resumed.out = o.out;
   EXPECT_EQ(train(resumed).iterations, 2);
   const NetConfig old = read_checkpoint_config(o.out / "checkpoint.pt");
   EXPECT_EQ(std::vector<int>({old.class_head_maps, old.class_head_convs, old.relation_context}),
             (std::vector<int>{1, 0, 0}));
+
+  // --thin-boxes: 3 and 4 join every map's aspect ratios (eight boxes a cell), kept on resume;
+  // the older run has the config's.
+  EXPECT_EQ(old.aspect_ratios, make_config("compact", 1).aspect_ratios);
+  EXPECT_FALSE(train_json(dir / "staged").at("thin_boxes").get<bool>());
+  o.out = dir / "thin";
+  o.thin_boxes = true;
+  train(o);
+  EXPECT_TRUE(train_json(o.out).at("thin_boxes").get<bool>());
+  const NetConfig thin = read_checkpoint_config(o.out / "checkpoint.pt");
+  for (std::size_t k = 0; k < thin.aspect_ratios.size(); ++k) {
+    EXPECT_EQ(thin.aspect_ratios[k], (std::vector<int>{2, 3, 4})) << k;
+    EXPECT_EQ(thin.boxes_per_cell(k), 8);
+  }
+  resumed.out = o.out;
+  resumed.thin_boxes = false;  // ignored
+  EXPECT_EQ(train(resumed).iterations, 2);
+  EXPECT_EQ(read_checkpoint_config(o.out / "checkpoint.pt").aspect_ratios, thin.aspect_ratios);
+  o.thin_boxes = false;
 
   o.class_head_maps = 3;
   EXPECT_EQ(refusal(o, dir), "train: --class-head-maps is in [1, 2], not 3");

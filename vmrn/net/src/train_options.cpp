@@ -36,6 +36,7 @@ nlohmann::ordered_json options_json(const TrainOptions& o) {
           {"class_head_maps", o.class_head_maps},
           {"class_head_convs", o.class_head_convs},
           {"relation_context", o.relation_context},
+          {"thin_boxes", o.thin_boxes},
           {"stride4_convs", o.stride4_convs.value_or(0)},
           {"stride8_convs", o.stride8_convs.value_or(0)},
           {"stride16_convs", o.stride16_convs.value_or(0)},
@@ -97,6 +98,7 @@ TrainOptions options_from_json(const nlohmann::ordered_json& j, const TrainOptio
   o.class_head_maps = integer("class_head_maps", 1);
   o.class_head_convs = integer("class_head_convs", 0);
   o.relation_context = integer("relation_context", 0);
+  o.thin_boxes = j.contains("thin_boxes") && j.at("thin_boxes").get<bool>();
   // Runs from before the matching options matched as SSD does.
   o.match_iou = j.contains("match_iou") ? j.at("match_iou").get<double>() : 0.5;
   o.negative_iou = j.contains("negative_iou") ? j.at("negative_iou").get<double>() : 0.5;

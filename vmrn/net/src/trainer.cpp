@@ -284,6 +284,10 @@ NetConfig net_config(const TrainOptions& o, const vmrd::TensorFile& file) {
   config.class_head_maps = o.class_head_maps;
   config.class_head_convs = o.class_head_convs;
   config.relation_context = o.relation_context;
+  if (o.thin_boxes)
+    for (std::vector<int>& ratios : config.aspect_ratios)
+      for (const int r : {3, 4})
+        if (std::find(ratios.begin(), ratios.end(), r) == ratios.end()) ratios.push_back(r);
   config.stride4_convs = o.stride4_convs.value_or(config.stride4_convs);
   config.stride8_convs = o.stride8_convs.value_or(config.stride8_convs);
   config.stride16_convs = o.stride16_convs.value_or(config.stride16_convs);

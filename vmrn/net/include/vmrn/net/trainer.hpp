@@ -121,6 +121,10 @@ struct TrainOptions {
   // [0, 4]) and relations judged per image (NetConfig::relation_context, self-attention layers
   // in [0, 4]). Runs from before these options had 1, 0 and 0.
   int class_head_maps = 1, class_head_convs = 0, relation_context = 0;
+  // Default boxes for thin objects (--thin-boxes): every source map's aspect ratios get 3 and 4
+  // where they lack them (boxes of 1:3, 3:1, 1:4 and 4:1; NetConfig::aspect_ratios), eight boxes
+  // a cell. Runs from before this option had none.
+  bool thin_boxes = false;
   std::string rel_data = "both";  // online, offline or both
   // The relation loss's weights (NetConfig::lambda, lambda_by_pairs): online data lambda,
   // offline data 1 - lambda, where both are used; lambda in [0, 1] (--lambda X), or each batch's
