@@ -116,6 +116,41 @@ void dashed_frame(cv::Mat& img, const cv::Rect& r) {
   }
 }
 
+// A proposal's dashed box on the border pixels of `r`, kProposalWidth wide, dashes of kDash
+// pixels and gaps of kDash / 2 counted from the top-left corner, clipped to `img`.
+constexpr int kProposalWidth = 2;
+void dashed_box(cv::Mat& img, const cv::Rect& r, const cv::Scalar& colour) {
+  const int x0 = r.x, y0 = r.y, x1 = r.x + r.width - 1, y1 = r.y + r.height - 1;
+  const cv::Rect inside(0, 0, img.cols, img.rows);
+  const cv::Vec3b c(static_cast<uchar>(colour[0]), static_cast<uchar>(colour[1]),
+                    static_cast<uchar>(colour[2]));
+  const auto dot = [&](int x, int y, int along) {
+    if (along % (kDash + kDash / 2) < kDash && inside.contains({x, y})) img.at<cv::Vec3b>(y, x) = c;
+  };
+  for (int w = 0; w < kProposalWidth && 2 * w < std::min(r.width, r.height); ++w) {
+    for (int x = x0; x <= x1; ++x) {
+      dot(x, y0 + w, x - x0);
+      dot(x, y1 - w, x - x0);
+    }
+    for (int y = y0; y <= y1; ++y) {
+      dot(x0 + w, y, y - y0);
+      dot(x1 - w, y, y - y0);
+    }
+  }
+}
+
+// A dashed line (a relation proposal), dashes of kDash pixels.
+void dashed_line(cv::Mat& img, cv::Point2d from, cv::Point2d to, const cv::Scalar& colour) {
+  const double len = std::hypot(to.x - from.x, to.y - from.y);
+  if (len < 1) return;
+  const cv::Point2d dir = (to - from) / len;
+  for (double t = 0; t < len; t += kDash + kDash / 2) {
+    const cv::Point2d a = from + dir * t, b = from + dir * std::min(len, t + kDash);
+    cv::line(img, to_point(a), to_point(b), colour, 2, cv::LINE_AA);
+  }
+  cv::circle(img, to_point(to), 4, colour, cv::FILLED, cv::LINE_AA);
+}
+
 std::array<std::pair<Handle, cv::Point>, 8> handle_points(const cv::Rect& r) {
   const int x0 = r.x, y0 = r.y, x1 = r.x + r.width - 1, y1 = r.y + r.height - 1;
   const int xm = (x0 + x1) / 2, ym = (y0 + y1) / 2;
@@ -590,6 +625,21 @@ void Canvas::draw(const Annotation& annotation, const std::vector<std::string>& 
     const cv::Size t = cv::getTextSize(label, kFont, scale, 1, &baseline);
     cv::putText(image_area, label, {c.x - t.width / 2, c.y + t.height / 2}, kFont, scale,
                 none ? cv::Scalar(255, 255, 255) : kOutline, 1, cv::LINE_AA);
+  }
+
+  // The model's proposals, dashed, with their labels above.
+  for (std::size_t k = 0; k < state.proposals.size(); ++k) {
+    const CanvasState::ProposalBox& p = state.proposals[k];
+    const cv::Scalar& colour = state.selected_proposal == k ? kSelectedColour : kProposalColour;
+    const cv::Rect r = viewport_.to_canvas(p.box);
+    dashed_box(image_area, r, colour);
+    int y = r.y - 4;
+    if (y < label_height) y = r.y + label_height;
+    text(image_area, p.label, {std::clamp(r.x, 0, std::max(0, vw - 40)), y}, colour, kSmallFont);
+  }
+  if (state.proposal_link) {
+    dashed_line(image_area, viewport_.to_canvas(state.proposal_link->first),
+                viewport_.to_canvas(state.proposal_link->second), kSelectedColour);
   }
 
   if (state.rubber_band) {

@@ -61,6 +61,12 @@ const std::map<std::string, Syntax>& syntax() {
       {"next-unverified", {0, Text::none, "next-unverified"}},
       {"next-finding", {0, Text::none, "next-finding"}},
       {"findings", {0, Text::none, "findings"}},
+      {"proposals", {0, Text::none, "proposals"}},
+      {"accept", {0, Text::after_numbers, "accept K"}},
+      {"reject", {0, Text::after_numbers, "reject K"}},
+      {"accept-all", {0, Text::none, "accept-all"}},
+      {"next-disagreement", {0, Text::none, "next-disagreement"}},
+      {"disagreements", {0, Text::none, "disagreements"}},
       {"add-class", {0, Text::after_numbers, "add-class NAME"}},
       {"undo", {0, Text::none, "undo"}},
       {"redo", {0, Text::none, "redo"}},
@@ -126,6 +132,40 @@ void review_command(Session& session, const std::string& verb, const ReviewQueue
   }
 }
 
+// proposals, accept, reject, accept-all: the model proposals (refused without them).
+void proposal_command(Session& session, const ScriptCommand& c, Proposals* proposals,
+                      std::ostream& out) {
+  if (!proposals) throw Refused("no model proposals (vmrd annotate ROOT --pred PRED.json)");
+  if (c.verb == "proposals") {
+    for (const std::string& line : proposals->lines(session)) out << line << "\n";
+  } else if (c.verb == "accept") {
+    out << proposals->accept(session, c.text) << "\n";
+  } else if (c.verb == "reject") {
+    proposals->reject(session, c.text);
+  } else {
+    for (const std::string& line : proposals->accept_all(session)) out << line << "\n";
+  }
+}
+
+// next-disagreement and disagreements: the label-error ranking (refused without one).
+void disagreement_command(Session& session, const std::string& verb, const DisagreementQueue* queue,
+                          std::ostream& out) {
+  if (!queue) {
+    throw Refused("no disagreement ranking (vmrd annotate ROOT --review-pred PRED.json)");
+  }
+  if (verb == "next-disagreement") {
+    const std::optional<std::size_t> next = queue->next(session);
+    if (!next) {
+      throw Refused("no image is ranked after " + session.current_id() + " (" +
+                    std::to_string(queue->ranking().size()) + " ranked)");
+    }
+    session.go_to(*next);
+    out << queue->summary_line(session) << "\n";
+  } else {
+    for (const std::string& line : queue->lines(session)) out << line << "\n";
+  }
+}
+
 }  // namespace
 
 std::vector<ScriptCommand> parse_script(const std::string& text, const std::string& name) {
@@ -155,7 +195,8 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     const int needed = sx.numbers + (sx.text == Text::none ? 0 : 1);
     // A class name, an id or a path may hold spaces: the text is the rest of the line.
     const bool yes_or_no = verb == "verified" || verb == "difficult" || verb == "truncated";
-    const bool text_may_hold_spaces = sx.text != Text::none && !yes_or_no;
+    const bool proposal = verb == "accept" || verb == "reject";
+    const bool text_may_hold_spaces = sx.text != Text::none && !yes_or_no && !proposal;
     if (args < needed || (args > needed && !text_may_hold_spaces)) {
       fail(words[0].column, "expected \"" + std::string(sx.usage) + "\"");
     }
@@ -184,6 +225,11 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     }
     if (yes_or_no && c.text != "yes" && c.text != "no") {
       fail(words.back().column, "expected \"" + std::string(sx.usage) + "\"");
+    }
+    if (proposal && !is_proposal_key(c.text)) {
+      fail(words.back().column, "\"" + c.text +
+                                    "\" is not a proposal: expected a box proposal's number "
+                                    "(accept 3) or a relation proposal's (accept r1)");
     }
     commands.push_back(std::move(c));
     if (end == text.size()) break;
@@ -237,6 +283,11 @@ int run_script(Session& session, const std::vector<ScriptCommand>& commands,
         session.go_to(*next);
       } else if (c.verb == "next-finding" || c.verb == "findings") {
         review_command(session, c.verb, options.review, out);
+      } else if (c.verb == "proposals" || c.verb == "accept" || c.verb == "reject" ||
+                 c.verb == "accept-all") {
+        proposal_command(session, c, options.proposals, out);
+      } else if (c.verb == "next-disagreement" || c.verb == "disagreements") {
+        disagreement_command(session, c.verb, options.disagreements, out);
       } else if (c.verb == "add-class") {
         session.add_class(c.text);
       } else if (c.verb == "undo") {

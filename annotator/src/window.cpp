@@ -25,6 +25,7 @@
 #include "vmrd/error.hpp"
 
 #include "window_input.hpp"
+#include "window_model.hpp"
 
 #if defined(VMRD_QT_KEYS)
 #include <QtCore/QCoreApplication>
@@ -37,6 +38,8 @@ namespace {
 namespace fs = std::filesystem;
 using window_detail::Input;
 using window_detail::InputQueue;
+using window_detail::ModelPanel;
+using window_detail::Said;
 #if defined(VMRD_QT_KEYS)
 using window_detail::KeyCapture;
 #endif
@@ -79,7 +82,10 @@ std::string join_ids(const std::vector<RecoveredImage>& images) {
 
 class Window {
  public:
-  Window(Session& session, const WindowOptions& options) : session_(session), options_(options) {}
+  Window(Session& session, const WindowOptions& options)
+      : session_(session),
+        options_(options),
+        model_(session, options.proposals, options.disagreements) {}
 
   int run();
 
@@ -98,6 +104,7 @@ class Window {
   const Annotation* annotation();
   void redraw();
   void message(std::string text, bool error = false);
+  void say(const Said& said) { message(said.text, said.error); }
   template <typename F>
   bool attempt(F&& f);
   void clear_selection();
@@ -114,6 +121,7 @@ class Window {
 
   Session& session_;
   const WindowOptions& options_;
+  ModelPanel model_;
   InputQueue inputs_;
   Canvas canvas_;
   CanvasState state_;
@@ -191,6 +199,7 @@ void Window::load_current() {
   } else {
     canvas_.set_image(image, options_.max_width, options_.max_height);
     show_findings();
+    if (const Said said = model_.on_image(); !said.text.empty()) say(said);
   }
   dirty_ = true;
 }
@@ -199,6 +208,7 @@ void Window::clear_selection() {
   state_.selected.reset();
   state_.selected_link.reset();
   state_.link_from.reset();
+  model_.clear_selection();
   dirty_ = true;
 }
 
@@ -229,6 +239,7 @@ void Window::redraw() {
     state_.review = open.empty() ? "findings resolved"
                                  : std::to_string(open.size()) + " open finding(s) (f: next)";
   }
+  model_.fill(state_);
   switch (mode_) {
     case Mode::select:
       state_.mode = "select";
@@ -460,7 +471,7 @@ void Window::on_key(int key) {
   if (key >= 'A' && key <= 'Z') key += 'a' - 'A';  // Caps Lock
   if (const std::optional<Action> action = action_for_key(key)) {
     on_action(*action);
-  } else if (key != keys::enter && key != keys::backspace && key != keys::tab) {
+  } else if (key != keys::backspace) {
     message("no action on " + key_label(key) + " (h: help)");
   }
 }
@@ -484,7 +495,9 @@ void Window::on_action(Action action) {
       attempt([&] { session_.next(); });
       break;
     case Action::delete_box:
-      if (!state_.selected) {
+      if (model_.has_selection()) {
+        say(model_.reject());
+      } else if (!state_.selected) {
         message("select a box first (click it)", true);
       } else {
         const int index = *state_.selected;
@@ -559,6 +572,13 @@ void Window::on_action(Action action) {
       break;
     case Action::next_finding:
       next_finding();
+      break;
+    case Action::next_proposal:
+    case Action::accept_proposal:
+    case Action::accept_all:
+    case Action::next_disagreement:
+      if (action == Action::next_proposal) state_.selected.reset(), state_.selected_link.reset();
+      say(model_.act(action));
       break;
     case Action::help:
       state_.show_help = !state_.show_help;
@@ -714,6 +734,7 @@ void Window::press(int x, int y) {
       }
       const Hit hit = hit_test(*a, press_image_.x, press_image_.y, kHitTolerance / v.scale());
       state_.selected.reset();
+      model_.clear_selection();
       state_.selected_link.reset();
       if (hit.kind == Hit::Kind::box) {
         state_.selected = hit.index;
@@ -807,6 +828,10 @@ int Window::run() {
   session_.on_change([this] { dirty_ = true; });
   if (options_.review) {
     if (const std::optional<std::size_t> first = options_.review->first_open()) {
+      attempt([&] { session_.go_to(*first); });
+    }
+  } else if (options_.disagreements) {
+    if (const std::optional<std::size_t> first = options_.disagreements->first()) {
       attempt([&] { session_.go_to(*first); });
     }
   }

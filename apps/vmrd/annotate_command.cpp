@@ -6,10 +6,13 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
+#include "vmrd/annotator/disagreements.hpp"
+#include "vmrd/annotator/proposals.hpp"
 #include "vmrd/annotator/review.hpp"
 #include "vmrd/annotator/script.hpp"
 #include "vmrd/annotator/session.hpp"
 #include "vmrd/file_io.hpp"
+#include "vmrn/metrics/predictions.hpp"
 #if VMRD_WITH_GUI
 #include "vmrd/annotator/window.hpp"
 #endif
@@ -38,9 +41,17 @@ std::string review_counts(const annotator::ReviewQueue& queue) {
          std::to_string(queue.resolved_count()) + " resolved";
 }
 
-// run_annotate, with the review queue of `review` (a findings file; empty: none).
-int run_annotate_review(const AnnotateCommand& cmd, const std::filesystem::path& review,
-                        std::ostream& out, std::ostream& err);
+// The queues and proposals' files (empty: none).
+struct AnnotateFiles {
+  std::filesystem::path review;       // --review FINDINGS.json
+  std::filesystem::path pred;         // --pred PRED.json
+  std::filesystem::path review_pred;  // --review-pred PRED.json
+  double min_score = annotator::kDefaultMinScore;
+};
+
+// run_annotate, with the review queue, the proposals and the label-error ranking of `files`.
+int run_annotate_review(const AnnotateCommand& cmd, const AnnotateFiles& files, std::ostream& out,
+                        std::ostream& err);
 
 }  // namespace
 
@@ -50,8 +61,9 @@ int run_annotate(const AnnotateCommand& cmd, std::ostream& out, std::ostream& er
 
 namespace {
 
-int run_annotate_review(const AnnotateCommand& cmd, const std::filesystem::path& review,
-                        std::ostream& out, std::ostream& err) {
+int run_annotate_review(const AnnotateCommand& cmd, const AnnotateFiles& files, std::ostream& out,
+                        std::ostream& err) {
+  const std::filesystem::path& review = files.review;
   return guarded(err, [&]() -> int {
     if (cmd.script.empty() && !has_display()) {
       err << "vmrd annotate: no display (DISPLAY is not set): run it on a desktop, or use "
@@ -62,6 +74,13 @@ int run_annotate_review(const AnnotateCommand& cmd, const std::filesystem::path&
     std::vector<annotator::ScriptCommand> commands;
     if (!cmd.script.empty()) {
       commands = annotator::parse_script(read_file(cmd.script), cmd.script.string());
+    }
+    // The predictions files are read before the dataset is touched too.
+    std::optional<vmrn::Predictions> pred, review_pred;
+    if (!files.pred.empty()) pred = vmrn::read_predictions(files.pred);
+    if (!files.review_pred.empty()) {
+      review_pred =
+          files.review_pred == files.pred ? *pred : vmrn::read_predictions(files.review_pred);
     }
     annotator::SessionOptions options;
     options.autosave_interval =
@@ -100,12 +119,31 @@ int run_annotate_review(const AnnotateCommand& cmd, const std::filesystem::path&
       err << "vmrd annotate: review: " << review_counts(*queue) << "\n";
       if (const std::optional<std::size_t> first = queue->first_open()) session.go_to(*first);
     }
+    // The model proposals (--pred; --review-pred's file when there is no --pred) and the
+    // label-error ranking, which starts the session at the worst image unless --review does.
+    std::optional<annotator::Proposals> proposals;
+    if (pred || review_pred) proposals.emplace(pred ? *pred : *review_pred, files.min_score);
+    std::optional<annotator::DisagreementQueue> disagreements;
+    if (review_pred) {
+      disagreements.emplace(session, *review_pred, files.min_score);
+      for (const std::string& note : disagreements->notes()) {
+        err << "vmrd annotate: " << note << "\n";
+      }
+      err << "vmrd annotate: review-pred: "
+          << plural(disagreements->ranking().size(), "image", "images")
+          << " where the model disagrees with the labels\n";
+      if (const std::optional<std::size_t> first = disagreements->first(); first && !queue) {
+        session.go_to(*first);
+      }
+    }
 
     int status = kExitOk;
     if (!cmd.script.empty()) {
       annotator::ScriptOptions script_options;
       script_options.keep_going = cmd.keep_going;
       script_options.review = queue ? &*queue : nullptr;
+      script_options.proposals = proposals ? &*proposals : nullptr;
+      script_options.disagreements = disagreements ? &*disagreements : nullptr;
       status =
           annotator::run_script(session, commands, cmd.script.string(), script_options, out, err);
     } else {
@@ -113,6 +151,8 @@ int run_annotate_review(const AnnotateCommand& cmd, const std::filesystem::path&
       annotator::WindowOptions window;
       window.screenshot_dir = cmd.root;
       window.review = queue ? &*queue : nullptr;
+      window.proposals = proposals ? &*proposals : nullptr;
+      window.disagreements = disagreements ? &*disagreements : nullptr;
       status = annotator::run_window(session, window);
 #else
       err << "vmrd annotate: this vmrd was built without the window (VMRD_WITH_GUI=OFF); use "
@@ -157,12 +197,24 @@ CLI::App* add_annotate_command(CLI::App& app, Runner& run) {
   sub->add_flag("--no-journal", cmd->no_journal,
                 "Keep no recovery journal (unsaved changes are lost on a crash; the lock on the "
                 "dataset is taken all the same)");
-  auto review = std::make_shared<std::filesystem::path>();
-  sub->add_option("--review", *review,
+  auto files = std::make_shared<AnnotateFiles>();
+  sub->add_option("--review", files->review,
                   "Review the findings of FINDINGS.json (vmrd validate ROOT --json): start at the "
                   "first image with findings, step between them, re-check on save")
       ->check(CLI::ExistingFile);
-  run = [cmd, review] { return run_annotate_review(*cmd, *review, std::cout, std::cerr); };
+  sub->add_option("--pred", files->pred,
+                  "Show the detections and relations of PRED.json (vmrn predict -o) as proposals "
+                  "to accept or reject")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--min-score", files->min_score,
+                  "The score a detection needs to be proposed, or to count as confident for "
+                  "--review-pred (default 0.5)")
+      ->check(cli::number_in(0, 1));
+  sub->add_option("--review-pred", files->review_pred,
+                  "Visit the images where the model of PRED.json disagrees with the labels, "
+                  "worst first (its detections are proposals too, without --pred)")
+      ->check(CLI::ExistingFile);
+  run = [cmd, files] { return run_annotate_review(*cmd, *files, std::cout, std::cerr); };
   return sub;
 }
 

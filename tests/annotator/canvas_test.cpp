@@ -318,6 +318,34 @@ TEST(Canvas, AFlaggedObjectHasADashedFrame) {
   EXPECT_EQ(flagged.at<cv::Vec3b>(182, 114), red);
 }
 
+// A model's box proposals: dashed on the box's border pixels (2 wide, dashes of 8 and gaps of 4
+// from the corner), in kProposalColour, the selected one in kSelectedColour.
+TEST(Canvas, ProposalsAreDrawnDashed) {
+  Canvas canvas;
+  canvas.set_image(gradient(640, 480));
+  const Annotation none;
+  CanvasState state;
+  state.proposals = {{Box{101, 201, 300, 300}, "1? cup 0.9"}};  // columns 100..299, rows 200..299
+  cv::Mat out;
+  canvas.draw(none, vmrd_classes(), state, out);
+  const cv::Vec3b cyan = bgr(kProposalColour);
+  const cv::Mat& image = canvas.scaled_image();
+  // On a dash: the left side at rows 200 + 30 (30 mod 12 < 8), both of its columns; the bottom
+  // at column 105; the right side at row 212.
+  for (const cv::Point p : {cv::Point(100, 230), cv::Point(101, 230), cv::Point(105, 299),
+                            cv::Point(299, 212), cv::Point(298, 212)}) {
+    EXPECT_EQ(out.at<cv::Vec3b>(p), cyan) << p;
+  }
+  // In a gap (rows 209, column 110: 9 and 10 mod 12), and inside the 2-pixel border.
+  for (const cv::Point p : {cv::Point(100, 209), cv::Point(110, 299), cv::Point(102, 230)}) {
+    EXPECT_EQ(out.at<cv::Vec3b>(p), image.at<cv::Vec3b>(p)) << p;
+  }
+  state.selected_proposal = 0;
+  canvas.draw(none, vmrd_classes(), state, out);
+  EXPECT_EQ(out.at<cv::Vec3b>(230, 100), bgr(kSelectedColour));
+  EXPECT_EQ(out.at<cv::Vec3b>(209, 100), image.at<cv::Vec3b>(209, 100));
+}
+
 TEST(Canvas, ClassesHaveDistinctColoursAndUnknownOnesAreGrey) {
   const std::vector<std::string>& classes = vmrd_classes();
   EXPECT_NE(class_colour(classes, "pen"), class_colour(classes, "notebook"));

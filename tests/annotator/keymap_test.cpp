@@ -69,8 +69,14 @@ TEST(KeyMap, TheIssuesKeys) {
   EXPECT_EQ(action_for_key('n'), Action::add_class);
   EXPECT_EQ(action_for_key('p'), Action::screenshot);
   EXPECT_EQ(action_for_key('f'), Action::next_finding);
-  // Keys that prompts read are no actions.
-  for (int k : {keys::escape, keys::enter, keys::backspace, keys::tab, keys::up, keys::down}) {
+  EXPECT_EQ(action_for_key(keys::tab), Action::next_proposal);
+  EXPECT_EQ(action_for_key('t'), Action::next_proposal);
+  EXPECT_EQ(action_for_key(keys::enter), Action::accept_proposal);
+  EXPECT_EQ(action_for_key('y'), Action::accept_all);
+  EXPECT_EQ(action_for_key('l'), Action::next_disagreement);
+  // Keys that prompts read are no actions, but for Enter and Tab: the proposals' keys, which a
+  // prompt takes first while it is open (window.cpp's on_key).
+  for (int k : {keys::escape, keys::backspace, keys::up, keys::down}) {
     EXPECT_EQ(action_for_key(k), std::nullopt) << key_label(k);
   }
   EXPECT_EQ(action_for_key('z'), std::nullopt);  // Ctrl is part of the key

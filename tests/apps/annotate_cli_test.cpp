@@ -291,5 +291,47 @@ TEST(AnnotateCli, ReviewsTheValidatorsFindings) {
   EXPECT_EQ(bad.err, (dir / "bad.json").string() + ": findings[0]: \"code\" is not a string\n");
 }
 
+// --pred: the proposals in a script, exactly; a bad predictions file refused (exit 2) with the
+// predictions reader's message, before the dataset is touched, for --pred and --review-pred.
+TEST(AnnotateCli, ProposesAModelsDetectionsAndRelations) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  testing::write_text(
+      dir / "p.json",
+      "{\"format\": \"vmrd-predictions\", \"version\": 1, \"images\": [{\"id\": \"00001\", "
+      "\"detections\": [{\"label\": \"notebook\", \"score\": 0.95, \"box\": [121, 141, 380, "
+      "330]}, {\"label\": \"cup\", \"score\": 0.9, \"box\": [20, 20, 100, 100]}, {\"label\": "
+      "\"cup\", \"score\": 0.4, \"box\": [400, 20, 500, 100]}], \"relations\": [{\"subject\": "
+      "1, \"object\": 0, \"label\": \"child\"}]}]}");
+  testing::write_text(dir / "s.txt", "proposals\naccept 1\nproposals\naccept r1\n");
+  const testing::CommandResult r = vmrd("annotate " + q(root) + " --script " + q(dir / "s.txt") +
+                                        " --pred " + q(dir / "p.json") + " --no-journal");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out,
+            "1 box cup 0.9 20 20 100 100\nr1 rel box 1 rests on 1 1\n4\nr1 rel 4 rests on 1 1\n"
+            "4 rests on 1\n");
+  const testing::CommandResult low =
+      vmrd("annotate " + q(root) + " --script " + q(dir / "s.txt") + " --pred " +
+           q(dir / "p.json") + " --min-score 0.3 --no-journal");
+  EXPECT_EQ(low.out.rfind("1 box cup 0.9 20 20 100 100\n2 box cup 0.4 400 20 500 100\n", 0), 0u)
+      << low.out;
+
+  testing::write_text(dir / "bad.json",
+                      "{\"format\": \"vmrd-predictions\", \"version\": 1, \"images\": [{\"id\": "
+                      "\"00001\", \"detections\": [{\"label\": \"cup\", \"score\": \"high\", "
+                      "\"box\": [1, 2, 3, 4]}], \"relations\": []}]}");
+  const std::string why = (dir / "bad.json").string() +
+                          ": image \"00001\" (images[0]), detections[0]: \"score\" must be a "
+                          "number, not a string (\"high\")\n";
+  fs::remove_all(root / ".vmrd-annotate");
+  for (const std::string flag : {" --pred ", " --review-pred "}) {
+    const testing::CommandResult bad =
+        vmrd("annotate " + q(root) + " --script " + q(dir / "s.txt") + flag + q(dir / "bad.json"));
+    EXPECT_EQ(bad.exit_code, 2) << flag;
+    EXPECT_EQ(bad.err, why) << flag;
+  }
+  EXPECT_FALSE(fs::exists(root / ".vmrd-annotate"));
+}
+
 }  // namespace
 }  // namespace vmrd

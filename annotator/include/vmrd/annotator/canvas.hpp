@@ -115,7 +115,8 @@ cv::Scalar class_colour(const std::vector<std::string>& classes, const std::stri
 inline const cv::Scalar kSelectedColour(0, 230, 255);  // the selected box, arrow and handles
 inline const cv::Scalar kCycleColour(40, 40, 230);  // relations on a cycle, objects with no order
 inline const cv::Scalar kArrowColour(255, 255, 255);
-inline const cv::Scalar kFlaggedColour(0, 0, 255);  // a dashed frame around a flagged object
+inline const cv::Scalar kFlaggedColour(0, 0, 255);     // a dashed frame around a flagged object
+inline const cv::Scalar kProposalColour(255, 255, 0);  // a model's proposal: dashed, cyan
 
 // The pick-order label of each object (by node index): "1" for layer 0 of vmrd::pick_layers
 // (free to pick now), "2" for layer 1, ...; when the relations have a cycle, objects on it or
@@ -130,6 +131,18 @@ struct CanvasState {
   std::optional<Box> rubber_band;                    // a box being drawn, image pixels
   // Objects a finding names (the review queue): a dashed red frame 3 pixels outside the box.
   std::vector<int> flagged;
+  // A model's box proposals (proposals.hpp): dashed boxes on the box's border pixels, 2 pixels
+  // wide, dashes of 8 pixels and gaps of 4 from each corner, with their label ("3? cup 0.97")
+  // above; the selected one (a position in `proposals`) in kSelectedColour, the others in
+  // kProposalColour. `proposal_link`: a relation proposal, a dashed line from the child's centre
+  // to the parent's (continuous image coordinates).
+  struct ProposalBox {
+    Box box;
+    std::string label;
+  };
+  std::vector<ProposalBox> proposals;
+  std::optional<std::size_t> selected_proposal;
+  std::optional<std::pair<Point, Point>> proposal_link;
   // The status line: "image 3 of 8  00003  unsaved  verified  [review]  mode: select", then
   // `message`.
   std::size_t position = 0;  // 0-based; shown 1-based

@@ -16,23 +16,27 @@
 namespace vmrd::annotator {
 
 enum class Action {
-  draw_box,         // w: the next drag draws a box
-  previous_image,   // a
-  next_image,       // d
-  delete_box,       // Delete: remove the selected box
-  change_class,     // c: choose the selected box's class
-  add_class,        // n: add a class to the dataset's list
-  link,             // r: click A, then B: "A rests on B"
-  unlink,           // u: remove the selected relation (arrow)
-  undo,             // Ctrl+Z
-  redo,             // Ctrl+Y
-  save,             // Ctrl+S
-  toggle_verified,  // Space
-  export_tensors,   // e
-  screenshot,       // p: the displayed canvas to a PNG
-  next_finding,     // f: the next image with open findings (the review queue)
-  help,             // h: show or hide the key map
-  quit,             // q: asks when there are unsaved changes
+  draw_box,           // w: the next drag draws a box
+  previous_image,     // a
+  next_image,         // d
+  delete_box,         // Delete: remove the selected box, or reject the selected proposal
+  change_class,       // c: choose the selected box's class
+  add_class,          // n: add a class to the dataset's list
+  link,               // r: click A, then B: "A rests on B"
+  unlink,             // u: remove the selected relation (arrow)
+  undo,               // Ctrl+Z
+  redo,               // Ctrl+Y
+  save,               // Ctrl+S
+  toggle_verified,    // Space
+  export_tensors,     // e
+  screenshot,         // p: the displayed canvas to a PNG
+  next_finding,       // f: the next image with open findings (the review queue)
+  next_proposal,      // Tab or t: select the next model proposal (--pred)
+  accept_proposal,    // Enter: accept the selected proposal
+  accept_all,         // g: accept every shown proposal
+  next_disagreement,  // l: the next image where the model disagrees with the labels
+  help,               // h: show or hide the key map
+  quit,               // q: asks when there are unsaved changes
 };
 
 // Ctrl held with a letter: kCtrl | 'z'.

@@ -15,6 +15,17 @@
 //   next-finding                         the next image with open findings (--review); prints
 //                                        "ID: N open: CODE object K: MESSAGE; ..."
 //   findings                             the current image's findings, open or resolved
+//   proposals                            the current image's model proposals (--pred):
+//                                        "K box CLASS SCORE XMIN YMIN XMAX YMAX",
+//                                        "rN rel CHILD rests on PARENT SCORE"
+//   accept K | accept rN                 accept a proposal (prints the new index, or
+//                                        "CHILD rests on PARENT")
+//   reject K | reject rN                 hide a proposal for the session
+//   accept-all                           accept every shown proposal; prints what it did
+//   next-disagreement                    the next image where the model disagrees with the
+//                                        labels, worst first (--review-pred); prints
+//                                        "ID: score X: MESSAGE; ..."
+//   disagreements                        the current image's disagreements
 //   difficult INDEX yes|no               set an object's <difficult>
 //   truncated INDEX yes|no               set an object's <truncated>
 //   duplicate INDEX                      a copy of an object, 10 px down and right; prints it
@@ -35,6 +46,8 @@
 #include <string>
 #include <vector>
 
+#include "vmrd/annotator/disagreements.hpp"
+#include "vmrd/annotator/proposals.hpp"
 #include "vmrd/annotator/review.hpp"
 #include "vmrd/annotator/session.hpp"
 
@@ -54,6 +67,10 @@ struct ScriptOptions {
   bool keep_going = false;  // run the commands after a refused one (the exit status stays 1)
   // The review queue of next-finding and findings (refused without one); save re-checks it.
   ReviewQueue* review = nullptr;
+  // The model proposals of proposals, accept, reject and accept-all (refused without them).
+  Proposals* proposals = nullptr;
+  // The ranking of next-disagreement and disagreements (refused without one).
+  const DisagreementQueue* disagreements = nullptr;
 };
 
 // Runs the commands on `session`, after each one calling session.tick() (autosave). A refused

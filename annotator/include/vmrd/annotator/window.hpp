@@ -23,6 +23,8 @@
 #include <functional>
 #include <string>
 
+#include "vmrd/annotator/disagreements.hpp"
+#include "vmrd/annotator/proposals.hpp"
 #include "vmrd/annotator/review.hpp"
 #include "vmrd/annotator/session.hpp"
 
@@ -38,6 +40,12 @@ struct WindowOptions {
   // findings, `f` goes to the next, the status line shows the image's open findings, the objects
   // they name are outlined, and Ctrl+S re-checks the saved images.
   ReviewQueue* review = nullptr;
+  // The model proposals (--pred), or none: dashed boxes; Tab selects the next, Enter accepts it,
+  // Delete rejects it, g accepts every one shown.
+  Proposals* proposals = nullptr;
+  // The label-error ranking (--review-pred), or none: the window starts at its worst image, `l`
+  // goes to the next, the disagreeing objects are framed and the status line says why.
+  const DisagreementQueue* disagreements = nullptr;
 };
 
 // Opens the window on the session's current image and runs until the user quits or closes the
