@@ -19,6 +19,7 @@ add_library(vmrd_annotator
   src/script.cpp
   src/canvas.cpp
   src/keymap.cpp
+  src/labeling.cpp
   src/review.cpp
   src/session_files.cpp
   src/proposals.cpp
@@ -37,7 +38,8 @@ target_link_libraries(vmrd_annotator
 
 if(VMRD_WITH_GUI)
   find_package(OpenCV REQUIRED COMPONENTS highgui)
-  add_library(vmrd_annotator_window src/window.cpp src/window_input.cpp src/window_model.cpp)
+  add_library(vmrd_annotator_window src/window.cpp src/window_input.cpp src/window_model.cpp
+                                    src/window_labeling.cpp)
   add_library(vmrd::annotator_window ALIAS vmrd_annotator_window)
   vmrd_target_defaults(vmrd_annotator_window)
   target_link_libraries(vmrd_annotator_window PUBLIC vmrd::annotator

@@ -103,6 +103,7 @@ if(VMRD_BUILD_TESTS)
     annotator/canvas_test.cpp
     annotator/crash_test.cpp
     annotator/keymap_test.cpp
+    annotator/labeling_test.cpp
     annotator/proposals_test.cpp
     annotator/review_test.cpp
     annotator/scale_test.cpp

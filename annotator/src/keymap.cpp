@@ -1,6 +1,8 @@
 // The key map. The codes were measured on Debian 12 (OpenCV 4.6.0+dfsg, Qt 5.15.8, X11 under
 // Xvfb) by a probe that printed cv::waitKeyEx for keys sent with `xdotool key`:
 //   Delete 0xffff   Space 32   Left 0xff51  Up 0xff52  Right 0xff53  Down 0xff54
+//   Prior (Page Up) 0xff55  Next (Page Down) 0xff56 (Qt's Key_PageUp / Key_PageDown, taken by
+//   the window's own key reading, window_input.cpp; the GUI test steps images with them)
 //   Escape 27       Return 13  KP_Enter 13  BackSpace 8  F1 0xffbe   letters: lower-case ASCII
 //   Ctrl+Z, Ctrl+Y, Ctrl+S, Tab: nothing at all (OpenCV's Qt backend drops every key pressed
 //   with Ctrl alone held, and Qt keeps Tab for focus changes).
@@ -25,8 +27,14 @@ int ctrl(char letter) {
 const std::vector<KeyBinding>& key_bindings() {
   static const std::vector<KeyBinding> table = {
       {Action::draw_box, {'w'}, "draw box", "draw a box: drag on the image, then choose its class"},
-      {Action::previous_image, {'a', keys::left}, "previous", "previous image"},
-      {Action::next_image, {'d', keys::right}, "next", "next image"},
+      {Action::previous_image,
+       {'a', keys::left, keys::page_up},
+       "previous",
+       "previous image (Left: only with no box selected)"},
+      {Action::next_image,
+       {'d', keys::right, keys::page_down},
+       "next",
+       "next image (Right: only with no box selected)"},
       {Action::delete_box,
        {keys::delete_key},
        "delete",
@@ -55,6 +63,16 @@ const std::vector<KeyBinding>& key_bindings() {
        {'l'},
        "next disagreement",
        "next image where the model disagrees with the labels (--review-pred PRED.json)"},
+      {Action::nudge,
+       {keys::up, keys::down, kShift | keys::left, kShift | keys::right, kShift | keys::up,
+        kShift | keys::down},
+       "nudge",
+       "move the selected box 1 px (Left and Right too; Shift: 10 px)"},
+      {Action::hotlist,
+       {'1', '2', '3', '4', '5', '6', '7', '8', '9'},
+       "hotlist",
+       "the hotlist's k-th class for the selected box, or for the next box (--classes-hotlist)"},
+      {Action::jump, {'g'}, "go to", "go to an image by id (Tab completes)"},
       {Action::help, {'h'}, "help", "show or hide this help"},
       {Action::quit, {'q'}, "quit", "quit (asks when there are unsaved changes)"},
   };
@@ -81,6 +99,7 @@ const KeyBinding& binding(Action action) {
 }
 
 std::string key_label(int key) {
+  if (key & kShift) return "Shift+" + key_label(key & ~kShift);
   if (key & kCtrl) {
     std::string s = "Ctrl+";
     const int letter = key & ~kCtrl;
@@ -108,6 +127,10 @@ std::string key_label(int key) {
       return "Up";
     case keys::down:
       return "Down";
+    case keys::page_up:
+      return "PageUp";
+    case keys::page_down:
+      return "PageDown";
     default:
       break;
   }
@@ -156,7 +179,9 @@ std::vector<std::string> help_lines() {
 
 int normalize_key(int raw) {
   if (raw < 0) return -1;
-  return (raw & 0xffff) | (raw & kCtrl);
+  const int key = raw & 0xffff;
+  const bool arrow = key >= keys::left && key <= keys::down;
+  return key | (raw & kCtrl) | (arrow ? raw & kShift : 0);
 }
 
 }  // namespace vmrd::annotator

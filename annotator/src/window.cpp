@@ -25,6 +25,7 @@
 #include "vmrd/error.hpp"
 
 #include "window_input.hpp"
+#include "window_labeling.hpp"
 #include "window_model.hpp"
 
 #if defined(VMRD_QT_KEYS)
@@ -39,6 +40,7 @@ namespace fs = std::filesystem;
 using window_detail::Input;
 using window_detail::InputQueue;
 using window_detail::ModelPanel;
+using window_detail::QuickLabel;
 using window_detail::Said;
 #if defined(VMRD_QT_KEYS)
 using window_detail::KeyCapture;
@@ -61,7 +63,8 @@ enum class PromptKind {
   class_for_selected,
   new_class,
   quit,
-  overwrite_export
+  overwrite_export,
+  go_to
 };
 
 struct Prompt {
@@ -70,22 +73,13 @@ struct Prompt {
   std::size_t choice = 0;
 };
 
-std::string join_ids(const std::vector<RecoveredImage>& images) {
-  std::string s;
-  for (std::size_t k = 0; k < images.size() && k < 5; ++k) {
-    if (k) s += ", ";
-    s += images[k].id;
-  }
-  if (images.size() > 5) s += ", ...";
-  return s;
-}
-
 class Window {
  public:
   Window(Session& session, const WindowOptions& options)
       : session_(session),
         options_(options),
-        model_(session, options.proposals, options.disagreements) {}
+        model_(session, options.proposals, options.disagreements),
+        quick_(session, options.hotlist) {}
 
   int run();
 
@@ -94,7 +88,10 @@ class Window {
   void on_mouse(int event, int x, int y);
   void on_key(int key);
   void on_prompt_key(int key);
+  bool complete_prompt(bool classes);
   void on_action(Action action);
+  void on_keyed_action(Action action, int key);
+  void add_drawn_box(const std::string& class_name);
   void press(int x, int y);
   void move_pointer(int x, int y);
   void release(int x, int y);
@@ -109,19 +106,23 @@ class Window {
   bool attempt(F&& f);
   void clear_selection();
   void start_prompt(PromptKind kind, std::string initial_class = {});
-  std::vector<std::string> candidates() const;
+  std::vector<std::string> candidates() const {
+    return window_detail::class_candidates(session_.classes(), prompt_.typed);
+  }
   std::string prompt_text() const;
   void take_screenshot();
+  void save_all();  // Ctrl+S
   void do_export(bool force);
   // Review queue (WindowOptions::review).
   void next_finding();
   void show_findings();
-  std::string review_counts() const;
+  std::string review_counts() const { return window_detail::review_counts(options_.review); }
   fs::path export_path() const { return session_.root() / "all.h5"; }
 
   Session& session_;
   const WindowOptions& options_;
   ModelPanel model_;
+  QuickLabel quick_;
   InputQueue inputs_;
   Canvas canvas_;
   CanvasState state_;
@@ -254,6 +255,7 @@ void Window::redraw() {
       state_.mode = "rests on: click B";
       break;
   }
+  if (const std::string quick = quick_.status(); !quick.empty()) state_.mode += "  " + quick;
   if (prompt_.kind != PromptKind::none) {
     state_.message = prompt_text();
     state_.message_is_error = false;
@@ -272,24 +274,6 @@ void Window::redraw() {
 
 // --- prompts ------------------------------------------------------------------------------------
 
-std::vector<std::string> Window::candidates() const {
-  const std::vector<std::string>& classes = session_.classes();
-  const std::string typed = class_key(prompt_.typed);
-  if (typed.empty()) return classes;
-  std::vector<std::string> starts, contains;
-  for (const std::string& c : classes) {
-    const std::string key = class_key(c);
-    const auto at = key.find(typed);
-    if (at == 0) {
-      starts.push_back(c);
-    } else if (at != std::string::npos) {
-      contains.push_back(c);
-    }
-  }
-  starts.insert(starts.end(), contains.begin(), contains.end());
-  return starts;
-}
-
 void Window::start_prompt(PromptKind kind, std::string initial_class) {
   prompt_ = Prompt{kind, {}, 0};
   if (!initial_class.empty()) {
@@ -305,7 +289,7 @@ std::string Window::prompt_text() const {
       return {};
     case PromptKind::recovery:
       return "unsaved edits of " + std::to_string(session_.recovery().size()) +
-             " image(s) from an earlier session (" + join_ids(session_.recovery()) +
+             " image(s) from an earlier session (" + window_detail::join_ids(session_.recovery()) +
              "): y restore them, n discard them";
     case PromptKind::quit:
       return std::to_string(session_.modified_ids().size()) +
@@ -315,20 +299,14 @@ std::string Window::prompt_text() const {
       return export_path().string() + " exists: y overwrite, n keep it";
     case PromptKind::new_class:
       return "new class: " + prompt_.typed + "_   (Enter: add, Esc: cancel)";
-    case PromptKind::class_for_new_box:
-    case PromptKind::class_for_selected: {
-      const std::vector<std::string> list = candidates();
-      std::string s = "class: " + prompt_.typed + "_  ";
-      if (list.empty()) return s + " no class matches (n adds one; Backspace, Esc)";
-      const std::size_t choice = prompt_.choice % list.size();
-      // The choice and its neighbours, as many as fit.
-      const std::size_t first = choice >= 2 ? choice - 2 : 0;
-      for (std::size_t k = first; k < list.size() && k < first + 7; ++k) {
-        s += k == choice ? " [" + list[k] + "]" : "  " + list[k] + " ";
-      }
-      if (first + 7 < list.size()) s += " ...";
-      return s + "   (type to filter, Left/Right, Enter, Esc)";
+    case PromptKind::go_to: {
+      const std::optional<std::string> id = complete_id(session_, prompt_.typed);
+      return "go to image: " + prompt_.typed + "_  " + (id ? "[" + *id + "]" : "no id matches") +
+             "   (Tab: complete, Enter: go, Esc: cancel)";
     }
+    case PromptKind::class_for_new_box:
+    case PromptKind::class_for_selected:
+      return window_detail::class_prompt_text(candidates(), prompt_.typed, prompt_.choice);
   }
   return {};
 }
@@ -394,6 +372,9 @@ void Window::on_prompt_key(int key) {
   }
   const bool choosing =
       kind == PromptKind::class_for_new_box || kind == PromptKind::class_for_selected;
+  if (key == keys::tab && (choosing || kind == PromptKind::go_to)) {
+    if (complete_prompt(choosing) || !choosing) return;  // else Tab goes to the next match
+  }
   if (choosing && (key == keys::left || key == keys::up || key == keys::right ||
                    key == keys::down || key == keys::tab)) {
     const std::size_t n = candidates().size();
@@ -413,6 +394,12 @@ void Window::on_prompt_key(int key) {
       }
       return;
     }
+    if (kind == PromptKind::go_to) {
+      const std::string id = prompt_.typed;
+      finish();
+      say(quick_.jump(id));
+      return;
+    }
     const std::vector<std::string> list = candidates();
     if (list.empty()) {
       dirty_ = true;
@@ -421,17 +408,11 @@ void Window::on_prompt_key(int key) {
     const std::string chosen = list[prompt_.choice % list.size()];
     finish();
     if (kind == PromptKind::class_for_new_box && pending_box_) {
-      const Box box = *pending_box_;
-      pending_box_.reset();
-      int index = 0;
-      if (attempt([&] { index = session_.add_box(chosen, box); })) {
-        state_.selected = index;
-        state_.selected_link.reset();
-        message("added " + std::to_string(index) + " " + chosen);
-      }
+      add_drawn_box(chosen);
     } else if (kind == PromptKind::class_for_selected && state_.selected) {
       const int index = *state_.selected;
       if (attempt([&] { session_.set_class(index, chosen); })) {
+        quick_.used(chosen);
         message(std::to_string(index) + " is now " + chosen);
       }
     }
@@ -442,6 +423,21 @@ void Window::on_prompt_key(int key) {
     prompt_.choice = 0;
     dirty_ = true;
   }
+}
+
+// Tab in the class or go-to prompt: the typed text completed to the first class (id) that starts
+// with it; false when there is nothing more to complete.
+bool Window::complete_prompt(bool classes) {
+  const std::optional<std::string> done = classes
+                                              ? complete_class(session_.classes(), prompt_.typed)
+                                              : complete_id(session_, prompt_.typed);
+  if (!done || (classes ? class_key(*done) == class_key(prompt_.typed) : *done == prompt_.typed)) {
+    return false;
+  }
+  prompt_.typed = *done;  // completed: the candidate is now the first choice
+  prompt_.choice = 0;
+  dirty_ = true;
+  return true;
 }
 
 // --- keys ---------------------------------------------------------------------------------------
@@ -469,10 +465,43 @@ void Window::on_key(int key) {
     return;
   }
   if (key >= 'A' && key <= 'Z') key += 'a' - 'A';  // Caps Lock
-  if (const std::optional<Action> action = action_for_key(key)) {
-    on_action(*action);
+  if (state_.selected && (key == keys::left || key == keys::right)) {
+    on_keyed_action(Action::nudge, key);  // with a box selected, Left/Right nudge it
+  } else if (const std::optional<Action> action = action_for_key(key)) {
+    on_keyed_action(*action, key);
   } else if (key != keys::backspace) {
     message("no action on " + key_label(key) + " (h: help)");
+  }
+}
+
+// The actions that need their key (nudge, hotlist), then the others.
+void Window::on_keyed_action(Action action, int key) {
+  if (action == Action::nudge) {
+    if (!state_.selected) {
+      message("select a box first (click it)", true);
+    } else {
+      say(quick_.nudge(*state_.selected, key));
+    }
+  } else if (action == Action::hotlist) {
+    say(quick_.hotkey(key - '0', state_.selected));
+  } else if (action == Action::jump) {
+    start_prompt(PromptKind::go_to);
+  } else {
+    on_action(action);
+  }
+}
+
+// A drawn box (pending_box_) gets `class_name`; the next boxes take it too (sticky class).
+void Window::add_drawn_box(const std::string& class_name) {
+  const Box box = *pending_box_;
+  pending_box_.reset();
+  state_.rubber_band.reset();
+  int index = 0;
+  if (attempt([&] { index = session_.add_box(class_name, box); })) {
+    quick_.used(class_name);
+    state_.selected = index;
+    state_.selected_link.reset();
+    message("added " + std::to_string(index) + " " + class_name);
   }
 }
 
@@ -518,6 +547,10 @@ void Window::on_action(Action action) {
     case Action::add_class:
       start_prompt(PromptKind::new_class);
       break;
+    case Action::nudge:
+    case Action::hotlist:
+    case Action::jump:
+      break;  // on_keyed_action
     case Action::link:
       mode_ = Mode::link_a;
       clear_selection();
@@ -541,18 +574,9 @@ void Window::on_action(Action action) {
     case Action::redo:
       if (attempt([&] { session_.redo(); })) message("redone");
       break;
-    case Action::save: {
-      std::size_t written = 0;
-      const bool classes = session_.classes_changed();
-      if (attempt([&] { written = save_and_recheck(session_, options_.review); })) {
-        message((written == 0 && !classes
-                     ? std::string("nothing to save")
-                     : "saved " + std::to_string(written) + " annotation file(s)" +
-                           (classes ? " and classes.txt" : "")) +
-                review_counts());
-      }
+    case Action::save:
+      save_all();
       break;
-    }
     case Action::toggle_verified: {
       const bool now = !session_.verified();
       if (attempt([&] { session_.set_verified(now); })) {
@@ -594,6 +618,17 @@ void Window::on_action(Action action) {
   }
 }
 
+void Window::save_all() {
+  std::size_t written = 0;
+  const bool classes = session_.classes_changed();
+  if (attempt([&] { written = save_and_recheck(session_, options_.review); })) {
+    message((written == 0 && !classes ? std::string("nothing to save")
+                                      : "saved " + std::to_string(written) + " annotation file(s)" +
+                                            (classes ? " and classes.txt" : "")) +
+            review_counts());
+  }
+}
+
 void Window::next_finding() {
   if (!options_.review) {
     message("no review queue (vmrd annotate ROOT --review FINDINGS.json)", true);
@@ -618,15 +653,6 @@ void Window::show_findings() {
           true);
 }
 
-// "; review: 2 open findings in 2 images, 1 resolved", or "" without a queue.
-std::string Window::review_counts() const {
-  const ReviewQueue* q = options_.review;
-  if (!q) return {};
-  return "; review: " + std::to_string(q->open_count()) + " open in " +
-         std::to_string(q->images_open()) + " image(s), " + std::to_string(q->resolved_count()) +
-         " resolved";
-}
-
 void Window::do_export(bool force) {
   const fs::path out = export_path();
   message("exporting the training tensors to " + out.string() + " ...");
@@ -639,24 +665,9 @@ void Window::do_export(bool force) {
 
 void Window::take_screenshot() {
   if (shown_.empty()) return;
-  const fs::path dir =
-      options_.screenshot_dir.empty() ? fs::current_path() : options_.screenshot_dir;
-  fs::path file = dir / ("vmrd-annotate-" + session_.current_id() + ".png");
-  std::error_code ec;
-  for (int k = 2; fs::exists(file, ec); ++k) {
-    file = dir / ("vmrd-annotate-" + session_.current_id() + "-" + std::to_string(k) + ".png");
-  }
-  bool ok = false;
-  try {
-    ok = cv::imwrite(file.string(), shown_);
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (ok) {
-    message("wrote " + file.string());
-  } else {
-    message("cannot write " + file.string(), true);
-  }
+  say(window_detail::write_screenshot(
+      shown_, options_.screenshot_dir.empty() ? fs::current_path() : options_.screenshot_dir,
+      session_.current_id()));
 }
 
 // --- mouse --------------------------------------------------------------------------------------
@@ -795,6 +806,10 @@ void Window::release(int x, int y) {
     }
     mode_ = Mode::select;
     pending_box_ = box;
+    if (quick_.sticky()) {
+      add_drawn_box(*quick_.sticky());  // the sticky class: no prompt
+      return;
+    }
     state_.rubber_band = box;  // shown until the class is chosen
     start_prompt(PromptKind::class_for_new_box);
     return;

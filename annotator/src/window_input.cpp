@@ -11,6 +11,7 @@ int KeyCapture::code_of(const QKeyEvent& e) {
   if ((e.modifiers() & Qt::ControlModifier) && key >= Qt::Key_A && key <= Qt::Key_Z) {
     return kCtrl | ('a' + (key - Qt::Key_A));
   }
+  const int shift = (e.modifiers() & Qt::ShiftModifier) ? kShift : 0;
   switch (key) {
     case Qt::Key_Escape:
       return keys::escape;
@@ -24,13 +25,17 @@ int KeyCapture::code_of(const QKeyEvent& e) {
     case Qt::Key_Delete:
       return keys::delete_key;
     case Qt::Key_Left:
-      return keys::left;
+      return shift | keys::left;
     case Qt::Key_Right:
-      return keys::right;
+      return shift | keys::right;
     case Qt::Key_Up:
-      return keys::up;
+      return shift | keys::up;
     case Qt::Key_Down:
-      return keys::down;
+      return shift | keys::down;
+    case Qt::Key_PageUp:
+      return keys::page_up;
+    case Qt::Key_PageDown:
+      return keys::page_down;
     case Qt::Key_Shift:
     case Qt::Key_Control:
     case Qt::Key_Alt:

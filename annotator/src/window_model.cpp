@@ -25,6 +25,13 @@ const Object* find_object(const Session& session, int index) {
 
 }  // namespace
 
+std::string review_counts(const ReviewQueue* q) {
+  if (!q) return {};
+  return "; review: " + std::to_string(q->open_count()) + " open in " +
+         std::to_string(q->images_open()) + " image(s), " + std::to_string(q->resolved_count()) +
+         " resolved";
+}
+
 std::vector<std::string> ModelPanel::keys() {
   std::vector<std::string> out;
   if (!proposals_) return out;

@@ -10,6 +10,7 @@
 #include "vmrd/annotator/disagreements.hpp"
 #include "vmrd/annotator/keymap.hpp"
 #include "vmrd/annotator/proposals.hpp"
+#include "vmrd/annotator/review.hpp"
 #include "vmrd/annotator/session.hpp"
 
 namespace vmrd::annotator::window_detail {
@@ -19,6 +20,9 @@ struct Said {
   std::string text;
   bool error = false;
 };
+
+// "; review: 2 open in 2 image(s), 1 resolved", or "" without a queue.
+std::string review_counts(const ReviewQueue* queue);
 
 class ModelPanel {
  public:

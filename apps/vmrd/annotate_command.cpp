@@ -3,10 +3,14 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "vmrd/annotator/disagreements.hpp"
+#include "vmrd/annotator/labeling.hpp"
 #include "vmrd/annotator/proposals.hpp"
 #include "vmrd/annotator/review.hpp"
 #include "vmrd/annotator/script.hpp"
@@ -47,7 +51,23 @@ struct AnnotateFiles {
   std::filesystem::path pred;         // --pred PRED.json
   std::filesystem::path review_pred;  // --review-pred PRED.json
   double min_score = annotator::kDefaultMinScore;
+  std::optional<std::string> hotlist;  // --classes-hotlist pen,cup (none: the remembered one)
 };
+
+// The hotlist of --classes-hotlist (checked against the class list, then remembered in
+// ROOT/.vmrd-annotate/hotlist.txt), else the remembered one.
+std::vector<std::string> session_hotlist(const annotator::Session& session,
+                                         const std::optional<std::string>& flag) {
+  if (!flag) return annotator::read_hotlist(session.root(), session.classes());
+  std::vector<std::string> hotlist;
+  try {
+    hotlist = annotator::parse_hotlist(*flag, session.classes());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("vmrd annotate: --classes-hotlist: ") + e.what());
+  }
+  annotator::write_hotlist(session.root(), hotlist);
+  return hotlist;
+}
 
 // run_annotate, with the review queue, the proposals and the label-error ranking of `files`.
 int run_annotate_review(const AnnotateCommand& cmd, const AnnotateFiles& files, std::ostream& out,
@@ -90,6 +110,8 @@ int run_annotate_review(const AnnotateCommand& cmd, const AnnotateFiles& files, 
     if (const std::string note = annotator::skipped_images_note(session); !note.empty()) {
       err << "vmrd annotate: " << note << "\n";
     }
+
+    const std::vector<std::string> hotlist = session_hotlist(session, files.hotlist);
 
     const auto& recovered = session.recovery();
     if (!recovered.empty()) {
@@ -153,6 +175,7 @@ int run_annotate_review(const AnnotateCommand& cmd, const AnnotateFiles& files, 
       window.review = queue ? &*queue : nullptr;
       window.proposals = proposals ? &*proposals : nullptr;
       window.disagreements = disagreements ? &*disagreements : nullptr;
+      window.hotlist = hotlist;
       status = annotator::run_window(session, window);
 #else
       err << "vmrd annotate: this vmrd was built without the window (VMRD_WITH_GUI=OFF); use "
@@ -214,6 +237,10 @@ CLI::App* add_annotate_command(CLI::App& app, Runner& run) {
                   "Visit the images where the model of PRED.json disagrees with the labels, "
                   "worst first (its detections are proposals too, without --pred)")
       ->check(CLI::ExistingFile);
+  sub->add_option("--classes-hotlist", files->hotlist,
+                  "Keys 1-9 in the window give the selected box (or the next box) these classes, "
+                  "comma-separated, at most 9, each of the class list (remembered for the "
+                  "dataset)");
   run = [cmd, files] { return run_annotate_review(*cmd, *files, std::cout, std::cerr); };
   return sub;
 }

@@ -74,9 +74,16 @@ TEST(KeyMap, TheIssuesKeys) {
   EXPECT_EQ(action_for_key(keys::enter), Action::accept_proposal);
   EXPECT_EQ(action_for_key('y'), Action::accept_all);
   EXPECT_EQ(action_for_key('l'), Action::next_disagreement);
-  // Keys that prompts read are no actions, but for Enter and Tab: the proposals' keys, which a
-  // prompt takes first while it is open (window.cpp's on_key).
-  for (int k : {keys::escape, keys::backspace, keys::up, keys::down}) {
+  EXPECT_EQ(action_for_key(keys::page_up), Action::previous_image);
+  EXPECT_EQ(action_for_key(keys::page_down), Action::next_image);
+  EXPECT_EQ(action_for_key(keys::left), Action::previous_image);  // with no box selected
+  EXPECT_EQ(action_for_key(keys::up), Action::nudge);
+  EXPECT_EQ(action_for_key(kShift | keys::right), Action::nudge);
+  EXPECT_EQ(action_for_key('g'), Action::jump);
+  for (int k = '1'; k <= '9'; ++k) EXPECT_EQ(action_for_key(k), Action::hotlist);
+  // Keys that prompts read are no actions, but for Enter, Tab and the arrows: keys a prompt
+  // takes first while it is open (window.cpp's on_key).
+  for (int k : {keys::escape, keys::backspace}) {
     EXPECT_EQ(action_for_key(k), std::nullopt) << key_label(k);
   }
   EXPECT_EQ(action_for_key('z'), std::nullopt);  // Ctrl is part of the key
@@ -89,6 +96,8 @@ TEST(KeyMap, Labels) {
   EXPECT_EQ(key_label(keys::left), "Left");
   EXPECT_EQ(key_label('w'), "w");
   EXPECT_EQ(key_label(0xffbe), "0xffbe");
+  EXPECT_EQ(key_label(kShift | keys::left), "Shift+Left");
+  EXPECT_EQ(key_label(keys::page_down), "PageDown");
 }
 
 TEST(KeyMap, HelpListsEveryActionWithItsKeys) {
@@ -105,9 +114,10 @@ TEST(KeyMap, NormalizesGtkModifierBits) {
   EXPECT_EQ(normalize_key(-1), -1);
   EXPECT_EQ(normalize_key('w'), 'w');
   EXPECT_EQ(normalize_key(0xffff), 0xffff);
-  EXPECT_EQ(normalize_key(0x4007a), kCtrl | 'z');   // GDK ControlMask << 16
-  EXPECT_EQ(normalize_key(0x14007a), kCtrl | 'z');  // and Num Lock (Mod2Mask << 16)
-  EXPECT_EQ(normalize_key(0x10077), 'w');           // Shift
+  EXPECT_EQ(normalize_key(0x4007a), kCtrl | 'z');           // GDK ControlMask << 16
+  EXPECT_EQ(normalize_key(0x14007a), kCtrl | 'z');          // and Num Lock (Mod2Mask << 16)
+  EXPECT_EQ(normalize_key(0x10077), 'w');                   // Shift
+  EXPECT_EQ(normalize_key(0x1ff53), kShift | keys::right);  // Shift kept on an arrow key
 }
 
 // docs/annotator.md has the key map table: each key, in backquotes, and each description.

@@ -333,5 +333,29 @@ TEST(AnnotateCli, ProposesAModelsDetectionsAndRelations) {
   EXPECT_FALSE(fs::exists(root / ".vmrd-annotate"));
 }
 
+// --classes-hotlist: checked against the class list (exit 2 naming the class), remembered in
+// ROOT/.vmrd-annotate/hotlist.txt, kept when the flag is not given.
+TEST(AnnotateCli, RemembersTheClassesHotlist) {
+  testing::TempDir dir;
+  const fs::path root = copy_sample(dir);
+  testing::write_text(dir / "s.txt", "open 00002\n");
+  const std::string run = "annotate " + q(root) + " --script " + q(dir / "s.txt");
+  const fs::path file = root / ".vmrd-annotate" / "hotlist.txt";
+  testing::CommandResult r = vmrd(run + " --classes-hotlist 'pen, CUP,apple'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(file), "pen\ncup\napple\n");
+  r = vmrd(run);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(file), "pen\ncup\napple\n");
+  r = vmrd(run + " --classes-hotlist pen,spork");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "vmrd annotate: --classes-hotlist: the hotlist's class \"spork\" is not in the class "
+            "list\n");
+  r = vmrd(run + " --classes-hotlist a,b,c,d,e,f,g,h,i,j");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(read_file(file), "pen\ncup\napple\n");  // the refused ones changed nothing
+}
+
 }  // namespace
 }  // namespace vmrd

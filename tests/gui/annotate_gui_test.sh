@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The annotator's window driven like a user, under a virtual display (Xvfb) with xdotool:
 # draw a box with the mouse, choose its class by typing, link "new box rests on the apple",
-# save with Ctrl+S, take a screenshot with p, quit with q; then check the XML written. On the way:
+# save with Ctrl+S, take a screenshot with p, nudge the selected box with Right (1 px) and
+# Shift+Right (10 px), step images with Page Down / Page Up, jump with g (Tab completing the id),
+# draw a second box that takes the sticky class without a prompt, quit with q; then check the XML
+# written. On the way:
 # a PNG in JPEGImages/ is not offered (the toolkit reads <id>.jpg only) and is named, and a second
 # session on the dataset, while the window has it open, is refused (exit 2, the window's pid).
 #
@@ -127,6 +130,37 @@ xdotool mousemove --window "$WIN" 62 402 click 1
 xdotool key p
 SHOT="$OUT/data/vmrd-annotate-00001.png"
 wait_for 10 "the screenshot $SHOT" test -s "$SHOT"
+
+# Nudge the selected box: Right moves it 1 px, Shift+Right 10 px (Session::move, saved).
+xdotool key Right
+xdotool key ctrl+s
+wait_for 10 "Right to move 4 by 1 px (xmin 22 saved)" file_has "$XML" '<xmin>22</xmin>'
+xdotool key shift+Right
+xdotool key ctrl+s
+wait_for 10 "Shift+Right to move 4 by 10 px (xmin 32 saved)" file_has "$XML" '<xmin>32</xmin>'
+
+# Page Down / Page Up step images (Esc first: with no box selected).
+xdotool key Escape Next
+wait_for 10 "Page Down to show 00002" title_matches ' - 00002 \(2/8\)$'
+xdotool key Prior
+wait_for 10 "Page Up to show 00001" title_matches ' - 00001 \(1/8\)$'
+
+# g: "0000" and Tab completes to 00001; Backspace, 5, Enter goes to 00005.
+xdotool key g
+xdotool type --delay 40 0000
+xdotool key Tab BackSpace 5 Return
+wait_for 10 "g to go to 00005" title_matches ' - 00005 \(5/8\)$'
+
+# A second box takes the last class used (cup) without the class prompt.
+XML5="$OUT/data/Annotations/00005.xml"
+xdotool key w
+xdotool mousemove --window "$WIN" 20 20 mousedown 1
+xdotool mousemove --window "$WIN" 40 40 mousemove --window "$WIN" 60 60 mouseup 1
+wait_for 10 "the sticky class's box (title ending in ' *')" title_matches ' \*$'
+xdotool key ctrl+s
+wait_for 10 "Ctrl+S to write the sticky box to $XML5" file_has "$XML5" '<xmin>21</xmin>'
+grep -B8 '<xmin>21</xmin>' "$XML5" | grep -q '<name>cup</name>' ||
+  fail "the second box is not a cup: $(cat "$XML5")"
 xdotool key q
 for _ in $(seq 100); do
   kill -0 "$APP" 2> /dev/null || break
@@ -160,7 +194,7 @@ def expect(what, got, want):
 expect("indices", sorted(objects), [1, 2, 3, 4])
 new = objects.get(4, {})
 expect("object 4's class", new.get("name"), "cup")
-expect("object 4's box", new.get("box"), (21.0, 361.0, 101.0, 441.0))
+expect("object 4's box", new.get("box"), (32.0, 361.0, 112.0, 441.0))  # nudged by 1 + 10
 expect("object 4's <father>", new.get("father"), [2])
 expect("object 4's <children>", new.get("children"), [])
 expect("object 2's <children>", objects.get(2, {}).get("children"), [4])
@@ -179,4 +213,5 @@ if [ "${VMRD_UPDATE_SCREENSHOT:-0}" = 1 ]; then
   cp "$SHOT" "$HERE/../../docs/images/annotator.png"
   echo "updated docs/images/annotator.png"
 fi
-echo "PASS: drew 4 cup (21 361 101 441) resting on 2 apple, saved with Ctrl+S, quit with q"
+echo "PASS: drew 4 cup (21 361 101 441) resting on 2 apple, saved with Ctrl+S, nudged it by 1 and"
+echo "  10 px, stepped with Page Down/Up, jumped with g, drew a sticky-class cup, quit with q"

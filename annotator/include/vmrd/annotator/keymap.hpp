@@ -17,8 +17,8 @@ namespace vmrd::annotator {
 
 enum class Action {
   draw_box,           // w: the next drag draws a box
-  previous_image,     // a
-  next_image,         // d
+  previous_image,     // a, Left (with no box selected), Page Up
+  next_image,         // d, Right (with no box selected), Page Down
   delete_box,         // Delete: remove the selected box, or reject the selected proposal
   change_class,       // c: choose the selected box's class
   add_class,          // n: add a class to the dataset's list
@@ -35,12 +35,17 @@ enum class Action {
   accept_proposal,    // Enter: accept the selected proposal
   accept_all,         // g: accept every shown proposal
   next_disagreement,  // l: the next image where the model disagrees with the labels
+  nudge,              // Up, Down (and Left, Right with a box selected): move it 1 px; Shift: 10
+  hotlist,            // 1-9: the hotlist's k-th class for the selected box, or the next box
+  jump,               // g: go to an image by id
   help,               // h: show or hide the key map
   quit,               // q: asks when there are unsaved changes
 };
 
 // Ctrl held with a letter: kCtrl | 'z'.
 inline constexpr int kCtrl = 0x40000;
+// Shift held with an arrow key: kShift | keys::left (GDK's ShiftMask << 16, as GTK gives it).
+inline constexpr int kShift = 0x10000;
 
 // Keys that are not actions but that prompts and modes read.
 namespace keys {
@@ -54,6 +59,8 @@ inline constexpr int left = 0xff51;
 inline constexpr int up = 0xff52;
 inline constexpr int right = 0xff53;
 inline constexpr int down = 0xff54;
+inline constexpr int page_up = 0xff55;    // X's Prior
+inline constexpr int page_down = 0xff56;  // X's Next
 }  // namespace keys
 
 struct KeyBinding {
@@ -73,7 +80,8 @@ std::optional<Action> action_for_key(const std::vector<KeyBinding>& bindings, in
 // The binding of an action (every action has one).
 const KeyBinding& binding(Action action);
 
-// How a key is written for people: "w", "Delete", "Space", "Ctrl+Z", "Left".
+// How a key is written for people: "w", "Delete", "Space", "Ctrl+Z", "Left", "Shift+Left",
+// "PageUp".
 std::string key_label(int key);
 
 // Every key bound to more than one action, as "Ctrl+Z: undo, redo"; empty when each key has at
@@ -84,7 +92,7 @@ std::vector<std::string> key_conflicts(const std::vector<KeyBinding>& bindings);
 std::vector<std::string> help_lines();
 
 // A raw code from cv::waitKeyEx made comparable with the table: GTK's modifier bits other than
-// Ctrl are dropped (Shift, Caps Lock, Num Lock); -1 (no key) stays -1.
+// Ctrl are dropped (Caps Lock, Num Lock; Shift but on the arrow keys); -1 (no key) stays -1.
 int normalize_key(int raw);
 
 }  // namespace vmrd::annotator

@@ -13,7 +13,8 @@
 //
 // Prompts on the status line: on start when the session has recovered edits (y: restore, n:
 // discard); on `q` with unsaved changes (y: save and quit, n: quit and keep the edits in the
-// recovery journal, Esc: stay); on `e` when the export file exists (y: overwrite).
+// recovery journal, Esc: stay); on `e` when the export file exists (y: overwrite); on `g` (go to
+// image: an id, Tab completes it to the first id that starts with it).
 //
 // The window title reads "vmrd annotate - <id> (<i>/<N>)", with " *" while the current image
 // has unsaved changes.
@@ -22,6 +23,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "vmrd/annotator/disagreements.hpp"
 #include "vmrd/annotator/proposals.hpp"
@@ -41,11 +43,14 @@ struct WindowOptions {
   // they name are outlined, and Ctrl+S re-checks the saved images.
   ReviewQueue* review = nullptr;
   // The model proposals (--pred), or none: dashed boxes; Tab selects the next, Enter accepts it,
-  // Delete rejects it, g accepts every one shown.
+  // Delete rejects it, y accepts every one shown.
   Proposals* proposals = nullptr;
   // The label-error ranking (--review-pred), or none: the window starts at its worst image, `l`
   // goes to the next, the disagreeing objects are framed and the status line says why.
   const DisagreementQueue* disagreements = nullptr;
+  // The class hotlist (--classes-hotlist, labeling.hpp): keys 1-9 give the selected box (or the
+  // next box) the k-th class. A new box takes the last class used without the class prompt.
+  std::vector<std::string> hotlist;
 };
 
 // Opens the window on the session's current image and runs until the user quits or closes the
