@@ -14,6 +14,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "grasp_json.hpp"
+#include "json_reader.hpp"
 #include "json_text.hpp"
 #include "vmrd/classes.hpp"
 #include "vmrd/dataset.hpp"
@@ -37,90 +39,6 @@ std::array<double, 4> to_bbox(const Box& b) {
 Box from_bbox(const std::array<double, 4>& bb) {
   return {bb[0] + 1, bb[1] + 1, bb[0] + bb[2], bb[1] + bb[3]};
 }
-
-// Largest coordinate magnitude read: far beyond any image, and small enough that the box
-// arithmetic cannot overflow.
-constexpr double kMaxCoordinate = 1e9;
-
-class Reader {
- public:
-  explicit Reader(const std::string& source) : source_(source) {}
-
-  [[noreturn]] void fail(const std::string& at, const std::string& what) const {
-    throw ParseError(source_, 0, 0, at.empty() ? what : at + ": " + what);
-  }
-
-  const json* find(const json& obj, const char* key) const {
-    const auto it = obj.find(key);
-    return it == obj.end() || it->is_null() ? nullptr : &*it;
-  }
-  const json& require(const json& obj, const char* key, const std::string& at) const {
-    const json* v = find(obj, key);
-    if (!v) fail(at, "has no \"" + std::string(key) + "\"");
-    return *v;
-  }
-  const json& array(const json& obj, const char* key, const std::string& at) const {
-    const json& v = require(obj, key, at);
-    if (!v.is_array()) fail(at, "\"" + std::string(key) + "\" must be an array");
-    return v;
-  }
-  std::int64_t integer(const json& v, const char* key, const std::string& at) const {
-    if (v.is_number_integer()) {
-      if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
-        fail(at, "\"" + std::string(key) + "\" is out of range");
-      return v.get<std::int64_t>();
-    }
-    if (v.is_number_float()) {
-      const double d = v.get<double>();
-      if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 9007199254740992.0) {
-        return static_cast<std::int64_t>(d);
-      }
-    }
-    fail(at, "\"" + std::string(key) + "\" must be an integer");
-  }
-  int small_integer(const json& v, const char* key, const std::string& at) const {
-    const std::int64_t n = integer(v, key, at);
-    if (n < INT32_MIN || n > INT32_MAX) fail(at, "\"" + std::string(key) + "\" is out of range");
-    return static_cast<int>(n);
-  }
-  double real(const json& v, const char* key, const std::string& at) const {
-    if (!v.is_number()) fail(at, "\"" + std::string(key) + "\" must be a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d) || std::fabs(d) > kMaxCoordinate) {
-      fail(at, "\"" + std::string(key) + "\" is out of range");
-    }
-    return d;
-  }
-  std::string string(const json& v, const char* key, const std::string& at) const {
-    if (!v.is_string()) fail(at, "\"" + std::string(key) + "\" must be a string");
-    return v.get<std::string>();
-  }
-  bool flag(const json& v, const char* key, const std::string& at) const {
-    if (v.is_boolean()) return v.get<bool>();
-    const std::int64_t n = integer(v, key, at);
-    if (n != 0 && n != 1) fail(at, "\"" + std::string(key) + "\" must be 0 or 1");
-    return n == 1;
-  }
-  std::array<double, 4> four(const json& v, const char* key, const std::string& at) const {
-    if (!v.is_array() || v.size() != 4)
-      fail(at, "\"" + std::string(key) + "\" must be four numbers");
-    std::array<double, 4> out{};
-    for (std::size_t k = 0; k < 4; ++k) {
-      if (!v[k].is_number()) fail(at, "\"" + std::string(key) + "\" must be four numbers");
-      out[k] = real(v[k], key, at);
-    }
-    return out;
-  }
-  std::vector<int> int_list(const json& v, const char* key, const std::string& at) const {
-    if (!v.is_array()) fail(at, "\"" + std::string(key) + "\" must be an array of integers");
-    std::vector<int> out;
-    for (const json& x : v) out.push_back(small_integer(x, key, at));
-    return out;
-  }
-
- private:
-  const std::string& source_;
-};
 
 // An image id that can name Annotations/<id>.xml and a line of a split list.
 bool usable_id(std::string_view id) {
@@ -238,51 +156,6 @@ json image_entry(const std::string& id, const Annotation& ann, std::int64_t imag
   return image;
 }
 
-// The grasps of one image, object by object, and each grasp's line in the grasp file.
-struct ImageGrasps {
-  std::optional<std::vector<json>> grasps;  // none: the image has no grasp file
-  std::vector<json> lines;
-  bool in_order = true;
-};
-
-// The grasps of each object (the first object with the grasp's index, as for relations); an
-// image with a grasp file has "vmrd_grasps" on every annotation. Where the file does not list
-// the grasps object by object in the objects' order, "vmrd_grasp_lines" keeps each grasp's place
-// in the file (1-based), so that the file comes back in its order.
-ImageGrasps image_grasps(const Dataset& ds, const std::string& id, const Annotation& ann,
-                         bool has_grasps, std::size_t& dangling_grasps) {
-  ImageGrasps out;
-  if (!has_grasps) return out;
-  std::error_code ec;
-  const fs::path path = grasp_path(ds.root, id);
-  if (!fs::is_regular_file(path, ec)) return out;
-  std::map<int, std::size_t> position;
-  for (std::size_t p = 0; p < ann.objects.size(); ++p) {
-    position.emplace(ann.objects[p].index, p);
-  }
-  out.grasps.emplace(ann.objects.size(), json::array());
-  out.lines.assign(ann.objects.size(), json::array());
-  std::size_t line = 0, last_object = 0;
-  for (const Grasp& g : read_grasps(path)) {
-    ++line;
-    const auto at = position.find(g.object_index);
-    if (at == position.end()) {
-      ++dangling_grasps;
-      continue;
-    }
-    out.in_order = out.in_order && at->second >= last_object;
-    last_object = at->second;
-    json corners = json::array();
-    for (const Point& c : g.corners) {
-      corners.push_back(json_number(c.x));
-      corners.push_back(json_number(c.y));
-    }
-    (*out.grasps)[at->second].push_back(std::move(corners));
-    out.lines[at->second].push_back(line);
-  }
-  return out;
-}
-
 // The "annotations" entry of object `p` of an image.
 json object_annotation(const Object& o, std::size_t p, std::int64_t id, std::int64_t image_id,
                        Categories& categories, ImageGrasps& grasps) {
@@ -380,7 +253,7 @@ std::string format_coco(const Dataset& ds, ConversionReport& report,
         located ? (image_folder / (id + ".jpg")).generic_string()
                 : (ann.has_filename && !ann.filename.empty() ? ann.filename : id + ".jpg");
     images.push_back(image_entry(id, ann, image_id, file_name));
-    ImageGrasps grasps = image_grasps(ds, id, ann, has_grasps, dangling_grasps);
+    ImageGrasps grasps = has_grasps ? image_grasps(ds, id, ann, dangling_grasps) : ImageGrasps{};
     const std::int64_t first = next_annotation;
     for (std::size_t p = 0; p < ann.objects.size(); ++p) {
       annotations.push_back(
@@ -441,9 +314,9 @@ struct CocoRead {
 };
 
 // Categories, in id order, become the class list.
-void read_categories(const json& doc, const Reader& r, CocoRead& s) {
+void read_categories(const json& doc, const JsonReader& r, CocoRead& s) {
   std::map<std::int64_t, std::size_t> category_entry;  // id -> position in "categories"
-  const json& cats = r.array(doc, "categories", "");
+  const json& cats = r.array_of(doc, "categories", "");
   for (std::size_t k = 0; k < cats.size(); ++k) {
     const std::string at = indexed("categories", k);
     if (!cats[k].is_object()) r.fail(at, "must be an object");
@@ -473,7 +346,7 @@ void read_categories(const json& doc, const Reader& r, CocoRead& s) {
 
 // The fields format_coco writes on an image with a "vmrd_id": the optional elements are there
 // when their fields are.
-void read_vmrd_image_fields(const json& im, const std::string& at, const Reader& r,
+void read_vmrd_image_fields(const json& im, const std::string& at, const JsonReader& r,
                             Annotation& ann) {
   ann.has_folder = ann.has_filename = false;
   ann.folder.clear();
@@ -499,7 +372,7 @@ void read_vmrd_image_fields(const json& im, const std::string& at, const Reader&
 }
 
 // Image `k` of "images": its id, size and file name.
-void read_image(const json& im, std::size_t k, const Reader& r, CocoRead& s) {
+void read_image(const json& im, std::size_t k, const JsonReader& r, CocoRead& s) {
   const std::string at = indexed("images", k);
   if (!im.is_object()) r.fail(at, "must be an object");
   const std::int64_t image_id = r.integer(r.require(im, "id", at), "id", at);
@@ -536,7 +409,7 @@ void read_image(const json& im, std::size_t k, const Reader& r, CocoRead& s) {
 // The object's box: from "bbox", or the exact VMRD box where "vmrd_box" agrees with "bbox" (a
 // tool that edited the box left it behind).
 Box read_box(const json& a, const std::array<double, 4>& bb, const std::string& at,
-             const Reader& r) {
+             const JsonReader& r) {
   Box box = from_bbox(bb);
   if (const json* v = r.find(a, "vmrd_box")) {
     const std::array<double, 4> exact = r.four(*v, "vmrd_box", at);
@@ -553,7 +426,8 @@ Box read_box(const json& a, const std::array<double, 4>& bb, const std::string& 
 
 // An annotation's "vmrd_grasps" (with their "vmrd_grasp_lines"), added to its image's list.
 void read_annotation_grasps(const json& a, const json& g, int object_index, const std::string& at,
-                            const Reader& r, std::vector<std::pair<std::int64_t, Grasp>>& list) {
+                            const JsonReader& r,
+                            std::vector<std::pair<std::int64_t, Grasp>>& list) {
   const std::string what =
       "\"vmrd_grasps\" must be an array of grasps, each eight numbers x1, y1, ..., x4, y4";
   if (!g.is_array()) r.fail(at, what);
@@ -578,7 +452,7 @@ void read_annotation_grasps(const json& a, const json& g, int object_index, cons
 }
 
 // Annotation `k` of "annotations": an object of its image, in file order within the image.
-void read_annotation(const json& a, std::size_t k, const Reader& r, CocoRead& s) {
+void read_annotation(const json& a, std::size_t k, const JsonReader& r, CocoRead& s) {
   const std::string at = indexed("annotations", k);
   if (!a.is_object()) r.fail(at, "must be an object");
   const std::int64_t id = r.integer(r.require(a, "id", at), "id", at);
@@ -631,7 +505,7 @@ void read_annotation(const json& a, std::size_t k, const Reader& r, CocoRead& s)
 }
 
 // Relationships: the pairs each image's relations must be (by node index).
-void read_relationships(const json& doc, const Reader& r, CocoRead& s) {
+void read_relationships(const json& doc, const JsonReader& r, CocoRead& s) {
   const json* rels = r.find(doc, "relationships");
   if (!rels) return;
   if (!rels->is_array()) r.fail("", "\"relationships\" must be an array");
@@ -695,7 +569,7 @@ void apply_relationships(CocoRead& s) {
 }
 
 // Splits: "vmrd_splits", or one split "all" of every image.
-void read_splits(const json& doc, const Reader& r, CocoRead& s) {
+void read_splits(const json& doc, const JsonReader& r, CocoRead& s) {
   const json* splits = r.find(doc, "vmrd_splits");
   if (!splits) {
     s.ds.splits["all"] = s.ds.ids;
@@ -741,12 +615,12 @@ void finish_coco_read(CocoRead& s, ConversionReport& report) {
 Dataset parse_coco(std::string_view text, const std::string& source, ConversionReport& report,
                    DatasetFiles* files) {
   const json doc = parse_json_text<json>(text, source);
-  const Reader r(source);
+  const JsonReader r(source);
   if (!doc.is_object()) r.fail("", "the top level must be an object");
 
   CocoRead s;
   read_categories(doc, r, s);
-  const json& images = r.array(doc, "images", "");
+  const json& images = r.array_of(doc, "images", "");
   s.found.images.resize(images.size());
   s.found.grasps.resize(images.size());
   for (std::size_t k = 0; k < images.size(); ++k) read_image(images[k], k, r, s);
@@ -754,7 +628,7 @@ Dataset parse_coco(std::string_view text, const std::string& source, ConversionR
   s.has_lists.assign(images.size(), true);
   s.grasps.resize(images.size());
   s.has_grasps.assign(images.size(), false);
-  const json& anns = r.array(doc, "annotations", "");
+  const json& anns = r.array_of(doc, "annotations", "");
   for (std::size_t k = 0; k < anns.size(); ++k) read_annotation(anns[k], k, r, s);
 
   s.pairs.resize(images.size());

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "grasp_json.hpp"
 #include "json_text.hpp"
 #include "labelstudio_common.hpp"
 #include "vmrd/classes.hpp"
@@ -120,47 +121,6 @@ std::pair<int, int> percent_size(const Dataset& ds, const std::string& id, const
   throw std::runtime_error(where +
                            ": no image size (<size> is missing or zero and there is no picture to "
                            "read it from), and Label Studio's boxes are percents of it");
-}
-
-// The grasps of each object, as COCO's vmrd_grasps: the first object with the grasp's index
-// has it; "lines" keep each grasp's place in the file where it does not list them object by
-// object in the objects' order.
-struct ImageGrasps {
-  std::optional<std::vector<json>> grasps;  // none: the image has no grasp file
-  std::vector<json> lines;
-  bool in_order = true;
-};
-
-ImageGrasps image_grasps(const Dataset& ds, const std::string& id, const Annotation& ann,
-                         std::size_t& dangling_grasps) {
-  ImageGrasps out;
-  std::error_code ec;
-  if (ds.root.empty()) return out;
-  const fs::path path = grasp_path(ds.root, id);
-  if (!fs::is_regular_file(path, ec)) return out;
-  std::map<int, std::size_t> position;
-  for (std::size_t p = 0; p < ann.objects.size(); ++p) position.emplace(ann.objects[p].index, p);
-  out.grasps.emplace(ann.objects.size(), json::array());
-  out.lines.assign(ann.objects.size(), json::array());
-  std::size_t line = 0, last_object = 0;
-  for (const Grasp& g : read_grasps(path)) {
-    ++line;
-    const auto at = position.find(g.object_index);
-    if (at == position.end()) {
-      ++dangling_grasps;
-      continue;
-    }
-    out.in_order = out.in_order && at->second >= last_object;
-    last_object = at->second;
-    json corners = json::array();
-    for (const Point& c : g.corners) {
-      corners.push_back(json_number(c.x));
-      corners.push_back(json_number(c.y));
-    }
-    (*out.grasps)[at->second].push_back(std::move(corners));
-    out.lines[at->second].push_back(line);
-  }
-  return out;
 }
 
 std::string region_id(std::size_t position) {

@@ -15,6 +15,7 @@
 #include <set>
 #include <utility>
 
+#include "json_reader.hpp"
 #include "json_text.hpp"
 #include "labelstudio_common.hpp"
 #include "vmrd/classes.hpp"
@@ -45,87 +46,6 @@ Box around_rotated(const Percent& p, double w, double h, double degrees) {
           pixel_edge(*std::min_element(ys, ys + 4)) + 1, pixel_edge(*std::max_element(xs, xs + 4)),
           pixel_edge(*std::max_element(ys, ys + 4))};
 }
-
-// Largest coordinate magnitude read: far beyond any image, and small enough that the box
-// arithmetic cannot overflow.
-constexpr double kMaxCoordinate = 1e9;
-
-class Reader {
- public:
-  explicit Reader(const std::string& source) : source_(source) {}
-
-  [[noreturn]] void fail(const std::string& at, const std::string& what) const {
-    throw ParseError(source_, 0, 0, at.empty() ? what : at + ": " + what);
-  }
-
-  const json* find(const json& obj, const char* key) const {
-    const auto it = obj.find(key);
-    return it == obj.end() || it->is_null() ? nullptr : &*it;
-  }
-  // `key` of `obj`; missing, "has no "key"" (with `in`, the object's name: ""in" has no "key"").
-  const json& require(const json& obj, const char* key, const std::string& at,
-                      const char* in = nullptr) const {
-    const json* v = find(obj, key);
-    if (!v) {
-      fail(at, (in ? "\"" + std::string(in) + "\" " : std::string()) + "has no \"" + key + "\"");
-    }
-    return *v;
-  }
-  const json& object(const json& v, const std::string& name, const std::string& at) const {
-    if (!v.is_object()) fail(at, "\"" + name + "\" must be an object");
-    return v;
-  }
-  const json& array(const json& v, const std::string& name, const std::string& at) const {
-    if (!v.is_array()) fail(at, "\"" + name + "\" must be an array");
-    return v;
-  }
-  std::int64_t integer(const json& v, const std::string& name, const std::string& at) const {
-    if (v.is_number_integer()) {
-      if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
-        fail(at, "\"" + name + "\" is out of range");
-      return v.get<std::int64_t>();
-    }
-    if (v.is_number_float()) {
-      const double d = v.get<double>();
-      if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 9007199254740992.0) {
-        return static_cast<std::int64_t>(d);
-      }
-    }
-    fail(at, "\"" + name + "\" must be an integer");
-  }
-  int small_integer(const json& v, const std::string& name, const std::string& at) const {
-    const std::int64_t n = integer(v, name, at);
-    if (n < INT32_MIN || n > INT32_MAX) fail(at, "\"" + name + "\" is out of range");
-    return static_cast<int>(n);
-  }
-  double real(const json& v, const std::string& name, const std::string& at) const {
-    if (!v.is_number()) fail(at, "\"" + name + "\" must be a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d) || std::fabs(d) > kMaxCoordinate) {
-      fail(at, "\"" + name + "\" is out of range");
-    }
-    return d;
-  }
-  std::string string(const json& v, const std::string& name, const std::string& at) const {
-    if (!v.is_string()) fail(at, "\"" + name + "\" must be a string");
-    return v.get<std::string>();
-  }
-  bool flag(const json& v, const std::string& name, const std::string& at) const {
-    if (v.is_boolean()) return v.get<bool>();
-    const std::int64_t n = integer(v, name, at);
-    if (n != 0 && n != 1) fail(at, "\"" + name + "\" must be 0 or 1");
-    return n == 1;
-  }
-  std::vector<int> int_list(const json& v, const std::string& name, const std::string& at) const {
-    if (!v.is_array()) fail(at, "\"" + name + "\" must be an array of integers");
-    std::vector<int> out;
-    for (const json& x : v) out.push_back(small_integer(x, name, at));
-    return out;
-  }
-
- private:
-  const std::string& source_;
-};
 
 // --- Image paths and URLs ----------------------------------------------------------------------
 
@@ -225,7 +145,7 @@ struct LsRead {
 };
 
 // The class of a label: the class whose label it is, else the class it names, else a new one.
-std::size_t category_of(const std::string& label, const std::string& at, const Reader& r,
+std::size_t category_of(const std::string& label, const std::string& at, const JsonReader& r,
                         LsRead& s) {
   if (const auto it = s.class_of_label.find(label); it != s.class_of_label.end()) return it->second;
   const int pos = class_position(s.ds.classes, label);
@@ -238,7 +158,7 @@ std::size_t category_of(const std::string& label, const std::string& at, const R
 }
 
 // The dataset's own record (vmrd_dataset, on the first task that has one): the class list.
-void read_dataset_record(const json& tasks, const Reader& r, LsRead& s) {
+void read_dataset_record(const json& tasks, const JsonReader& r, LsRead& s) {
   s.ds.classes = vmrd_classes();
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     const json* data = tasks[k].is_object() ? r.find(tasks[k], "data") : nullptr;
@@ -269,8 +189,8 @@ void read_dataset_record(const json& tasks, const Reader& r, LsRead& s) {
 }
 
 // The annotation of a task that is read: the latest that is not cancelled; the others counted.
-const json* chosen_annotation(const json& task, const std::string& at, const Reader& r, LsRead& s,
-                              std::string& list_at) {
+const json* chosen_annotation(const json& task, const std::string& at, const JsonReader& r,
+                              LsRead& s, std::string& list_at) {
   if (const json* p = r.find(task, "predictions"))
     s.predictions += r.array(*p, "predictions", at).size();
   const char* key = r.find(task, "annotations") ? "annotations" : "completions";
@@ -303,7 +223,7 @@ const json* chosen_annotation(const json& task, const std::string& at, const Rea
 }
 
 // A rectanglelabels result.
-Region read_region(const json& res, const std::string& at, const Reader& r, LsRead& s) {
+Region read_region(const json& res, const std::string& at, const JsonReader& r, LsRead& s) {
   Region g;
   g.id = r.string(r.require(res, "id", at), "id", at);
   for (const char* key : {"original_width", "original_height"}) {
@@ -337,7 +257,7 @@ Region read_region(const json& res, const std::string& at, const Reader& r, LsRe
 }
 
 // A relation result.
-Link read_link(const json& res, const std::string& at, const Reader& r) {
+Link read_link(const json& res, const std::string& at, const JsonReader& r) {
   Link l;
   l.at = at;
   l.from = r.string(r.require(res, "from_id", at), "from_id", at);
@@ -357,7 +277,7 @@ Link read_link(const json& res, const std::string& at, const Reader& r) {
 }
 
 // The results of an annotation: its boxes (in order) and relations.
-void read_results(const json& annotation, const std::string& at, const Reader& r, LsRead& s,
+void read_results(const json& annotation, const std::string& at, const JsonReader& r, LsRead& s,
                   std::vector<Region>& regions, std::vector<Link>& links,
                   std::set<std::string>& other_ids) {
   const json& results = annotation.at("result");
@@ -384,7 +304,7 @@ void read_results(const json& annotation, const std::string& at, const Reader& r
 }
 
 // An entry of vmrd_objects.
-Record read_record(const json& o, const std::string& at, const Reader& r) {
+Record read_record(const json& o, const std::string& at, const JsonReader& r) {
   if (!o.is_object()) r.fail(at, "must be an object");
   Record rec;
   rec.index = r.small_integer(r.require(o, "index", at), "index", at);
@@ -432,7 +352,7 @@ Record read_record(const json& o, const std::string& at, const Reader& r) {
 
 // The objects a task's data carries, by region id, in their order.
 std::vector<std::pair<std::string, Record>> read_records(const json& data, const std::string& at,
-                                                         const Reader& r) {
+                                                         const JsonReader& r) {
   std::vector<std::pair<std::string, Record>> out;
   const json* list = r.find(data, "vmrd_objects");
   if (!list) return out;
@@ -491,7 +411,7 @@ Object region_object(const Region& g, const Record* rec, LsRead& s) {
 // VMRD cannot hold counted.
 std::vector<std::pair<std::size_t, std::size_t>> link_pairs(
     const std::vector<Link>& links, const std::map<std::string, std::size_t>& position,
-    const std::set<std::string>& other_ids, const Reader& r, LsRead& s) {
+    const std::set<std::string>& other_ids, const JsonReader& r, LsRead& s) {
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (const Link& l : links) {
     std::size_t ends[2] = {0, 0};
@@ -555,7 +475,7 @@ void apply_relations(Annotation& ann, const std::vector<std::pair<std::size_t, s
 void read_objects(const std::vector<Region>& regions, const std::vector<Link>& links,
                   const std::set<std::string>& other_ids,
                   const std::vector<std::pair<std::string, Record>>& records, std::size_t k,
-                  const Reader& r, LsRead& s) {
+                  const JsonReader& r, LsRead& s) {
   Annotation& ann = s.ds.annotations[k];
   std::map<std::string, std::size_t> region_of;
   for (std::size_t g = 0; g < regions.size(); ++g) region_of.emplace(regions[g].id, g);
@@ -595,7 +515,8 @@ void read_objects(const std::vector<Region>& regions, const std::vector<Link>& l
 }
 
 // The fields format_labelstudio writes in the data of a task with a "vmrd_id".
-void read_vmrd_fields(const json& data, const std::string& at, const Reader& r, Annotation& ann) {
+void read_vmrd_fields(const json& data, const std::string& at, const JsonReader& r,
+                      Annotation& ann) {
   ann.has_folder = ann.has_filename = ann.has_size = false;
   ann.folder.clear();
   if (const json* f = r.find(data, "vmrd_size")) {
@@ -629,7 +550,7 @@ void read_vmrd_fields(const json& data, const std::string& at, const Reader& r, 
 }
 
 // Task `k`: its image, its annotation's objects and relations.
-void read_task(const json& task, std::size_t k, const Reader& r, LsRead& s) {
+void read_task(const json& task, std::size_t k, const JsonReader& r, LsRead& s) {
   const std::string at = indexed("tasks", k);
   if (!task.is_object()) r.fail(at, "must be an object");
   const json& data = r.object(r.require(task, "data", at), "data", at);
@@ -674,7 +595,7 @@ void read_task(const json& task, std::size_t k, const Reader& r, LsRead& s) {
 }
 
 // Splits: vmrd_dataset's (entries naming no task left out), or one split "all" of every image.
-void read_splits(const json& tasks, const Reader& r, LsRead& s) {
+void read_splits(const json& tasks, const JsonReader& r, LsRead& s) {
   const json* splits = nullptr;
   std::string at;
   for (std::size_t k = 0; k < tasks.size() && !splits; ++k) {
@@ -752,7 +673,7 @@ void report_read_losses(LsRead& s, ConversionReport& report) {
 Dataset parse_labelstudio(std::string_view text, const std::string& source,
                           ConversionReport& report, DatasetFiles* files) {
   const json doc = parse_json_text<json>(text, source);
-  const Reader r(source);
+  const JsonReader r(source);
   if (!doc.is_array()) r.fail("", "the top level must be an array of tasks");
   LsRead s;
   read_dataset_record(doc, r, s);
