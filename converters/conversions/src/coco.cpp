@@ -14,7 +14,6 @@
 #include <unordered_map>
 #include <utility>
 
-#include "grasp_json.hpp"
 #include "json_reader.hpp"
 #include "json_text.hpp"
 #include "vmrd/classes.hpp"
@@ -23,6 +22,7 @@
 #include "vmrd/file_io.hpp"
 #include "vmrd/grasp_io.hpp"
 #include "vmrd/json_text.hpp"
+#include "vmrd_json.hpp"
 
 namespace fs = std::filesystem;
 
@@ -205,20 +205,7 @@ json coco_splits(const Dataset& ds, std::size_t n) {
 // What the COCO file leaves out, and the categories it adds, into the report.
 void report_format_losses(const Dataset& ds, std::size_t dangling, std::size_t dangling_grasps,
                           const std::vector<std::string>& added, ConversionReport& report) {
-  if (dangling_grasps > 0) {
-    report.dropped.push_back(count_of(dangling_grasps, "grasp", "grasps") +
-                             " naming an <index> that no object of the image has");
-  }
-  std::size_t extras = 0;
-  const std::string names = describe_extras(ds, &extras);
-  if (extras > 0) {
-    report.dropped.push_back(count_of(extras, "unknown XML element", "unknown XML elements") +
-                             " (" + names + ")");
-  }
-  if (dangling > 0) {
-    report.dropped.push_back(count_of(dangling, "relation", "relations") +
-                             " naming an <index> that no object of the image has");
-  }
+  report_kept_losses(ds, dangling, dangling_grasps, report);
   if (!added.empty()) {
     std::string list;
     for (const std::string& c : added) list += (list.empty() ? "" : ", ") + json_string(c);
@@ -350,25 +337,7 @@ void read_vmrd_image_fields(const json& im, const std::string& at, const JsonRea
                             Annotation& ann) {
   ann.has_folder = ann.has_filename = false;
   ann.folder.clear();
-  if (const json* f = r.find(im, "vmrd_folder")) {
-    ann.folder = r.string(*f, "vmrd_folder", at);
-    ann.has_folder = true;
-  }
-  if (const json* f = r.find(im, "vmrd_filename")) {
-    ann.filename = r.string(*f, "vmrd_filename", at);
-    ann.has_filename = true;
-  }
-  if (const json* attributes = r.find(im, "vmrd_attributes")) {
-    const std::string what = "\"vmrd_attributes\" must be an array of [name, value] strings";
-    if (!attributes->is_array()) r.fail(at, what);
-    for (const json& pair : *attributes) {
-      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string() ||
-          pair[0].get<std::string>().empty()) {
-        r.fail(at, what);
-      }
-      ann.attributes.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
-    }
-  }
+  read_kept_fields(im, "", at, r, ann);
 }
 
 // Image `k` of "images": its id, size and file name.

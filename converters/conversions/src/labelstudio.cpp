@@ -14,7 +14,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "grasp_json.hpp"
 #include "json_text.hpp"
 #include "labelstudio_common.hpp"
 #include "vmrd/classes.hpp"
@@ -24,6 +23,7 @@
 #include "vmrd/grasp_io.hpp"
 #include "vmrd/image_header.hpp"
 #include "vmrd/json_text.hpp"
+#include "vmrd_json.hpp"
 
 namespace fs = std::filesystem;
 
@@ -229,20 +229,7 @@ json dataset_record(const Dataset& ds, std::size_t n, Texts& text) {
 void report_format_losses(const Dataset& ds, std::size_t dangling, std::size_t dangling_grasps,
                           const Texts& text, const std::vector<std::string>& added,
                           ConversionReport& report) {
-  if (dangling_grasps > 0) {
-    report.dropped.push_back(count_of(dangling_grasps, "grasp", "grasps") +
-                             " naming an <index> that no object of the image has");
-  }
-  std::size_t extras = 0;
-  const std::string names = describe_extras(ds, &extras);
-  if (extras > 0) {
-    report.dropped.push_back(count_of(extras, "unknown XML element", "unknown XML elements") +
-                             " (" + names + ")");
-  }
-  if (dangling > 0) {
-    report.dropped.push_back(count_of(dangling, "relation", "relations") +
-                             " naming an <index> that no object of the image has");
-  }
+  report_kept_losses(ds, dangling, dangling_grasps, report);
   if (text.bad() > 0) {
     report.dropped.push_back("the bytes that are not UTF-8 of " +
                              count_of(text.bad(), "name", "names") +

@@ -23,6 +23,7 @@
 #include "vmrd/error.hpp"
 #include "vmrd/file_io.hpp"
 #include "vmrd/json_text.hpp"
+#include "vmrd_json.hpp"
 
 namespace fs = std::filesystem;
 
@@ -528,25 +529,7 @@ void read_vmrd_fields(const json& data, const std::string& at, const JsonReader&
                 r.small_integer((*f)[2], "data.vmrd_size", at)};
     ann.has_size = true;
   }
-  if (const json* f = r.find(data, "vmrd_folder")) {
-    ann.folder = r.string(*f, "data.vmrd_folder", at);
-    ann.has_folder = true;
-  }
-  if (const json* f = r.find(data, "vmrd_filename")) {
-    ann.filename = r.string(*f, "data.vmrd_filename", at);
-    ann.has_filename = true;
-  }
-  if (const json* attributes = r.find(data, "vmrd_attributes")) {
-    const std::string what = "\"data.vmrd_attributes\" must be an array of [name, value] strings";
-    if (!attributes->is_array()) r.fail(at, what);
-    for (const json& pair : *attributes) {
-      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string() ||
-          pair[0].get<std::string>().empty()) {
-        r.fail(at, what);
-      }
-      ann.attributes.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
-    }
-  }
+  read_kept_fields(data, "data.", at, r, ann);
 }
 
 // Task `k`: its image, its annotation's objects and relations.
